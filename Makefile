@@ -1,0 +1,41 @@
+# Thin wrapper: `make demo`, `make test`, `make bench` work on a fresh Debian machine.
+BUILD   ?= build/release
+PRESET  ?= release
+JOBS    ?= 2
+
+.PHONY: all deps build test demo bench docs golden-update asan format clean
+
+all: build
+
+deps:
+	@scripts/install-deps -q
+
+$(BUILD)/CMakeCache.txt: | deps
+	cmake --preset $(PRESET) >/dev/null
+
+build: deps $(BUILD)/CMakeCache.txt
+	cmake --build --preset $(PRESET) -j $(JOBS)
+
+test: build
+	ctest --preset $(PRESET)
+
+demo: build
+	scripts/demo
+
+bench: build
+	scripts/bench
+
+docs: build
+	scripts/make-docs
+
+golden-update: build
+	UPDATE_GOLDEN=1 ctest --preset $(PRESET) -L golden
+
+asan: deps
+	cmake --preset asan && cmake --build --preset asan -j $(JOBS) && ctest --preset asan
+
+format:
+	find lib tools tests -name '*.[ch]pp' | xargs clang-format -i
+
+clean:
+	rm -rf build demo-out

@@ -1,0 +1,255 @@
+#include "scanpath/cli/tool_main.hpp"
+
+#include "scanpath/core/errors.hpp"
+
+#include <spdlog/sinks/base_sink.h>
+#include <spdlog/sinks/stdout_color_sinks.h>
+
+#include <atomic>
+#include <chrono>
+#include <csignal>
+#include <cstdio>
+#include <mutex>
+#include <set>
+#include <unistd.h>
+
+#ifndef SCANPATH_VERSION
+#define SCANPATH_VERSION "0.0.0"
+#endif
+
+namespace scanpath::cli {
+
+namespace {
+
+void report_error(const std::string& tool, const std::string& msg) {
+    std::fprintf(stderr, "%s: %s\n", tool.c_str(), msg.c_str());
+}
+
+// Counts warnings so --strict can turn them into exit 1.
+class CountingSink : public spdlog::sinks::base_sink<std::mutex> {
+public:
+    std::atomic<std::uint64_t> warnings{0};
+
+protected:
+    void sink_it_(const spdlog::details::log_msg& msg) override {
+        if (msg.level == spdlog::level::warn)
+            ++warnings;
+    }
+    void flush_() override {}
+};
+
+std::shared_ptr<CountingSink> g_counter;
+
+double now_s() {
+    using namespace std::chrono;
+    return duration<double>(steady_clock::now().time_since_epoch()).count();
+}
+
+} // namespace
+
+double mm_per_unit(const std::string& u) {
+    if (u == "mm")
+        return 1.0;
+    if (u == "um")
+        return 0.001;
+    if (u == "m")
+        return 1000.0;
+    if (u == "in")
+        return 25.4;
+    if (u == "ft")
+        return 304.8;
+    throw UsageError("--units: unknown unit '" + u + "' (mm, um, m, in, ft)");
+}
+
+Progress::Progress(bool enabled, std::string tool, std::string phase, std::uint64_t total)
+    : enabled_(enabled), tool_(std::move(tool)), phase_(std::move(phase)), total_(total) {}
+
+Progress::~Progress() {
+    if (drawn_)
+        std::fprintf(stderr, "\r\033[K");
+}
+
+void Progress::draw(std::uint64_t done) {
+    const double t = now_s();
+    if (last_ >= 0 && t - last_ < 0.5)
+        return;
+    last_ = t;
+    drawn_ = true;
+    if (total_)
+        std::fprintf(stderr, "\r%s: %s %3.0f%%", tool_.c_str(), phase_.c_str(),
+                     100.0 * static_cast<double>(done) / static_cast<double>(total_));
+    else
+        std::fprintf(stderr, "\r%s: %s %llu", tool_.c_str(), phase_.c_str(),
+                     static_cast<unsigned long long>(done));
+    std::fflush(stderr);
+}
+
+Context::Context(const ToolInfo& info, const CommonOptions& c, spdlog::logger& l, std::string h)
+    : common(c), log(l), history(std::move(h)), info_(info) {}
+
+io::LineReader& Context::input() {
+    if (!in_)
+        in_ = std::make_unique<io::LineReader>(common.input);
+    return *in_;
+}
+
+io::Output& Context::output() {
+    if (!out_)
+        out_ = std::make_unique<io::Output>(common.output);
+    return *out_;
+}
+
+std::string Context::units(const std::optional<std::string>& from_stream) const {
+    if (common.units_given || !from_stream)
+        return common.units;
+    mm_per_unit(*from_stream);
+    return *from_stream;
+}
+
+bool Context::progress_enabled() const {
+    return !common.quiet && (common.progress || ::isatty(STDERR_FILENO));
+}
+
+Progress Context::progress(const std::string& phase, std::uint64_t total) const {
+    return Progress(progress_enabled(), info_.name, phase, total);
+}
+
+std::uint64_t Context::warnings() const { return g_counter ? g_counter->warnings.load() : 0; }
+
+void Context::commit() {
+    if (out_)
+        out_->commit();
+}
+
+std::string history_line(const CLI::App& app, const std::string& name) {
+    static const std::set<std::string> skip = {
+        "--output", "--report", "--verbose", "--quiet", "--log-level", "--progress", "--help",
+        "--version", "--help-all"};
+    std::string s = name + " " + SCANPATH_VERSION;
+    for (const CLI::Option* o : app.get_options()) {
+        if (o->get_positional() && o->get_lnames().empty())
+            continue;
+        if (o->count() == 0 || o->get_lnames().empty())
+            continue;
+        const std::string lname = "--" + o->get_lnames().front();
+        if (skip.count(lname))
+            continue;
+        if (o->get_type_size() == 0) {
+            s += " " + lname;
+            continue;
+        }
+        std::string v;
+        for (const auto& r : o->results())
+            v += (v.empty() ? "" : ",") + r;
+        s += " " + lname + "=" + v;
+    }
+    return s;
+}
+
+int tool_main(int argc, char** argv, const ToolInfo& info,
+              const std::function<void(CLI::App&, CommonOptions&)>& setup,
+              const std::function<void(Context&)>& run) {
+    std::signal(SIGPIPE, SIG_IGN);
+    CLI::App app{info.purpose, info.name};
+    CommonOptions common;
+    app.set_version_flag("--version", info.name + " " + SCANPATH_VERSION);
+    if (info.default_input)
+        app.add_option("input", common.input, "Input file; '-' or absent reads stdin")
+            ->type_name("INPUT");
+    app.add_option("-o,--output", common.output, "Output file; '-' or absent writes stdout")
+        ->type_name("FILE");
+    app.add_flag("-v,--verbose", common.verbose, "More log output on stderr (-v info, -vv debug)");
+    app.add_flag("-q,--quiet", common.quiet, "Errors only on stderr");
+    app.add_option("--log-level", common.log_level, "trace|debug|info|warn|error|off")
+        ->check(CLI::IsMember({"trace", "debug", "info", "warn", "error", "off"}));
+    app.add_option("--report", common.report, "Write a JSON summary of the run to FILE")
+        ->type_name("FILE");
+    app.add_flag("--progress", common.progress,
+                 "Progress on stderr even when it is not a terminal");
+    app.add_flag("--strict", common.strict, "Turn data warnings into exit status 1");
+    auto* units = app.add_option("--units", common.units,
+                                 "Units of the data: mm|um|m|in|ft (scales the mm constants; "
+                                 "default: the stream's, else mm)")
+                      ->check(CLI::IsMember({"mm", "um", "m", "in", "ft"}));
+    setup(app, common);
+
+    std::string footer;
+    if (!info.notes.empty())
+        footer += info.notes + "\n\n";
+    footer += "Example:\n  " + info.example + "\n\n";
+    footer += std::string("Memory: ") +
+              (info.memory == Memory::PerPath ? "per path (streaming)" : "whole input") + "\n";
+    footer += "Exit status: 0 ok, 1 data or I/O error, 2 usage error.\n";
+    app.footer(footer);
+
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::Success& e) {
+        return app.exit(e);
+    } catch (const CLI::ParseError& e) {
+        report_error(info.name, std::string(e.what()) + " (see --help)");
+        return kExitUsage;
+    }
+    common.units_given = units->count() > 0;
+
+    auto sink = std::make_shared<spdlog::sinks::stderr_color_sink_mt>();
+    g_counter = std::make_shared<CountingSink>();
+    auto log = std::make_shared<spdlog::logger>(info.name, spdlog::sinks_init_list{sink, g_counter});
+    log->set_pattern("%n: %l: %v");
+    spdlog::level::level_enum lvl = spdlog::level::warn;
+    if (common.verbose == 1)
+        lvl = spdlog::level::info;
+    else if (common.verbose >= 2)
+        lvl = spdlog::level::debug;
+    if (common.quiet)
+        lvl = spdlog::level::err;
+    if (!common.log_level.empty())
+        lvl = spdlog::level::from_str(common.log_level);
+    log->set_level(lvl);
+    spdlog::set_default_logger(log);
+
+    Context ctx(info, common, *log, history_line(app, info.name));
+    ctx.report["tool"] = info.name;
+    ctx.report["version"] = SCANPATH_VERSION;
+    ctx.report["options"] = ctx.history;
+    auto write_report = [&](const char* status) {
+        if (common.report.empty())
+            return;
+        ctx.report["status"] = status;
+        ctx.report["warnings"] = static_cast<unsigned long long>(ctx.warnings());
+        try {
+            io::write_file_atomic(common.report, ctx.report.dump());
+        } catch (const std::exception& e) {
+            report_error(info.name, e.what());
+        }
+    };
+    try {
+        mm_per_unit(common.units);
+        run(ctx);
+        ctx.commit();
+        write_report("ok");
+        if (common.strict && ctx.warnings() > 0) {
+            report_error(info.name, std::to_string(ctx.warnings()) + " warning(s) with --strict");
+            return kExitData;
+        }
+        return kExitOk;
+    } catch (const OutputError& e) {
+        if (e.broken_pipe())
+            return kExitOk;
+        report_error(info.name, e.what());
+    } catch (const InputError& e) {
+        report_error(info.name, e.where() + ": " + e.what());
+        write_report("error");
+    } catch (const UsageError& e) {
+        report_error(info.name, std::string(e.what()) + " (see --help)");
+        return kExitUsage;
+    } catch (const std::bad_alloc&) {
+        report_error(info.name, "out of memory");
+    } catch (const std::exception& e) {
+        report_error(info.name, e.what());
+        write_report("error");
+    }
+    return kExitData;
+}
+
+} // namespace scanpath::cli

@@ -1,0 +1,109 @@
+// tool_main.hpp: the one entry point every scanpath executable goes through.
+//
+// It declares the common options (input, -o, -v/-q, --log-level, --report, --progress,
+// --strict, --units), parses, builds an stderr logger, runs the tool's function, and maps
+// exceptions to messages and exit codes:
+//   0 ok (also: broken pipe on stdout — `| head` is not an error)
+//   1 data, processing or I/O error  ("tool: file:line: what is wrong")
+//   2 usage error (bad options)
+// Output opened through Context::output() is committed (renamed into place) only on success.
+#pragma once
+
+#include "scanpath/io/json.hpp"
+#include "scanpath/io/line_reader.hpp"
+#include "scanpath/io/output.hpp"
+
+#include <CLI/CLI.hpp>
+#include <spdlog/spdlog.h>
+
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+
+namespace scanpath::cli {
+
+inline constexpr int kExitOk = 0;
+inline constexpr int kExitData = 1;
+inline constexpr int kExitUsage = 2;
+
+enum class Memory { PerPath, WholeInput };
+
+struct ToolInfo {
+    std::string name;     // executable name
+    std::string purpose;  // one line
+    std::string example;  // a working example pipeline for --help
+    Memory memory = Memory::PerPath;
+    std::string notes;    // extra paragraphs for --help (method, defaults, formats)
+    bool default_input = true;  // declare the positional [INPUT]
+};
+
+struct CommonOptions {
+    std::string input = "-";
+    std::string output = "-";
+    std::string report;
+    int verbose = 0;
+    bool quiet = false;
+    std::string log_level;
+    bool progress = false;
+    bool strict = false;
+    std::string units = "mm";
+    bool units_given = false;
+};
+
+// Millimetres per unit for mm|um|m|in|ft. Throws UsageError for anything else.
+double mm_per_unit(const std::string& units);
+
+// Rate-limited progress on stderr ("tool: phase 42%"), only when enabled.
+class Progress {
+public:
+    Progress(bool enabled, std::string tool, std::string phase, std::uint64_t total);
+    ~Progress();
+    void update(std::uint64_t done) {
+        if (enabled_ && (done & 0xfff) == 0)
+            draw(done);
+    }
+    void draw(std::uint64_t done);
+
+private:
+    bool enabled_;
+    std::string tool_, phase_;
+    std::uint64_t total_;
+    double last_ = -1;
+    bool drawn_ = false;
+};
+
+class Context {
+public:
+    Context(const ToolInfo& info, const CommonOptions& common, spdlog::logger& log,
+            std::string history);
+    const CommonOptions& common;
+    spdlog::logger& log;
+    io::Json report;                 // written to --report FILE on success (and on data error)
+    const std::string history;       // "tool version options" for the stream header
+
+    io::LineReader& input();         // common.input, opened on first use
+    io::Output& output();            // common.output, opened on first use
+    // Units: --units when given, else the stream's (when known), else mm.
+    std::string units(const std::optional<std::string>& from_stream) const;
+    Progress progress(const std::string& phase, std::uint64_t total) const;
+    bool progress_enabled() const;
+    std::uint64_t warnings() const;
+
+    // internal
+    void commit();
+    std::unique_ptr<io::LineReader> in_;
+    std::unique_ptr<io::Output> out_;
+    const ToolInfo& info_;
+};
+
+int tool_main(int argc, char** argv, const ToolInfo& info,
+              const std::function<void(CLI::App&, CommonOptions&)>& setup,
+              const std::function<void(Context&)>& run);
+
+// The history line of a parsed app: "name version --opt=value ..." without I/O and logging
+// options (so the same options give the same bytes whatever the file names).
+std::string history_line(const CLI::App& app, const std::string& name);
+
+} // namespace scanpath::cli

@@ -1,0 +1,155 @@
+#include "scanpath/geom/segment_crossings.hpp"
+
+#include "scanpath/geom/predicates.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace scanpath::geom {
+
+namespace {
+
+bool on_segment(const std::array<double, 2>& a, const std::array<double, 2>& b,
+                const std::array<double, 2>& p) {
+    // p collinear with a, b: inside the closed bounding box?
+    return std::min(a[0], b[0]) <= p[0] && p[0] <= std::max(a[0], b[0]) &&
+           std::min(a[1], b[1]) <= p[1] && p[1] <= std::max(a[1], b[1]);
+}
+
+} // namespace
+
+bool segments_intersect(const std::array<double, 2>& a, const std::array<double, 2>& b,
+                        const std::array<double, 2>& c, const std::array<double, 2>& d,
+                        CrossingKind& kind) {
+    // Quick bounding-box rejection.
+    if (std::max(a[0], b[0]) < std::min(c[0], d[0]) || std::max(c[0], d[0]) < std::min(a[0], b[0]) ||
+        std::max(a[1], b[1]) < std::min(c[1], d[1]) || std::max(c[1], d[1]) < std::min(a[1], b[1]))
+        return false;
+    const int o1 = orient2d(a[0], a[1], b[0], b[1], c[0], c[1]);
+    const int o2 = orient2d(a[0], a[1], b[0], b[1], d[0], d[1]);
+    const int o3 = orient2d(c[0], c[1], d[0], d[1], a[0], a[1]);
+    const int o4 = orient2d(c[0], c[1], d[0], d[1], b[0], b[1]);
+    if (o1 * o2 < 0 && o3 * o4 < 0) {
+        kind = CrossingKind::Proper;
+        return true;
+    }
+    if ((o1 == 0 && on_segment(a, b, c)) || (o2 == 0 && on_segment(a, b, d)) ||
+        (o3 == 0 && on_segment(c, d, a)) || (o4 == 0 && on_segment(c, d, b))) {
+        kind = CrossingKind::Touch;
+        return true;
+    }
+    return false;
+}
+
+void find_segment_crossings(const std::vector<std::array<double, 2>>& xy,
+                            const std::vector<Seg>& segs, const std::vector<std::uint32_t>& query,
+                            const std::function<void(std::uint32_t, std::uint32_t, CrossingKind)>& visit) {
+    const std::size_t m = segs.size();
+    if (m < 2)
+        return;
+    double minx = std::numeric_limits<double>::infinity(), miny = minx;
+    double maxx = -minx, maxy = -minx;
+    double total_len = 0;
+    for (const auto& s : segs) {
+        for (auto v : s) {
+            minx = std::min(minx, xy[v][0]);
+            maxx = std::max(maxx, xy[v][0]);
+            miny = std::min(miny, xy[v][1]);
+            maxy = std::max(maxy, xy[v][1]);
+        }
+        total_len += std::hypot(xy[s[1]][0] - xy[s[0]][0], xy[s[1]][1] - xy[s[0]][1]);
+    }
+    const double w = std::max(maxx - minx, 1e-300), h = std::max(maxy - miny, 1e-300);
+    // Cell about twice the mean segment length, but not more cells than ~2 per segment.
+    double cell = 2.0 * total_len / static_cast<double>(m);
+    const double min_cell = std::sqrt(w * h / (2.0 * static_cast<double>(m)));
+    if (!(cell >= min_cell))
+        cell = min_cell;
+    if (!(cell > 0))
+        cell = std::max(w, h);
+    const auto nx = static_cast<std::int64_t>(std::min(w / cell + 1.0, 65535.0));
+    const auto ny = static_cast<std::int64_t>(std::min(h / cell + 1.0, 65535.0));
+    const double sx = static_cast<double>(nx) / w, sy = static_cast<double>(ny) / h;
+    auto cx = [&](double x) {
+        return std::clamp<std::int64_t>(static_cast<std::int64_t>((x - minx) * sx), 0, nx - 1);
+    };
+    auto cy = [&](double y) {
+        return std::clamp<std::int64_t>(static_cast<std::int64_t>((y - miny) * sy), 0, ny - 1);
+    };
+    // Cells of a segment: for each cell row it spans, the x-range of the segment in that row
+    // (widened by one cell for rounding safety at row boundaries).
+    auto for_cells = [&](std::uint32_t si, auto&& fn) {
+        const auto& A = xy[segs[si][0]];
+        const auto& B = xy[segs[si][1]];
+        const std::int64_t r0 = cy(std::min(A[1], B[1])), r1 = cy(std::max(A[1], B[1]));
+        const std::int64_t c0 = cx(std::min(A[0], B[0])), c1 = cx(std::max(A[0], B[0]));
+        if (r0 == r1 || c0 == c1 || (r1 - r0 + 1) * (c1 - c0 + 1) <= 4) {
+            for (std::int64_t r = r0; r <= r1; ++r)
+                for (std::int64_t c = c0; c <= c1; ++c)
+                    fn(r * nx + c);
+            return;
+        }
+        const double dy = B[1] - A[1], dx = B[0] - A[0];
+        for (std::int64_t r = r0; r <= r1; ++r) {
+            const double ylo = miny + static_cast<double>(r) / sy;
+            const double yhi = miny + static_cast<double>(r + 1) / sy;
+            double t0 = (ylo - A[1]) / dy, t1 = (yhi - A[1]) / dy;
+            if (t0 > t1)
+                std::swap(t0, t1);
+            t0 = std::clamp(t0, 0.0, 1.0);
+            t1 = std::clamp(t1, 0.0, 1.0);
+            const double xa = A[0] + t0 * dx, xb = A[0] + t1 * dx;
+            std::int64_t ca = cx(std::min(xa, xb)) - 1, cb = cx(std::max(xa, xb)) + 1;
+            ca = std::max(ca, c0);
+            cb = std::min(cb, c1);
+            for (std::int64_t c = ca; c <= cb; ++c)
+                fn(r * nx + c);
+        }
+    };
+    const std::size_t ncell = static_cast<std::size_t>(nx * ny);
+    std::vector<std::uint32_t> start(ncell + 1, 0);
+    for (std::uint32_t i = 0; i < m; ++i)
+        for_cells(i, [&](std::int64_t c) { ++start[static_cast<std::size_t>(c) + 1]; });
+    for (std::size_t c = 0; c < ncell; ++c)
+        start[c + 1] += start[c];
+    std::vector<std::uint32_t> items(start[ncell]);
+    {
+        std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
+        for (std::uint32_t i = 0; i < m; ++i)
+            for_cells(i, [&](std::int64_t c) { items[fill[static_cast<std::size_t>(c)]++] = i; });
+    }
+    std::vector<std::uint32_t> cand;
+    auto test_one = [&](std::uint32_t i, bool only_greater) {
+        cand.clear();
+        for_cells(i, [&](std::int64_t c) {
+            for (std::uint32_t k = start[static_cast<std::size_t>(c)];
+                 k < start[static_cast<std::size_t>(c) + 1]; ++k) {
+                const std::uint32_t j = items[k];
+                if (j == i || (only_greater && j < i))
+                    continue;
+                cand.push_back(j);
+            }
+        });
+        std::sort(cand.begin(), cand.end());
+        cand.erase(std::unique(cand.begin(), cand.end()), cand.end());
+        const auto& s = segs[i];
+        for (std::uint32_t j : cand) {
+            const auto& t = segs[j];
+            if (s[0] == t[0] || s[0] == t[1] || s[1] == t[0] || s[1] == t[1])
+                continue;
+            CrossingKind kind{};
+            if (segments_intersect(xy[s[0]], xy[s[1]], xy[t[0]], xy[t[1]], kind))
+                visit(i, j, kind);
+        }
+    };
+    if (query.empty()) {
+        for (std::uint32_t i = 0; i < m; ++i)
+            test_one(i, true);
+    } else {
+        for (std::uint32_t i : query)
+            test_one(i, false);
+    }
+}
+
+} // namespace scanpath::geom

@@ -1,0 +1,58 @@
+// line_reader.hpp: buffered line input from a file or stdin, with line numbers for errors.
+//
+// next(line) returns the next line without its "\n" or "\r\n"; false at end of input.
+// A line longer than max_line bytes is an InputError (no unbounded memory on hostile input).
+// A final line without "\n" is returned normally (truncated files are caught by the parsers).
+// Memory: one 1 MiB buffer plus the longest line.
+#pragma once
+
+#include <cstdint>
+#include <cstdio>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace scanpath::io {
+
+class LineReader {
+public:
+    // name "-" or "" reads stdin (reported as "<stdin>").
+    explicit LineReader(const std::string& name, std::size_t max_line = 1u << 20);
+    ~LineReader();
+    LineReader(const LineReader&) = delete;
+    LineReader& operator=(const LineReader&) = delete;
+
+    bool next(std::string_view& line);
+    std::uint64_t line_number() const { return line_no_; }
+    const std::string& name() const { return display_; }
+    // Push the current line back: the next call to next() returns it again.
+    void unread() { unread_ = true; }
+    // Bytes consumed so far (for progress).
+    std::uint64_t bytes_read() const { return bytes_; }
+    // Total size when known (regular file), else 0.
+    std::uint64_t size() const { return size_; }
+
+private:
+    bool fill();
+    std::FILE* f_ = nullptr;
+    bool own_ = false;
+    std::string display_;
+    std::vector<char> buf_;
+    std::size_t pos_ = 0, end_ = 0;
+    bool eof_ = false;
+    std::string long_;
+    std::string_view last_;
+    bool unread_ = false;
+    std::uint64_t line_no_ = 0;
+    std::size_t max_line_;
+    std::uint64_t bytes_ = 0, size_ = 0;
+};
+
+// Split a line into fields on space, tab, comma or semicolon (runs of blanks are one separator;
+// each ',' or ';' is one separator, surrounding blanks ignored). Returns the number of fields.
+std::size_t split_fields(std::string_view line, std::vector<std::string_view>& fields);
+
+// Remove a trailing "#..." or "%..." comment and surrounding blanks.
+std::string_view strip_comment(std::string_view line);
+
+} // namespace scanpath::io

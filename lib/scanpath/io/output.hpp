@@ -1,0 +1,49 @@
+// output.hpp: buffered output to stdout or to a file that appears only when complete.
+//
+// For a named file the data goes to "<name>.tmp.<pid>" in the same directory and is renamed
+// over <name> by commit(); if commit() is never reached (an error, an exception) the temporary
+// is removed, so a failed run never leaves a half-written file.
+// Writing to a closed pipe throws OutputError with broken_pipe() = true.
+#pragma once
+
+#include <string>
+#include <string_view>
+
+namespace scanpath::io {
+
+class Output {
+public:
+    // name "-" or "" = stdout.
+    explicit Output(std::string name);
+    ~Output();
+    Output(const Output&) = delete;
+    Output& operator=(const Output&) = delete;
+
+    // The buffer to append to; call maybe_flush() now and then.
+    std::string& buf() { return buf_; }
+    void write(std::string_view s) {
+        buf_.append(s);
+        maybe_flush();
+    }
+    void maybe_flush() {
+        if (buf_.size() >= kFlushAt)
+            flush();
+    }
+    void flush();
+    // Flush, close, and rename the temporary into place. Idempotent.
+    void commit();
+    bool is_stdout() const { return fd_ == 1; }
+    const std::string& name() const { return name_; }
+
+private:
+    static constexpr std::size_t kFlushAt = 1u << 20;
+    std::string name_, tmp_;
+    int fd_ = -1;
+    bool committed_ = false;
+    std::string buf_;
+};
+
+// Write a whole string to a file atomically (temporary + rename). Throws OutputError.
+void write_file_atomic(const std::string& name, std::string_view data);
+
+} // namespace scanpath::io

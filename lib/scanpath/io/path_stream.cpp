@@ -1,0 +1,329 @@
+#include "scanpath/io/path_stream.hpp"
+
+#include "scanpath/core/errors.hpp"
+#include "scanpath/io/format_number.hpp"
+
+#include <cmath>
+
+namespace scanpath::io {
+
+namespace {
+
+constexpr int kX = 0, kY = 1, kZ = 2, kInf = 3, kFeature = 4, kValue = 5, kSteiner = 6,
+              kExtra = 7;
+
+int known_slot(std::string_view n) {
+    if (n == "x")
+        return kX;
+    if (n == "y")
+        return kY;
+    if (n == "z")
+        return kZ;
+    if (n == "inf")
+        return kInf;
+    if (n == "feature")
+        return kFeature;
+    if (n == "value")
+        return kValue;
+    if (n == "steiner")
+        return kSteiner;
+    return -1;
+}
+
+std::string_view trim(std::string_view s) {
+    while (!s.empty() && (s.front() == ' ' || s.front() == '\t'))
+        s.remove_prefix(1);
+    while (!s.empty() && (s.back() == ' ' || s.back() == '\t'))
+        s.remove_suffix(1);
+    return s;
+}
+
+std::vector<std::string_view> words(std::string_view s) {
+    std::vector<std::string_view> out;
+    std::size_t i = 0;
+    while (i < s.size()) {
+        while (i < s.size() && (s[i] == ' ' || s[i] == '\t'))
+            ++i;
+        std::size_t j = i;
+        while (j < s.size() && s[j] != ' ' && s[j] != '\t')
+            ++j;
+        if (j > i)
+            out.push_back(s.substr(i, j - i));
+        i = j;
+    }
+    return out;
+}
+
+std::string shorten(std::string_view s) {
+    if (s.size() > 40)
+        return std::string(s.substr(0, 37)) + "...";
+    return std::string(s);
+}
+
+} // namespace
+
+Attributes parse_attributes(std::string_view text) {
+    Attributes a;
+    for (auto w : words(text)) {
+        const auto eq = w.find('=');
+        if (eq == std::string_view::npos || eq == 0)
+            a.emplace_back(std::string(w), std::string());
+        else
+            a.emplace_back(std::string(w.substr(0, eq)), std::string(w.substr(eq + 1)));
+    }
+    return a;
+}
+
+PathReader::PathReader(LineReader& in) : in_(in) {
+    header_.kind = "paths";
+    std::string_view line;
+    bool first = true;
+    while (in_.next(line)) {
+        std::string_view t = trim(line);
+        if (t.empty()) {
+            first = false;
+            continue;
+        }
+        if (t.front() != '#') {
+            in_.unread();
+            break;
+        }
+        t.remove_prefix(1);
+        t = trim(t);
+        if (first && t.rfind("scanpath-", 0) == 0) {
+            const auto w = words(t);
+            const std::string_view kind = w[0].substr(9);
+            if (kind != "paths")
+                throw InputError(in_.name(), in_.line_number(),
+                                 "expected a path stream, found a '" + std::string(kind) +
+                                     "' stream");
+            long long v = 0;
+            if (w.size() < 2 || w[1].size() < 2 || w[1][0] != 'v' ||
+                !parse_int(w[1].substr(1), v))
+                throw InputError(in_.name(), in_.line_number(), "malformed stream header");
+            if (v != 1)
+                throw InputError(in_.name(), in_.line_number(),
+                                 "path stream version " + std::to_string(v) +
+                                     " is not supported (this build reads v1)");
+            header_.ours = true;
+            header_.version = static_cast<int>(v);
+        } else if (header_.ours) {
+            parse_header_line(t);
+        }
+        first = false;
+    }
+    setup_columns();
+}
+
+void PathReader::parse_header_line(std::string_view t) {
+    if (t.rfind("columns:", 0) == 0) {
+        header_.columns.clear();
+        for (auto w : words(t.substr(8)))
+            header_.columns.emplace_back(w);
+        bool x = false, y = false, z = false;
+        for (const auto& c : header_.columns) {
+            x = x || c == "x";
+            y = y || c == "y";
+            z = z || c == "z";
+        }
+        if (!x || !y || !z)
+            throw InputError(in_.name(), in_.line_number(), "columns must include x, y and z");
+    } else if (t.rfind("stats:", 0) == 0) {
+        for (auto w : words(t.substr(6))) {
+            const auto eq = w.find('=');
+            if (eq == std::string_view::npos || eq == 0)
+                throw InputError(in_.name(), in_.line_number(),
+                                 "malformed statistic '" + shorten(w) + "' (expected key=value)");
+            header_.set_stat(w.substr(0, eq), std::string(w.substr(eq + 1)));
+        }
+    } else if (t.rfind("history:", 0) == 0) {
+        header_.history.emplace_back(trim(t.substr(8)));
+    }
+}
+
+void PathReader::setup_columns() {
+    slot_.clear();
+    n_extra_ = 0;
+    for (const auto& c : header_.columns) {
+        int s = known_slot(c);
+        if (s < 0)
+            s = kExtra + static_cast<int>(n_extra_++);
+        slot_.push_back(s);
+    }
+    need_ = header_.columns.size();
+}
+
+bool PathReader::next(Path& path) {
+    path.attrs.clear();
+    path.points.clear();
+    path.extra.clear();
+    path.line = 0;
+    if (done_)
+        return false;
+    bool have_segment = pending_segment_;
+    if (have_segment) {
+        path.attrs = std::move(pending_attrs_);
+        path.line = pending_line_;
+        pending_segment_ = false;
+    }
+    std::string_view line;
+    while (in_.next(line)) {
+        std::string_view t = trim(line);
+        if (t.empty())
+            continue;
+        if (t.front() == '#' || t.front() == '%')
+            continue;
+        if (t.front() == '>') {
+            if (!path.points.empty()) {
+                pending_segment_ = true;
+                pending_attrs_ = parse_attributes(t.substr(1));
+                pending_line_ = in_.line_number();
+                return true;
+            }
+            if (have_segment)
+                ++empty_paths_;
+            path.attrs = parse_attributes(t.substr(1));
+            path.line = in_.line_number();
+            have_segment = true;
+            continue;
+        }
+        if (path.line == 0)
+            path.line = in_.line_number();
+        t = strip_comment(t);
+        const std::size_t nf = split_fields(t, f_);
+        if (nf < need_ || (header_.ours && nf > need_)) {
+            std::string names;
+            for (const auto& c : header_.columns)
+                names += (names.empty() ? "" : " ") + c;
+            throw InputError(in_.name(), in_.line_number(),
+                             "expected " + std::to_string(need_) + " columns (" + names +
+                                 "), found " + std::to_string(nf));
+        }
+        PathPoint p;
+        const std::size_t base = path.extra.size();
+        path.extra.resize(base + n_extra_);
+        for (std::size_t c = 0; c < need_; ++c) {
+            double v = 0;
+            if (!parse_double(f_[c], v) || !std::isfinite(v))
+                throw InputError(in_.name(), in_.line_number(),
+                                 "column " + std::to_string(c + 1) + " (" + header_.columns[c] +
+                                     "): not a " + (parse_double(f_[c], v) ? "finite " : "") +
+                                     "number: '" + shorten(f_[c]) + "'");
+            switch (slot_[c]) {
+            case kX: p.x = v; break;
+            case kY: p.y = v; break;
+            case kZ: p.z = v; break;
+            case kInf: p.inf = v != 0; break;
+            case kFeature:
+                if (v != 0 && v != 1 && v != -1)
+                    throw InputError(in_.name(), in_.line_number(),
+                                     "feature must be -1, 0 or 1, found '" + shorten(f_[c]) + "'");
+                p.feature = static_cast<FeatureKind>(static_cast<int>(v));
+                break;
+            case kValue: p.value = v; break;
+            case kSteiner: p.steiner = v != 0; break;
+            default: path.extra[base + static_cast<std::size_t>(slot_[c] - kExtra)] = v; break;
+            }
+        }
+        path.points.push_back(p);
+    }
+    done_ = true;
+    if (have_segment && path.points.empty())
+        ++empty_paths_;
+    return !path.points.empty();
+}
+
+std::vector<Path> PathReader::read_all() {
+    std::vector<Path> out;
+    Path p;
+    while (next(p))
+        out.push_back(std::move(p));
+    return out;
+}
+
+std::string header_lines(const StreamHeader& h, const std::string& prefix) {
+    std::string s;
+    s += prefix + "scanpath-" + h.kind + " v" + std::to_string(h.version) + "\n";
+    if (h.kind == "paths") {
+        s += prefix + "columns:";
+        for (const auto& c : h.columns)
+            s += " " + c;
+        s += "\n";
+    }
+    // stats, at most 6 per line for readability
+    for (std::size_t i = 0; i < h.stats.size(); i += 6) {
+        s += prefix + "stats:";
+        for (std::size_t k = i; k < h.stats.size() && k < i + 6; ++k)
+            s += " " + h.stats[k].first + "=" + h.stats[k].second;
+        s += "\n";
+    }
+    for (const auto& l : h.history)
+        s += prefix + "history: " + l + "\n";
+    return s;
+}
+
+PathWriter::PathWriter(Output& out, StreamHeader header) : out_(out), header_(std::move(header)) {
+    header_.kind = "paths";
+    header_.version = 1;
+    std::size_t n_extra = 0;
+    for (const auto& c : header_.columns) {
+        int s = known_slot(c);
+        if (s < 0)
+            s = kExtra + static_cast<int>(n_extra++);
+        slot_.push_back(s);
+    }
+}
+
+void PathWriter::write_header() {
+    out_.write(header_lines(header_, "# "));
+    header_written_ = true;
+}
+
+void PathWriter::write(const Path& path) {
+    if (!header_written_)
+        write_header();
+    std::string& b = out_.buf();
+    b += '>';
+    for (const auto& [k, v] : path.attrs) {
+        b += ' ';
+        b += k;
+        if (!v.empty()) {
+            b += '=';
+            b += v;
+        }
+    }
+    b += '\n';
+    const std::size_t n_extra = path.points.empty() ? 0 : path.extra.size() / path.points.size();
+    for (std::size_t i = 0; i < path.points.size(); ++i) {
+        const PathPoint& p = path.points[i];
+        for (std::size_t c = 0; c < slot_.size(); ++c) {
+            if (c)
+                b += ' ';
+            switch (slot_[c]) {
+            case kX: append_number(b, p.x); break;
+            case kY: append_number(b, p.y); break;
+            case kZ: append_number(b, p.z); break;
+            case kInf: b += p.inf ? '1' : '0'; break;
+            case kFeature: append_int(b, static_cast<int>(p.feature)); break;
+            case kValue: append_number(b, p.value); break;
+            case kSteiner: b += p.steiner ? '1' : '0'; break;
+            default: {
+                const std::size_t k = static_cast<std::size_t>(slot_[c] - kExtra);
+                append_number(b, k < n_extra ? path.extra[i * n_extra + k] : 0.0);
+            }
+            }
+        }
+        b += '\n';
+        if (b.size() >= (1u << 20))
+            out_.flush();
+    }
+    out_.maybe_flush();
+}
+
+void PathWriter::finish() {
+    if (!header_written_)
+        write_header();
+    out_.flush();
+}
+
+} // namespace scanpath::io

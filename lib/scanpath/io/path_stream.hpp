@@ -1,0 +1,78 @@
+// path_stream.hpp: the path stream — a GMT-compatible multisegment table (docs/formats.md).
+//
+//   # scanpath-paths v1
+//   # columns: x y z inf
+//   # stats: units=mm phi=0.2 sigma=0.01 ...
+//   # history: scanpath-split 0.1.0 --plate=auto
+//   > path=0
+//   12.5 3.25 0.125 0
+//
+// PathReader reads the header block (leading '#' lines) on construction, then one path per
+// next(). It also accepts plain GMT multisegment files with no header of ours: columns x y z,
+// further numeric columns and trailing text ignored, points before the first '>' form a path.
+// PathWriter writes the header before the first path; numbers in shortest round-trip form.
+// Memory: one path at a time.
+#pragma once
+
+#include "scanpath/core/types.hpp"
+#include "scanpath/io/line_reader.hpp"
+#include "scanpath/io/output.hpp"
+
+#include <string>
+#include <vector>
+
+namespace scanpath::io {
+
+class PathReader {
+public:
+    explicit PathReader(LineReader& in);
+    const StreamHeader& header() const { return header_; }
+    StreamHeader& header() { return header_; }
+    // Next non-empty path; false at end of input.
+    bool next(Path& path);
+    // Reads every remaining path.
+    std::vector<Path> read_all();
+    const std::string& name() const { return in_.name(); }
+    std::uint64_t empty_paths() const { return empty_paths_; }
+    LineReader& line_reader() { return in_; }
+
+private:
+    void parse_header_line(std::string_view line);
+    void setup_columns();
+    LineReader& in_;
+    StreamHeader header_;
+    std::vector<int> slot_;  // per input column: 0..6 known field, 7+k extra k, -1 ignore
+    std::size_t n_extra_ = 0;
+    std::size_t need_ = 3;
+    bool pending_segment_ = false;
+    Attributes pending_attrs_;
+    std::uint64_t pending_line_ = 0;
+    std::uint64_t empty_paths_ = 0;
+    bool done_ = false;
+    std::vector<std::string_view> f_;
+};
+
+// Parse the text after '>' into attributes (key=value tokens; bare tokens kept with "").
+Attributes parse_attributes(std::string_view text);
+
+class PathWriter {
+public:
+    PathWriter(Output& out, StreamHeader header);
+    void write(const Path& path);
+    // Writes the header if nothing was written yet; flushes. Does not commit the Output.
+    void finish();
+    const StreamHeader& header() const { return header_; }
+
+private:
+    void write_header();
+    Output& out_;
+    StreamHeader header_;
+    std::vector<int> slot_;
+    bool header_written_ = false;
+};
+
+// Header block text (shared by paths and the header comments of other streams).
+// prefix is "# " for path streams and "comment " for PLY.
+std::string header_lines(const StreamHeader& h, const std::string& prefix);
+
+} // namespace scanpath::io

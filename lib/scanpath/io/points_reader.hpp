@@ -1,0 +1,43 @@
+// points_reader.hpp: digitizer exports — one point per line, "x y z".
+//
+// Input:   separators space, tab, ',' or ';'; '#' or '%' comments; blank lines; CRLF.
+//          columns: names of the input columns in order (default x,y,z); x, y, z must appear
+//          once each; any other name (e.g. "-", "t", "i") is read past and ignored.
+//          Columns beyond the named ones are ignored and counted (extra_column_rows).
+//          A first data line that is wholly non-numeric is taken as a column-title line
+//          (CSV exports) and skipped; counted in title_lines.
+//          Lines starting with '>' (segment markers) are ignored and counted.
+// Output:  points in file order.
+// Errors:  InputError "file:line: ..." for non-numeric fields, too few columns, NaN/Inf.
+// Memory:  whole input, 24 bytes per point.
+#pragma once
+
+#include "scanpath/io/line_reader.hpp"
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace scanpath::io {
+
+using Vec3 = std::array<double, 3>;
+
+struct PointsReadOptions {
+    std::vector<std::string> columns{"x", "y", "z"};
+};
+
+struct PointsReadResult {
+    std::vector<Vec3> points;
+    std::uint64_t lines = 0;
+    std::uint64_t comment_lines = 0;
+    std::uint64_t blank_lines = 0;
+    std::uint64_t title_lines = 0;
+    std::uint64_t segment_lines = 0;
+    std::uint64_t extra_column_rows = 0;  // rows with more fields than named columns
+};
+
+// Throws UsageError when the column list is invalid.
+PointsReadResult read_points(LineReader& in, const PointsReadOptions& opt);
+
+} // namespace scanpath::io
