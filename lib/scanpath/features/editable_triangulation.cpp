@@ -1,0 +1,792 @@
+#include "scanpath/features/editable_triangulation.hpp"
+
+#include "scanpath/core/errors.hpp"
+#include "scanpath/geom/predicates.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <deque>
+#include <tuple>
+
+namespace scanpath::features {
+
+namespace {
+
+inline int nxt(int i) { return i == 2 ? 0 : i + 1; }
+inline int prv(int i) { return i == 0 ? 2 : i - 1; }
+
+int orient_xy(const std::array<double, 2>& a, const std::array<double, 2>& b,
+              const std::array<double, 2>& c) {
+    return geom::orient2d(a[0], a[1], b[0], b[1], c[0], c[1]);
+}
+
+std::string edge_name(EdgeKind k) {
+    switch (k) {
+    case EdgeKind::Path: return "path";
+    case EdgeKind::Inf: return "∞";
+    case EdgeKind::Feature: return "feature";
+    case EdgeKind::Boundary: return "boundary";
+    default: return "free";
+    }
+}
+
+} // namespace
+
+EditableTriangulation::EditableTriangulation(const MeshData& m)
+    : header_(m.header), pts_(m.vertices) {
+    const std::size_t nv = pts_.size();
+    if (nv) {
+        ox_ = pts_[0].x;
+        oy_ = pts_[0].y;
+    }
+    xy_.resize(nv);
+    for (std::size_t v = 0; v < nv; ++v)
+        xy_[v] = {pts_[v].x - ox_, pts_[v].y - oy_};
+    const std::size_t nt = m.faces.size();
+    tv_.resize(nt);
+    tn_.assign(nt, {kNone, kNone, kNone});
+    tk_.assign(nt, {EdgeKind::Other, EdgeKind::Other, EdgeKind::Other});
+    vt_.assign(nv, kNone);
+    std::vector<std::uint32_t> deg(nv, 0);
+    for (std::size_t t = 0; t < nt; ++t) {
+        const auto& f = m.faces[t];
+        for (int q = 0; q < 3; ++q)
+            if (f[q] >= nv)
+                throw InputError("", 0, "face " + std::to_string(t) + ": vertex out of range");
+        if (f[0] == f[1] || f[1] == f[2] || f[0] == f[2])
+            throw InputError("", 0, "face " + std::to_string(t) + " repeats a vertex");
+        if (orient(f[0], f[1], f[2]) <= 0)
+            throw InputError("", 0,
+                             "face " + std::to_string(t) +
+                                 " is not counter-clockwise in x-y (the mesh must be a height "
+                                 "field triangulation seen from +z)");
+        tv_[t] = f;
+        for (int q = 0; q < 3; ++q) {
+            vt_[f[q]] = static_cast<std::uint32_t>(t);
+            ++deg[f[q]];
+        }
+    }
+    // Match half-edges: key (min, max), then direction.
+    struct HE {
+        std::uint32_t lo, hi, t;
+        int i;
+        bool fwd;  // a → b with a = lo
+    };
+    std::vector<HE> hes;
+    hes.reserve(nt * 3);
+    for (std::uint32_t t = 0; t < nt; ++t)
+        for (int i = 0; i < 3; ++i) {
+            const std::uint32_t a = tv_[t][nxt(i)], b = tv_[t][prv(i)];
+            hes.push_back({std::min(a, b), std::max(a, b), t, i, a < b});
+        }
+    std::sort(hes.begin(), hes.end(), [](const HE& x, const HE& y) {
+        return std::tie(x.lo, x.hi, x.t, x.i) < std::tie(y.lo, y.hi, y.t, y.i);
+    });
+    for (std::size_t k = 0; k < hes.size();) {
+        std::size_t e = k + 1;
+        while (e < hes.size() && hes[e].lo == hes[k].lo && hes[e].hi == hes[k].hi)
+            ++e;
+        if (e - k > 2)
+            throw InputError("", 0,
+                             "edge " + std::to_string(hes[k].lo) + "-" + std::to_string(hes[k].hi) +
+                                 " has more than two faces (not a manifold triangulation)");
+        if (e - k == 2) {
+            if (hes[k].fwd == hes[k + 1].fwd)
+                throw InputError("", 0,
+                                 "faces " + std::to_string(hes[k].t) + " and " +
+                                     std::to_string(hes[k + 1].t) +
+                                     " are inconsistently oriented (edge " +
+                                     std::to_string(hes[k].lo) + "-" + std::to_string(hes[k].hi) +
+                                     ")");
+            tn_[hes[k].t][hes[k].i] = hes[k + 1].t;
+            tn_[hes[k + 1].t][hes[k + 1].i] = hes[k].t;
+        }
+        k = e;
+    }
+    // One fan per vertex.
+    for (std::uint32_t v = 0; v < nv; ++v)
+        if (vt_[v] != kNone && star(v).size() != deg[v])
+            throw InputError("", 0,
+                             "vertex " + std::to_string(v) +
+                                 " is non-manifold (its triangles form more than one fan)");
+    for (const auto& e : m.edges) {
+        if (e.kind == EdgeKind::Other)
+            continue;
+        if (e.a == e.b || !set_kind(e.a, e.b, e.kind))
+            loose_.push_back(e);
+    }
+}
+
+MeshData EditableTriangulation::to_mesh() const {
+    MeshData m;
+    m.header = header_;
+    m.vertices = pts_;
+    m.faces.reserve(tv_.size());
+    for (const auto& f : tv_) {
+        int k = 0;
+        if (f[1] < f[k]) k = 1;
+        if (f[2] < f[k]) k = 2;
+        m.faces.push_back({f[k], f[nxt(k)], f[prv(k)]});
+    }
+    std::sort(m.faces.begin(), m.faces.end());
+    std::vector<std::tuple<std::uint32_t, std::uint32_t, std::uint8_t>> es;
+    for (std::uint32_t t = 0; t < tv_.size(); ++t)
+        for (int i = 0; i < 3; ++i) {
+            if (tk_[t][i] == EdgeKind::Other)
+                continue;
+            const std::uint32_t a = tv_[t][nxt(i)], b = tv_[t][prv(i)];
+            es.emplace_back(std::min(a, b), std::max(a, b), static_cast<std::uint8_t>(tk_[t][i]));
+        }
+    for (const auto& e : loose_)
+        es.emplace_back(std::min(e.a, e.b), std::max(e.a, e.b), static_cast<std::uint8_t>(e.kind));
+    std::sort(es.begin(), es.end());
+    for (std::size_t k = 0; k < es.size(); ++k) {
+        if (k && std::get<0>(es[k]) == std::get<0>(es[k - 1]) &&
+            std::get<1>(es[k]) == std::get<1>(es[k - 1]))
+            continue;
+        m.edges.push_back({std::get<0>(es[k]), std::get<1>(es[k]),
+                           static_cast<EdgeKind>(std::get<2>(es[k]))});
+    }
+    return m;
+}
+
+int EditableTriangulation::orient(std::uint32_t a, std::uint32_t b, std::uint32_t c) const {
+    return orient_xy(xy_[a], xy_[b], xy_[c]);
+}
+
+int EditableTriangulation::orient_pt(std::uint32_t a, std::uint32_t b,
+                                     const std::array<double, 2>& q) const {
+    return orient_xy(xy_[a], xy_[b], q);
+}
+
+int EditableTriangulation::corner(std::uint32_t t, std::uint32_t v) const {
+    for (int i = 0; i < 3; ++i)
+        if (tv_[t][i] == v)
+            return i;
+    return -1;
+}
+
+std::vector<std::uint32_t> EditableTriangulation::star(std::uint32_t v) const {
+    std::vector<std::uint32_t> out;
+    const std::uint32_t t0 = vt_[v];
+    if (t0 == kNone)
+        return out;
+    // Rotate cw to the first triangle after a hull gap (or full circle).
+    std::uint32_t t = t0;
+    std::size_t guard = 0;
+    for (;;) {
+        const int j = corner(t, v);
+        const std::uint32_t cw = tn_[t][prv(j)];  // across edge v → tv[j+1]
+        if (cw == kNone || cw == t0)
+            break;
+        t = cw;
+        if (++guard > tv_.size())
+            break;
+    }
+    const std::uint32_t first = t;
+    guard = 0;
+    for (;;) {
+        out.push_back(t);
+        const int j = corner(t, v);
+        const std::uint32_t ccw = tn_[t][nxt(j)];  // across edge tv[j+2] → v
+        if (ccw == kNone || ccw == first)
+            break;
+        t = ccw;
+        if (++guard > tv_.size())
+            break;
+    }
+    return out;
+}
+
+HalfEdge EditableTriangulation::find_halfedge(std::uint32_t a, std::uint32_t b) const {
+    if (a >= vt_.size() || b >= vt_.size() || vt_[a] == kNone)
+        return {};
+    for (std::uint32_t t : star(a)) {
+        const int j = corner(t, a);
+        if (tv_[t][nxt(j)] == b)
+            return {t, prv(j)};
+    }
+    return {};
+}
+
+bool EditableTriangulation::has_edge(std::uint32_t a, std::uint32_t b) const {
+    return find_halfedge(a, b).valid() || find_halfedge(b, a).valid();
+}
+
+EdgeKind EditableTriangulation::kind(std::uint32_t a, std::uint32_t b) const {
+    HalfEdge h = find_halfedge(a, b);
+    if (!h.valid())
+        h = find_halfedge(b, a);
+    return h.valid() ? tk_[h.t][h.i] : EdgeKind::Other;
+}
+
+bool EditableTriangulation::set_kind(std::uint32_t a, std::uint32_t b, EdgeKind k) {
+    HalfEdge h = find_halfedge(a, b);
+    if (!h.valid())
+        h = find_halfedge(b, a);
+    if (!h.valid())
+        return false;
+    tk_[h.t][h.i] = k;
+    relink(h.t, h.i);
+    return true;
+}
+
+void EditableTriangulation::set_tri(std::uint32_t t, std::array<std::uint32_t, 3> v,
+                                    std::array<std::uint32_t, 3> n, std::array<EdgeKind, 3> k) {
+    if (t >= tv_.size()) {
+        tv_.resize(t + 1);
+        tn_.resize(t + 1);
+        tk_.resize(t + 1);
+    }
+    tv_[t] = v;
+    tn_[t] = n;
+    tk_[t] = k;
+    for (int i = 0; i < 3; ++i)
+        vt_[v[i]] = t;
+}
+
+void EditableTriangulation::relink(std::uint32_t t, int i) {
+    const std::uint32_t nb = tn_[t][i];
+    if (nb == kNone)
+        return;
+    const std::uint32_t x = tv_[t][nxt(i)], y = tv_[t][prv(i)];
+    for (int k = 0; k < 3; ++k)
+        if (tv_[nb][nxt(k)] == y && tv_[nb][prv(k)] == x) {
+            tn_[nb][k] = t;
+            tk_[nb][k] = tk_[t][i];
+            return;
+        }
+    SCANPATH_ASSERT(false, "relink: neighbour lacks the shared edge");
+}
+
+bool EditableTriangulation::flippable(HalfEdge h) const {
+    const std::uint32_t u = tn_[h.t][h.i];
+    if (u == kNone)
+        return false;
+    const std::uint32_t a = edge_from(h), b = edge_to(h), c = tv_[h.t][h.i];
+    const int k = corner(u, a);
+    const std::uint32_t d = tv_[u][nxt(k)];  // u = (d, b, a) rotated: apex after a
+    const int s1 = orient(c, d, a), s2 = orient(c, d, b);
+    return s1 != 0 && s2 != 0 && s1 != s2;
+}
+
+bool EditableTriangulation::flip(HalfEdge h) {
+    if (!flippable(h))
+        return false;
+    const std::uint32_t t = h.t, u = tn_[t][h.i];
+    const int i = h.i;
+    const std::uint32_t c = tv_[t][i], a = tv_[t][nxt(i)], b = tv_[t][prv(i)];
+    const int ka = corner(u, a);
+    const int kd = nxt(ka);
+    const std::uint32_t d = tv_[u][kd];
+    // t = (c, a, b): N_bc opposite a, N_ca opposite b.
+    const std::uint32_t n_bc = tn_[t][nxt(i)], n_ca = tn_[t][prv(i)];
+    const EdgeKind k_bc = tk_[t][nxt(i)], k_ca = tk_[t][prv(i)];
+    // u = (d, b, a): N_ad opposite b, N_db opposite a.
+    const int kb = prv(ka);
+    (void)kb;
+    const std::uint32_t n_ad = tn_[u][corner(u, b)], n_db = tn_[u][ka];
+    const EdgeKind k_ad = tk_[u][corner(u, b)], k_db = tk_[u][ka];
+    // t' = (c, a, d), u' = (d, b, c).
+    set_tri(t, {c, a, d}, {n_ad, u, n_ca}, {k_ad, EdgeKind::Other, k_ca});
+    set_tri(u, {d, b, c}, {n_bc, t, n_db}, {k_bc, EdgeKind::Other, k_db});
+    for (int q = 0; q < 3; ++q) {
+        relink(t, q);
+        relink(u, q);
+    }
+    return true;
+}
+
+std::uint32_t EditableTriangulation::split_edge(std::uint32_t a, std::uint32_t b,
+                                                const PathPoint& p) {
+    HalfEdge h = find_halfedge(a, b);
+    if (!h.valid()) {
+        h = find_halfedge(b, a);
+        if (!h.valid())
+            return kNone;
+        std::swap(a, b);
+    }
+    const std::uint32_t t = h.t, u = tn_[t][h.i];
+    const int i = h.i;
+    const std::uint32_t c = tv_[t][i];
+    const std::array<double, 2> s = to_local(p.x, p.y);
+    if (orient_xy(xy_[c], xy_[a], s) <= 0 || orient_xy(xy_[c], s, xy_[b]) <= 0)
+        return kNone;
+    std::uint32_t d = kNone;
+    if (u != kNone) {
+        d = tv_[u][nxt(corner(u, a))];
+        if (orient_xy(xy_[d], xy_[b], s) <= 0 || orient_xy(xy_[d], s, xy_[a]) <= 0)
+            return kNone;
+    }
+    const EdgeKind k_ab = tk_[t][i];
+    const std::uint32_t n_bc = tn_[t][nxt(i)], n_ca = tn_[t][prv(i)];
+    const EdgeKind k_bc = tk_[t][nxt(i)], k_ca = tk_[t][prv(i)];
+    const std::uint32_t sv = static_cast<std::uint32_t>(pts_.size());
+    pts_.push_back(p);
+    xy_.push_back(s);
+    vt_.push_back(kNone);
+    const std::uint32_t t2 = static_cast<std::uint32_t>(tv_.size());
+    const std::uint32_t u2 = u == kNone ? kNone : t2 + 1;
+    const std::uint32_t u1 = u;
+    if (u == kNone) {
+        set_tri(t, {c, a, sv}, {kNone, t2, n_ca}, {k_ab, EdgeKind::Other, k_ca});
+        set_tri(t2, {c, sv, b}, {kNone, n_bc, t}, {k_ab, k_bc, EdgeKind::Other});
+        for (int q = 0; q < 3; ++q) {
+            relink(t, q);
+            relink(t2, q);
+        }
+        return sv;
+    }
+    const int ka = corner(u, a), kb = corner(u, b);
+    const std::uint32_t n_db = tn_[u][ka], n_ad = tn_[u][kb];
+    const EdgeKind k_db = tk_[u][ka], k_ad = tk_[u][kb];
+    set_tri(t, {c, a, sv}, {u2, t2, n_ca}, {k_ab, EdgeKind::Other, k_ca});
+    set_tri(t2, {c, sv, b}, {u1, n_bc, t}, {k_ab, k_bc, EdgeKind::Other});
+    set_tri(u1, {d, b, sv}, {t2, u2, n_db}, {k_ab, EdgeKind::Other, k_db});
+    set_tri(u2, {d, sv, a}, {t, n_ad, u1}, {k_ab, k_ad, EdgeKind::Other});
+    for (int q = 0; q < 3; ++q) {
+        relink(t, q);
+        relink(t2, q);
+        relink(u1, q);
+        relink(u2, q);
+    }
+    return sv;
+}
+
+void EditableTriangulation::walk(std::uint32_t a, std::uint32_t b, std::array<double, 2> q,
+                                 const std::function<bool(const WalkEvent&)>& visit) const {
+    const bool to_vertex = b != kNone;
+    const std::array<double, 2> P = to_vertex ? xy_[b] : q;
+    std::uint32_t cur = a;
+    std::size_t guard = 0;
+    const std::size_t cap = 4 * tv_.size() + 16;
+    auto inside = [&](std::uint32_t t) {
+        const auto& f = tv_[t];
+        return orient_xy(xy_[f[0]], xy_[f[1]], P) >= 0 && orient_xy(xy_[f[1]], xy_[f[2]], P) >= 0 &&
+               orient_xy(xy_[f[2]], xy_[f[0]], P) >= 0;
+    };
+    for (;;) {
+        WalkEvent ev;
+        if (vt_[cur] == kNone) {
+            ev.type = WalkEvent::LeftHull;
+            visit(ev);
+            return;
+        }
+        const auto& C = xy_[cur];
+        const double dx = P[0] - C[0], dy = P[1] - C[1];
+        if (!to_vertex && dx == 0 && dy == 0) {
+            ev.type = WalkEvent::EndInside;
+            ev.t = vt_[cur];
+            visit(ev);
+            return;
+        }
+        // Find the wedge at cur that holds the direction to P.
+        std::uint32_t t = kNone;
+        int j = -1;
+        std::uint32_t along = kNone;  // a vertex on the ray cur → P
+        std::uint32_t along_t = kNone;
+        for (std::uint32_t s : star(cur)) {
+            const int jj = corner(s, cur);
+            const std::uint32_t p = tv_[s][nxt(jj)], r = tv_[s][prv(jj)];
+            const int o1 = orient_pt(cur, p, P), o2 = orient_pt(cur, r, P);
+            auto on_ray = [&](std::uint32_t w) {
+                return (xy_[w][0] - C[0]) * dx + (xy_[w][1] - C[1]) * dy > 0;
+            };
+            if (o1 == 0 && on_ray(p)) {
+                along = p;
+                along_t = s;
+                break;
+            }
+            if (o2 == 0 && on_ray(r)) {
+                along = r;
+                along_t = s;
+                break;
+            }
+            if (o1 > 0 && o2 < 0) {
+                t = s;
+                j = jj;
+                break;
+            }
+        }
+        if (along != kNone) {
+            ev.type = WalkEvent::Triangle;
+            ev.t = along_t;
+            if (!visit(ev))
+                return;
+            if (!to_vertex) {
+                // Is P between cur and the vertex on the ray?
+                const auto& W = xy_[along];
+                const double lw = (W[0] - C[0]) * (W[0] - C[0]) + (W[1] - C[1]) * (W[1] - C[1]);
+                if (dx * dx + dy * dy <= lw) {
+                    ev.type = WalkEvent::EndInside;
+                    ev.t = along_t;
+                    visit(ev);
+                    return;
+                }
+            }
+            ev.type = WalkEvent::HitVertex;
+            ev.c = along;
+            if (!visit(ev) || along == b)
+                return;
+            cur = along;
+            if (++guard > cap)
+                return;
+            continue;
+        }
+        if (t == kNone) {
+            ev.type = WalkEvent::LeftHull;
+            visit(ev);
+            return;
+        }
+        ev.type = WalkEvent::Triangle;
+        ev.t = t;
+        if (!visit(ev))
+            return;
+        if (!to_vertex && inside(t)) {
+            ev.type = WalkEvent::EndInside;
+            visit(ev);
+            return;
+        }
+        // Cross the edge opposite cur: right vertex R = tv[j+1], left L = tv[j+2].
+        std::uint32_t R = tv_[t][nxt(j)], L = tv_[t][prv(j)];
+        int ej = j;
+        bool restart = false;
+        while (!restart) {
+            ev = WalkEvent{};
+            ev.type = WalkEvent::CrossEdge;
+            ev.u = L;
+            ev.v = R;
+            ev.kind = tk_[t][ej];
+            ev.t = t;
+            if (!visit(ev))
+                return;
+            const std::uint32_t nt = tn_[t][ej];
+            if (nt == kNone) {
+                ev = WalkEvent{};
+                ev.type = WalkEvent::LeftHull;
+                visit(ev);
+                return;
+            }
+            t = nt;
+            ev = WalkEvent{};
+            ev.type = WalkEvent::Triangle;
+            ev.t = t;
+            if (!visit(ev))
+                return;
+            if (++guard > cap)
+                return;
+            int k = 0;
+            while (tv_[t][k] == L || tv_[t][k] == R)
+                ++k;
+            const std::uint32_t s = tv_[t][k];
+            if (s == b) {
+                ev = WalkEvent{};
+                ev.type = WalkEvent::HitVertex;
+                ev.c = b;
+                visit(ev);
+                return;
+            }
+            if (!to_vertex && inside(t)) {
+                ev.type = WalkEvent::EndInside;
+                visit(ev);
+                return;
+            }
+            const int o = orient_xy(C, P, xy_[s]);
+            if (o == 0) {
+                ev = WalkEvent{};
+                ev.type = WalkEvent::HitVertex;
+                ev.c = s;
+                if (!visit(ev))
+                    return;
+                cur = s;
+                restart = true;
+            } else if (o > 0) {
+                ej = corner(t, L);  // exit through (s, R), opposite L
+                L = s;
+            } else {
+                ej = corner(t, R);  // exit through (L, s), opposite R
+                R = s;
+            }
+        }
+    }
+}
+
+std::uint32_t EditableTriangulation::locate(std::uint32_t a, std::array<double, 2> q) const {
+    std::uint32_t found = kNone;
+    walk(a, kNone, q, [&](const WalkEvent& e) {
+        if (e.type == WalkEvent::EndInside)
+            found = e.t;
+        return true;
+    });
+    return found;
+}
+
+bool EditableTriangulation::height_at(std::uint32_t a, std::array<double, 2> q, double& z,
+                                      std::uint32_t* tri) const {
+    const std::uint32_t t = locate(a, q);
+    if (tri)
+        *tri = t;
+    if (t == kNone)
+        return false;
+    const auto& f = tv_[t];
+    const auto &A = xy_[f[0]], &B = xy_[f[1]], &C = xy_[f[2]];
+    const double det = (B[0] - A[0]) * (C[1] - A[1]) - (B[1] - A[1]) * (C[0] - A[0]);
+    if (det == 0) {
+        z = pts_[f[0]].z;
+        return true;
+    }
+    const double l1 = ((q[0] - A[0]) * (C[1] - A[1]) - (q[1] - A[1]) * (C[0] - A[0])) / det;
+    const double l2 = ((B[0] - A[0]) * (q[1] - A[1]) - (B[1] - A[1]) * (q[0] - A[0])) / det;
+    z = pts_[f[0]].z + l1 * (pts_[f[1]].z - pts_[f[0]].z) + l2 * (pts_[f[2]].z - pts_[f[0]].z);
+    return true;
+}
+
+bool EditableTriangulation::crosses(std::uint32_t a, std::uint32_t b, std::uint32_t u,
+                                    std::uint32_t v) const {
+    if (a == u || a == v || b == u || b == v)
+        return false;
+    const int o1 = orient(a, b, u), o2 = orient(a, b, v);
+    if (o1 == 0 || o2 == 0 || o1 == o2)
+        return false;
+    const int o3 = orient(u, v, a), o4 = orient(u, v, b);
+    return o3 != 0 && o4 != 0 && o3 != o4;
+}
+
+bool EditableTriangulation::flip_in(std::uint32_t a, std::uint32_t b,
+                                    std::vector<std::array<std::uint32_t, 2>> crossed,
+                                    InsertResult& res,
+                                    std::vector<std::array<std::uint32_t, 2>>& fresh) {
+    // [A] §5.3: flip a flipable edge (its new diagonal no longer crosses a–b) when there is
+    // one, else a forceable one (convex, still crossing); never an unforceable (concave) one.
+    const std::size_t n = crossed.size();
+    const std::size_t cap = 20 * (n + 1) * (n + 1) + 1000;
+    std::size_t iter = 0;
+    while (!crossed.empty()) {
+        if (++iter > cap) {
+            res.why = "edge flipping did not converge";
+            return false;
+        }
+        std::size_t pick = crossed.size(), pick_force = crossed.size();
+        std::uint32_t w1 = kNone, w2 = kNone;
+        for (std::size_t k = 0; k < crossed.size(); ++k) {
+            HalfEdge h = find_halfedge(crossed[k][0], crossed[k][1]);
+            if (!h.valid())
+                h = find_halfedge(crossed[k][1], crossed[k][0]);
+            SCANPATH_ASSERT(h.valid(), "insert: crossed edge vanished");
+            if (!flippable(h))
+                continue;
+            const std::uint32_t c = tv_[h.t][h.i];
+            const std::uint32_t u = tn_[h.t][h.i];
+            const std::uint32_t d = tv_[u][nxt(corner(u, edge_from(h)))];
+            if (!crosses(a, b, c, d)) {
+                pick = k;
+                w1 = c;
+                w2 = d;
+                break;
+            }
+            if (pick_force == crossed.size())
+                pick_force = k;
+        }
+        if (pick == crossed.size())
+            pick = pick_force;
+        if (pick == crossed.size()) {
+            res.why = "no flippable edge left";
+            return false;
+        }
+        HalfEdge h = find_halfedge(crossed[pick][0], crossed[pick][1]);
+        if (!h.valid())
+            h = find_halfedge(crossed[pick][1], crossed[pick][0]);
+        const std::uint32_t c = tv_[h.t][h.i];
+        const std::uint32_t u = tn_[h.t][h.i];
+        const std::uint32_t d = tv_[u][nxt(corner(u, edge_from(h)))];
+        SCANPATH_ASSERT(flip(h), "insert: flip failed");
+        ++res.flips;
+        crossed.erase(crossed.begin() + static_cast<std::ptrdiff_t>(pick));
+        if (crosses(a, b, c, d))
+            crossed.push_back({c, d});
+        else
+            fresh.push_back({c, d});
+        (void)w1;
+        (void)w2;
+    }
+    return true;
+}
+
+EditableTriangulation::InsertResult EditableTriangulation::insert_constraint(
+    std::uint32_t a, std::uint32_t b, EdgeKind kind, bool restore_delaunay) {
+    InsertResult res;
+    if (a == b || a >= pts_.size() || b >= pts_.size()) {
+        res.why = "bad end points";
+        return res;
+    }
+    std::vector<std::uint32_t> targets{b};
+    std::uint32_t cur = a;
+    std::vector<std::array<std::uint32_t, 2>> fresh;
+    const std::size_t cap = 64 + 4 * tv_.size();
+    std::size_t iter = 0;
+    auto tag = [&](std::uint32_t u, std::uint32_t v) {
+        const EdgeKind k = this->kind(u, v);
+        if (k == EdgeKind::Other || k == EdgeKind::Path || k == EdgeKind::Feature)
+            set_kind(u, v, kind);
+        res.pieces.push_back({u, v});
+    };
+    while (!targets.empty()) {
+        if (++iter > cap) {
+            res.why = "insertion did not converge";
+            break;
+        }
+        const std::uint32_t tgt = targets.back();
+        if (cur == tgt) {
+            targets.pop_back();
+            continue;
+        }
+        if (has_edge(cur, tgt)) {
+            tag(cur, tgt);
+            cur = tgt;
+            targets.pop_back();
+            continue;
+        }
+        std::vector<std::array<std::uint32_t, 2>> crossed;
+        std::uint32_t hitv = kNone, cu = kNone, cv = kNone;
+        EdgeKind ck = EdgeKind::Other;
+        bool left = false;
+        walk(cur, tgt, {}, [&](const WalkEvent& e) {
+            switch (e.type) {
+            case WalkEvent::CrossEdge:
+                if (is_constrained(e.kind)) {
+                    cu = e.u;
+                    cv = e.v;
+                    ck = e.kind;
+                    return false;
+                }
+                crossed.push_back({e.u, e.v});
+                return true;
+            case WalkEvent::HitVertex: hitv = e.c; return false;
+            case WalkEvent::LeftHull: left = true; return false;
+            default: return true;
+            }
+        });
+        if (left) {
+            res.why = "the segment leaves the triangulation";
+            break;
+        }
+        if (cu != kNone) {
+            if (ck != EdgeKind::Path) {
+                res.why = "the segment crosses a " + edge_name(ck) + " edge";
+                break;
+            }
+            // Steiner point on the path edge; z from the path edge.
+            const auto &A = xy_[cur], &B = xy_[tgt], &U = xy_[cu], &V = xy_[cv];
+            const double rx = B[0] - A[0], ry = B[1] - A[1];
+            const double sx = V[0] - U[0], sy = V[1] - U[1];
+            const double den = rx * sy - ry * sx;
+            double mu = den != 0 ? ((U[0] - A[0]) * ry - (U[1] - A[1]) * rx) / den : 0.5;
+            mu = std::clamp(mu, 0.0, 1.0);
+            const PathPoint &pu = pts_[cu], &pv = pts_[cv];
+            PathPoint s;
+            s.x = pu.x + mu * (pv.x - pu.x);
+            s.y = pu.y + mu * (pv.y - pu.y);
+            s.z = pu.z + mu * (pv.z - pu.z);
+            s.steiner = true;
+            const std::uint32_t sv = split_edge(cu, cv, s);
+            if (sv == kNone) {
+                // Degenerate crossing next to an end of the path edge: go through that end.
+                targets.push_back(mu < 0.5 ? cu : cv);
+            } else {
+                ++res.steiner;
+                targets.push_back(sv);
+            }
+            continue;
+        }
+        if (hitv == kNone) {
+            res.why = "walk ended unexpectedly";
+            break;
+        }
+        if (hitv != tgt) {
+            targets.push_back(hitv);
+            continue;
+        }
+        if (!flip_in(cur, tgt, crossed, res, fresh))
+            break;
+        tag(cur, tgt);
+        cur = tgt;
+        targets.pop_back();
+    }
+    res.ok = targets.empty() && res.why.empty();
+    if (restore_delaunay && !fresh.empty())
+        lawson(fresh, false, nullptr);
+    return res;
+}
+
+void EditableTriangulation::lawson(std::vector<std::array<std::uint32_t, 2>> queue,
+                                   bool ignore_constraints, std::size_t* flips) {
+    std::deque<std::array<std::uint32_t, 2>> q(queue.begin(), queue.end());
+    std::size_t iter = 0;
+    const std::size_t cap = 1000 + 200 * (tv_.size() + q.size());
+    while (!q.empty()) {
+        SCANPATH_ASSERT(++iter < cap, "Lawson flips did not converge");
+        const auto e = q.front();
+        q.pop_front();
+        HalfEdge h = find_halfedge(e[0], e[1]);
+        if (!h.valid())
+            h = find_halfedge(e[1], e[0]);
+        if (!h.valid())
+            continue;
+        if (!ignore_constraints && is_constrained(tk_[h.t][h.i]))
+            continue;
+        const std::uint32_t u = tn_[h.t][h.i];
+        if (u == kNone)
+            continue;
+        const auto& f = tv_[h.t];
+        const std::uint32_t a = edge_from(h), b = edge_to(h), c = tv_[h.t][h.i];
+        const std::uint32_t d = tv_[u][nxt(corner(u, a))];
+        const auto &A = xy_[f[0]], &B = xy_[f[1]], &C = xy_[f[2]], &D = xy_[d];
+        if (geom::incircle(A[0], A[1], B[0], B[1], C[0], C[1], D[0], D[1]) <= 0)
+            continue;
+        if (!flip(h))
+            continue;
+        if (flips)
+            ++*flips;
+        q.push_back({c, a});
+        q.push_back({a, d});
+        q.push_back({d, b});
+        q.push_back({b, c});
+    }
+}
+
+std::size_t EditableTriangulation::make_delaunay(bool ignore_constraints) {
+    std::vector<std::array<std::uint32_t, 2>> all;
+    for (std::uint32_t t = 0; t < tv_.size(); ++t)
+        for (int i = 0; i < 3; ++i)
+            if (tn_[t][i] != kNone && tn_[t][i] > t)
+                all.push_back({tv_[t][nxt(i)], tv_[t][prv(i)]});
+    std::size_t flips = 0;
+    if (ignore_constraints)
+        for (auto& k : tk_)
+            k = {EdgeKind::Other, EdgeKind::Other, EdgeKind::Other};
+    lawson(all, ignore_constraints, &flips);
+    return flips;
+}
+
+void EditableTriangulation::check() const {
+    for (std::uint32_t t = 0; t < tv_.size(); ++t) {
+        const auto& f = tv_[t];
+        SCANPATH_ASSERT(orient(f[0], f[1], f[2]) > 0, "triangle " + std::to_string(t) + " not ccw");
+        for (int i = 0; i < 3; ++i) {
+            const std::uint32_t nb = tn_[t][i];
+            if (nb == kNone)
+                continue;
+            const std::uint32_t x = f[nxt(i)], y = f[prv(i)];
+            bool ok = false;
+            for (int k = 0; k < 3; ++k)
+                if (tv_[nb][nxt(k)] == y && tv_[nb][prv(k)] == x)
+                    ok = tn_[nb][k] == t && tk_[nb][k] == tk_[t][i];
+            SCANPATH_ASSERT(ok, "triangle " + std::to_string(t) + ": neighbour asymmetric");
+        }
+    }
+    for (std::uint32_t v = 0; v < vt_.size(); ++v)
+        if (vt_[v] != kNone)
+            SCANPATH_ASSERT(corner(vt_[v], v) >= 0, "vertex triangle wrong");
+}
+
+} // namespace scanpath::features

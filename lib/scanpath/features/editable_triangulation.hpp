@@ -1,0 +1,170 @@
+// editable_triangulation.hpp: a planar triangulation of a mesh stream's projection that can be
+// edited — edge flips, edge splits, straight-line walks and constrained edge insertion.
+//
+// The mesh stream (MeshData) is a height field: faces ccw seen from +z, projected on the x–y
+// plane they form a planar triangulation (usually of the convex hull). This class keeps, per
+// triangle, its three vertices (ccw), the neighbour across each edge and the edge's kind
+// (EdgeKind::Other = a free edge; Path, Inf, Feature, Boundary = constrained: never flipped).
+// Edge i of a triangle is the edge opposite its corner i, running tv[i+1] → tv[i+2].
+//
+// Coordinates: the predicates (exact orient2d / incircle, scanpath/geom/predicates.hpp) work on
+// x–y translated to a local origin (the first vertex); written back in input coordinates.
+// Determinism: every operation depends only on the input and the order of calls.
+// Memory: about 60 bytes per triangle plus 36 per vertex (plus the vertices themselves).
+#pragma once
+
+#include "scanpath/core/mesh_data.hpp"
+
+#include <array>
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace scanpath::features {
+
+inline constexpr std::uint32_t kNone = 0xffffffffu;
+
+// A constrained edge blocks flips.
+inline bool is_constrained(EdgeKind k) { return k != EdgeKind::Other; }
+
+struct HalfEdge {
+    std::uint32_t t = kNone;  // triangle
+    int i = 0;                // edge opposite corner i: tv[t][i+1] → tv[t][i+2]
+    bool valid() const { return t != kNone; }
+};
+
+// What a straight walk from a vertex met.
+struct WalkEvent {
+    enum Type {
+        Triangle,     // entered triangle t (the first one too)
+        CrossEdge,    // crossed the interior of edge (u, v) (u left, v right of the walk)
+        HitVertex,    // passed exactly through vertex c (not the start; the target counts too)
+        LeftHull,     // the segment leaves the triangulated region
+        EndInside,    // the target point lies in triangle t (point walks only)
+    } type = Triangle;
+    std::uint32_t t = kNone;
+    std::uint32_t u = kNone, v = kNone;  // CrossEdge
+    EdgeKind kind = EdgeKind::Other;     // CrossEdge
+    std::uint32_t c = kNone;             // HitVertex
+};
+
+class EditableTriangulation {
+public:
+    // Build from a mesh stream. Throws InputError when the faces are not a consistently
+    // oriented (ccw in x–y) 2-manifold triangulation, or an edge has more than two faces.
+    // Tagged edges of `m.edges` that are edges of the triangulation set the edge kinds; tagged
+    // edges that are not (e.g. ∞-edges between dropped points) are kept as loose_edges().
+    explicit EditableTriangulation(const MeshData& m);
+
+    // Back to a mesh stream: vertices in order (new ones appended), faces canonical (each
+    // rotated to its smallest index first, then sorted), tagged edges sorted by (min, max)
+    // with a < b, loose edges included. Header copied from the input.
+    MeshData to_mesh() const;
+
+    std::size_t vertex_count() const { return pts_.size(); }
+    std::size_t triangle_count() const { return tv_.size(); }
+    const PathPoint& point(std::uint32_t v) const { return pts_[v]; }
+    PathPoint& point(std::uint32_t v) { return pts_[v]; }
+    // Local x–y of a vertex.
+    const std::array<double, 2>& xy(std::uint32_t v) const { return xy_[v]; }
+    // Local x–y of an input-coordinate point.
+    std::array<double, 2> to_local(double x, double y) const { return {x - ox_, y - oy_}; }
+    const std::array<std::uint32_t, 3>& tri(std::uint32_t t) const { return tv_[t]; }
+    std::uint32_t neighbour(std::uint32_t t, int i) const { return tn_[t][i]; }
+    EdgeKind edge_kind(std::uint32_t t, int i) const { return tk_[t][i]; }
+    std::uint32_t edge_from(HalfEdge h) const { return tv_[h.t][(h.i + 1) % 3]; }
+    std::uint32_t edge_to(HalfEdge h) const { return tv_[h.t][(h.i + 2) % 3]; }
+    // An incident triangle of v, kNone for a vertex in no face.
+    std::uint32_t vertex_triangle(std::uint32_t v) const { return vt_[v]; }
+    const std::vector<MeshEdge>& loose_edges() const { return loose_; }
+
+    // The half-edge a → b (in the triangle left of it), invalid when a–b is no edge or only
+    // b → a exists (hull edge seen from outside).
+    HalfEdge find_halfedge(std::uint32_t a, std::uint32_t b) const;
+    bool has_edge(std::uint32_t a, std::uint32_t b) const;
+    // Kind of edge a–b; Other when it is no edge.
+    EdgeKind kind(std::uint32_t a, std::uint32_t b) const;
+    // Tag edge a–b (both sides). Returns false when a–b is no edge.
+    bool set_kind(std::uint32_t a, std::uint32_t b, EdgeKind k);
+
+    // Triangles around v in ccw order (starting after a hull gap when v is on the hull).
+    std::vector<std::uint32_t> star(std::uint32_t v) const;
+
+    // Flip the edge of half-edge h when it is interior and its quadrilateral strictly convex;
+    // ignores the edge kind (callers check). Returns false (nothing changed) otherwise.
+    bool flip(HalfEdge h);
+    // Strictly convex quadrilateral around interior edge h.
+    bool flippable(HalfEdge h) const;
+
+    // Insert vertex p on edge a–b (p given in input coordinates, must lie strictly between a
+    // and b so that all new triangles stay ccw — checked exactly; returns kNone and changes
+    // nothing otherwise). The two halves keep the edge's kind; the new edges are Other.
+    std::uint32_t split_edge(std::uint32_t a, std::uint32_t b, const PathPoint& p);
+
+    // Straight walk in x–y from vertex a towards vertex b (or the local point q when b is
+    // kNone). visit is called for each event in order; returning false stops the walk.
+    // Passing through a vertex continues from it. Ends at b (HitVertex b), at the point
+    // (EndInside), or LeftHull.
+    void walk(std::uint32_t a, std::uint32_t b, std::array<double, 2> q,
+              const std::function<bool(const WalkEvent&)>& visit) const;
+
+    // Triangle containing local point q, found by a walk from vertex a; kNone when outside.
+    std::uint32_t locate(std::uint32_t a, std::array<double, 2> q) const;
+    // Height of the triangulated surface at local point q (barycentric), walk from vertex a.
+    // Returns false when q is outside the triangulation.
+    bool height_at(std::uint32_t a, std::array<double, 2> q, double& z,
+                   std::uint32_t* tri = nullptr) const;
+
+    struct InsertResult {
+        bool ok = false;
+        std::vector<std::array<std::uint32_t, 2>> pieces;  // sub-edges now tagged
+        std::uint32_t steiner = 0;                         // vertices inserted on path edges
+        std::uint32_t flips = 0;
+        std::string why;                                   // when !ok
+    };
+    // Force segment a–b into the triangulation and tag it `kind`: walk from a to b; where it
+    // crosses a Path edge insert a Steiner point on that edge (z interpolated along the path
+    // edge: path edges win), where it passes through a vertex split the segment there,
+    // otherwise flip the crossed free edges ([A] §5.3: flipable first, forceable when none
+    // is left). Crossing any other constrained edge, or leaving the hull, fails (edges
+    // already inserted stay). A tagged Path edge on the way becomes `kind` (never Inf or
+    // Boundary). restore_delaunay: afterwards Lawson-flip the new free edges back to
+    // (constrained) Delaunay.
+    InsertResult insert_constraint(std::uint32_t a, std::uint32_t b, EdgeKind kind,
+                                   bool restore_delaunay = true);
+
+    // Lawson flips of free edges until every free interior edge is locally Delaunay. With
+    // ignore_constraints every edge counts as free (gives the plain Delaunay triangulation).
+    // Returns the number of flips.
+    std::size_t make_delaunay(bool ignore_constraints = false);
+
+    // Check the structure (neighbour symmetry, kinds on both sides, ccw). Throws InternalError.
+    void check() const;
+
+private:
+    void set_tri(std::uint32_t t, std::array<std::uint32_t, 3> v, std::array<std::uint32_t, 3> n,
+                 std::array<EdgeKind, 3> k);
+    void relink(std::uint32_t t, int i);  // make the neighbour across edge i point back at t
+    int corner(std::uint32_t t, std::uint32_t v) const;
+    bool crosses(std::uint32_t a, std::uint32_t b, std::uint32_t u, std::uint32_t v) const;
+    int orient(std::uint32_t a, std::uint32_t b, std::uint32_t c) const;
+    int orient_pt(std::uint32_t a, std::uint32_t b, const std::array<double, 2>& q) const;
+    bool flip_in(std::uint32_t a, std::uint32_t b,
+                 std::vector<std::array<std::uint32_t, 2>> crossed, InsertResult& res,
+                 std::vector<std::array<std::uint32_t, 2>>& fresh);
+    void lawson(std::vector<std::array<std::uint32_t, 2>> queue, bool ignore_constraints,
+                std::size_t* flips);
+
+    StreamHeader header_;
+    std::vector<PathPoint> pts_;
+    std::vector<std::array<double, 2>> xy_;
+    double ox_ = 0, oy_ = 0;
+    std::vector<std::array<std::uint32_t, 3>> tv_;
+    std::vector<std::array<std::uint32_t, 3>> tn_;
+    std::vector<std::array<EdgeKind, 3>> tk_;
+    std::vector<std::uint32_t> vt_;
+    std::vector<MeshEdge> loose_;
+};
+
+} // namespace scanpath::features

@@ -1,0 +1,366 @@
+#include "scanpath/features/feature_graph.hpp"
+
+#include "scanpath/geom/segment_crossings.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <numeric>
+#include <queue>
+#include <tuple>
+
+namespace scanpath::features {
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+double median(std::vector<double> v) {
+    if (v.empty())
+        return 0;
+    const std::size_t m = v.size() / 2;
+    std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(m), v.end());
+    return v[m];
+}
+
+double seg_dist(const std::array<double, 2>& p, const std::array<double, 2>& a,
+                const std::array<double, 2>& b) {
+    const double ux = b[0] - a[0], uy = b[1] - a[1];
+    const double l2 = ux * ux + uy * uy;
+    double t = l2 > 0 ? ((p[0] - a[0]) * ux + (p[1] - a[1]) * uy) / l2 : 0;
+    t = std::clamp(t, 0.0, 1.0);
+    const double dx = p[0] - a[0] - t * ux, dy = p[1] - a[1] - t * uy;
+    return std::sqrt(dx * dx + dy * dy);
+}
+
+double dist3(const PathPoint& p, const PathPoint& q) {
+    const double dx = p.x - q.x, dy = p.y - q.y, dz = p.z - q.z;
+    return std::sqrt(dx * dx + dy * dy + dz * dz);
+}
+
+int kind_index(FeatureKind k) { return k == FeatureKind::Upper ? 0 : 1; }
+
+struct UnionFind {
+    std::vector<std::uint32_t> p;
+    explicit UnionFind(std::size_t n) : p(n) { std::iota(p.begin(), p.end(), 0u); }
+    std::uint32_t find(std::uint32_t x) {
+        while (p[x] != x)
+            x = p[x] = p[p[x]];
+        return x;
+    }
+    void unite(std::uint32_t a, std::uint32_t b) {
+        a = find(a);
+        b = find(b);
+        if (a != b)
+            p[std::max(a, b)] = std::min(a, b);
+    }
+};
+
+} // namespace
+
+double estimate_path_spacing(const EditableTriangulation& tri) {
+    std::vector<double> d;
+    std::vector<double> all;
+    bool any_path = false;
+    const std::size_t nv = tri.vertex_count();
+    for (std::uint32_t v = 0; v < nv; ++v) {
+        if (tri.point(v).inf || tri.vertex_triangle(v) == kNone)
+            continue;
+        double best = -1;
+        for (std::uint32_t t : tri.star(v)) {
+            const auto& f = tri.tri(t);
+            int j = 0;
+            while (f[j] != v)
+                ++j;
+            const int jn = (j + 1) % 3, jp = (j + 2) % 3;
+            const std::uint32_t p = f[jn], q = f[jp];
+            const EdgeKind kpq = tri.edge_kind(t, j);   // p → q
+            const EdgeKind kqv = tri.edge_kind(t, jn);  // q → v
+            const EdgeKind kvp = tri.edge_kind(t, jp);  // v → p
+            if (kpq == EdgeKind::Path || kpq == EdgeKind::Inf)
+                any_path = true;
+            {
+                const auto &A = tri.xy(v), &B = tri.xy(p);
+                all.push_back(std::hypot(A[0] - B[0], A[1] - B[1]));
+            }
+            if (kpq != EdgeKind::Path && kpq != EdgeKind::Inf)
+                continue;
+            if (kqv == EdgeKind::Path || kvp == EdgeKind::Path || kqv == EdgeKind::Inf ||
+                kvp == EdgeKind::Inf)
+                continue;
+            const double dd = seg_dist(tri.xy(v), tri.xy(p), tri.xy(q));
+            if (best < 0 || dd < best)
+                best = dd;
+        }
+        if (best > 0)
+            d.push_back(best);
+    }
+    if (any_path && !d.empty())
+        return median(std::move(d));
+    return median(std::move(all));
+}
+
+bool is_outside_triangle(const EditableTriangulation& tri, std::uint32_t t) {
+    const auto& f = tri.tri(t);
+    for (int i = 0; i < 3; ++i)
+        if (tri.point(f[i]).inf || tri.edge_kind(t, i) == EdgeKind::Inf)
+            return true;
+    return false;
+}
+
+bool connection_allowed(const EditableTriangulation& tri, std::uint32_t a, std::uint32_t b) {
+    bool ok = true;
+    tri.walk(a, b, {}, [&](const WalkEvent& e) {
+        switch (e.type) {
+        case WalkEvent::Triangle:
+            if (is_outside_triangle(tri, e.t))
+                ok = false;
+            break;
+        case WalkEvent::CrossEdge:
+            if (e.kind == EdgeKind::Inf || e.kind == EdgeKind::Boundary)
+                ok = false;
+            break;
+        case WalkEvent::HitVertex:
+            if (e.c != b && tri.point(e.c).inf)
+                ok = false;
+            break;
+        case WalkEvent::LeftHull:
+        case WalkEvent::EndInside: ok = false; break;
+        }
+        return ok;
+    });
+    return ok;
+}
+
+CreaseVerdict crease_test(const EditableTriangulation& tri, std::uint32_t a, std::uint32_t b,
+                          FeatureKind kind, double spacing, double min_bend_deg) {
+    const auto &A = tri.xy(a), &B = tri.xy(b);
+    const double za = tri.point(a).z, zb = tri.point(b).z;
+    const double ux = B[0] - A[0], uy = B[1] - A[1];
+    const double len = std::hypot(ux, uy);
+    if (!(len > 0) || !(spacing > 0))
+        return CreaseVerdict::Undecided;
+    const double nx = -uy / len, ny = ux / len;  // left normal
+    const double sign = kind == FeatureKind::Upper ? 1.0 : -1.0;
+    const double min_bend = min_bend_deg * kPi / 180.0;
+    int decided = 0, pass = 0;
+    for (double t : {0.25, 0.5, 0.75}) {
+        const std::array<double, 2> m{A[0] + t * ux, A[1] + t * uy};
+        const double zm = za + t * (zb - za);
+        bool have = false;
+        double best = 0;
+        for (double hf : {1.0, 2.0}) {
+            const double h = hf * spacing;
+            double zl = 0, zr = 0;
+            const std::uint32_t from = t <= 0.5 ? a : b;
+            if (!tri.height_at(from, {m[0] + h * nx, m[1] + h * ny}, zl) ||
+                !tri.height_at(from, {m[0] - h * nx, m[1] - h * ny}, zr))
+                continue;
+            const double bend = std::atan((zm - zl) / h) - std::atan((zr - zm) / h);
+            const double v = sign * bend;
+            if (!have || v > best)
+                best = v;
+            have = true;
+        }
+        if (!have)
+            continue;
+        ++decided;
+        if (best >= min_bend)
+            ++pass;
+    }
+    if (decided == 0)
+        return CreaseVerdict::Undecided;
+    return 2 * pass >= decided ? CreaseVerdict::Crease : CreaseVerdict::NoCrease;
+}
+
+FeatureGraphs build_feature_graphs(const EditableTriangulation& tri,
+                                   const FeatureGraphOptions& opt) {
+    FeatureGraphs G;
+    G.path_spacing = opt.path_spacing > 0 ? opt.path_spacing : estimate_path_spacing(tri);
+    G.max_distance = opt.max_distance > 0 ? opt.max_distance
+                                          : opt.max_distance_factor * G.path_spacing;
+    const double dmax = G.max_distance;
+    const std::size_t nv = tri.vertex_count();
+
+    // Feature points per kind (surface points in some triangle).
+    std::vector<std::uint32_t> fp[2];
+    for (std::uint32_t v = 0; v < nv; ++v) {
+        const auto& p = tri.point(v);
+        if (p.feature == FeatureKind::None || p.inf || tri.vertex_triangle(v) == kNone)
+            continue;
+        fp[kind_index(p.feature)].push_back(v);
+    }
+    G.points[0] = fp[0].size();
+    G.points[1] = fp[1].size();
+    if (!(dmax > 0))
+        return G;
+
+    // Candidate test with a cache (pairs are tested once).
+    std::map<std::pair<std::uint32_t, std::uint32_t>, bool> cache;
+    auto allowed = [&](std::uint32_t i, std::uint32_t j, FeatureKind k) {
+        const auto key = std::make_pair(std::min(i, j), std::max(i, j));
+        auto it = cache.find(key);
+        if (it != cache.end())
+            return it->second;
+        bool ok = connection_allowed(tri, key.first, key.second);
+        if (!ok) {
+            ++G.rejected_connection;
+        } else if (opt.crease_test) {
+            const auto verdict = crease_test(tri, key.first, key.second, k, G.path_spacing,
+                                             opt.crease_angle_deg);
+            if (verdict == CreaseVerdict::NoCrease) {
+                ok = false;
+                ++G.rejected_crease;
+            } else if (verdict == CreaseVerdict::Undecided) {
+                ++G.crease_undecided;
+            }
+        }
+        cache.emplace(key, ok);
+        return ok;
+    };
+
+    std::vector<FeatureEdge> tree_edges, leaf_edges;
+    std::vector<std::uint32_t> degree(nv, 0);
+    for (int ki = 0; ki < 2; ++ki) {
+        const FeatureKind kind = ki == 0 ? FeatureKind::Upper : FeatureKind::Lower;
+        const auto& P = fp[ki];
+        if (P.empty())
+            continue;
+        // Uniform grid of cell size d_max over the x–y positions.
+        std::map<std::pair<long long, long long>, std::vector<std::uint32_t>> grid;
+        auto cell = [&](std::uint32_t v) {
+            const auto& q = tri.xy(v);
+            return std::make_pair(static_cast<long long>(std::floor(q[0] / dmax)),
+                                  static_cast<long long>(std::floor(q[1] / dmax)));
+        };
+        for (std::uint32_t v : P)
+            grid[cell(v)].push_back(v);
+        auto candidates = [&](std::uint32_t v) {
+            std::vector<std::pair<double, std::uint32_t>> out;
+            const auto c = cell(v);
+            for (long long dx = -1; dx <= 1; ++dx)
+                for (long long dy = -1; dy <= 1; ++dy) {
+                    auto it = grid.find({c.first + dx, c.second + dy});
+                    if (it == grid.end())
+                        continue;
+                    for (std::uint32_t w : it->second) {
+                        if (w == v)
+                            continue;
+                        const double d = dist3(tri.point(v), tri.point(w));
+                        if (d <= dmax)
+                            out.emplace_back(d, w);
+                    }
+                }
+            std::sort(out.begin(), out.end());
+            return out;
+        };
+        // Step 1: modified Prim.
+        std::vector<std::int32_t> tree_of(nv, -1);
+        std::int32_t ntrees = 0;
+        using Item = std::tuple<double, std::uint32_t, std::uint32_t>;
+        for (std::uint32_t start : P) {
+            if (tree_of[start] >= 0)
+                continue;
+            const std::int32_t id = ntrees++;
+            tree_of[start] = id;
+            std::priority_queue<Item, std::vector<Item>, std::greater<Item>> heap;
+            for (const auto& [d, w] : candidates(start))
+                heap.emplace(d, start, w);
+            std::size_t added = 0;
+            while (!heap.empty()) {
+                const auto [d, i, j] = heap.top();
+                heap.pop();
+                if (tree_of[j] >= 0)
+                    continue;
+                if (!allowed(i, j, kind))
+                    continue;
+                tree_of[j] = id;
+                ++added;
+                tree_edges.push_back({std::min(i, j), std::max(i, j), kind, d, false});
+                ++degree[i];
+                ++degree[j];
+                for (const auto& [d2, w] : candidates(j))
+                    if (tree_of[w] < 0)
+                        heap.emplace(d2, j, w);
+            }
+            if (added)
+                ++G.trees[ki];
+            else
+                ++G.singletons[ki];
+        }
+        // Step 2: connect leaves (degree 1; a root with one child is one too).
+        if (opt.connect_leaves) {
+            std::vector<std::uint8_t> is_leaf(nv, 0), used(nv, 0);
+            for (std::uint32_t v : P)
+                is_leaf[v] = degree[v] == 1;
+            std::vector<std::tuple<double, std::uint32_t, std::uint32_t>> pairs;
+            for (std::uint32_t v : P) {
+                if (!is_leaf[v])
+                    continue;
+                for (const auto& [d, w] : candidates(v))
+                    if (w > v && is_leaf[w])
+                        pairs.emplace_back(d, v, w);
+            }
+            std::sort(pairs.begin(), pairs.end());
+            std::map<std::pair<std::uint32_t, std::uint32_t>, bool> existing;
+            for (const auto& e : tree_edges)
+                existing[{e.a, e.b}] = true;
+            for (const auto& [d, i, j] : pairs) {
+                if (used[i] || used[j] || existing.count({i, j}))
+                    continue;
+                if (!allowed(i, j, kind))
+                    continue;
+                used[i] = used[j] = 1;
+                leaf_edges.push_back({i, j, kind, d, true});
+                ++G.leaf_edges[ki];
+            }
+        }
+    }
+
+    // Step 3: crossings. Upper and lower edges that cross are both removed; of two crossing
+    // edges of one kind (possible with 3D distances and leaf connections) the longer goes.
+    std::vector<FeatureEdge> all = tree_edges;
+    all.insert(all.end(), leaf_edges.begin(), leaf_edges.end());
+    std::vector<std::array<double, 2>> xy(nv);
+    for (std::uint32_t v = 0; v < nv; ++v)
+        xy[v] = tri.xy(v);
+    std::vector<geom::Seg> segs;
+    segs.reserve(all.size());
+    for (const auto& e : all)
+        segs.push_back({e.a, e.b});
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> pairs;
+    if (!segs.empty())
+        geom::find_segment_crossings(xy, segs, {},
+                                     [&](std::uint32_t i, std::uint32_t j, geom::CrossingKind) {
+                                         pairs.emplace_back(i, j);
+                                     });
+    std::vector<std::uint8_t> removed(all.size(), 0);
+    for (const auto& [i, j] : pairs)
+        if (all[i].kind != all[j].kind) {
+            G.removed_crossing_kinds += !removed[i] + !removed[j];
+            removed[i] = removed[j] = 1;
+        }
+    for (const auto& [i, j] : pairs) {
+        if (all[i].kind != all[j].kind || removed[i] || removed[j])
+            continue;
+        const std::uint32_t drop =
+            std::tie(all[i].length, i) > std::tie(all[j].length, j) ? i : j;
+        removed[drop] = 1;
+        ++G.removed_crossing_same;
+    }
+    UnionFind uf(nv);
+    std::vector<std::uint8_t> touched(nv, 0);
+    for (std::size_t k = 0; k < all.size(); ++k) {
+        if (removed[k])
+            continue;
+        G.edges.push_back(all[k]);
+        uf.unite(all[k].a, all[k].b);
+        touched[all[k].a] = touched[all[k].b] = 1;
+    }
+    for (std::uint32_t v = 0; v < nv; ++v)
+        if (touched[v] && uf.find(v) == v)
+            ++G.graphs[kind_index(tri.point(v).feature)];
+    return G;
+}
+
+} // namespace scanpath::features

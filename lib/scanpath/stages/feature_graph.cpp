@@ -1,0 +1,91 @@
+#include "scanpath/stages/feature_graph.hpp"
+
+#include "scanpath/features/editable_triangulation.hpp"
+
+#include <spdlog/spdlog.h>
+
+namespace scanpath {
+
+using features::EditableTriangulation;
+
+MeshData run_feature_graph(const MeshData& in, const FeatureGraphStageOptions& opt,
+                           io::Json& report, spdlog::logger* log) {
+    EditableTriangulation tri(in);
+    const auto G = features::build_feature_graphs(tri, opt.graph);
+    if (log) {
+        log->info("path spacing {} (estimated: {}), d_max {}", G.path_spacing,
+                  opt.graph.path_spacing > 0 ? "no" : "yes", G.max_distance);
+        log->info("feature points: {} upper, {} lower; {} feature edges", G.points[0],
+                  G.points[1], G.edges.size());
+    }
+    // Share of the feature edges that are not Delaunay edges ([A] §8: 33.5–86.7%).
+    std::uint64_t not_in_input = 0, not_delaunay = 0;
+    for (const auto& e : G.edges)
+        not_in_input += !tri.has_edge(e.a, e.b);
+    if (opt.delaunay_fraction && !G.edges.empty()) {
+        EditableTriangulation dt = tri;
+        dt.make_delaunay(true);
+        for (const auto& e : G.edges)
+            not_delaunay += !dt.has_edge(e.a, e.b);
+    }
+    // Step 4: insertion.
+    std::uint64_t inserted = 0, failed = 0, pieces = 0, steiner = 0, flips = 0;
+    std::uint64_t per_kind[2] = {0, 0};
+    if (opt.insert) {
+        for (const auto& e : G.edges) {
+            auto r = tri.insert_constraint(e.a, e.b, EdgeKind::Feature, opt.restore_delaunay);
+            pieces += r.pieces.size();
+            steiner += r.steiner;
+            flips += r.flips;
+            if (r.ok) {
+                ++inserted;
+            } else {
+                ++failed;
+                if (log)
+                    log->warn("feature edge {}-{} not inserted: {}", e.a, e.b, r.why);
+            }
+        }
+    }
+    for (const auto& e : G.edges)
+        ++per_kind[e.kind == FeatureKind::Upper ? 0 : 1];
+    MeshData out = tri.to_mesh();
+    if (!out.header.stat("path_spacing"))
+        out.header.set_stat("path_spacing", G.path_spacing);
+    out.header.set_stat("feature_dmax", G.max_distance);
+
+    auto& R = report;
+    R["feature_points"]["upper"] = G.points[0];
+    R["feature_points"]["lower"] = G.points[1];
+    R["path_spacing"] = G.path_spacing;
+    R["max_distance"] = G.max_distance;
+    R["crease_test"] = opt.graph.crease_test;
+    R["trees"]["upper"] = G.trees[0];
+    R["trees"]["lower"] = G.trees[1];
+    R["singletons"]["upper"] = G.singletons[0];
+    R["singletons"]["lower"] = G.singletons[1];
+    R["graphs"]["upper"] = G.graphs[0];
+    R["graphs"]["lower"] = G.graphs[1];
+    R["edges"]["upper"] = per_kind[0];
+    R["edges"]["lower"] = per_kind[1];
+    R["edges"]["leaf_connections"] = G.leaf_edges[0] + G.leaf_edges[1];
+    R["rejected"]["boundary_or_inf"] = G.rejected_connection;
+    R["rejected"]["crease_test"] = G.rejected_crease;
+    R["rejected"]["crease_undecided_kept"] = G.crease_undecided;
+    R["removed_crossings"]["upper_lower"] = G.removed_crossing_kinds;
+    R["removed_crossings"]["same_kind"] = G.removed_crossing_same;
+    R["not_in_input_triangulation_fraction"] =
+        G.edges.empty() ? 0.0 : static_cast<double>(not_in_input) / G.edges.size();
+    if (opt.delaunay_fraction)
+        R["not_delaunay_fraction"] =
+            G.edges.empty() ? 0.0 : static_cast<double>(not_delaunay) / G.edges.size();
+    R["inserted"]["edges"] = inserted;
+    R["inserted"]["failed"] = failed;
+    R["inserted"]["pieces"] = pieces;
+    R["inserted"]["steiner_points"] = steiner;
+    R["inserted"]["flips"] = flips;
+    R["vertices"] = static_cast<unsigned long long>(out.vertices.size());
+    R["faces"] = static_cast<unsigned long long>(out.faces.size());
+    return out;
+}
+
+} // namespace scanpath

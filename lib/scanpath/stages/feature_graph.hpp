@@ -1,0 +1,37 @@
+// feature_graph.hpp: the feature-graph stage (SPEC §6, [A] §6) — build the sharp feature graphs
+// of a path-adaptive triangulation and force their edges into it.
+//
+// Input:   a mesh stream (path-triangulate's output): vertices with the feature kind and
+//          valuation from bend-detect, ∞ flags; path and ∞ edges tagged.
+// Output:  the same mesh with every kept feature edge present and tagged EdgeKind::Feature
+//          (split into pieces where it crosses path edges: the Steiner points get the path
+//          edge's z and are appended to the vertices, flagged steiner). Header stats
+//          path_spacing (when absent) and feature_dmax added, history line appended.
+// Memory:  whole input (the mesh plus about 100 bytes per triangle).
+// Determinism: depends only on the input and the options.
+#pragma once
+
+#include "scanpath/core/mesh_data.hpp"
+#include "scanpath/features/feature_graph.hpp"
+#include "scanpath/io/json.hpp"
+
+namespace spdlog {
+class logger;
+}
+
+namespace scanpath {
+
+struct FeatureGraphStageOptions {
+    features::FeatureGraphOptions graph;
+    bool insert = true;            // step 4: force the edges into the triangulation
+    bool restore_delaunay = true;  // Lawson-flip the free edges around each insertion
+    bool delaunay_fraction = true; // report the share of feature edges not in the Delaunay
+                                   // triangulation of the mesh's vertices
+};
+
+// Runs SPEC §6 steps 1–5 on `in`. Fills `report` (feature points, trees, graphs, edges per
+// kind, rejected candidates, insertion figures, not-Delaunay fraction).
+MeshData run_feature_graph(const MeshData& in, const FeatureGraphStageOptions& opt,
+                           io::Json& report, spdlog::logger* log = nullptr);
+
+} // namespace scanpath
