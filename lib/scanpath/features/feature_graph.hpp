@@ -34,13 +34,15 @@ bool connection_allowed(const EditableTriangulation& tri, std::uint32_t a, std::
 enum class CreaseVerdict { Crease, NoCrease, Undecided };
 
 // Crease test (SPEC §6.5, beyond [A]): cross-sections of the triangulated surface perpendicular
-// (in x–y) to a–b at 1/4, 1/2 and 3/4 of its length. Each profile runs from the surface at
-// offset +h through the candidate edge (its linear height between a and b) to the surface at
-// offset −h, for h = spacing and h = 2 × spacing; its bend is the difference of the two slope
-// angles, positive for a ridge (upper), and the larger of the two offsets counts. A position
-// passes when kind × bend ≥ min_bend_deg. The candidate is a Crease when at least half of the
-// positions with a profile pass, NoCrease otherwise, Undecided when no profile could be taken
-// (offset points outside the triangulation).
+// (in x–y) to a–b at its ends and at 1/4, 1/2 and 3/4 of its length. Each profile runs from the
+// surface at offset +h through the candidate edge (the measured z at the ends, the linear
+// height between a and b inside) to the surface at offset −h, for h = 0.5, 1 and 2 × spacing;
+// its bend is the difference of the two slope angles, positive for a ridge (upper), and the
+// largest over the offsets counts. A position passes when kind × bend ≥ min_bend_deg.
+// Crease: both ends pass (where a profile exists) and at least half of the inner positions
+// with a profile do. The ends catch a connection that runs across a crease or hovers over the
+// surface (its measured end points show no bend across it); the inner positions one across
+// flat ground. Undecided when no profile could be taken (offsets outside the triangulation).
 // Input:   a, b vertices (a != b); kind Upper or Lower; spacing > 0 (input units)
 CreaseVerdict crease_test(const EditableTriangulation& tri, std::uint32_t a, std::uint32_t b,
                           FeatureKind kind, double spacing, double min_bend_deg);

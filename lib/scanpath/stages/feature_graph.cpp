@@ -11,10 +11,14 @@ using features::EditableTriangulation;
 MeshData run_feature_graph(const MeshData& in, const FeatureGraphStageOptions& opt,
                            io::Json& report, spdlog::logger* log) {
     EditableTriangulation tri(in);
-    const auto G = features::build_feature_graphs(tri, opt.graph);
+    features::FeatureGraphOptions gopt = opt.graph;
+    if (!(gopt.path_spacing > 0))
+        if (auto s = in.header.stat_number("path_spacing"); s && *s > 0)
+            gopt.path_spacing = *s;
+    const auto G = features::build_feature_graphs(tri, gopt);
     if (log) {
         log->info("path spacing {} (estimated: {}), d_max {}", G.path_spacing,
-                  opt.graph.path_spacing > 0 ? "no" : "yes", G.max_distance);
+                  gopt.path_spacing > 0 ? "no" : "yes", G.max_distance);
         log->info("feature points: {} upper, {} lower; {} feature edges", G.points[0],
                   G.points[1], G.edges.size());
     }

@@ -1,0 +1,166 @@
+#include "scanpath/stages/trim_boundary.hpp"
+
+#include "scanpath/core/errors.hpp"
+#include "scanpath/features/boundary.hpp"
+#include "scanpath/io/format_number.hpp"
+#include "scanpath/io/path_stream.hpp"
+#include "scanpath/io/ply.hpp"
+
+#include <spdlog/spdlog.h>
+
+#include <cmath>
+
+namespace scanpath {
+
+TrimResult run_trim_boundary(const MeshData& in, const TrimOptions& opt, io::Json& report,
+                             spdlog::logger* log) {
+    bool has_inf = false;
+    for (const auto& v : in.vertices)
+        has_inf = has_inf || v.inf;
+    for (const auto& e : in.edges)
+        has_inf = has_inf || e.kind == EdgeKind::Inf;
+    double max_len = 0;
+    if (opt.max_edge > 0) {
+        double phi = opt.phi;
+        if (!(phi > 0)) {
+            auto p = in.header.stat_number("phi");
+            if (!p || !(*p > 0))
+                throw InputError("", 0,
+                                 "--max-edge needs the mean point spacing phi: the mesh header "
+                                 "has no stat phi (give --phi)");
+            phi = *p;
+        }
+        max_len = opt.max_edge * phi;
+    }
+    if (log && opt.use_inf && !has_inf && !(max_len > 0))
+        log->warn("the mesh has no ∞-points or ∞-edges and no --max-edge was given: nothing "
+                  "is trimmed (the convex hull stays)");
+    const auto cls = features::classify_faces(in, opt.use_inf, max_len);
+    std::uint64_t by_inf_point = 0, by_inf_edge = 0, by_length = 0, removed = 0;
+    for (auto c : cls) {
+        removed += c != features::kKeep;
+        by_inf_point += (c & features::kInfPoint) != 0;
+        by_inf_edge += (c & features::kInfEdge) != 0;
+        by_length += (c & features::kLongEdge) != 0;
+    }
+    TrimResult res;
+    res.mesh = features::keep_faces(in, cls);
+    if (max_len > 0)
+        res.mesh.header.set_stat("trim_max_edge", max_len);
+    const auto loops = features::boundary_loops(res.mesh);
+    double total = 0;
+    for (std::size_t k = 0; k < loops.size(); ++k) {
+        Path p;
+        p.attrs.emplace_back("path", std::to_string(k));
+        p.attrs.emplace_back("closed", "1");
+        double len = 0;
+        for (std::size_t i = 0; i <= loops[k].size(); ++i) {
+            const auto& v = res.mesh.vertices[loops[k][i % loops[k].size()]];
+            PathPoint q;
+            q.x = v.x;
+            q.y = v.y;
+            q.z = v.z;
+            if (!p.points.empty())
+                len += std::hypot(q.x - p.points.back().x, q.y - p.points.back().y);
+            p.points.push_back(q);
+        }
+        total += len;
+        res.boundary.push_back(std::move(p));
+    }
+    if (log)
+        log->info("removed {} of {} triangles ({} at ∞-points, {} at ∞-edges, {} long edges); "
+                  "{} boundary loops",
+                  removed, in.faces.size(), by_inf_point, by_inf_edge, by_length, loops.size());
+    auto& R = report;
+    R["faces_in"] = static_cast<unsigned long long>(in.faces.size());
+    R["faces_out"] = static_cast<unsigned long long>(res.mesh.faces.size());
+    R["removed"]["total"] = removed;
+    R["removed"]["inf_point"] = by_inf_point;
+    R["removed"]["inf_edge"] = by_inf_edge;
+    R["removed"]["long_edge"] = by_length;
+    R["max_edge_length"] = max_len;
+    R["vertices_out"] = static_cast<unsigned long long>(res.mesh.vertices.size());
+    R["boundary"]["loops"] = static_cast<unsigned long long>(loops.size());
+    R["boundary"]["length"] = total;
+    return res;
+}
+
+MeshFormat parse_mesh_format(const std::string& name) {
+    if (name == "ply") return MeshFormat::Ply;
+    if (name == "off") return MeshFormat::Off;
+    if (name == "obj") return MeshFormat::Obj;
+    if (name == "stl") return MeshFormat::Stl;
+    throw UsageError("--format: expected ply, off, obj or stl, got '" + name + "'");
+}
+
+namespace {
+
+void xyz(std::string& b, double x, double y, double z) {
+    io::append_number(b, x);
+    b += ' ';
+    io::append_number(b, y);
+    b += ' ';
+    io::append_number(b, z);
+}
+
+} // namespace
+
+void write_mesh_format(io::Output& out, const MeshData& m, MeshFormat f) {
+    if (f == MeshFormat::Ply) {
+        io::write_ply(out, m);
+        return;
+    }
+    std::string& b = out.buf();
+    if (f == MeshFormat::Off) {
+        b += "OFF\n";
+        b += io::header_lines(m.header, "# ");
+        b += std::to_string(m.vertices.size()) + " " + std::to_string(m.faces.size()) + " 0\n";
+    } else if (f == MeshFormat::Obj) {
+        b += io::header_lines(m.header, "# ");
+    } else {
+        b += "solid scanpath\n";
+    }
+    if (f != MeshFormat::Stl)
+        for (const auto& v : m.vertices) {
+            if (f == MeshFormat::Obj)
+                b += "v ";
+            xyz(b, v.x, v.y, v.z);
+            b += '\n';
+            out.maybe_flush();
+        }
+    for (const auto& t : m.faces) {
+        if (f == MeshFormat::Off) {
+            b += "3 " + std::to_string(t[0]) + " " + std::to_string(t[1]) + " " +
+                 std::to_string(t[2]) + "\n";
+        } else if (f == MeshFormat::Obj) {
+            b += "f " + std::to_string(t[0] + 1) + " " + std::to_string(t[1] + 1) + " " +
+                 std::to_string(t[2] + 1) + "\n";
+        } else {
+            const auto &p = m.vertices[t[0]], &q = m.vertices[t[1]], &r = m.vertices[t[2]];
+            const double ux = q.x - p.x, uy = q.y - p.y, uz = q.z - p.z;
+            const double vx = r.x - p.x, vy = r.y - p.y, vz = r.z - p.z;
+            double nx = uy * vz - uz * vy, ny = uz * vx - ux * vz, nz = ux * vy - uy * vx;
+            const double l = std::sqrt(nx * nx + ny * ny + nz * nz);
+            if (l > 0) {
+                nx /= l;
+                ny /= l;
+                nz /= l;
+            }
+            b += "facet normal ";
+            xyz(b, nx, ny, nz);
+            b += "\n outer loop\n";
+            for (const auto* w : {&p, &q, &r}) {
+                b += "  vertex ";
+                xyz(b, w->x, w->y, w->z);
+                b += '\n';
+            }
+            b += " endloop\nendfacet\n";
+        }
+        out.maybe_flush();
+    }
+    if (f == MeshFormat::Stl)
+        b += "endsolid scanpath\n";
+    out.flush();
+}
+
+} // namespace scanpath

@@ -1,0 +1,49 @@
+// trim_boundary.hpp: the trim-boundary stage (SPEC §7, [A] §7) — remove the triangles outside
+// the object and extract the boundary.
+//
+// Input:   a mesh stream (path-triangulate or feature-graph output) with ∞ flags and ∞-edges.
+// Rule:    remove every triangle with an ∞-point or an ∞-edge; with max_edge > 0 also every
+//          triangle with an edge longer than max_edge × φ (x–y length, φ from the header; the
+//          heuristic [A] compares against). use_inf = false applies the length rule alone.
+// Output:  the kept triangles (unused vertices dropped, order kept; boundary edges tagged
+//          EdgeKind::Boundary unless they are feature edges), and the boundary loops as paths
+//          (closed: the first point repeated at the end, attribute closed=1).
+// Memory:  whole input.
+#pragma once
+
+#include "scanpath/core/mesh_data.hpp"
+#include "scanpath/core/types.hpp"
+#include "scanpath/io/json.hpp"
+#include "scanpath/io/output.hpp"
+
+#include <string>
+#include <vector>
+
+namespace spdlog {
+class logger;
+}
+
+namespace scanpath {
+
+struct TrimOptions {
+    bool use_inf = true;     // remove triangles at ∞-points / ∞-edges
+    double max_edge = 0;     // > 0: remove triangles with an edge longer than max_edge × φ
+    double phi = 0;          // φ override (input units); 0 = header stat phi
+};
+
+struct TrimResult {
+    MeshData mesh;
+    std::vector<Path> boundary;  // one closed path per boundary loop
+};
+
+TrimResult run_trim_boundary(const MeshData& in, const TrimOptions& opt, io::Json& report,
+                             spdlog::logger* log = nullptr);
+
+enum class MeshFormat { Ply, Off, Obj, Stl };
+MeshFormat parse_mesh_format(const std::string& name);  // ply|off|obj|stl, else UsageError
+
+// Write `m` in the given format: PLY is the mesh stream (all flags and tagged edges); OFF, OBJ
+// and ASCII STL carry the geometry only (OBJ and OFF with our header as comments).
+void write_mesh_format(io::Output& out, const MeshData& m, MeshFormat f);
+
+} // namespace scanpath

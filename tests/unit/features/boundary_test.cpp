@@ -1,0 +1,154 @@
+#include "fixtures.hpp"
+
+#include "scanpath/core/errors.hpp"
+#include "scanpath/features/boundary.hpp"
+#include "scanpath/io/line_reader.hpp"
+#include "scanpath/stages/trim_boundary.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+
+using namespace scanpath;
+using namespace scanpath::features;
+
+namespace {
+
+double signed_area(const MeshData& m, const std::vector<std::uint32_t>& loop) {
+    double a = 0;
+    for (std::size_t i = 0; i < loop.size(); ++i) {
+        const auto &p = m.vertices[loop[i]], &q = m.vertices[loop[(i + 1) % loop.size()]];
+        a += p.x * q.y - q.x * p.y;
+    }
+    return a / 2;
+}
+
+// 11 × 9 raster, spacing 1; points with 3 < x < 7 on rows 3..5 are ∞-points.
+MeshData holed() {
+    auto paths = testing::raster_paths(9, 0, 1, 0, 10, 1, [](double, double) { return 1.0; });
+    for (int r = 3; r <= 5; ++r)
+        for (auto& q : paths[static_cast<std::size_t>(r)])
+            if (q.x > 3 && q.x < 7) {
+                q.inf = true;
+                q.z = 0;
+            }
+    return testing::cdt_mesh(paths);
+}
+
+} // namespace
+
+TEST_CASE("classify_faces: triangles at ∞-points and ∞-edges go", "[features]") {
+    const MeshData m = holed();
+    const auto cls = classify_faces(m, true, 0);
+    std::size_t removed = 0;
+    for (std::size_t f = 0; f < cls.size(); ++f) {
+        bool inf = false;
+        for (auto v : m.faces[f])
+            inf = inf || m.vertices[v].inf;
+        REQUIRE((cls[f] != kKeep) == inf);  // here every ∞-edge has ∞ ends
+        removed += cls[f] != kKeep;
+    }
+    REQUIRE(removed > 0);
+    // Length rule alone: raster diagonals are √2 long.
+    const auto by_len = classify_faces(m, false, 1.2);
+    for (auto c : by_len)
+        REQUIRE(c == kLongEdge);
+    for (auto c : classify_faces(m, false, 1.5))
+        REQUIRE(c == kKeep);
+}
+
+TEST_CASE("trim: a hole gives an outer ccw loop and an inner cw loop", "[features]") {
+    const MeshData m = holed();
+    io::Json rep;
+    const auto res = run_trim_boundary(m, TrimOptions{}, rep);
+    const MeshData& t = res.mesh;
+    for (const auto& v : t.vertices)
+        REQUIRE_FALSE(v.inf);
+    REQUIRE(t.vertices.size() == m.vertices.size() - 9);
+    const auto loops = boundary_loops(t);
+    REQUIRE(loops.size() == 2);
+    int ccw = 0, cw = 0;
+    for (const auto& l : loops)
+        (signed_area(t, l) > 0 ? ccw : cw)++;
+    REQUIRE(ccw == 1);
+    REQUIRE(cw == 1);
+    // The hole's loop runs through the surface points around the ∞ region: x in {3, 7} or
+    // rows 2 and 6.
+    std::size_t boundary_edges = 0;
+    for (const auto& e : t.edges)
+        boundary_edges += e.kind == EdgeKind::Boundary;
+    REQUIRE(boundary_edges == loops[0].size() + loops[1].size());
+    REQUIRE(res.boundary.size() == 2);
+    REQUIRE(res.boundary[0].points.front().x == res.boundary[0].points.back().x);
+    // Faces canonical: each starts at its smallest index, sorted.
+    for (const auto& f : t.faces)
+        REQUIRE((f[0] < f[1] && f[0] < f[2]));
+    REQUIRE(std::is_sorted(t.faces.begin(), t.faces.end()));
+}
+
+TEST_CASE("boundary_loops: a vertex shared by two fans splits into two loops", "[features]") {
+    MeshData m;
+    for (auto [x, y] : {std::pair{0.0, 0.0}, {1.0, 0.0}, {1.0, 1.0}, {2.0, 1.0}, {2.0, 2.0}}) {
+        PathPoint p;
+        p.x = x;
+        p.y = y;
+        m.vertices.push_back(p);
+    }
+    m.faces = {{0, 1, 2}, {2, 3, 4}};
+    const auto loops = boundary_loops(m);
+    REQUIRE(loops.size() == 2);
+    REQUIRE(loops[0] == std::vector<std::uint32_t>{0, 1, 2});
+    REQUIRE(loops[1] == std::vector<std::uint32_t>{2, 3, 4});
+}
+
+TEST_CASE("trim: --max-edge needs phi", "[features]") {
+    MeshData m = holed();
+    io::Json rep;
+    TrimOptions opt;
+    opt.max_edge = 2;
+    REQUIRE_THROWS_AS(run_trim_boundary(m, opt, rep), InputError);
+    m.header.set_stat("phi", 1.0);
+    opt.use_inf = false;
+    opt.max_edge = 1.2;
+    const auto res = run_trim_boundary(m, opt, rep);
+    REQUIRE(res.mesh.faces.empty());
+}
+
+TEST_CASE("write_mesh_format: OFF, OBJ and STL", "[features]") {
+    MeshData m;
+    for (auto [x, y] : {std::pair{0.0, 0.0}, {1.0, 0.0}, {0.0, 1.0}}) {
+        PathPoint p;
+        p.x = x;
+        p.y = y;
+        p.z = 0.5;
+        m.vertices.push_back(p);
+    }
+    m.faces = {{0, 1, 2}};
+    const std::string name = "write_mesh_format_test.tmp";
+    auto write = [&](MeshFormat f) {
+        {
+            io::Output out(name);
+            write_mesh_format(out, m, f);
+            out.commit();
+        }
+        std::ifstream in(name);
+        std::stringstream ss;
+        ss << in.rdbuf();
+        std::remove(name.c_str());
+        return ss.str();
+    };
+    const auto off = write(MeshFormat::Off);
+    REQUIRE(off.rfind("OFF\n", 0) == 0);
+    REQUIRE(off.find("3 1 0\n") != std::string::npos);
+    REQUIRE(off.find("3 0 1 2\n") != std::string::npos);
+    const auto obj = write(MeshFormat::Obj);
+    REQUIRE(obj.find("v 1 0 0.5\n") != std::string::npos);
+    REQUIRE(obj.find("f 1 2 3\n") != std::string::npos);
+    const auto stl = write(MeshFormat::Stl);
+    REQUIRE(stl.find("facet normal 0 0 1\n") != std::string::npos);
+    REQUIRE(stl.find("endsolid") != std::string::npos);
+    REQUIRE_THROWS_AS(parse_mesh_format("vrml"), UsageError);
+}

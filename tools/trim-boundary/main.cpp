@@ -1,0 +1,74 @@
+// trim-boundary: remove the triangles outside the object and extract its boundary (SPEC §7).
+#include "scanpath/cli/tool_main.hpp"
+#include "scanpath/core/errors.hpp"
+#include "scanpath/io/path_stream.hpp"
+#include "scanpath/io/ply.hpp"
+#include "scanpath/stages/trim_boundary.hpp"
+
+int main(int argc, char** argv) {
+    using namespace scanpath;
+    TrimOptions opt;
+    std::string format = "ply", boundary;
+    bool no_inf = false;
+    cli::ToolInfo info;
+    info.name = "trim-boundary";
+    info.purpose = "Remove the triangles outside the object (at ∞-points and ∞-edges) and "
+                   "extract the boundary";
+    info.example = "scanpath-split scan.xyz --plate auto | tds-reduce | path-filter | "
+                   "bend-detect | path-triangulate | feature-graph | trim-boundary "
+                   "--boundary outline.txt -o part.ply";
+    info.memory = cli::Memory::WholeInput;
+    info.notes =
+        "Method (SPEC §7, Alberts 2004 §7): every triangle with an ∞-point (a point off the\n"
+        "object, z <= z_plate) or an ∞-edge is removed; the edges of the remaining mesh that\n"
+        "bordered a removed triangle, plus the convex-hull edges that remain, are the boundary.\n"
+        "Since ∞-paths are edges of the path-adaptive triangulation, no kept triangle reaches\n"
+        "outside the object. Without ∞-points nothing is removed unless --max-edge K asks for\n"
+        "the heuristic Alberts compares against: remove triangles with an edge longer than\n"
+        "K x phi (x-y length; phi, the mean point spacing, from the header). --no-inf applies\n"
+        "that heuristic alone, to compare both on the same mesh.\n"
+        "Output: the kept triangles; vertices no kept triangle uses are dropped (the others\n"
+        "keep their order); boundary edges are tagged 'boundary' (kind 4) in the PLY edge\n"
+        "element unless they are feature edges. --format off|obj|stl writes geometry only.\n"
+        "--boundary FILE writes the boundary loops as a path stream: one closed path per loop\n"
+        "(first point repeated, attribute closed=1), the object on the left (outer loops\n"
+        "counter-clockwise, holes clockwise).";
+    return cli::tool_main(
+        argc, argv, info,
+        [&](CLI::App& app, cli::CommonOptions&) {
+            app.add_option("--format", format, "Output format: ply (mesh stream), off, obj, stl")
+                ->check(CLI::IsMember({"ply", "off", "obj", "stl"}));
+            app.add_option("--boundary", boundary,
+                           "Write the boundary loops to FILE as a path stream");
+            app.add_option("--max-edge", opt.max_edge,
+                           "Also remove triangles with an edge longer than K x phi (K > 0)")
+                ->check(CLI::PositiveNumber);
+            app.add_option("--phi", opt.phi,
+                           "Mean point spacing for --max-edge, input units (default: header "
+                           "stat phi)")
+                ->check(CLI::PositiveNumber);
+            app.add_flag("--no-inf", no_inf,
+                         "Ignore ∞-points and ∞-edges (use with --max-edge to compare)");
+        },
+        [&](cli::Context& ctx) {
+            opt.use_inf = !no_inf;
+            if (no_inf && !(opt.max_edge > 0))
+                throw UsageError("--no-inf without --max-edge would trim nothing");
+            const MeshFormat f = parse_mesh_format(format);
+            MeshData in = io::read_ply(ctx.input());
+            TrimResult res = run_trim_boundary(in, opt, ctx.report["trim_boundary"], &ctx.log);
+            res.mesh.header.history.push_back(ctx.history);
+            if (!boundary.empty()) {
+                io::Output bout(boundary);
+                StreamHeader h = res.mesh.header;
+                h.kind = "paths";
+                h.columns = {"x", "y", "z"};
+                io::PathWriter w(bout, h);
+                for (const auto& p : res.boundary)
+                    w.write(p);
+                w.finish();
+                bout.commit();
+            }
+            write_mesh_format(ctx.output(), res.mesh, f);
+        });
+}
