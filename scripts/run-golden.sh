@@ -13,6 +13,7 @@ set -u
 tool=$1
 dir=$(cd "$2" && pwd)
 bin=${SCANPATH_BIN:-$(cd "$(dirname "$0")/.." && pwd)/build/release}
+bin=$(cd "$bin" && pwd)
 exe="$bin/$tool"
 [ -x "$exe" ] || { echo "run-golden: no executable $exe"; exit 1; }
 cd "$dir"

@@ -48,3 +48,6 @@ if(GMT_EXE)
   set_tests_properties(interop/gmt PROPERTIES LABELS interop
     ENVIRONMENT "SCANPATH_BIN=${PROJECT_BINARY_DIR};SCANPATH_SOURCE=${PROJECT_SOURCE_DIR}")
 endif()
+
+add_test(NAME cli/common_behaviour COMMAND ${PROJECT_SOURCE_DIR}/tests/cli/common_behaviour.sh)
+set_tests_properties(cli/common_behaviour PROPERTIES LABELS cli ENVIRONMENT "SCANPATH_BIN=${PROJECT_BINARY_DIR}")

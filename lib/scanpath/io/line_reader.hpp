@@ -26,7 +26,10 @@ public:
     std::uint64_t line_number() const { return line_no_; }
     const std::string& name() const { return display_; }
     // Push the current line back: the next call to next() returns it again.
-    void unread() { unread_ = true; }
+    void unread() {
+        unread_ = true;
+        --line_no_;
+    }
     // Bytes consumed so far (for progress).
     std::uint64_t bytes_read() const { return bytes_; }
     // Total size when known (regular file), else 0.

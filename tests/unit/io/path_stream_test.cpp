@@ -1,0 +1,120 @@
+#include "scanpath/core/errors.hpp"
+#include "scanpath/io/path_stream.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+
+using namespace scanpath;
+using namespace scanpath::io;
+
+namespace {
+std::string temp_name() {
+    static int k = 0;
+    return std::string(SCANPATH_BINARY_DIR) + "/ps_test_" + std::to_string(k++) + ".txt";
+}
+std::string slurp(const std::string& f) {
+    std::ifstream in(f, std::ios::binary);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    return ss.str();
+}
+std::string write_paths(const StreamHeader& h, const std::vector<Path>& paths) {
+    const auto f = temp_name();
+    {
+        Output out(f);
+        PathWriter w(out, h);
+        for (const auto& p : paths)
+            w.write(p);
+        w.finish();
+        out.commit();
+    }
+    auto s = slurp(f);
+    std::remove(f.c_str());
+    return s;
+}
+std::vector<Path> read_paths(const std::string& text, StreamHeader* h = nullptr) {
+    const auto f = temp_name();
+    std::ofstream(f, std::ios::binary) << text;
+    LineReader lr(f);
+    PathReader r(lr);
+    auto v = r.read_all();
+    if (h)
+        *h = r.header();
+    std::remove(f.c_str());
+    return v;
+}
+} // namespace
+
+TEST_CASE("PathWriter/PathReader: write, read, write gives identical bytes", "[io]") {
+    StreamHeader h;
+    h.columns = {"x", "y", "z", "inf", "feature", "value", "steiner", "av"};
+    h.set_stat("units", "mm");
+    h.set_stat("phi", 0.1 + 0.2);
+    h.history.push_back("scanpath-split 0.1.0 --plate=auto");
+    std::vector<Path> paths(2);
+    paths[0].attrs = {{"path", "0"}, {"kind", "inf"}, {"label", ""}};
+    for (int i = 0; i < 5; ++i) {
+        PathPoint p;
+        p.x = 1e6 + i * 0.1;
+        p.y = -i / 3.0;
+        p.z = i * 1e-9;
+        p.inf = i % 2;
+        p.feature = i == 2 ? FeatureKind::Upper : i == 3 ? FeatureKind::Lower : FeatureKind::None;
+        p.value = i * 0.25;
+        p.steiner = i == 4;
+        paths[0].points.push_back(p);
+        paths[0].extra.push_back(i * 0.5);
+    }
+    paths[1].attrs = {{"path", "1"}};
+    paths[1].points.push_back(PathPoint{});
+    paths[1].extra.push_back(7);
+    const auto text = write_paths(h, paths);
+    CHECK(text.rfind("# scanpath-paths v1\n# columns: x y z inf feature value steiner av\n", 0) == 0);
+    StreamHeader h2;
+    const auto back = read_paths(text, &h2);
+    REQUIRE(back.size() == 2);
+    CHECK(h2.ours);
+    CHECK(h2.stat("phi") == h.stat("phi"));
+    CHECK(h2.history == h.history);
+    CHECK(back[0].points[2].feature == FeatureKind::Upper);
+    CHECK(back[0].points[3].feature == FeatureKind::Lower);
+    CHECK(back[0].points[1].x == paths[0].points[1].x);
+    CHECK(back[0].extra == paths[0].extra);
+    CHECK(back[0].attrs == paths[0].attrs);
+    CHECK(write_paths(h2, back) == text);
+}
+
+TEST_CASE("PathReader: plain GMT multisegment file", "[io]") {
+    const std::string gmt = "# made by GMT\n1 2 3 9 text\n2 3 4 9\n> -Z5\n\n5 6 7\n>\n>\n8 9 10\n";
+    StreamHeader h;
+    const auto v = read_paths(gmt, &h);
+    CHECK_FALSE(h.ours);
+    REQUIRE(v.size() == 3);
+    CHECK(v[0].points.size() == 2);
+    CHECK(v[1].attrs.size() == 1);
+    CHECK(v[1].attrs[0].first == "-Z5");
+    CHECK(v[2].points[0].z == 10);
+}
+
+TEST_CASE("PathReader: errors name file and line", "[io]") {
+    auto msg = [](const std::string& t) -> std::string {
+        try {
+            read_paths(t);
+        } catch (const InputError& e) {
+            return std::to_string(e.line()) + ": " + e.what();
+        }
+        return "";
+    };
+    CHECK(msg("# scanpath-paths v1\n# columns: x y z inf\n> path=0\n1 2 3\n") ==
+          "4: expected 4 columns (x y z inf), found 3");
+    CHECK(msg("# scanpath-paths v9\n") == "1: path stream version 9 is not supported (this build reads v1)");
+    CHECK(msg("# scanpath-mesh v1\n").find("expected a path stream") != std::string::npos);
+    CHECK(msg("> a\n1 2 x\n") == "2: column 3 (z): not a number: 'x'");
+    CHECK(msg("> a\n1 2 nan\n") == "2: column 3 (z): not a finite number: 'nan'");
+    CHECK(msg("1 2\n").find("found 2") != std::string::npos);
+    CHECK(read_paths("").empty());
+    CHECK(read_paths("# scanpath-paths v1\n# columns: x y z\n").empty());
+}

@@ -1,0 +1,67 @@
+#include "scanpath/core/errors.hpp"
+#include "scanpath/io/points_reader.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <cstdio>
+#include <fstream>
+
+using namespace scanpath;
+using namespace scanpath::io;
+
+namespace {
+std::string temp_file(const std::string& content) {
+    static int k = 0;
+    std::string name = std::string(SCANPATH_BINARY_DIR) + "/pr_test_" + std::to_string(k++) + ".txt";
+    std::ofstream(name, std::ios::binary) << content;
+    return name;
+}
+PointsReadResult read_str(const std::string& s, PointsReadOptions o = {}) {
+    const auto f = temp_file(s);
+    LineReader r(f);
+    auto res = read_points(r, o);
+    std::remove(f.c_str());
+    return res;
+}
+std::string error_of(const std::string& s) {
+    try {
+        read_str(s);
+    } catch (const InputError& e) {
+        return e.where() + ": " + e.what();
+    }
+    return "";
+}
+} // namespace
+
+TEST_CASE("read_points: separators, comments, CRLF, title line, extra columns", "[io]") {
+    auto r = read_str("X;Y;Z\r\n# c\n1;2;3\r\n\n4,5,6,7\n% x\n7\t8 9 # tail\n");
+    REQUIRE(r.points.size() == 3);
+    CHECK(r.points[1][2] == 6);
+    CHECK(r.title_lines == 1);
+    CHECK(r.comment_lines == 2);
+    CHECK(r.extra_column_rows == 1);
+    CHECK(r.points[2][0] == 7);
+}
+
+TEST_CASE("read_points: named columns", "[io]") {
+    PointsReadOptions o;
+    o.columns = {"id", "z", "x", "y"};
+    auto r = read_str("1 10 20 30\n", o);
+    REQUIRE(r.points.size() == 1);
+    CHECK(r.points[0][0] == 20);
+    CHECK(r.points[0][2] == 10);
+    o.columns = {"x", "x", "z"};
+    CHECK_THROWS_AS(read_str("1 2 3\n", o), UsageError);
+}
+
+TEST_CASE("read_points: located errors", "[io]") {
+    const auto e1 = error_of("1 2 3\n1 2\n");
+    CHECK(e1.find(":2: expected 3 columns (x y z), found 2") != std::string::npos);
+    const auto e2 = error_of("1 2 3\n1 b 3\n");
+    CHECK(e2.find(":2: column 2 (y): not a number: 'b'") != std::string::npos);
+    CHECK(error_of("1 2 nan\n").find("not a finite number") != std::string::npos);
+    CHECK(error_of("1 2 inf\n").find("not a finite number") != std::string::npos);
+    CHECK(error_of("1 2 3\n4 5 1e999\n").find(":2:") != std::string::npos);
+    CHECK(error_of("").empty());
+    CHECK(read_str("").points.empty());
+}
