@@ -1,6 +1,8 @@
 #include "scanpath/core/errors.hpp"
 #include "scanpath/io/line_reader.hpp"
 
+#include "support/temp_file.hpp"
+
 #include <catch2/catch.hpp>
 
 #include <cstdio>
@@ -11,12 +13,7 @@ using namespace scanpath;
 using namespace scanpath::io;
 
 namespace {
-std::string temp_file(const std::string& content) {
-    static int k = 0;
-    std::string name = std::string(SCANPATH_BINARY_DIR) + "/lr_test_" + std::to_string(k++) + ".txt";
-    std::ofstream(name, std::ios::binary) << content;
-    return name;
-}
+using scanpath::testing::temp_file;
 } // namespace
 
 TEST_CASE("LineReader: CRLF, final line without newline, line numbers", "[io]") {

@@ -1,6 +1,8 @@
 #include "scanpath/core/errors.hpp"
 #include "scanpath/io/path_stream.hpp"
 
+#include "support/temp_file.hpp"
+
 #include <catch2/catch.hpp>
 
 #include <cstdio>
@@ -11,10 +13,7 @@ using namespace scanpath;
 using namespace scanpath::io;
 
 namespace {
-std::string temp_name() {
-    static int k = 0;
-    return std::string(SCANPATH_BINARY_DIR) + "/ps_test_" + std::to_string(k++) + ".txt";
-}
+std::string temp_name() { return scanpath::testing::temp_name("ps"); }
 std::string slurp(const std::string& f) {
     std::ifstream in(f, std::ios::binary);
     std::stringstream ss;

@@ -2,6 +2,8 @@
 
 #include <OpenMesh/Core/IO/MeshIO.hh>
 #include <OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh>
+#include "support/temp_file.hpp"
+
 #include <catch2/catch.hpp>
 
 #include <cstdio>
@@ -30,7 +32,7 @@ MeshData sample_mesh() {
     m.edges = {{0, 1, EdgeKind::Path}, {2, 3, EdgeKind::Inf}};
     return m;
 }
-std::string name(const char* tag) { return std::string(SCANPATH_BINARY_DIR) + "/ply_test_" + tag + ".ply"; }
+std::string name(const char* tag) { return scanpath::testing::temp_name(tag, ".ply"); }
 } // namespace
 
 TEST_CASE("write_ply/read_ply: round trip", "[io]") {

@@ -1,6 +1,8 @@
 #include "scanpath/core/errors.hpp"
 #include "scanpath/io/points_reader.hpp"
 
+#include "support/temp_file.hpp"
+
 #include <catch2/catch.hpp>
 
 #include <cstdio>
@@ -10,12 +12,7 @@ using namespace scanpath;
 using namespace scanpath::io;
 
 namespace {
-std::string temp_file(const std::string& content) {
-    static int k = 0;
-    std::string name = std::string(SCANPATH_BINARY_DIR) + "/pr_test_" + std::to_string(k++) + ".txt";
-    std::ofstream(name, std::ios::binary) << content;
-    return name;
-}
+using scanpath::testing::temp_file;
 PointsReadResult read_str(const std::string& s, PointsReadOptions o = {}) {
     const auto f = temp_file(s);
     LineReader r(f);
