@@ -40,6 +40,9 @@ constexpr double kMedAbsToSigma = 0.8264;  // median |N(0, 1.5σ²)| = 0.8264 σ
 enum Reason : int { kJoin = 0, kBreakDistance, kBreakReversal, kBreakCollinear, kBreakTurn,
                     kBreakCrossing };
 
+const char* const kReasonName[] = {"join", "distance", "reversal", "not collinear", "turn",
+                                   "crossing"};
+
 } // namespace
 
 std::optional<double> estimate_plate(const std::vector<P3>& pts, double precision) {
@@ -259,8 +262,12 @@ SplitResult split_paths(const std::vector<P3>& pts, const SplitOptions& opt,
             }
         }
         reason[i] = static_cast<std::uint8_t>(r);
-        if (r != kJoin)
+        if (r != kJoin) {
             s = i + 1;
+            if (log && log->should_log(spdlog::level::debug))
+                log->debug("break before point {} (line of data {}): {}, step {:.6g}", i + 2,
+                           i + 2, kReasonName[r], l);
+        }
     }
 
     // --- crossing check ---
