@@ -112,8 +112,7 @@ void write_mesh_format(io::Output& out, const MeshData& m, MeshFormat f) {
     }
     std::string& b = out.buf();
     if (f == MeshFormat::Off) {
-        b += "OFF\n";
-        b += io::header_lines(m.header, "# ");
+        b += "OFF\n";  // no comments: not every OFF reader skips them
         b += std::to_string(m.vertices.size()) + " " + std::to_string(m.faces.size()) + " 0\n";
     } else if (f == MeshFormat::Obj) {
         b += io::header_lines(m.header, "# ");

@@ -43,7 +43,7 @@ enum class MeshFormat { Ply, Off, Obj, Stl };
 MeshFormat parse_mesh_format(const std::string& name);  // ply|off|obj|stl, else UsageError
 
 // Write `m` in the given format: PLY is the mesh stream (all flags and tagged edges); OFF, OBJ
-// and ASCII STL carry the geometry only (OBJ and OFF with our header as comments).
+// and ASCII STL carry the geometry only (OBJ with our header as comments).
 void write_mesh_format(io::Output& out, const MeshData& m, MeshFormat f);
 
 } // namespace scanpath

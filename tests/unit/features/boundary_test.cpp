@@ -4,6 +4,7 @@
 #include "scanpath/features/boundary.hpp"
 #include "scanpath/io/line_reader.hpp"
 #include "scanpath/stages/trim_boundary.hpp"
+#include "support/temp_file.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -127,7 +128,7 @@ TEST_CASE("write_mesh_format: OFF, OBJ and STL", "[features]") {
         m.vertices.push_back(p);
     }
     m.faces = {{0, 1, 2}};
-    const std::string name = "write_mesh_format_test.tmp";
+    const std::string name = testing::temp_name("write_mesh_format");
     auto write = [&](MeshFormat f) {
         {
             io::Output out(name);
