@@ -57,7 +57,14 @@ int main(int argc, char** argv) {
             const MeshFormat f = parse_mesh_format(format);
             MeshData in = io::read_ply(ctx.input());
             TrimResult res = run_trim_boundary(in, opt, ctx.report["trim_boundary"], &ctx.log);
-            res.mesh.header.history.push_back(ctx.history);
+            // The boundary file name is I/O, not processing: keep it out of the history so the
+            // same options give the same bytes whatever the file is called.
+            std::string hist = ctx.history;
+            if (auto k = hist.find(" --boundary="); k != std::string::npos) {
+                const auto e = hist.find(' ', k + 1);
+                hist.replace(k, (e == std::string::npos ? hist.size() : e) - k, " --boundary");
+            }
+            res.mesh.header.history.push_back(hist);
             if (!boundary.empty()) {
                 io::Output bout(boundary);
                 StreamHeader h = res.mesh.header;
