@@ -8,12 +8,12 @@
 // zig-zag and meander lines start exactly line_spacing from where the previous one ended.
 #include "scanpath/synth/synth.hpp"
 
+#include "scanpath/core/errors.hpp"
 #include "scanpath/synth/objects.hpp"
 #include "scanpath/synth/rng.hpp"
 
 #include <algorithm>
 #include <cmath>
-#include <stdexcept>
 #include <string>
 
 namespace scanpath::synth {
@@ -268,7 +268,19 @@ private:
                 dt *= 0.5;
             }
             if (acc + c >= step) {
-                const double te = t + (step - acc) / c * (tn - t);
+                const double f = (step - acc) / c;
+                double te = t + f * (tn - t);
+                if (std::abs(z_at(te) - (z + f * (zn - z))) > 1e-4 * s_) {
+                    // A kink inside the sub-step: bisect for arc length == step exactly.
+                    double lo = t, hi = tn;
+                    for (int i = 0; i < 40 && hi - lo > 1e-12 * (1 + std::abs(hi)); ++i) {
+                        const double mid = 0.5 * (lo + hi);
+                        const double zm = z_at(mid);
+                        const double arc = std::sqrt((mid - t) * (mid - t) + (zm - z) * (zm - z));
+                        (acc + arc < step ? lo : hi) = mid;
+                    }
+                    te = 0.5 * (lo + hi);
+                }
                 w_ += step;
                 emit(te);
                 t = te;
@@ -352,7 +364,7 @@ Coverage coverage(const detail::Shape& shape, const detail::Rect& r, Dir d, Samp
 void check_spec(const ScanSpec& spec) {
     auto finite_nonneg = [](double v, const char* what) {
         if (!std::isfinite(v) || v < 0) {
-            throw std::invalid_argument(std::string("synth: ") + what +
+            throw UsageError(std::string("synth: ") + what +
                                         " must be finite and >= 0");
         }
     };
@@ -361,10 +373,10 @@ void check_spec(const ScanSpec& spec) {
     finite_nonneg(spec.noise_xy, "noise_xy");
     finite_nonneg(spec.noise_z, "noise_z");
     if (!std::isfinite(spec.angle_deg)) {
-        throw std::invalid_argument("synth: angle_deg must be finite");
+        throw UsageError("synth: angle_deg must be finite");
     }
     if (spec.spacing == 0 && spec.target_points < 100) {
-        throw std::invalid_argument("synth: target_points must be >= 100 (or give a spacing)");
+        throw UsageError("synth: target_points must be >= 100 (or give a spacing)");
     }
 }
 
@@ -417,7 +429,7 @@ Scan generate_scan(const ScanSpec& spec_in) {
     const double area = (region.x1 - region.x0) * (region.y1 - region.y0);
     const double passes = spec_in.strategy == Strategy::CrossRaster ? 2 : 1;
     if (passes * area / (s * ls) > kMaxPoints) {
-        throw std::invalid_argument("synth: spacing too fine (more than 2.5e8 points)");
+        throw UsageError("synth: spacing too fine (more than 2.5e8 points)");
     }
     scan.spacing = s;
     scan.line_spacing = ls;
@@ -507,7 +519,7 @@ Object parse_object(std::string_view name) {
             return o;
         }
     }
-    throw std::invalid_argument("unknown object '" + std::string(name) +
+    throw UsageError("unknown object '" + std::string(name) +
                                 "' (cylinders|torus-cut|roof|piston|steps|plane)");
 }
 
@@ -518,7 +530,7 @@ Strategy parse_strategy(std::string_view name) {
             return s;
         }
     }
-    throw std::invalid_argument("unknown strategy '" + std::string(name) +
+    throw UsageError("unknown strategy '" + std::string(name) +
                                 "' (raster|zigzag|oblique|meander|cross-raster)");
 }
 
@@ -529,7 +541,7 @@ Sampling parse_sampling(std::string_view name) {
     if (name == "projected") {
         return Sampling::Projected;
     }
-    throw std::invalid_argument("unknown sampling '" + std::string(name) + "' (arc|projected)");
+    throw UsageError("unknown sampling '" + std::string(name) + "' (arc|projected)");
 }
 
 }  // namespace scanpath::synth

@@ -97,7 +97,7 @@ struct Scan {
 // Output:  the scan and its ground truth. Every path has >= 2 points. Points are emitted line
 //          after line; within a line at the spacing, the line's last point exactly at its end.
 // Pre:     target_points >= 100 unless spacing > 0; spacing, line_spacing, noise >= 0; finite
-// Throws:  std::invalid_argument on a bad spec
+// Throws:  UsageError (core/errors.hpp) on a bad spec
 // Cost:    O(points) time and memory; about 10 height evaluations per point
 // Determinism: identical output for identical spec on every IEEE-754 machine with the same libm
 Scan generate_scan(const ScanSpec& spec);
@@ -111,7 +111,7 @@ ScanSpec piston_wfig2();
 std::string_view to_string(Object o);
 std::string_view to_string(Strategy s);
 std::string_view to_string(Sampling s);
-// Inverse of to_string; throws std::invalid_argument naming the accepted values.
+// Inverse of to_string; throws UsageError naming the accepted values.
 Object parse_object(std::string_view name);
 Strategy parse_strategy(std::string_view name);
 Sampling parse_sampling(std::string_view name);
