@@ -86,10 +86,18 @@ int main(int argc, char** argv) {
             app.add_option("--truth", truth,
                            "Write ground truth to PREFIX.truth, PREFIX.creases, PREFIX.outline")
                 ->type_name("PREFIX");
+            for (auto& [name, o] : opts) {  // a repeated option: the last one wins
+                o->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
+            }
         },
         [&](cli::Context& ctx) {
             const double mpu = cli::mm_per_unit(ctx.common.units);
             synth::ScanSpec spec = opt;
+            // Lengths on the command line are in --units; the generator works in mm.
+            spec.spacing *= mpu;
+            spec.line_spacing *= mpu;
+            spec.noise_xy *= mpu;
+            spec.noise_z *= mpu;
             spec.object = synth::parse_object(object);
             spec.strategy = synth::parse_strategy(strategy);
             spec.sampling = synth::parse_sampling(sampling);
@@ -114,11 +122,6 @@ int main(int argc, char** argv) {
                 if (given("seed")) p.seed = spec.seed;
                 spec = p;
             }
-            // Lengths on the command line are in --units; the generator works in mm.
-            spec.spacing *= mpu;
-            spec.line_spacing *= mpu;
-            spec.noise_xy *= mpu;
-            spec.noise_z *= mpu;
 
             const synth::Scan scan = synth::generate_scan(spec);
             std::size_t n_inf = 0;
@@ -129,7 +132,8 @@ int main(int argc, char** argv) {
                 scan.points.empty() ? 0.0 : static_cast<double>(n_inf) / scan.points.size();
             ctx.log.info("{} / {}: {} points, {} paths, spacing {} mm, line spacing {} mm, "
                          "{:.1f}% off the object",
-                         object, strategy, scan.points.size(), scan.path_count(),
+                         synth::to_string(spec.object), synth::to_string(spec.strategy),
+                         scan.points.size(), scan.path_count(),
                          io::format_number(scan.spacing), io::format_number(scan.line_spacing),
                          100 * inf_frac);
 

@@ -79,6 +79,7 @@ TEST_CASE("generate_scan: same seed gives the same bytes", "[synth]") {
 
 TEST_CASE("generate_scan: golden checksum of a small noisy scan", "[synth]") {
     // Guards cross-machine determinism: a change here means every benchmark scan changed.
+    // Update deliberately (docs/generator.md, "Noise and determinism").
     ScanSpec sp = spec_of(Object::Cylinders, Strategy::ZigZag, 2000);
     sp.noise_xy = 0.01;
     sp.noise_z = 0.02;
@@ -89,8 +90,8 @@ TEST_CASE("generate_scan: golden checksum of a small noisy scan", "[synth]") {
     for (const unsigned char c : text) {
         h = (h ^ c) * 1099511628211ULL;
     }
-    CHECK(text.size() == 68318);
-    CHECK(h == 0x0ULL);
+    CHECK(text.size() == 115491);
+    CHECK(h == 0x6610c0a67d6b23dfULL);
 }
 
 TEST_CASE("generate_scan: point count within 15% of the target", "[synth]") {
