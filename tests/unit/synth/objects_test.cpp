@@ -29,7 +29,7 @@ TEST_CASE("wall_slope: tan of the wall angle", "[synth]") {
     CHECK(wall_slope() > 9);
 }
 
-TEST_CASE("densify: no edge longer than max_step, original vertices kept", "[synth]") {
+TEST_CASE("densify: no edge longer than max_step and original vertices kept", "[synth]") {
     const std::vector<std::array<double, 3>> sq{{0, 0, 0}, {1, 0, 0}, {1, 1, 1}};
     const auto open = densify(sq, false, 0.3);
     REQUIRE(open.front() == sq.front());
@@ -85,7 +85,7 @@ TEST_CASE("make_shape: the scan region holds the footprint with plate around it"
     }
 }
 
-TEST_CASE("Cylinders: flat tops, steep walls, feet on the plate", "[synth]") {
+TEST_CASE("Cylinders: flat tops and steep walls with feet on the plate", "[synth]") {
     const auto s = make_shape(Object::Cylinders);
     CHECK(s->height(25, 28) == 15);
     CHECK(s->height(25 + 11.9, 28) == 15);
@@ -96,7 +96,7 @@ TEST_CASE("Cylinders: flat tops, steep walls, feet on the plate", "[synth]") {
     CHECK(s->height(5, 5) == 0);
 }
 
-TEST_CASE("TorusCut: half torus, cut face at x = 75, hole in the middle", "[synth]") {
+TEST_CASE("TorusCut: half torus with a cut face at x = 75 and a hole", "[synth]") {
     const auto s = make_shape(Object::TorusCut);
     CHECK(s->height(50 - 30, 45) == Approx(10));       // tube top
     CHECK(s->height(50, 45 + 30) == Approx(10));
@@ -114,7 +114,7 @@ TEST_CASE("TorusCut: half torus, cut face at x = 75, hole in the middle", "[synt
     CHECK(worst < 0.2);
 }
 
-TEST_CASE("Roof: ridges oblique to the axes, valley lower, eaves at 12 mm", "[synth]") {
+TEST_CASE("Roof: oblique ridges and a lower valley with eaves at 12 mm", "[synth]") {
     const auto s = make_shape(Object::Roof);
     const auto cr = s->creases();
     const Curve& ridge = by_label(cr, "ridge-a");
@@ -140,7 +140,7 @@ TEST_CASE("Roof: ridges oblique to the axes, valley lower, eaves at 12 mm", "[sy
     CHECK(by_label(cr, "eave").pts.front()[2] == 12);
 }
 
-TEST_CASE("Piston: 79.9 mm diameter, chamfer, bowl and pockets below the crown", "[synth]") {
+TEST_CASE("Piston: 79.9 mm diameter with chamfer and bowl and pockets", "[synth]") {
     const auto s = make_shape(Object::Piston);
     const auto cr = s->creases();
     const Curve& rim = by_label(cr, "chamfer-edge");
@@ -159,7 +159,7 @@ TEST_CASE("Piston: 79.9 mm diameter, chamfer, bowl and pockets below the crown",
     CHECK(lower == 3);  // foot, two pocket floors
 }
 
-TEST_CASE("Steps: risers, a slope, and kinds from the profile's turn", "[synth]") {
+TEST_CASE("Steps: risers and a slope with kinds from the profile turn", "[synth]") {
     const auto s = make_shape(Object::Steps);
     CHECK(s->height(15, 40) == 6);
     CHECK(s->height(35, 40) == 12);

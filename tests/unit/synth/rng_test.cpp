@@ -8,7 +8,7 @@
 
 using scanpath::synth::Rng;
 
-TEST_CASE("Rng::uniform01: in [0,1), the top 53 bits of mt19937_64", "[synth]") {
+TEST_CASE("Rng::uniform01: the top 53 bits of mt19937_64 as a fraction", "[synth]") {
     Rng r(5);
     std::mt19937_64 ref(5);
     double sum = 0;
@@ -22,7 +22,7 @@ TEST_CASE("Rng::uniform01: in [0,1), the top 53 bits of mt19937_64", "[synth]") 
     CHECK(sum / 100000 == Approx(0.5).margin(0.005));
 }
 
-TEST_CASE("Rng::gaussian: zero mean, unit variance, pairs from Box-Muller", "[synth]") {
+TEST_CASE("Rng::gaussian: zero mean and unit variance from Box-Muller pairs", "[synth]") {
     Rng r(11);
     const int n = 200000;
     double s1 = 0, s2 = 0, s4 = 0;

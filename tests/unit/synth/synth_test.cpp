@@ -112,7 +112,7 @@ TEST_CASE("generate_scan: point count within 15% of the target", "[synth]") {
     CHECK(s.line_spacing == Approx(2.5 * s.spacing));
 }
 
-TEST_CASE("generate_scan: path ids start at 0, never decrease, step by 1", "[synth]") {
+TEST_CASE("generate_scan: path ids start at 0 and step by 0 or 1", "[synth]") {
     const Object o = GENERATE(from_range(kObjects));
     const Strategy st = GENERATE(Strategy::Raster, Strategy::ZigZag, Strategy::Oblique,
                                  Strategy::Meander, Strategy::CrossRaster);
@@ -192,7 +192,7 @@ TEST_CASE("generate_scan: creases and outline lie on the surface", "[synth]") {
     }
 }
 
-TEST_CASE("generate_scan: raster lines run +x, stepped +y, with long carriage returns",
+TEST_CASE("generate_scan: raster lines run +x and step +y with long carriage returns",
           "[synth]") {
     const Scan s = generate_scan(spec_of(Object::Cylinders, Strategy::Raster, 10000));
     const auto paths = path_ranges(s);
@@ -211,7 +211,7 @@ TEST_CASE("generate_scan: raster lines run +x, stepped +y, with long carriage re
     }
 }
 
-TEST_CASE("generate_scan: zig-zag reverses, the step to the next line is line_spacing",
+TEST_CASE("generate_scan: zig-zag reverses with line_spacing steps between lines",
           "[synth]") {
     const Scan s = generate_scan(spec_of(Object::Steps, Strategy::ZigZag, 10000));
     const auto paths = path_ranges(s);
@@ -296,7 +296,7 @@ TEST_CASE("generate_scan: cross-raster's two passes cross each other", "[synth]"
     REQUIRE(crossings == 1);
 }
 
-TEST_CASE("generate_scan: arc-length steps equal the spacing; projected steps too", "[synth]") {
+TEST_CASE("generate_scan: arc-length and projected steps equal the spacing", "[synth]") {
     const Sampling sampling = GENERATE(Sampling::ArcLength, Sampling::Projected);
     ScanSpec sp = spec_of(Object::Cylinders, Strategy::Raster, 10000);
     sp.sampling = sampling;
@@ -412,7 +412,7 @@ TEST_CASE("generate_scan: bad specs throw UsageError", "[synth]") {
     CHECK(parse_sampling("projected") == Sampling::Projected);
 }
 
-TEST_CASE("piston_wfig2: about 11,314 points of the piston", "[synth]") {
+TEST_CASE("piston_wfig2: about 11314 points of the piston", "[synth]") {
     const ScanSpec sp = piston_wfig2();
     REQUIRE(sp.object == Object::Piston);
     const Scan s = generate_scan(sp);

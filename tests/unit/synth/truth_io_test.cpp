@@ -22,7 +22,7 @@ void write_text(const std::string& path, const std::string& text) {
 }
 }  // namespace
 
-TEST_CASE("truth_text: header line, columns line, one row per point", "[synth]") {
+TEST_CASE("truth_text: header and columns lines then one row per point", "[synth]") {
     ScanSpec sp;
     sp.object = Object::Steps;
     sp.strategy = Strategy::ZigZag;
@@ -68,7 +68,7 @@ TEST_CASE("write_truth / read_truth: round trip through a file", "[synth]") {
     CHECK(std::stod(t.header.at("spacing")) == s.spacing);  // shortest round trip
 }
 
-TEST_CASE("write_curves / read_curves: round trip, GMT multisegment layout", "[synth]") {
+TEST_CASE("write_curves / read_curves: GMT multisegment round trip", "[synth]") {
     ScanSpec sp;
     sp.object = Object::Roof;
     sp.target_points = 1000;
