@@ -1,4 +1,5 @@
-// scan-generate: synthetic digitizer scans with ground truth (lib/scanpath/synth, docs/generator.md).
+// scan-generate: synthetic digitizer scans with ground truth (lib/scanpath/synth,
+// docs/generator.md).
 #include "scanpath/cli/tool_main.hpp"
 #include "scanpath/core/errors.hpp"
 #include "scanpath/io/format_number.hpp"
@@ -13,7 +14,7 @@ int main(int argc, char** argv) {
     synth::ScanSpec opt;
     std::string object = "cylinders", strategy = "raster", sampling = "arc", preset, truth;
     std::size_t points = opt.target_points;
-    std::map<std::string, CLI::Option*> opts;  // for --preset: which options were given
+    std::map<std::string, CLI::Option*> opts; // for --preset: which options were given
     cli::ToolInfo info;
     info.name = "scan-generate";
     info.purpose = "Generate a synthetic digitizer scan (x y z in acquisition order, no path "
@@ -46,38 +47,47 @@ int main(int argc, char** argv) {
     return cli::tool_main(
         argc, argv, info,
         [&](CLI::App& app, cli::CommonOptions&) {
-            opts["object"] = app.add_option("--object", object,
-                           "cylinders|torus-cut|roof|piston|steps|plane (default cylinders)")
-                ->check(CLI::IsMember({"cylinders", "torus-cut", "roof", "piston", "steps",
-                                       "plane"}));
-            opts["strategy"] = app.add_option("--strategy", strategy,
-                           "raster|zigzag|oblique|meander|cross-raster (default raster)")
-                ->check(CLI::IsMember({"raster", "zigzag", "oblique", "meander",
-                                       "cross-raster"}));
-            opts["points"] = app.add_option("--points", points,
-                           "Approximate number of points (default 50000); sets the spacing "
-                           "unless --spacing is given")
-                ->check(CLI::Range(std::size_t{100}, std::size_t{250000000}));
-            opts["spacing"] = app.add_option("--spacing", opt.spacing,
-                           "Along-line sample spacing (input units); 0 = derive from --points")
-                ->check(CLI::NonNegativeNumber);
-            opts["line-spacing"] = app.add_option("--line-spacing", opt.line_spacing,
-                           "Distance between scan lines (input units); 0 = 2.5 x spacing")
-                ->check(CLI::NonNegativeNumber);
-            opts["angle"] = app.add_option("--angle", opt.angle_deg,
-                           "Line direction for oblique and cross-raster, degrees from the x "
-                           "axis (default 30)");
-            opts["noise-xy"] = app.add_option("--noise-xy", opt.noise_xy,
-                           "Gaussian sigma added to x and to y (input units, default 0)")
-                ->check(CLI::NonNegativeNumber);
+            opts["object"] =
+                app.add_option("--object", object,
+                               "cylinders|torus-cut|roof|piston|steps|plane (default cylinders)")
+                    ->check(CLI::IsMember(
+                        {"cylinders", "torus-cut", "roof", "piston", "steps", "plane"}));
+            opts["strategy"] =
+                app.add_option("--strategy", strategy,
+                               "raster|zigzag|oblique|meander|cross-raster (default raster)")
+                    ->check(
+                        CLI::IsMember({"raster", "zigzag", "oblique", "meander", "cross-raster"}));
+            opts["points"] =
+                app.add_option("--points", points,
+                               "Approximate number of points (default 50000); sets the spacing "
+                               "unless --spacing is given")
+                    ->check(CLI::Range(std::size_t{100}, std::size_t{250000000}));
+            opts["spacing"] =
+                app.add_option("--spacing", opt.spacing,
+                               "Along-line sample spacing (input units); 0 = derive from --points")
+                    ->check(CLI::NonNegativeNumber);
+            opts["line-spacing"] =
+                app.add_option("--line-spacing", opt.line_spacing,
+                               "Distance between scan lines (input units); 0 = 2.5 x spacing")
+                    ->check(CLI::NonNegativeNumber);
+            opts["angle"] =
+                app.add_option("--angle", opt.angle_deg,
+                               "Line direction for oblique and cross-raster, degrees from the x "
+                               "axis (default 30)");
+            opts["noise-xy"] =
+                app.add_option("--noise-xy", opt.noise_xy,
+                               "Gaussian sigma added to x and to y (input units, default 0)")
+                    ->check(CLI::NonNegativeNumber);
             opts["noise-z"] = app.add_option("--noise-z", opt.noise_z,
-                           "Gaussian sigma added to z (input units, default 0)")
-                ->check(CLI::NonNegativeNumber);
-            opts["nonuniform"] = app.add_flag("--nonuniform", opt.nonuniform,
-                         "Vary the along-line spacing by about +-40% (smooth and random)");
-            opts["sampling"] = app.add_option("--sampling", sampling,
-                           "arc (equal 3D arc length, default) | projected (equal x-y steps)")
-                ->check(CLI::IsMember({"arc", "projected"}));
+                                             "Gaussian sigma added to z (input units, default 0)")
+                                  ->check(CLI::NonNegativeNumber);
+            opts["nonuniform"] =
+                app.add_flag("--nonuniform", opt.nonuniform,
+                             "Vary the along-line spacing by about +-40% (smooth and random)");
+            opts["sampling"] =
+                app.add_option("--sampling", sampling,
+                               "arc (equal 3D arc length, default) | projected (equal x-y steps)")
+                    ->check(CLI::IsMember({"arc", "projected"}));
             opts["seed"] = app.add_option("--seed", opt.seed, "Random seed (default 1)");
             app.add_option("--preset", preset,
                            "piston-wfig2: the piston raster scan of about 11,314 points, 5 um "
@@ -86,7 +96,7 @@ int main(int argc, char** argv) {
             app.add_option("--truth", truth,
                            "Write ground truth to PREFIX.truth, PREFIX.creases, PREFIX.outline")
                 ->type_name("PREFIX");
-            for (auto& [name, o] : opts) {  // a repeated option: the last one wins
+            for (auto& [name, o] : opts) { // a repeated option: the last one wins
                 o->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
             }
         },
@@ -109,17 +119,39 @@ int main(int argc, char** argv) {
                     const auto it = opts.find(name);
                     return it != opts.end() && it->second->count() > 0;
                 };
-                if (given("object")) p.object = spec.object;
-                if (given("strategy")) p.strategy = spec.strategy;
-                if (given("sampling")) p.sampling = spec.sampling;
-                if (given("points")) p.target_points = spec.target_points;
-                if (given("spacing")) p.spacing = spec.spacing;
-                if (given("line-spacing")) p.line_spacing = spec.line_spacing;
-                if (given("angle")) p.angle_deg = spec.angle_deg;
-                if (given("noise-xy")) p.noise_xy = spec.noise_xy;
-                if (given("noise-z")) p.noise_z = spec.noise_z;
-                if (given("nonuniform")) p.nonuniform = spec.nonuniform;
-                if (given("seed")) p.seed = spec.seed;
+                if (given("object")) {
+                    p.object = spec.object;
+                }
+                if (given("strategy")) {
+                    p.strategy = spec.strategy;
+                }
+                if (given("sampling")) {
+                    p.sampling = spec.sampling;
+                }
+                if (given("points")) {
+                    p.target_points = spec.target_points;
+                }
+                if (given("spacing")) {
+                    p.spacing = spec.spacing;
+                }
+                if (given("line-spacing")) {
+                    p.line_spacing = spec.line_spacing;
+                }
+                if (given("angle")) {
+                    p.angle_deg = spec.angle_deg;
+                }
+                if (given("noise-xy")) {
+                    p.noise_xy = spec.noise_xy;
+                }
+                if (given("noise-z")) {
+                    p.noise_z = spec.noise_z;
+                }
+                if (given("nonuniform")) {
+                    p.nonuniform = spec.nonuniform;
+                }
+                if (given("seed")) {
+                    p.seed = spec.seed;
+                }
                 spec = p;
             }
 
@@ -133,9 +165,8 @@ int main(int argc, char** argv) {
             ctx.log.info("{} / {}: {} points, {} paths, spacing {} mm, line spacing {} mm, "
                          "{:.1f}% off the object",
                          synth::to_string(spec.object), synth::to_string(spec.strategy),
-                         scan.points.size(), scan.path_count(),
-                         io::format_number(scan.spacing), io::format_number(scan.line_spacing),
-                         100 * inf_frac);
+                         scan.points.size(), scan.path_count(), io::format_number(scan.spacing),
+                         io::format_number(scan.line_spacing), 100 * inf_frac);
 
             if (!truth.empty()) {
                 io::Output t(truth + ".truth");

@@ -17,7 +17,9 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 using P3 = std::array<double, 3>;
 
-double sq(double v) { return v * v; }
+double sq(double v) {
+    return v * v;
+}
 
 Curve make_curve(int kind, bool closed, std::vector<P3> pts, std::string label) {
     Curve c;
@@ -136,7 +138,7 @@ public:
         std::vector<Curve> out;
         std::vector<P3> edge;
         std::vector<P3> foot;
-        const int n = 2000;  // v = vmax sin(phi): dense where the section meets the plate
+        const int n = 2000; // v = vmax sin(phi): dense where the section meets the plate
         for (int i = 0; i <= n; ++i) {
             const double phi = -kPi / 2 + kPi * static_cast<double>(i) / n;
             const double v = vmax_ * std::sin(phi);
@@ -160,7 +162,7 @@ public:
         const double a0 = std::acos(kCut / (kR + kr));
         append_arc(pts, kCx, kCy, kR + kr, a0, 2 * kPi - a0, 0, false);
         const int n = 2000;
-        for (int i = 0; i < n; ++i) {  // v from -vmax (arc end) up to just below +vmax
+        for (int i = 0; i < n; ++i) { // v from -vmax (arc end) up to just below +vmax
             const double phi = -kPi / 2 + kPi * static_cast<double>(i) / n;
             const double v = vmax_ * std::sin(phi);
             pts.push_back({kCx + kCut + torus(kCut, v) / wall_slope(), kCy + v, 0});
@@ -200,11 +202,11 @@ public:
     }
     Rect scan_region() const override { return bbox_of(outline(), kMargin); }
     std::vector<Curve> creases() const override {
-        const double zr = kEave + 10 * pitch_;  // ridge height (wings are 20 wide)
+        const double zr = kEave + 10 * pitch_; // ridge height (wings are 20 wide)
         std::vector<Curve> out;
         auto seg = [&](int kind, P3 p, P3 q, const char* label) {
-            out.push_back(make_curve(kind, false, to_world(densify({p, q}, false, kCurveStep)),
-                                     label));
+            out.push_back(
+                make_curve(kind, false, to_world(densify({p, q}, false, kCurveStep)), label));
         };
         seg(kUpper, {10, 10, zr}, {50, 10, zr}, "ridge-a");
         seg(kUpper, {10, 10, zr}, {10, 40, zr}, "ridge-b");
@@ -235,12 +237,12 @@ private:
         double a0, b0, a1, b1;
     };
     static constexpr double kAngleDeg = 25, kPitchDeg = 35, kEave = 12;
-    static constexpr double kCx = 50, kCy = 40;  // world position of the plan point (kLa, kLb)
+    static constexpr double kCx = 50, kCy = 40; // world position of the plan point (kLa, kLb)
     static constexpr double kLa = 30, kLb = 25;
     static constexpr Box kWingA{0, 0, 60, 20};
     static constexpr Box kWingB{0, 0, 20, 50};
     static constexpr std::array<std::array<double, 2>, 6> kPlan{
-        {{0, 0}, {60, 0}, {60, 20}, {20, 20}, {20, 50}, {0, 50}}};  // counter-clockwise
+        {{0, 0}, {60, 0}, {60, 20}, {20, 20}, {20, 50}, {0, 50}}}; // counter-clockwise
 
     double wing(const Box& w, double a, double b) const {
         const double da = std::max({w.a0 - a, 0.0, a - w.a1});
@@ -272,16 +274,16 @@ private:
             const double ex = cur[0] - prev[0], ey = cur[1] - prev[1];
             const double fx = next[0] - cur[0], fy = next[1] - cur[1];
             const double lin = std::hypot(ex, ey), lout = std::hypot(fx, fy);
-            const double nix = ey / lin, niy = -ex / lin;    // outward normal, incoming edge
-            const double nox = fy / lout, noy = -fx / lout;  // outward normal, outgoing edge
-            if (ex * fy - ey * fx > 0) {                     // convex: arc around the vertex
+            const double nix = ey / lin, niy = -ex / lin;   // outward normal, incoming edge
+            const double nox = fy / lout, noy = -fx / lout; // outward normal, outgoing edge
+            if (ex * fy - ey * fx > 0) {                    // convex: arc around the vertex
                 const double a0 = std::atan2(niy, nix);
                 double a1 = std::atan2(noy, nox);
                 if (a1 < a0) {
                     a1 += 2 * kPi;
                 }
                 append_arc(pts, cur[0], cur[1], off, a0, a1, 0, true);
-            } else {  // reflex (right angles): the offset edges meet at vertex + off (n_in + n_out)
+            } else { // reflex (right angles): the offset edges meet at vertex + off (n_in + n_out)
                 pts.push_back({cur[0] + off * (nix + nox), cur[1] + off * (niy + noy), 0});
             }
         }
@@ -328,7 +330,8 @@ public:
         for (std::size_t i = 0; i < kPockets.size(); ++i) {
             const double px = kCx + kPockets[i][0], py = kCy + kPockets[i][1];
             const std::string name = "pocket" + std::to_string(i);
-            out.push_back(circle_curve(px, py, kRv + kDp / wall_slope(), kHc, kUpper, name + "-rim"));
+            out.push_back(
+                circle_curve(px, py, kRv + kDp / wall_slope(), kHc, kUpper, name + "-rim"));
             out.push_back(circle_curve(px, py, kRv, kHc - kDp, kLower, name + "-floor"));
         }
         return out;
@@ -344,7 +347,7 @@ private:
     static constexpr double kRv = 7, kDp = 1.2;
     static constexpr std::array<std::array<double, 2>, 2> kPockets{{{-14, 25}, {14, 25}}};
     static double foot_radius() { return kR + (kHc - kCh) / wall_slope(); }
-    double rs_;  // bowl sphere radius
+    double rs_; // bowl sphere radius
 };
 
 // ----------------------------------------------------------------------------------------
@@ -354,9 +357,8 @@ class StepsShape final : public Shape {
 public:
     StepsShape() {
         const double k = wall_slope();
-        prof_ = {{0, 6},          {16, 6},  {16 + 6 / k, 12},       {32, 12},
-                 {32 + 6 / k, 18}, {46, 18}, {62, 8},                {70, 8},
-                 {70 + 4 / k, 4},  {80, 4}};
+        prof_ = {{0, 6},   {16, 6}, {16 + 6 / k, 12}, {32, 12},        {32 + 6 / k, 18},
+                 {46, 18}, {62, 8}, {70, 8},          {70 + 4 / k, 4}, {80, 4}};
     }
     double height(double x, double y) const override {
         const double qx = std::clamp(x, kX0, kX1);
@@ -416,12 +418,12 @@ private:
         const double k = wall_slope();
         const double z0 = prof_.front()[1], z1 = prof_.back()[1];
         std::vector<P3> pts;
-        for (const auto& p : prof_) {  // side y = y0, left to right
+        for (const auto& p : prof_) { // side y = y0, left to right
             pts.push_back({kX0 + p[0], kY0 - p[1] / k, 0});
         }
         append_arc(pts, kX1, kY0, z1 / k, -kPi / 2, 0, 0, true);
         append_arc(pts, kX1, kY1, z1 / k, 0, kPi / 2, 0, true);
-        for (auto it = prof_.rbegin(); it != prof_.rend(); ++it) {  // side y = y1
+        for (auto it = prof_.rbegin(); it != prof_.rend(); ++it) { // side y = y1
             pts.push_back({kX0 + (*it)[0], kY1 + (*it)[1] / k, 0});
         }
         append_arc(pts, kX0, kY1, z0 / k, kPi / 2, kPi, 0, true);
@@ -441,7 +443,7 @@ private:
         }
         return make_curve(kBoundary, true, densify(clean, true, kCurveStep), "foot");
     }
-    std::vector<std::array<double, 2>> prof_;  // (u = x - x0, top z), u ascending
+    std::vector<std::array<double, 2>> prof_; // (u = x - x0, top z), u ascending
 };
 
 // ----------------------------------------------------------------------------------------
@@ -456,7 +458,7 @@ public:
     std::vector<Curve> outline() const override { return {}; }
 };
 
-}  // namespace
+} // namespace
 
 double wall_slope() {
     static const double k = std::tan(kWallAngleDeg * kPi / 180.0);
@@ -479,8 +481,8 @@ std::vector<std::array<double, 3>> densify(const std::vector<std::array<double, 
         const auto m = static_cast<int>(std::max(1.0, std::ceil(len / max_step)));
         for (int j = 0; j < m; ++j) {
             const double f = static_cast<double>(j) / m;
-            out.push_back({a[0] + f * (b[0] - a[0]), a[1] + f * (b[1] - a[1]),
-                           a[2] + f * (b[2] - a[2])});
+            out.push_back(
+                {a[0] + f * (b[0] - a[0]), a[1] + f * (b[1] - a[1]), a[2] + f * (b[2] - a[2])});
         }
     }
     if (!closed) {
@@ -491,14 +493,20 @@ std::vector<std::array<double, 3>> densify(const std::vector<std::array<double, 
 
 std::shared_ptr<const Shape> make_shape(Object object) {
     switch (object) {
-    case Object::Cylinders: return std::make_shared<CylindersShape>();
-    case Object::TorusCut: return std::make_shared<TorusCutShape>();
-    case Object::Roof: return std::make_shared<RoofShape>();
-    case Object::Piston: return std::make_shared<PistonShape>();
-    case Object::Steps: return std::make_shared<StepsShape>();
-    case Object::Plane: return std::make_shared<PlaneShape>();
+    case Object::Cylinders:
+        return std::make_shared<CylindersShape>();
+    case Object::TorusCut:
+        return std::make_shared<TorusCutShape>();
+    case Object::Roof:
+        return std::make_shared<RoofShape>();
+    case Object::Piston:
+        return std::make_shared<PistonShape>();
+    case Object::Steps:
+        return std::make_shared<StepsShape>();
+    case Object::Plane:
+        return std::make_shared<PlaneShape>();
     }
     return std::make_shared<PlaneShape>();
 }
 
-}  // namespace scanpath::synth::detail
+} // namespace scanpath::synth::detail

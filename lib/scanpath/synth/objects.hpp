@@ -17,8 +17,8 @@
 
 namespace scanpath::synth::detail {
 
-inline constexpr double kCurveStep = 0.5;  // mm, max vertex distance along truth curves
-inline constexpr double kMargin = 5.0;     // mm of plate scanned around the footprint
+inline constexpr double kCurveStep = 0.5; // mm, max vertex distance along truth curves
+inline constexpr double kMargin = 5.0;    // mm of plate scanned around the footprint
 
 // tan(kWallAngleDeg): height drop per mm of x-y distance on a wall.
 double wall_slope();
@@ -49,4 +49,4 @@ std::shared_ptr<const Shape> make_shape(Object object);
 std::vector<std::array<double, 3>> densify(const std::vector<std::array<double, 3>>& pts,
                                            bool closed, double max_step);
 
-}  // namespace scanpath::synth::detail
+} // namespace scanpath::synth::detail

@@ -30,9 +30,7 @@ public:
     explicit Rng(std::uint64_t seed) : engine_(seed) {}
 
     // Uniform on [0, 1): the top 53 bits of one 64-bit draw, times 2^-53.
-    double uniform01() {
-        return static_cast<double>(engine_() >> 11) * 0x1.0p-53;
-    }
+    double uniform01() { return static_cast<double>(engine_() >> 11) * 0x1.0p-53; }
 
     // Uniform on [lo, hi).
     double uniform(double lo, double hi) { return lo + (hi - lo) * uniform01(); }
@@ -44,7 +42,7 @@ public:
             return spare_;
         }
         constexpr double kTwoPi = 6.283185307179586476925286766559;
-        const double u1 = 1.0 - uniform01();  // (0, 1]: log stays finite
+        const double u1 = 1.0 - uniform01(); // (0, 1]: log stays finite
         const double u2 = uniform01();
         const double r = std::sqrt(-2.0 * std::log(u1));
         const double a = kTwoPi * u2;
@@ -59,4 +57,4 @@ private:
     bool has_spare_ = false;
 };
 
-}  // namespace scanpath::synth
+} // namespace scanpath::synth

@@ -20,12 +20,12 @@ namespace scanpath::synth {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
-constexpr double kLineRatio = 2.5;     // line_spacing / spacing when derived
-constexpr double kSmoothAmp = 0.3;     // nonuniform: smooth relative variation of the step
-constexpr double kJitterAmp = 0.1;     // nonuniform: random relative variation per step
-constexpr double kMaxPoints = 2.5e8;   // refuse specs that would need more points
-constexpr std::uint64_t kNoiseStream = 0x6E6F697365ULL;    // "noise"
-constexpr std::uint64_t kSpacingStream = 0x73706163ULL;    // "spac"
+constexpr double kLineRatio = 2.5;   // line_spacing / spacing when derived
+constexpr double kSmoothAmp = 0.3;   // nonuniform: smooth relative variation of the step
+constexpr double kJitterAmp = 0.1;   // nonuniform: random relative variation per step
+constexpr double kMaxPoints = 2.5e8; // refuse specs that would need more points
+constexpr std::uint64_t kNoiseStream = 0x6E6F697365ULL; // "noise"
+constexpr std::uint64_t kSpacingStream = 0x73706163ULL; // "spac"
 
 struct Dir {
     double x, y;
@@ -54,11 +54,11 @@ Dir dir_from_deg(double deg) {
 }
 
 struct Segment {
-    double ox = 0, oy = 0;  // start (x-y)
-    double dx = 1, dy = 0;  // unit direction
-    double len = 0;         // projected length
-    bool new_path = true;   // first emitted point starts a new true path
-    bool skip_first = false;  // start point already emitted by the previous segment
+    double ox = 0, oy = 0;   // start (x-y)
+    double dx = 1, dy = 0;   // unit direction
+    double len = 0;          // projected length
+    bool new_path = true;    // first emitted point starts a new true path
+    bool skip_first = false; // start point already emitted by the previous segment
 };
 
 // Parallel lines at direction `d` over rectangle `r`, `ls` apart, centred across it; each line
@@ -86,7 +86,7 @@ std::vector<Segment> parallel_lines(const detail::Rect& r, Dir d, double ls, dou
         auto clip = [&](double p, double dd, double lo, double hi) {
             if (std::abs(dd) < 1e-12) {
                 if (p < lo || p > hi) {
-                    t0 = 1e300;  // parallel and outside: empty
+                    t0 = 1e300; // parallel and outside: empty
                 }
                 return;
             }
@@ -125,8 +125,12 @@ std::vector<Segment> plan_segments(const detail::Rect& r, const ScanSpec& spec, 
     const double min_len = 2 * s;
     std::vector<Segment> out;
     switch (spec.strategy) {
-    case Strategy::Raster: out = parallel_lines(r, {1, 0}, ls, min_len); break;
-    case Strategy::Oblique: out = parallel_lines(r, dir_from_deg(spec.angle_deg), ls, min_len); break;
+    case Strategy::Raster:
+        out = parallel_lines(r, {1, 0}, ls, min_len);
+        break;
+    case Strategy::Oblique:
+        out = parallel_lines(r, dir_from_deg(spec.angle_deg), ls, min_len);
+        break;
     case Strategy::CrossRaster: {
         out = parallel_lines(r, dir_from_deg(spec.angle_deg), ls, min_len);
         const auto second = parallel_lines(r, dir_from_deg(spec.angle_deg + 90), ls, min_len);
@@ -177,8 +181,7 @@ double nonuniform_count_factor() {
 class SegmentSampler {
 public:
     SegmentSampler(const detail::Shape& shape, const ScanSpec& spec, double spacing, Rng& rng)
-        : shape_(shape), spec_(spec), s_(spacing), rng_(rng),
-          scale_(nonuniform_count_factor()) {}
+        : shape_(shape), spec_(spec), s_(spacing), rng_(rng), scale_(nonuniform_count_factor()) {}
 
     void run(const Segment& seg, std::uint32_t path, Scan& out) {
         seg_ = &seg;
@@ -223,7 +226,7 @@ private:
     // The end rule: the segment's end point is always a sample.
     void finish(double remainder, double step) {
         if (remainder <= 0) {
-            return;  // the last sample is already at the end
+            return; // the last sample is already at the end
         }
         if (remainder < 0.5 * step && emitted_in_seg_ >= 2) {
             out_->points.pop_back();
@@ -364,8 +367,7 @@ Coverage coverage(const detail::Shape& shape, const detail::Rect& r, Dir d, Samp
 void check_spec(const ScanSpec& spec) {
     auto finite_nonneg = [](double v, const char* what) {
         if (!std::isfinite(v) || v < 0) {
-            throw UsageError(std::string("synth: ") + what +
-                                        " must be finite and >= 0");
+            throw UsageError(std::string("synth: ") + what + " must be finite and >= 0");
         }
     };
     finite_nonneg(spec.spacing, "spacing");
@@ -380,13 +382,15 @@ void check_spec(const ScanSpec& spec) {
     }
 }
 
-}  // namespace
+} // namespace
 
 double Scan::height(double x, double y) const {
     return shape ? shape->height(x, y) : z_plate;
 }
 
-bool Scan::on_object(double x, double y) const { return height(x, y) > z_plate; }
+bool Scan::on_object(double x, double y) const {
+    return height(x, y) > z_plate;
+}
 
 std::size_t Scan::path_count() const {
     return path_id.empty() ? 0 : static_cast<std::size_t>(path_id.back()) + 1;
@@ -419,7 +423,7 @@ Scan generate_scan(const ScanSpec& spec_in) {
         const auto n = static_cast<double>(spec_in.target_points);
         if (ls > 0) {
             s = (cov.g / ls + w) / n;
-        } else {  // n s^2 - w s - g / ratio = 0
+        } else { // n s^2 - w s - g / ratio = 0
             s = (w + std::sqrt(w * w + 4 * n * cov.g / kLineRatio)) / (2 * n);
         }
     }
@@ -456,7 +460,7 @@ Scan generate_scan(const ScanSpec& spec_in) {
 
     if (spec_in.noise_xy > 0 || spec_in.noise_z > 0) {
         Rng noise_rng(splitmix64(spec_in.seed ^ kNoiseStream));
-        for (auto& p : scan.points) {  // three draws per point, in acquisition order
+        for (auto& p : scan.points) { // three draws per point, in acquisition order
             const double gx = noise_rng.gaussian();
             const double gy = noise_rng.gaussian();
             const double gz = noise_rng.gaussian();
@@ -483,23 +487,34 @@ ScanSpec piston_wfig2() {
 
 std::string_view to_string(Object o) {
     switch (o) {
-    case Object::Cylinders: return "cylinders";
-    case Object::TorusCut: return "torus-cut";
-    case Object::Roof: return "roof";
-    case Object::Piston: return "piston";
-    case Object::Steps: return "steps";
-    case Object::Plane: return "plane";
+    case Object::Cylinders:
+        return "cylinders";
+    case Object::TorusCut:
+        return "torus-cut";
+    case Object::Roof:
+        return "roof";
+    case Object::Piston:
+        return "piston";
+    case Object::Steps:
+        return "steps";
+    case Object::Plane:
+        return "plane";
     }
     return "?";
 }
 
 std::string_view to_string(Strategy s) {
     switch (s) {
-    case Strategy::Raster: return "raster";
-    case Strategy::ZigZag: return "zigzag";
-    case Strategy::Oblique: return "oblique";
-    case Strategy::Meander: return "meander";
-    case Strategy::CrossRaster: return "cross-raster";
+    case Strategy::Raster:
+        return "raster";
+    case Strategy::ZigZag:
+        return "zigzag";
+    case Strategy::Oblique:
+        return "oblique";
+    case Strategy::Meander:
+        return "meander";
+    case Strategy::CrossRaster:
+        return "cross-raster";
     }
     return "?";
 }
@@ -520,7 +535,7 @@ Object parse_object(std::string_view name) {
         }
     }
     throw UsageError("unknown object '" + std::string(name) +
-                                "' (cylinders|torus-cut|roof|piston|steps|plane)");
+                     "' (cylinders|torus-cut|roof|piston|steps|plane)");
 }
 
 Strategy parse_strategy(std::string_view name) {
@@ -531,7 +546,7 @@ Strategy parse_strategy(std::string_view name) {
         }
     }
     throw UsageError("unknown strategy '" + std::string(name) +
-                                "' (raster|zigzag|oblique|meander|cross-raster)");
+                     "' (raster|zigzag|oblique|meander|cross-raster)");
 }
 
 Sampling parse_sampling(std::string_view name) {
@@ -544,4 +559,4 @@ Sampling parse_sampling(std::string_view name) {
     throw UsageError("unknown sampling '" + std::string(name) + "' (arc|projected)");
 }
 
-}  // namespace scanpath::synth
+} // namespace scanpath::synth

@@ -45,14 +45,14 @@ enum class Sampling { ArcLength, Projected };
 struct ScanSpec {
     Object object = Object::Cylinders;
     Strategy strategy = Strategy::Raster;
-    std::size_t target_points = 50000;  // approximate point count; spacing derived from it
-    double spacing = 0;       // along-line sample spacing (mm, > 0); 0 = derive from target_points
-    double line_spacing = 0;  // distance between lines (mm, > 0); 0 = derive (2.5 x spacing)
-    double angle_deg = 30;    // line direction for Oblique and CrossRaster (from the x axis, deg);
-                              // CrossRaster adds a second raster at angle_deg + 90
-    double noise_xy = 0;      // Gaussian sigma added to x and to y (mm, >= 0)
-    double noise_z = 0;       // Gaussian sigma added to z (mm, >= 0)
-    bool nonuniform = false;  // vary the along-line spacing by about +-40% (smooth + random)
+    std::size_t target_points = 50000; // approximate point count; spacing derived from it
+    double spacing = 0;      // along-line sample spacing (mm, > 0); 0 = derive from target_points
+    double line_spacing = 0; // distance between lines (mm, > 0); 0 = derive (2.5 x spacing)
+    double angle_deg = 30;   // line direction for Oblique and CrossRaster (from the x axis, deg);
+                             // CrossRaster adds a second raster at angle_deg + 90
+    double noise_xy = 0;     // Gaussian sigma added to x and to y (mm, >= 0)
+    double noise_z = 0;      // Gaussian sigma added to z (mm, >= 0)
+    bool nonuniform = false; // vary the along-line spacing by about +-40% (smooth + random)
     Sampling sampling = Sampling::ArcLength;
     std::uint64_t seed = 1;
 };
@@ -60,14 +60,14 @@ struct ScanSpec {
 enum CurveKind : int { kLower = -1, kBoundary = 0, kUpper = 1 };
 
 struct Curve {
-    int kind = 0;  // +1 upper (convex ridge), -1 lower (concave valley / foot), 0 boundary
-    bool closed = false;  // closed: the last point connects to the first (not repeated)
-    std::vector<std::array<double, 3>> pts;  // on the true surface (height(x, y) == z)
-    std::string label;                        // e.g. "cyl0-rim"; informational only
+    int kind = 0;        // +1 upper (convex ridge), -1 lower (concave valley / foot), 0 boundary
+    bool closed = false; // closed: the last point connects to the first (not repeated)
+    std::vector<std::array<double, 3>> pts; // on the true surface (height(x, y) == z)
+    std::string label;                      // e.g. "cyl0-rim"; informational only
 };
 
 namespace detail {
-class Shape;  // objects.hpp
+class Shape; // objects.hpp
 }
 
 struct Scan {
@@ -115,6 +115,6 @@ std::string_view to_string(Sampling s);
 Object parse_object(std::string_view name);
 Strategy parse_strategy(std::string_view name);
 Sampling parse_sampling(std::string_view name);
-std::string_view to_string_kind(int kind);  // "upper", "lower", "boundary"
+std::string_view to_string_kind(int kind); // "upper", "lower", "boundary"
 
-}  // namespace scanpath::synth
+} // namespace scanpath::synth

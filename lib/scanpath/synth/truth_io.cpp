@@ -23,8 +23,7 @@ private:
     std::string s_;
 };
 
-template <class Sink>
-void emit_points(Sink& out, const Scan& scan, double mpu) {
+template <class Sink> void emit_points(Sink& out, const Scan& scan, double mpu) {
     std::string& b = out.buf();
     for (const auto& p : scan.points) {
         io::append_number(b, p[0] / mpu);
@@ -71,8 +70,7 @@ void emit_truth(Sink& out, const Scan& scan, const std::string& units, double mp
     }
 }
 
-template <class Sink>
-void emit_curves(Sink& out, const std::vector<Curve>& curves, double mpu) {
+template <class Sink> void emit_curves(Sink& out, const std::vector<Curve>& curves, double mpu) {
     std::string& b = out.buf();
     b += "# scanpath-paths v1\n# columns: x y z\n";
     for (const Curve& c : curves) {
@@ -117,14 +115,13 @@ bool parse_u32(std::string_view s, std::uint32_t& v) {
 
 constexpr std::string_view kTruthMagic = "# scanpath-truth v1";
 
-}  // namespace
+} // namespace
 
 void write_points_xyz(io::Output& out, const Scan& scan, double mm_per_unit) {
     emit_points(out, scan, mm_per_unit);
 }
 
-void write_truth(io::Output& out, const Scan& scan, const std::string& units,
-                 double mm_per_unit) {
+void write_truth(io::Output& out, const Scan& scan, const std::string& units, double mm_per_unit) {
     emit_truth(out, scan, units, mm_per_unit);
 }
 
@@ -234,4 +231,4 @@ std::vector<Curve> read_curves(const std::string& file) {
     return out;
 }
 
-}  // namespace scanpath::synth
+} // namespace scanpath::synth

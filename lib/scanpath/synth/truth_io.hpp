@@ -41,7 +41,7 @@ std::string truth_text(const Scan& scan);
 std::string curves_text(const std::vector<Curve>& curves);
 
 struct Truth {
-    std::map<std::string, std::string> header;  // key=value pairs of the header line
+    std::map<std::string, std::string> header; // key=value pairs of the header line
     std::vector<std::uint32_t> path_id;
     std::vector<std::uint8_t> inf;
 };
@@ -54,4 +54,4 @@ Truth read_truth(const std::string& file);
 // '>' lines (other keys ignored). Throws: InputError on malformed lines.
 std::vector<Curve> read_curves(const std::string& file);
 
-}  // namespace scanpath::synth
+} // namespace scanpath::synth

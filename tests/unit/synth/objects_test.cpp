@@ -22,7 +22,7 @@ double len3(const std::array<double, 3>& a, const std::array<double, 3>& b) {
     return std::sqrt(std::pow(b[0] - a[0], 2) + std::pow(b[1] - a[1], 2) +
                      std::pow(b[2] - a[2], 2));
 }
-}  // namespace
+} // namespace
 
 TEST_CASE("wall_slope: tan of the wall angle", "[synth]") {
     CHECK(wall_slope() == Approx(std::tan(84.0 * 3.141592653589793 / 180)));
@@ -44,8 +44,8 @@ TEST_CASE("densify: no edge longer than max_step and original vertices kept", "[
 }
 
 TEST_CASE("make_shape: curves are dense and closed curves do not repeat", "[synth]") {
-    const Object o = GENERATE(Object::Cylinders, Object::TorusCut, Object::Roof, Object::Piston,
-                              Object::Steps);
+    const Object o =
+        GENERATE(Object::Cylinders, Object::TorusCut, Object::Roof, Object::Piston, Object::Steps);
     const auto shape = make_shape(o);
     for (const auto& list : {shape->creases(), shape->outline()}) {
         for (const Curve& c : list) {
@@ -63,8 +63,8 @@ TEST_CASE("make_shape: curves are dense and closed curves do not repeat", "[synt
 }
 
 TEST_CASE("make_shape: the scan region holds the footprint with plate around it", "[synth]") {
-    const Object o = GENERATE(Object::Cylinders, Object::TorusCut, Object::Roof, Object::Piston,
-                              Object::Steps);
+    const Object o =
+        GENERATE(Object::Cylinders, Object::TorusCut, Object::Roof, Object::Piston, Object::Steps);
     const auto shape = make_shape(o);
     const Rect r = shape->scan_region();
     for (const Curve& c : shape->outline()) {
@@ -98,11 +98,11 @@ TEST_CASE("Cylinders: flat tops and steep walls with feet on the plate", "[synth
 
 TEST_CASE("TorusCut: half torus with a cut face at x = 75 and a hole", "[synth]") {
     const auto s = make_shape(Object::TorusCut);
-    CHECK(s->height(50 - 30, 45) == Approx(10));       // tube top
+    CHECK(s->height(50 - 30, 45) == Approx(10)); // tube top
     CHECK(s->height(50, 45 + 30) == Approx(10));
-    CHECK(s->height(50, 45) == 0);                     // hole: plate
+    CHECK(s->height(50, 45) == 0); // hole: plate
     CHECK(s->height(50 + 25, 45 + 16.583123951777) == Approx(10).epsilon(1e-6));
-    CHECK(s->height(50 + 30, 45) == 0);                // beyond the cut face
+    CHECK(s->height(50 + 30, 45) == 0); // beyond the cut face
     CHECK(s->height(50 + 25.5, 45) == Approx(std::sqrt(75.0) - 0.5 * wall_slope()));
     // Smooth part: the height changes continuously across the tube.
     double prev = s->height(50 - 39.9, 45), worst = 0;
@@ -128,13 +128,15 @@ TEST_CASE("Roof: oblique ridges and a lower valley with eaves at 12 mm", "[synth
     CHECK(valley.kind == kLower);
     // Across the valley the surface is higher on both sides (concave).
     const auto& m = valley.pts[valley.pts.size() / 2];
-    const double ux = std::cos(70 * 3.141592653589793 / 180), uy = std::sin(70 * 3.141592653589793 / 180);
+    const double ux = std::cos(70 * 3.141592653589793 / 180),
+                 uy = std::sin(70 * 3.141592653589793 / 180);
     const double z0 = s->height(m[0], m[1]);
     CHECK(s->height(m[0] + 0.5 * uy, m[1] - 0.5 * ux) > z0);
     CHECK(s->height(m[0] - 0.5 * uy, m[1] + 0.5 * ux) > z0);
     // Across a ridge the surface is lower on both sides (convex).
     const auto& r = ridge.pts[ridge.pts.size() / 2];
-    const double nx = -std::sin(25 * 3.141592653589793 / 180), ny = std::cos(25 * 3.141592653589793 / 180);
+    const double nx = -std::sin(25 * 3.141592653589793 / 180),
+                 ny = std::cos(25 * 3.141592653589793 / 180);
     CHECK(s->height(r[0] + 0.5 * nx, r[1] + 0.5 * ny) < r[2]);
     CHECK(s->height(r[0] - 0.5 * nx, r[1] - 0.5 * ny) < r[2]);
     CHECK(by_label(cr, "eave").pts.front()[2] == 12);
@@ -146,17 +148,17 @@ TEST_CASE("Piston: 79.9 mm diameter with chamfer and bowl and pockets", "[synth]
     const Curve& rim = by_label(cr, "chamfer-edge");
     const auto& p = rim.pts.front();
     CHECK(2 * std::hypot(p[0] - 50, p[1] - 40) == Approx(79.9));
-    CHECK(s->height(50 + 30, 40) == 30);             // crown
-    CHECK(s->height(50, 40) == Approx(30 - 9));      // bowl bottom
-    CHECK(s->height(50 + 10, 40) < 30);              // inside the bowl
-    CHECK(s->height(50 - 14, 40 + 25) == Approx(30 - 1.2));  // pocket floor
-    CHECK(s->height(50 + 39.5, 40) == Approx(30 - 0.55));    // on the chamfer
+    CHECK(s->height(50 + 30, 40) == 30);                    // crown
+    CHECK(s->height(50, 40) == Approx(30 - 9));             // bowl bottom
+    CHECK(s->height(50 + 10, 40) < 30);                     // inside the bowl
+    CHECK(s->height(50 - 14, 40 + 25) == Approx(30 - 1.2)); // pocket floor
+    CHECK(s->height(50 + 39.5, 40) == Approx(30 - 0.55));   // on the chamfer
     int upper = 0, lower = 0;
     for (const Curve& c : cr) {
         (c.kind == kUpper ? upper : lower)++;
     }
-    CHECK(upper == 5);  // crown edge, chamfer edge, bowl lip, two pocket rims
-    CHECK(lower == 3);  // foot, two pocket floors
+    CHECK(upper == 5); // crown edge, chamfer edge, bowl lip, two pocket rims
+    CHECK(lower == 3); // foot, two pocket floors
 }
 
 TEST_CASE("Steps: risers and a slope with kinds from the profile turn", "[synth]") {
@@ -164,11 +166,11 @@ TEST_CASE("Steps: risers and a slope with kinds from the profile turn", "[synth]
     CHECK(s->height(15, 40) == 6);
     CHECK(s->height(35, 40) == 12);
     CHECK(s->height(50, 40) == 18);
-    CHECK(s->height(64, 40) == Approx(18 - 8 * 10.0 / 16));  // on the slope
+    CHECK(s->height(64, 40) == Approx(18 - 8 * 10.0 / 16)); // on the slope
     CHECK(s->height(85, 40) == 4);
     const auto cr = s->creases();
-    CHECK(by_label(cr, "profile-1").kind == kLower);  // riser foot
-    CHECK(by_label(cr, "profile-2").kind == kUpper);  // riser top
-    CHECK(by_label(cr, "profile-5").kind == kUpper);  // slope start (going down)
-    CHECK(by_label(cr, "profile-6").kind == kLower);  // slope end
+    CHECK(by_label(cr, "profile-1").kind == kLower); // riser foot
+    CHECK(by_label(cr, "profile-2").kind == kUpper); // riser top
+    CHECK(by_label(cr, "profile-5").kind == kUpper); // slope start (going down)
+    CHECK(by_label(cr, "profile-6").kind == kLower); // slope end
 }

@@ -37,7 +37,7 @@ TEST_CASE("Rng::gaussian: zero mean and unit variance from Box-Muller pairs", "[
     }
     CHECK(s1 / n == Approx(0).margin(0.01));
     CHECK(s2 / n == Approx(1).epsilon(0.01));
-    CHECK(s4 / n == Approx(3).epsilon(0.05));  // kurtosis of a normal
+    CHECK(s4 / n == Approx(3).epsilon(0.05)); // kurtosis of a normal
     CHECK(beyond3 == Approx(0.0027 * n).epsilon(0.15));
 
     // The first two values are the cos and sin branches of one (u1, u2) pair.
@@ -53,5 +53,5 @@ TEST_CASE("Rng::gaussian: zero mean and unit variance from Box-Muller pairs", "[
 TEST_CASE("splitmix64: distinct streams from nearby seeds", "[synth]") {
     using scanpath::synth::splitmix64;
     CHECK(splitmix64(1) != splitmix64(2));
-    CHECK(splitmix64(0) == 0xE220A8397B1DCDAFULL);  // published first output for state 0
+    CHECK(splitmix64(0) == 0xE220A8397B1DCDAFULL); // published first output for state 0
 }

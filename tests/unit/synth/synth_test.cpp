@@ -53,7 +53,7 @@ bool segments_cross(const std::array<double, 3>& a, const std::array<double, 3>&
     return o1 * o2 < 0 && o3 * o4 < 0;
 }
 
-}  // namespace
+} // namespace
 
 TEST_CASE("generate_scan: same seed gives the same bytes", "[synth]") {
     const Strategy st = GENERATE(Strategy::Raster, Strategy::Meander, Strategy::CrossRaster);
@@ -65,8 +65,8 @@ TEST_CASE("generate_scan: same seed gives the same bytes", "[synth]") {
     const Scan a = generate_scan(sp);
     const Scan b = generate_scan(sp);
     REQUIRE(a.points.size() == b.points.size());
-    REQUIRE(std::memcmp(a.points.data(), b.points.data(),
-                        a.points.size() * sizeof(a.points[0])) == 0);
+    REQUIRE(std::memcmp(a.points.data(), b.points.data(), a.points.size() * sizeof(a.points[0])) ==
+            0);
     REQUIRE(a.path_id == b.path_id);
     REQUIRE(a.inf == b.inf);
     REQUIRE(points_xyz_text(a) == points_xyz_text(b));
@@ -86,7 +86,7 @@ TEST_CASE("generate_scan: golden checksum of a small noisy scan", "[synth]") {
     sp.nonuniform = true;
     sp.seed = 42;
     const std::string text = points_xyz_text(generate_scan(sp));
-    std::uint64_t h = 1469598103934665603ULL;  // FNV-1a
+    std::uint64_t h = 1469598103934665603ULL; // FNV-1a
     for (const unsigned char c : text) {
         h = (h ^ c) * 1099511628211ULL;
     }
@@ -127,7 +127,7 @@ TEST_CASE("generate_scan: path ids start at 0 and step by 0 or 1", "[synth]") {
     }
     REQUIRE(ok);
     for (const auto& [a, b] : path_ranges(s)) {
-        REQUIRE(b > a);  // every path has at least two points
+        REQUIRE(b > a); // every path has at least two points
     }
     REQUIRE(s.path_count() == path_ranges(s).size());
 }
@@ -150,7 +150,7 @@ TEST_CASE("generate_scan: inf flags are exactly height == z_plate (noise-free)",
     REQUIRE(on_surface);
     if (o == Object::Plane) {
         REQUIRE(n_inf == 0);
-    } else {  // plate margin around every object, and some of the object
+    } else { // plate margin around every object, and some of the object
         REQUIRE(n_inf > s.points.size() / 20);
         REQUIRE(n_inf < s.points.size());
     }
@@ -192,16 +192,15 @@ TEST_CASE("generate_scan: creases and outline lie on the surface", "[synth]") {
     }
 }
 
-TEST_CASE("generate_scan: raster lines run +x and step +y with long carriage returns",
-          "[synth]") {
+TEST_CASE("generate_scan: raster lines run +x and step +y with long carriage returns", "[synth]") {
     const Scan s = generate_scan(spec_of(Object::Cylinders, Strategy::Raster, 10000));
     const auto paths = path_ranges(s);
     REQUIRE(paths.size() > 20);
     for (std::size_t k = 0; k < paths.size(); ++k) {
         const auto [a, b] = paths[k];
         for (std::size_t i = a + 1; i <= b; ++i) {
-            REQUIRE(s.points[i][1] == s.points[a][1]);  // constant y
-            REQUIRE(s.points[i][0] > s.points[i - 1][0]);  // +x
+            REQUIRE(s.points[i][1] == s.points[a][1]);    // constant y
+            REQUIRE(s.points[i][0] > s.points[i - 1][0]); // +x
         }
         if (k > 0) {
             const auto& prev_end = s.points[paths[k - 1].second];
@@ -211,8 +210,7 @@ TEST_CASE("generate_scan: raster lines run +x and step +y with long carriage ret
     }
 }
 
-TEST_CASE("generate_scan: zig-zag reverses with line_spacing steps between lines",
-          "[synth]") {
+TEST_CASE("generate_scan: zig-zag reverses with line_spacing steps between lines", "[synth]") {
     const Scan s = generate_scan(spec_of(Object::Steps, Strategy::ZigZag, 10000));
     const auto paths = path_ranges(s);
     REQUIRE(paths.size() > 20);
@@ -244,8 +242,8 @@ TEST_CASE("generate_scan: meander connectors open the next path", "[synth]") {
         while (i < b && s.points[i + 1][0] == Approx(corner[0]).margin(1e-9)) {
             ++i;
         }
-        REQUIRE(s.points[i][1] == Approx(corner[1] + ls));  // the line's start corner
-        REQUIRE(i - a + 1 >= 2);                            // connector sampled
+        REQUIRE(s.points[i][1] == Approx(corner[1] + ls)); // the line's start corner
+        REQUIRE(i - a + 1 >= 2);                           // connector sampled
         // Then the line goes along x, opposite to the previous line.
         const double prev_dir = corner[0] - s.points[paths[k - 1].first][0];
         const double dir = s.points[b][0] - s.points[i][0];
@@ -259,8 +257,9 @@ TEST_CASE("generate_scan: oblique lines run at angle_deg", "[synth]") {
     sp.angle_deg = angle;
     const Scan s = generate_scan(sp);
     for (const auto& [a, b] : path_ranges(s)) {
-        const double ang = std::atan2(s.points[b][1] - s.points[a][1],
-                                      s.points[b][0] - s.points[a][0]) * 180 / 3.141592653589793;
+        const double ang =
+            std::atan2(s.points[b][1] - s.points[a][1], s.points[b][0] - s.points[a][0]) * 180 /
+            3.141592653589793;
         REQUIRE(ang == Approx(angle).margin(1e-6));
     }
 }
@@ -283,7 +282,7 @@ TEST_CASE("generate_scan: cross-raster's two passes cross each other", "[synth]"
     REQUIRE(pass1.size() + pass2.size() == paths.size());
     REQUIRE(!pass1.empty());
     REQUIRE(!pass2.empty());
-    REQUIRE(pass1.back() < pass2.front());  // first pass completes before the second starts
+    REQUIRE(pass1.back() < pass2.front()); // first pass completes before the second starts
     // A middle line of each pass, as polylines, cross.
     const auto [a1, b1] = paths[pass1[pass1.size() / 2]];
     const auto [a2, b2] = paths[pass2[pass2.size() / 2]];
@@ -304,7 +303,7 @@ TEST_CASE("generate_scan: arc-length and projected steps equal the spacing", "[s
     std::vector<double> steps;
     double min_xy = 1e9;
     for (const auto& [a, b] : path_ranges(s)) {
-        for (std::size_t i = a + 1; i < b; ++i) {  // last step of a line is the end rule's
+        for (std::size_t i = a + 1; i < b; ++i) { // last step of a line is the end rule's
             const auto& p = s.points[i - 1];
             const auto& q = s.points[i];
             const double d3 = std::sqrt(std::pow(q[0] - p[0], 2) + std::pow(q[1] - p[1], 2) +
@@ -319,7 +318,7 @@ TEST_CASE("generate_scan: arc-length and projected steps equal the spacing", "[s
     // 3D chords across a crease are shorter than the arc, never longer.
     CHECK(steps.back() <= s.spacing * 1.0001);
     if (sampling == Sampling::ArcLength) {
-        CHECK(min_xy < 0.2 * s.spacing);  // steep walls: tiny x-y steps
+        CHECK(min_xy < 0.2 * s.spacing); // steep walls: tiny x-y steps
     } else {
         CHECK(min_xy == Approx(s.spacing));
     }
@@ -389,7 +388,7 @@ TEST_CASE("generate_scan: explicit spacing and line spacing are used", "[synth]"
     const Scan b = generate_scan(sp);
     CHECK(b.line_spacing == 2);
     CHECK(b.points.front()[1] + 2 == Approx(b.points[path_ranges(b)[1].first][1]));
-    sp.spacing = 0;  // derive the spacing for the given line spacing
+    sp.spacing = 0; // derive the spacing for the given line spacing
     sp.target_points = 30000;
     const Scan c = generate_scan(sp);
     CHECK(c.line_spacing == 2);

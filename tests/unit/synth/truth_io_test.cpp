@@ -20,7 +20,7 @@ std::string tmp_path(const std::string& leaf) {
 void write_text(const std::string& path, const std::string& text) {
     std::ofstream(path, std::ios::binary) << text;
 }
-}  // namespace
+} // namespace
 
 TEST_CASE("truth_text: header and columns lines then one row per point", "[synth]") {
     ScanSpec sp;
@@ -34,7 +34,8 @@ TEST_CASE("truth_text: header and columns lines then one row per point", "[synth
     std::string l1, l2, row;
     std::getline(in, l1);
     std::getline(in, l2);
-    CHECK(l1.rfind("# scanpath-truth v1 object=steps strategy=zigzag sampling=arc points=", 0) == 0);
+    CHECK(l1.rfind("# scanpath-truth v1 object=steps strategy=zigzag sampling=arc points=", 0) ==
+          0);
     CHECK(l1.find(" seed=9") != std::string::npos);
     CHECK(l1.find(" z_plate=0 ") != std::string::npos);
     CHECK(l2 == "# columns: path_id inf");
@@ -65,7 +66,7 @@ TEST_CASE("write_truth / read_truth: round trip through a file", "[synth]") {
     CHECK(t.header.at("strategy") == "cross-raster");
     CHECK(t.header.at("points") == std::to_string(s.points.size()));
     CHECK(t.header.at("paths") == std::to_string(s.path_count()));
-    CHECK(std::stod(t.header.at("spacing")) == s.spacing);  // shortest round trip
+    CHECK(std::stod(t.header.at("spacing")) == s.spacing); // shortest round trip
 }
 
 TEST_CASE("write_curves / read_curves: GMT multisegment round trip", "[synth]") {
@@ -86,7 +87,7 @@ TEST_CASE("write_curves / read_curves: GMT multisegment round trip", "[synth]") 
         CHECK(back[i].kind == s.creases[i].kind);
         CHECK(back[i].closed == s.creases[i].closed);
         CHECK(back[i].label == s.creases[i].label);
-        CHECK(back[i].pts == s.creases[i].pts);  // bit-exact
+        CHECK(back[i].pts == s.creases[i].pts); // bit-exact
     }
 }
 
