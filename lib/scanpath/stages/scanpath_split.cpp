@@ -40,6 +40,10 @@ constexpr double kMedAbsToSigma = 0.8264;  // median |N(0, 1.5σ²)| = 0.8264 σ
 enum Reason : int { kJoin = 0, kBreakDistance, kBreakReversal, kBreakCollinear, kBreakTurn,
                     kBreakCrossing };
 
+constexpr std::uint32_t kSelfCrossingGap = 10;
+// The crossing check considers an edge only when it is this much longer than its neighbours.
+constexpr double kLongFactor = 1.5;
+
 const char* const kReasonName[] = {"join", "distance", "reversal", "not collinear", "turn",
                                    "crossing"};
 
@@ -190,7 +194,7 @@ SplitResult split_paths(const std::vector<P3>& pts, const SplitOptions& opt,
     const double sin_tol = std::sin(opt.tolerance_deg * kDeg);
     const double lambda = opt.lambda_mm / opt.mm_per_unit;
     const double turn = opt.turn_angle_deg * kDeg;
-    const double l_min = 10.0 * sigma_xy;  // reference chord long enough to give a direction
+    const double l_min = 40.0 * sigma_xy;  // reference chord long enough to give a direction
     const double resolved = opt.resolve_factor * sigma_xy;
     const int k = std::max(1, opt.reference_points);
     std::vector<std::uint8_t> reason(n ? n - 1 : 0, kJoin);
@@ -202,14 +206,17 @@ SplitResult split_paths(const std::vector<P3>& pts, const SplitOptions& opt,
         const double l = dist2d(a, b);
         int r = kJoin;
         if (l > 0) {
-            // Reference direction.
+            // Reference direction: the chord back to the nearest of the last k points that is
+            // at least l_min away (else the farthest of them); when that is not long against the
+            // noise (a path start, or steps below the noise on a steep wall), the chord over
+            // the following points if it is longer.
             double rx = 0, ry = 0, L = 0;
             bool have = false;
             if (i > s) {
                 const std::size_t lo = i >= s + static_cast<std::size_t>(k) ? i - static_cast<std::size_t>(k) : s;
                 for (std::size_t j = i; j-- > lo;) {
                     const double d = dist2d(pts[j], a);
-                    if (d > 0) {
+                    if (d > L) {
                         rx = a[0] - pts[j][0];
                         ry = a[1] - pts[j][1];
                         L = d;
@@ -219,22 +226,34 @@ SplitResult split_paths(const std::vector<P3>& pts, const SplitOptions& opt,
                     }
                 }
             }
-            if (!have) {  // path start: the following segment(s)
+            if (!have || L < resolved) {
                 const std::size_t hi = std::min(n - 1, i + 1 + static_cast<std::size_t>(k));
+                double ax = 0, ay = 0, La = 0;
                 for (std::size_t j = i + 2; j <= hi; ++j) {
+                    // Do not look across a likely break: a long step or a reversal.
+                    const double st = dist2d(pts[j - 1], pts[j]);
+                    if (j > i + 2 && st > 2.0 * near)
+                        break;
+                    if (La > 0 && ax * (pts[j][0] - pts[j - 1][0]) + ay * (pts[j][1] - pts[j - 1][1]) < 0)
+                        break;
                     const double d = dist2d(b, pts[j]);
-                    if (d > 0) {
-                        rx = pts[j][0] - b[0];
-                        ry = pts[j][1] - b[1];
-                        L = d;
-                        have = true;
+                    if (d > La) {
+                        ax = pts[j][0] - b[0];
+                        ay = pts[j][1] - b[1];
+                        La = d;
                         if (d >= l_min)
                             break;
                     }
                 }
+                if (La > L) {
+                    rx = ax;
+                    ry = ay;
+                    L = La;
+                    have = true;
+                }
             }
             if (!have) {
-                r = l <= phi ? kJoin : kBreakDistance;
+                r = l <= near ? kJoin : kBreakDistance;
             } else {
                 const double dx = b[0] - a[0], dy = b[1] - a[1];
                 const double cosa = (rx * dx + ry * dy) / (L * l);
@@ -242,7 +261,8 @@ SplitResult split_paths(const std::vector<P3>& pts, const SplitOptions& opt,
                 const double alpha = std::atan2(sina, cosa);
                 const double delta =
                     opt.noise_aware
-                        ? std::min(3.0 * M_SQRT2 * sigma_xy * (1.0 / l + 1.0 / L), M_PI / 4)
+                        ? std::min(opt.noise_sigmas * M_SQRT2 * sigma_xy * (1.0 / l + 1.0 / L),
+                                   M_PI / 4)
                         : 0.0;
                 if (l <= phi) {
                     if (opt.break_on_turn && l > resolved && L > resolved && alpha > turn + delta)
@@ -276,16 +296,31 @@ SplitResult split_paths(const std::vector<P3>& pts, const SplitOptions& opt,
         std::vector<std::array<double, 2>> xy(n);
         for (std::size_t i = 0; i < n; ++i)
             xy[i] = {pts[i][0] - minx, pts[i][1] - miny};
+        // The longest of up to two joined steps on each side of step i (same path), 0 if none.
+        auto neighbour_step = [&](std::size_t i) {
+            double m = 0;
+            for (std::size_t d = 1; d <= 2; ++d) {
+                if (i >= d && reason[i - d] == kJoin && (d == 1 || reason[i - 1] == kJoin))
+                    m = std::max(m, dist2d(pts[i - d], pts[i - d + 1]));
+                if (i + d + 1 < n && reason[i + d - 1] == kJoin && (d == 1 || reason[i + 1] == kJoin))
+                    m = std::max(m, dist2d(pts[i + d], pts[i + d + 1]));
+            }
+            return m;
+        };
         std::vector<geom::Seg> segs;
         std::vector<std::uint32_t> query;
-        std::vector<std::uint32_t> seg_of_step;  // segs index -> step index
+        // Provisional path id per point, to skip crossings of nearby edges of one path (a
+        // noisy path on a steep wall, with x-y steps below the noise, crosses itself).
+        std::vector<std::uint32_t> pid(n, 0);
+        for (std::size_t i = 0; i + 1 < n; ++i)
+            pid[i + 1] = pid[i] + (reason[i] != kJoin);
         for (std::size_t i = 0; i + 1 < n; ++i) {
             if (reason[i] != kJoin)
                 continue;
             const double l = dist2d(pts[i], pts[i + 1]);
             if (l == 0)
                 continue;
-            if (l > phi)
+            if (l > phi && l > kLongFactor * neighbour_step(i))
                 query.push_back(static_cast<std::uint32_t>(segs.size()));
             segs.push_back({static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(i + 1)});
         }
@@ -294,6 +329,9 @@ SplitResult split_paths(const std::vector<P3>& pts, const SplitOptions& opt,
         if (!query.empty()) {
             geom::find_segment_crossings(
                 xy, segs, query, [&](std::uint32_t qi, std::uint32_t j, geom::CrossingKind) {
+                    const std::uint32_t a0 = segs[qi][0], b0 = segs[j][0];
+                    if (pid[a0] == pid[b0] && (a0 > b0 ? a0 - b0 : b0 - a0) <= kSelfCrossingGap)
+                        return;
                     ++n_crossings;
                     const auto& A0 = pts[segs[qi][0]];
                     const auto& A1 = pts[segs[qi][1]];

@@ -36,9 +36,10 @@ struct SplitOptions {
     double tolerance_deg = 5.0;       // base angular tolerance of (2a)/(2b), degrees
     bool break_on_turn = true;        // --break-on-reversal
     double turn_angle_deg = 60.0;     // turn that starts a new path when l ≤ φ, degrees
-    double resolve_factor = 4.0;      // steps shorter than this × σ_xy never break by turning
+    double resolve_factor = 8.0;      // steps shorter than this × σ_xy never break by turning
     int reference_points = 5;         // k: at most k points back for the reference direction
     bool noise_aware = true;          // widen the tolerance by the direction uncertainty
+    double noise_sigmas = 5.0;        // ... by this many standard deviations of it
     std::optional<double> sigma_xy;   // x–y noise; estimated when absent
     std::optional<double> precision;  // scanner precision (z); estimated when absent
     std::optional<double> tds_epsilon;  // data reduced with TDS tolerance ε: τ = 4ε
