@@ -24,7 +24,10 @@ namespace {
 
 using P3 = std::array<double, 3>;
 
-inline double dist2d(const P3& a, const P3& b) { return std::hypot(b[0] - a[0], b[1] - a[1]); }
+inline double dist2d(const P3& a, const P3& b) {
+    const double dx = b[0] - a[0], dy = b[1] - a[1];
+    return std::sqrt(dx * dx + dy * dy);
+}
 
 // Median of a vector (modified in place); 0 when empty.
 double median_of(std::vector<float>& v) {
