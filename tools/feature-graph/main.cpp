@@ -68,6 +68,7 @@ int main(int argc, char** argv) {
             opt.graph.connect_leaves = !no_leaves;
             opt.insert = !no_insert;
             opt.restore_delaunay = !no_restore;
+            opt.delaunay_fraction = !ctx.common.report.empty();  // only the report needs it
             MeshData in = io::read_ply(ctx.input());
             MeshData out = run_feature_graph(in, opt, ctx.report["feature_graph"], &ctx.log);
             out.header.history.push_back(ctx.history);

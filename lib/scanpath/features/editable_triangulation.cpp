@@ -201,10 +201,28 @@ std::vector<std::uint32_t> EditableTriangulation::star(std::uint32_t v) const {
 HalfEdge EditableTriangulation::find_halfedge(std::uint32_t a, std::uint32_t b) const {
     if (a >= vt_.size() || b >= vt_.size() || vt_[a] == kNone)
         return {};
-    for (std::uint32_t t : star(a)) {
+    // Rotate ccw around a from its triangle, then cw when a hull gap stops us (no allocation).
+    const std::uint32_t t0 = vt_[a];
+    std::uint32_t t = t0;
+    for (std::size_t guard = 0; guard <= tv_.size(); ++guard) {
         const int j = corner(t, a);
         if (tv_[t][nxt(j)] == b)
             return {t, prv(j)};
+        t = tn_[t][nxt(j)];
+        if (t == t0)
+            return {};
+        if (t == kNone)
+            break;
+    }
+    t = t0;
+    for (std::size_t guard = 0; guard <= tv_.size(); ++guard) {
+        const int j = corner(t, a);
+        t = tn_[t][prv(j)];
+        if (t == kNone || t == t0)
+            return {};
+        const int k = corner(t, a);
+        if (tv_[t][nxt(k)] == b)
+            return {t, prv(k)};
     }
     return {};
 }

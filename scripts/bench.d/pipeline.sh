@@ -1,0 +1,65 @@
+#!/usr/bin/env bash
+# bench fragment (scripts/bench runs it): scan2mesh — the whole pipeline on the generated raw
+# scan — against CGAL's plain Delaunay triangulation of the same points (bench/cgal_cdt --dt,
+# reading the split path stream), issue 6 acceptance 4: target <= 2x wall time. Also each
+# stage alone, one after the other, to see where the time goes.
+# Note: /usr/bin/time's peak memory of scan2mesh is the largest single process of the pipe
+# (the stages run side by side, so the machine holds up to their sum).
+# Env: SCANPATH_BIN, BENCH_DIR (scan-<tag>.xyz, split-<tag>.paths from the main script),
+#      BENCH_SIZES; measure/ratio from scripts/bench (a local fallback is defined here).
+set -euo pipefail
+bin=${SCANPATH_BIN:?}
+dir=${BENCH_DIR:?}
+root=$(cd "$(dirname "$0")/../.." && pwd)
+s2m=$root/scripts/scan2mesh
+if ! declare -F measure > /dev/null; then
+    measure() {
+        local name=$1; shift
+        local t="$dir/.time.$$"
+        /usr/bin/time -f '%e %U %S %M' -o "$t" "$@" > /dev/null
+        read -r wall user sys rss < "$t"; rm -f "$t"
+        local cpu; cpu=$(awk -v u="$user" -v s="$sys" 'BEGIN{printf "%.2f", u+s}')
+        printf '%-34s wall %7.2f s   cpu %7.2f s   peak %8.1f MB\n' "$name" "$wall" "$cpu" "$(awk -v r="$rss" 'BEGIN{print r/1024}')"
+        echo "$name $wall $cpu $rss" >> "$dir/times.txt"
+    }
+    ratio() {
+        awk -v a="$1" -v b="$2" -v label="$3" -v target="$4" '
+            $1==a {aw=$2; ac=$3; am=$4} $1==b {bw=$2; bc=$3; bm=$4}
+            END { if (bw>0 && bc>0 && bm>0)
+                  printf "  ratio %-40s wall %.2fx  cpu %.2fx  memory %.2fx   (target %s)\n", label, aw/bw, ac/bc, am/bm, target }' \
+            "$dir/times.txt"
+    }
+fi
+touch "$dir/times.txt"
+cgal=""
+for c in "$bin/bench/cgal_cdt" "$bin/cgal_cdt"; do [ -x "$c" ] && { cgal=$c; break; }; done
+for n in ${BENCH_SIZES:-1000000}; do
+    tag=$((n / 1000000))m
+    [ "$n" -lt 1000000 ] && tag=$((n / 1000))k
+    scan="$dir/scan-$tag.xyz"
+    if [ ! -s "$scan" ]; then echo "  no $scan: skipped"; continue; fi
+    paths="$dir/split-$tag.paths"
+    [ -s "$paths" ] || measure "split-$tag" "$bin/scanpath-split" "$scan" -o "$paths"
+    if [ -n "$cgal" ]; then
+        measure "cgal-delaunay-$tag" "$cgal" --dt "$paths"
+    else
+        echo "  (bench/cgal_cdt not built: no CGAL reference)"
+    fi
+    work="$dir/pipeline-$tag"
+    mkdir -p "$work"
+    measure "scan2mesh-$tag" env SCANPATH_BIN="$bin" "$s2m" "$scan" -o "$work/mesh.ply" \
+        --report-dir "$work"
+    [ -z "$cgal" ] || ratio "scan2mesh-$tag" "cgal-delaunay-$tag" "scan2mesh / CGAL Delaunay" "<= 2x time"
+    # Stage by stage (sequential, files in between).
+    measure "  split-plate-$tag" "$bin/scanpath-split" "$scan" --plate auto -o "$work/1.paths"
+    measure "  tds-reduce-$tag" "$bin/tds-reduce" "$work/1.paths" -o "$work/2.paths"
+    measure "  path-filter-$tag" "$bin/path-filter" "$work/2.paths" -o "$work/3.paths"
+    measure "  bend-detect-$tag" "$bin/bend-detect" "$work/3.paths" -o "$work/4.paths"
+    measure "  path-triangulate-$tag" "$bin/path-triangulate" "$work/4.paths" -o "$work/5.ply"
+    measure "  feature-graph-$tag" "$bin/feature-graph" "$work/5.ply" -o "$work/6.ply"
+    measure "  trim-boundary-$tag" "$bin/trim-boundary" "$work/6.ply" -o "$work/7.ply"
+    [ -z "$cgal" ] || ratio "  feature-graph-$tag" "cgal-delaunay-$tag" "feature-graph / CGAL Delaunay" "(share of the budget)"
+    [ -z "$cgal" ] || ratio "  trim-boundary-$tag" "cgal-delaunay-$tag" "trim-boundary / CGAL Delaunay" "(share of the budget)"
+    awk '/^element vertex/{v=$3} /^element face/{f=$3} END{printf "  final mesh: %d vertices, %d faces\n", v, f}' "$work/mesh.ply"
+    rm -f "$work"/[1-7].paths "$work"/[1-7].ply
+done
