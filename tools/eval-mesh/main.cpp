@@ -15,7 +15,7 @@
 int main(int argc, char** argv) {
     using namespace scanpath;
     std::string truth_file, creases_file, outline_file, write_mesh;
-    bool delaunay = false, trim_inf = false, include_foot = false;
+    bool delaunay = false, trim_inf = false, include_foot = false, per_curve = false;
     double trim_max_edge = 0, phi = 0, spacing = 0, radius = 0;
     cli::ToolInfo info;
     info.name = "eval-mesh";
@@ -55,6 +55,7 @@ int main(int argc, char** argv) {
                            "Crease coverage radius, input units (default: half the path spacing)")
                 ->check(CLI::PositiveNumber);
             app.add_flag("--include-foot", include_foot, "Count creases on the plate level too");
+            app.add_flag("--per-curve", per_curve, "Also print the coverage of each crease curve");
             app.add_flag("--delaunay", delaunay,
                          "Measure the plain Delaunay triangulation of the mesh's vertices");
             app.add_flag("--trim-inf", trim_inf, "Remove triangles at ∞-points/∞-edges first");
@@ -88,6 +89,7 @@ int main(int argc, char** argv) {
                     features::TruthCurve t;
                     t.kind = c.kind;
                     t.closed = c.closed;
+                    t.label = c.label;
                     double zmax = -1e300;
                     for (const auto& p : c.pts) {
                         t.pts.push_back({p[0] / scale, p[1] / scale, p[2] / scale});
@@ -177,6 +179,15 @@ int main(int argc, char** argv) {
             put("vertical_rms_area", ve.rms_area);
             put("vertical_max", ve.max_abs);
             put("vertical_rms_all", va.rms);
+            if (per_curve)
+                for (std::size_t k = 0; k < creases.size(); ++k) {
+                    out += "curve " + (creases[k].label.empty() ? std::to_string(k) : creases[k].label) +
+                           (creases[k].kind > 0 ? " upper " : " lower ");
+                    io::append_number(out, cc.curve_length[k] > 0 ? cc.curve_covered[k] / cc.curve_length[k] : 0);
+                    out += " of ";
+                    io::append_number(out, cc.curve_length[k]);
+                    out += "\n";
+                }
             ctx.output().write(out);
         });
 }

@@ -427,10 +427,6 @@ void EditableTriangulation::walk(std::uint32_t a, std::uint32_t b, std::array<do
             }
         }
         if (along != kNone) {
-            ev.type = WalkEvent::Triangle;
-            ev.t = along_t;
-            if (!visit(ev))
-                return;
             if (!to_vertex) {
                 // Is P between cur and the vertex on the ray?
                 const auto& W = xy_[along];
@@ -442,6 +438,19 @@ void EditableTriangulation::walk(std::uint32_t a, std::uint32_t b, std::array<do
                     return;
                 }
             }
+            ev.type = WalkEvent::AlongEdge;
+            ev.t = along_t;
+            ev.u = cur;
+            ev.v = along;
+            {
+                const int jj = corner(along_t, cur);
+                // the edge cur → along is opposite the third corner
+                const int ka = corner(along_t, along);
+                ev.kind = tk_[along_t][3 - jj - ka];
+            }
+            if (!visit(ev))
+                return;
+            ev = WalkEvent{};
             ev.type = WalkEvent::HitVertex;
             ev.c = along;
             if (!visit(ev) || along == b)

@@ -39,13 +39,14 @@ struct WalkEvent {
     enum Type {
         Triangle,     // entered triangle t (the first one too)
         CrossEdge,    // crossed the interior of edge (u, v) (u left, v right of the walk)
+        AlongEdge,    // ran along edge (u, v) from u to v (v is then a HitVertex)
         HitVertex,    // passed exactly through vertex c (not the start; the target counts too)
         LeftHull,     // the segment leaves the triangulated region
         EndInside,    // the target point lies in triangle t (point walks only)
     } type = Triangle;
     std::uint32_t t = kNone;
-    std::uint32_t u = kNone, v = kNone;  // CrossEdge
-    EdgeKind kind = EdgeKind::Other;     // CrossEdge
+    std::uint32_t u = kNone, v = kNone;  // CrossEdge, AlongEdge
+    EdgeKind kind = EdgeKind::Other;     // CrossEdge, AlongEdge
     std::uint32_t c = kNone;             // HitVertex
 };
 

@@ -117,6 +117,7 @@ bool connection_allowed(const EditableTriangulation& tri, std::uint32_t a, std::
                 ok = false;
             break;
         case WalkEvent::CrossEdge:
+        case WalkEvent::AlongEdge:  // along an edge: fine between inside and outside
             if (e.kind == EdgeKind::Inf || e.kind == EdgeKind::Boundary)
                 ok = false;
             break;

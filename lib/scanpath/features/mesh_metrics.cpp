@@ -152,7 +152,10 @@ CreaseCoverage crease_coverage(const MeshData& m, const std::vector<TruthCurve>&
     SegGrid grid(sharp, 2 * opt.radius);
     const double cos_ang = std::cos(opt.max_angle_deg * kPi / 180);
     const double step = opt.step > 0 ? opt.step : opt.radius / 4;
-    for (const auto& s : curve_segments(creases)) {
+    res.curve_length.assign(creases.size(), 0);
+    res.curve_covered.assign(creases.size(), 0);
+    for (std::size_t ci = 0; ci < creases.size(); ++ci)
+    for (const auto& s : curve_segments({creases[ci]})) {
         const V3 d = sub(s[1], s[0]);
         const double len = norm(d);
         if (!(len > 0))
@@ -175,8 +178,11 @@ CreaseCoverage crease_coverage(const MeshData& m, const std::vector<TruthCurve>&
                     hit = true;
             });
             res.length += len / n;
-            if (hit)
+            res.curve_length[ci] += len / n;
+            if (hit) {
                 res.covered += len / n;
+                res.curve_covered[ci] += len / n;
+            }
         }
     }
     res.fraction = res.length > 0 ? res.covered / res.length : 0;

@@ -10,6 +10,7 @@
 
 #include <array>
 #include <functional>
+#include <string>
 #include <vector>
 
 namespace scanpath::features {
@@ -18,6 +19,7 @@ struct TruthCurve {
     int kind = 0;          // +1 upper, −1 lower, 0 boundary
     bool closed = false;   // the last point joins the first
     std::vector<std::array<double, 3>> pts;
+    std::string label;     // informational
 };
 
 struct CreaseCoverageOptions {
@@ -33,6 +35,7 @@ struct CreaseCoverage {
     double covered = 0;         // length within reach of a sharp, aligned mesh edge
     double fraction = 0;        // covered / length (0 when there is no crease)
     std::size_t sharp_edges = 0;
+    std::vector<double> curve_length, curve_covered;  // per input curve
 };
 
 // Fraction of the true crease length that lies within `radius` of a mesh edge that runs along
