@@ -69,5 +69,5 @@ write("testdata/feature-graph/stray-point-no-crease-test/input.txt", text)
 # A hole to the plate: points with 3 <= x <= 5 on rows 2..4 are ∞-points.
 hole = lambda x, y: 3 <= x <= 5 and 2 <= y <= 4
 text = grid_ply(9, 7, lambda x, y: 0.0 if hole(x, y) else 1.0, inf=hole)
-for case in ("inf-hole", "inf-hole-off", "usage-no-inf"):
+for case in ("inf-hole", "inf-hole-no-fill", "inf-hole-off", "usage-no-inf"):
     write("testdata/trim-boundary/%s/input.txt" % case, text)

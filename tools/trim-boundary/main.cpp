@@ -9,7 +9,7 @@ int main(int argc, char** argv) {
     using namespace scanpath;
     TrimOptions opt;
     std::string format = "ply", boundary;
-    bool no_inf = false;
+    bool no_inf = false, no_fill = false;
     cli::ToolInfo info;
     info.name = "trim-boundary";
     info.purpose = "Remove the triangles outside the object (at ∞-points and ∞-edges) and "
@@ -27,6 +27,12 @@ int main(int argc, char** argv) {
         "the heuristic Alberts compares against: remove triangles with an edge longer than\n"
         "K x phi (x-y length; phi, the mean point spacing, from the header). --no-inf applies\n"
         "that heuristic alone, to compare both on the same mesh.\n"
+        "Notch filling (beyond Alberts, on by default, --no-fill): removing every triangle at an\n"
+        "∞-point leaves a staircase where a path's last surface point was joined to the next\n"
+        "path through that path's ∞-point. A boundary corner u-v-w turning away from the mesh\n"
+        "is filled with the triangle u-w-v when u-w is at most --fill-factor (2) path spacings\n"
+        "long and no vertex at all (surface or ∞) lies in it: no ∞ evidence, so the notch is\n"
+        "taken as object. Repeated until nothing changes.\n"
         "Output: the kept triangles; vertices no kept triangle uses are dropped (the others\n"
         "keep their order); boundary edges are tagged 'boundary' (kind 4) in the PLY edge\n"
         "element unless they are feature edges. --format off|obj|stl writes geometry only.\n"
@@ -47,11 +53,17 @@ int main(int argc, char** argv) {
                            "Mean point spacing for --max-edge, input units (default: header "
                            "stat phi)")
                 ->check(CLI::PositiveNumber);
+            app.add_flag("--no-fill", no_fill,
+                         "Do not fill boundary notches (Alberts' rule exactly)");
+            app.add_option("--fill-factor", opt.fill_factor,
+                           "Notch filling: longest new edge in path spacings (default 2)")
+                ->check(CLI::PositiveNumber);
             app.add_flag("--no-inf", no_inf,
                          "Ignore ∞-points and ∞-edges (use with --max-edge to compare)");
         },
         [&](cli::Context& ctx) {
             opt.use_inf = !no_inf;
+            opt.fill = !no_fill;
             if (no_inf && !(opt.max_edge > 0))
                 throw UsageError("--no-inf without --max-edge would trim nothing");
             const MeshFormat f = parse_mesh_format(format);

@@ -1,9 +1,12 @@
 #include "scanpath/features/boundary.hpp"
 
 #include "scanpath/core/errors.hpp"
+#include "scanpath/geom/predicates.hpp"
 
 #include <algorithm>
 #include <cmath>
+#include <map>
+#include <set>
 #include <tuple>
 
 namespace scanpath::features {
@@ -182,6 +185,90 @@ std::vector<std::vector<std::uint32_t>> boundary_loops(const MeshData& m) {
         loops.push_back(std::move(loop));
     }
     return loops;
+}
+
+std::vector<std::array<std::uint32_t, 3>> fill_notches(const MeshData& m,
+                                                       const std::vector<std::uint8_t>& keep,
+                                                       double max_edge) {
+    std::vector<std::array<std::uint32_t, 3>> added;
+    if (!(max_edge > 0) || m.vertices.empty())
+        return added;
+    MeshData sub;
+    sub.vertices = m.vertices;
+    for (std::size_t f = 0; f < m.faces.size(); ++f)
+        if (keep[f] == kKeep)
+            sub.faces.push_back(m.faces[f]);
+    std::set<std::pair<std::uint32_t, std::uint32_t>> used;  // directed half-edges
+    for (const auto& f : sub.faces)
+        for (int i = 0; i < 3; ++i)
+            used.insert({f[i], f[(i + 1) % 3]});
+    // Local coordinates and a vertex grid (cell = max_edge).
+    const double ox = m.vertices[0].x, oy = m.vertices[0].y;
+    auto X = [&](std::uint32_t v) { return m.vertices[v].x - ox; };
+    auto Y = [&](std::uint32_t v) { return m.vertices[v].y - oy; };
+    std::map<std::pair<long long, long long>, std::vector<std::uint32_t>> grid;
+    auto cell = [&](double x, double y) {
+        return std::make_pair(static_cast<long long>(std::floor(x / max_edge)),
+                              static_cast<long long>(std::floor(y / max_edge)));
+    };
+    for (std::uint32_t v = 0; v < m.vertices.size(); ++v)
+        grid[cell(X(v), Y(v))].push_back(v);
+    auto orient = [&](std::uint32_t a, std::uint32_t b, std::uint32_t c) {
+        return geom::orient2d(X(a), Y(a), X(b), Y(b), X(c), Y(c));
+    };
+    auto empty_triangle = [&](std::uint32_t a, std::uint32_t b, std::uint32_t c) {
+        // a, b, c ccw; any other vertex in the closed triangle blocks.
+        const double x0 = std::min({X(a), X(b), X(c)}), x1 = std::max({X(a), X(b), X(c)});
+        const double y0 = std::min({Y(a), Y(b), Y(c)}), y1 = std::max({Y(a), Y(b), Y(c)});
+        const auto c0 = cell(x0, y0), c1 = cell(x1, y1);
+        for (long long i = c0.first; i <= c1.first; ++i)
+            for (long long j = c0.second; j <= c1.second; ++j) {
+                auto it = grid.find({i, j});
+                if (it == grid.end())
+                    continue;
+                for (std::uint32_t p : it->second) {
+                    if (p == a || p == b || p == c)
+                        continue;
+                    const double px = X(p), py = Y(p);
+                    if (px < x0 || px > x1 || py < y0 || py > y1)
+                        continue;
+                    if (orient(a, b, p) >= 0 && orient(b, c, p) >= 0 && orient(c, a, p) >= 0)
+                        return false;
+                }
+            }
+        return true;
+    };
+    const double l2max = max_edge * max_edge;
+    for (auto loop : boundary_loops(sub)) {
+        std::size_t guard = 0;
+        bool changed = true;
+        while (changed && loop.size() >= 3) {
+            changed = false;
+            for (std::size_t k = 0; k < loop.size() && loop.size() >= 3; ++k) {
+                SCANPATH_ASSERT(++guard < 100 * (loop.size() + 10) * 10, "fill_notches: runaway");
+                const std::size_t n = loop.size();
+                const std::uint32_t u = loop[(k + n - 1) % n], v = loop[k], w = loop[(k + 1) % n];
+                if (u == w || orient(u, v, w) >= 0)
+                    continue;
+                const double dx = X(u) - X(w), dy = Y(u) - Y(w);
+                if (dx * dx + dy * dy > l2max)
+                    continue;
+                if (used.count({u, w}) || used.count({w, v}) || used.count({v, u}))
+                    continue;
+                if (!empty_triangle(u, w, v))
+                    continue;
+                added.push_back({u, w, v});
+                used.insert({u, w});
+                used.insert({w, v});
+                used.insert({v, u});
+                loop.erase(loop.begin() + static_cast<std::ptrdiff_t>(k));
+                changed = true;
+                if (k > 0)
+                    --k;  // look at u again (its next changed)
+            }
+        }
+    }
+    return added;
 }
 
 } // namespace scanpath::features

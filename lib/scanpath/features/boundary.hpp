@@ -4,6 +4,7 @@
 
 #include "scanpath/core/mesh_data.hpp"
 
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -23,6 +24,21 @@ std::vector<std::uint8_t> classify_faces(const MeshData& m, bool use_inf, double
 // and edges on the boundary of the kept faces are tagged EdgeKind::Boundary (feature edges
 // stay feature edges). Faces and edges stay canonical (sorted).
 MeshData keep_faces(const MeshData& m, const std::vector<std::uint8_t>& keep);
+
+// Notch filling (beyond [A]): removing every triangle at an ∞-point leaves a staircase where
+// a path's last surface point is joined to the next path through that path's ∞-point (the
+// artefact [A] §8 names). Walking each boundary loop of the kept faces, a boundary corner
+// u → v → w that turns away from the mesh (orient(u, v, w) < 0) is filled with the triangle
+// (u, w, v) when |u w| ≤ max_edge (x–y), the directed edge u → w is not yet used, and no
+// vertex of `m` — surface or ∞ — lies in the closed triangle other than u, v, w: with no ∞
+// evidence inside, the notch is taken as part of the object. (Since the triangulation is
+// planar, no ∞- or mesh edge can then cross the new edge.) Repeats until nothing changes.
+// Input:   m the full mesh (all vertices, e.g. path-triangulate's), keep from classify_faces
+// Output:  the new faces (ccw), in the order they were added
+// Cost:    O(B · k) for B boundary vertices and k vertices per grid cell.
+std::vector<std::array<std::uint32_t, 3>> fill_notches(const MeshData& m,
+                                                       const std::vector<std::uint8_t>& keep,
+                                                       double max_edge);
 
 // Closed boundary loops of a triangle mesh: each loop lists its vertices in order, the faces
 // on the left (outer boundaries ccw, holes cw seen from +z), without repeating the first. At a

@@ -2,6 +2,8 @@
 
 #include "scanpath/core/errors.hpp"
 #include "scanpath/features/boundary.hpp"
+#include "scanpath/features/editable_triangulation.hpp"
+#include "scanpath/features/feature_graph.hpp"
 #include "scanpath/io/format_number.hpp"
 #include "scanpath/io/path_stream.hpp"
 #include "scanpath/io/ply.hpp"
@@ -44,7 +46,30 @@ TrimResult run_trim_boundary(const MeshData& in, const TrimOptions& opt, io::Jso
         by_length += (c & features::kLongEdge) != 0;
     }
     TrimResult res;
-    res.mesh = features::keep_faces(in, cls);
+    std::uint64_t filled = 0;
+    double fill_len = 0;
+    if (opt.fill && opt.use_inf && has_inf && removed) {
+        double S = opt.path_spacing;
+        if (!(S > 0))
+            if (auto h = in.header.stat_number("path_spacing"); h && *h > 0)
+                S = *h;
+        if (!(S > 0))
+            S = features::estimate_path_spacing(features::EditableTriangulation(in));
+        fill_len = opt.fill_factor * S;
+        auto extra = features::fill_notches(in, cls, fill_len);
+        filled = extra.size();
+        if (!extra.empty()) {
+            MeshData aug = in;
+            auto keep = cls;
+            for (const auto& f : extra) {
+                aug.faces.push_back(f);
+                keep.push_back(features::kKeep);
+            }
+            res.mesh = features::keep_faces(aug, keep);
+        }
+    }
+    if (!filled)
+        res.mesh = features::keep_faces(in, cls);
     if (max_len > 0)
         res.mesh.header.set_stat("trim_max_edge", max_len);
     const auto loops = features::boundary_loops(res.mesh);
@@ -68,9 +93,10 @@ TrimResult run_trim_boundary(const MeshData& in, const TrimOptions& opt, io::Jso
         res.boundary.push_back(std::move(p));
     }
     if (log)
-        log->info("removed {} of {} triangles ({} at ∞-points, {} at ∞-edges, {} long edges); "
-                  "{} boundary loops",
-                  removed, in.faces.size(), by_inf_point, by_inf_edge, by_length, loops.size());
+        log->info("removed {} of {} triangles ({} at ∞-points, {} at ∞-edges, {} long edges), "
+                  "filled {} notch triangles; {} boundary loops",
+                  removed, in.faces.size(), by_inf_point, by_inf_edge, by_length, filled,
+                  loops.size());
     auto& R = report;
     R["faces_in"] = static_cast<unsigned long long>(in.faces.size());
     R["faces_out"] = static_cast<unsigned long long>(res.mesh.faces.size());
@@ -79,6 +105,8 @@ TrimResult run_trim_boundary(const MeshData& in, const TrimOptions& opt, io::Jso
     R["removed"]["inf_edge"] = by_inf_edge;
     R["removed"]["long_edge"] = by_length;
     R["max_edge_length"] = max_len;
+    R["filled"]["triangles"] = filled;
+    R["filled"]["max_edge"] = fill_len;
     R["vertices_out"] = static_cast<unsigned long long>(res.mesh.vertices.size());
     R["boundary"]["loops"] = static_cast<unsigned long long>(loops.size());
     R["boundary"]["length"] = total;

@@ -5,6 +5,8 @@
 // Rule:    remove every triangle with an ∞-point or an ∞-edge; with max_edge > 0 also every
 //          triangle with an edge longer than max_edge × φ (x–y length, φ from the header; the
 //          heuristic [A] compares against). use_inf = false applies the length rule alone.
+//          Then (beyond [A], with the ∞ rule) notches of the boundary that hold no vertex
+//          at all — no ∞ evidence — are filled (features::fill_notches).
 // Output:  the kept triangles (unused vertices dropped, order kept; boundary edges tagged
 //          EdgeKind::Boundary unless they are feature edges), and the boundary loops as paths
 //          (closed: the first point repeated at the end, attribute closed=1).
@@ -29,6 +31,9 @@ struct TrimOptions {
     bool use_inf = true;     // remove triangles at ∞-points / ∞-edges
     double max_edge = 0;     // > 0: remove triangles with an edge longer than max_edge × φ
     double phi = 0;          // φ override (input units); 0 = header stat phi
+    bool fill = true;        // fill boundary notches free of ∞ evidence (features::fill_notches)
+    double fill_factor = 2;  // ... whose new edge is at most this × the path spacing
+    double path_spacing = 0; // 0 = header stat path_spacing, else estimated
 };
 
 struct TrimResult {

@@ -2,6 +2,8 @@
 
 #include "scanpath/core/errors.hpp"
 #include "scanpath/features/boundary.hpp"
+#include "scanpath/features/editable_triangulation.hpp"
+#include "scanpath/features/mesh_metrics.hpp"
 #include "scanpath/io/line_reader.hpp"
 #include "scanpath/stages/trim_boundary.hpp"
 #include "support/temp_file.hpp"
@@ -152,4 +154,43 @@ TEST_CASE("write_mesh_format: OFF, OBJ and STL", "[features]") {
     REQUIRE(stl.find("facet normal 0 0 1\n") != std::string::npos);
     REQUIRE(stl.find("endsolid") != std::string::npos);
     REQUIRE_THROWS_AS(parse_mesh_format("vrml"), UsageError);
+}
+
+TEST_CASE("fill_notches: the staircase around a disk is filled, nothing crosses the outside",
+          "[features]") {
+    // Rows across a disk of radius 4 (paths along x); outside it ∞-points on the plate.
+    const double R = 4;
+    auto paths = testing::raster_paths(17, -4.8, 0.6, -6, 6, 0.25, [&](double x, double y) {
+        return std::hypot(x, y) <= R ? 2.0 : 0.0;
+    });
+    for (auto& p : paths)
+        for (auto& q : p)
+            q.inf = std::hypot(q.x, q.y) > R;
+    const MeshData m = testing::cdt_mesh(paths);
+    const auto cls = classify_faces(m, true, 0);
+    const auto extra = fill_notches(m, cls, 2 * 0.6);
+    REQUIRE_FALSE(extra.empty());
+    for (const auto& f : extra) {
+        for (auto v : f)
+            REQUIRE_FALSE(m.vertices[v].inf);
+        const auto &a = m.vertices[f[0]], &b = m.vertices[f[1]], &c = m.vertices[f[2]];
+        REQUIRE((b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x) > 0);  // ccw
+    }
+    io::Json rep;
+    TrimOptions with, without;
+    without.fill = false;
+    const auto a = run_trim_boundary(m, with, rep), b = run_trim_boundary(m, without, rep);
+    REQUIRE(a.mesh.faces.size() == b.mesh.faces.size() + extra.size());
+    // Still a valid height-field triangulation (manifold, ccw, one fan per vertex).
+    REQUIRE_NOTHROW(EditableTriangulation(a.mesh));
+    TruthCurve circle;
+    circle.closed = true;
+    for (int k = 0; k < 720; ++k)
+        circle.pts.push_back({R * std::cos(k * M_PI / 360), R * std::sin(k * M_PI / 360), 0});
+    auto inside = [&](double x, double y) { return std::hypot(x, y) <= R; };
+    const auto ea = boundary_error(a.mesh, {circle}, inside, 0.6, 0.02);
+    const auto eb = boundary_error(b.mesh, {circle}, inside, 0.6, 0.02);
+    INFO("mean distance with fill " << ea.mean_distance << ", without " << eb.mean_distance);
+    REQUIRE(ea.mean_distance < eb.mean_distance);
+    REQUIRE(ea.outside_max <= 0.6);
 }
