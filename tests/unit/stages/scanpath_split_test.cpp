@@ -1,0 +1,188 @@
+#include "scanpath/stages/scanpath_split.hpp"
+#include "scanpath/synth/synth.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <set>
+
+using namespace scanpath;
+using P3 = std::array<double, 3>;
+
+namespace {
+
+struct PR {
+    double precision, recall;
+    std::size_t predicted, truth;
+};
+
+PR score(const std::vector<std::uint32_t>& path_start, const std::vector<std::uint32_t>& path_id) {
+    std::set<std::uint32_t> pred(path_start.begin(), path_start.end());
+    pred.erase(0);
+    std::set<std::uint32_t> truth;
+    for (std::size_t i = 1; i < path_id.size(); ++i)
+        if (path_id[i] != path_id[i - 1])
+            truth.insert(static_cast<std::uint32_t>(i));
+    std::size_t tp = 0;
+    for (auto b : pred)
+        tp += truth.count(b);
+    return {pred.empty() ? 1.0 : double(tp) / double(pred.size()),
+            truth.empty() ? 1.0 : double(tp) / double(truth.size()), pred.size(), truth.size()};
+}
+
+std::vector<std::uint32_t> starts_of(const std::vector<P3>& pts, SplitOptions opt = {}) {
+    return split_paths(pts, opt).path_start;
+}
+
+} // namespace
+
+TEST_CASE("split_paths: generated scans reach precision and recall 0.99", "[stages][split]") {
+    using synth::Object;
+    using synth::Strategy;
+    const auto object = GENERATE(Object::Cylinders, Object::TorusCut, Object::Roof, Object::Piston);
+    const auto strategy = GENERATE(Strategy::Raster, Strategy::ZigZag, Strategy::Oblique);
+    const double noise = GENERATE(0.0, 0.025);
+    synth::ScanSpec spec;
+    spec.object = object;
+    spec.strategy = strategy;
+    spec.target_points = 50000;
+    spec.noise_xy = spec.noise_z = noise;
+    spec.seed = 17;
+    const auto scan = synth::generate_scan(spec);
+    REQUIRE(scan.points.size() >= 50000);
+    const auto res = split_paths(scan.points, SplitOptions{});
+    const PR pr = score(res.path_start, scan.path_id);
+    INFO(synth::to_string(object) << " " << synth::to_string(strategy) << " noise " << noise
+                                  << ": predicted " << pr.predicted << ", true " << pr.truth);
+    CHECK(pr.precision >= 0.99);
+    CHECK(pr.recall >= 0.99);
+}
+
+TEST_CASE("split_paths: a second raster crossing at 90 degrees splits only at true breaks",
+          "[stages][split]") {
+    const double noise = GENERATE(0.0, 0.025);
+    const bool nonuniform = GENERATE(false, true);
+    synth::ScanSpec spec;
+    spec.object = GENERATE(synth::Object::Cylinders, synth::Object::Piston);
+    spec.strategy = synth::Strategy::CrossRaster;
+    spec.target_points = 60000;
+    spec.noise_xy = spec.noise_z = noise;
+    spec.nonuniform = nonuniform;
+    spec.seed = 5;
+    const auto scan = synth::generate_scan(spec);
+    const auto res = split_paths(scan.points, SplitOptions{});
+    const PR pr = score(res.path_start, scan.path_id);
+    INFO("noise " << noise << " nonuniform " << nonuniform << ": predicted " << pr.predicted
+                  << ", true " << pr.truth);
+    CHECK(pr.precision == 1.0);
+    CHECK(pr.recall >= 0.99);
+}
+
+TEST_CASE("split_paths: serpentine whose line step equals the in-line spacing", "[stages][split]") {
+    std::vector<P3> pts;
+    std::vector<std::uint32_t> truth;
+    for (int line = 0; line < 6; ++line)
+        for (int k = 0; k < 8; ++k) {
+            const int j = line % 2 ? 7 - k : k;
+            pts.push_back({line * 50.0, j * 50.0, 6.5 + 0.001 * ((k * 7 + line) % 5)});
+            truth.push_back(static_cast<std::uint32_t>(line));
+        }
+    const PR pr = score(starts_of(pts), truth);
+    CHECK(pr.precision == 1.0);
+    CHECK(pr.recall == 1.0);
+    SplitOptions literal;
+    literal.break_on_turn = false;
+    CHECK(starts_of(pts, literal).size() == 1);  // the paper's rule 1 alone joins everything
+}
+
+TEST_CASE("split_paths: a U-turn sampled by several points stays one path", "[stages][split]") {
+    std::vector<P3> pts;
+    for (int k = 0; k < 20; ++k)
+        pts.push_back({k * 0.2, 0, 0});
+    for (int a = 1; a < 12; ++a) {  // semicircle of radius 0.5 sampled every 15 degrees
+        const double t = -M_PI / 2 + a * M_PI / 12;
+        pts.push_back({3.8 + 0.5 * std::cos(t), 0.5 + 0.5 * std::sin(t), 0});
+    }
+    for (int k = 0; k < 20; ++k)
+        pts.push_back({3.8 - k * 0.2, 1.0, 0});
+    CHECK(starts_of(pts).size() == 1);
+}
+
+TEST_CASE("split_paths: reversal and carriage return break, repeated points do not",
+          "[stages][split]") {
+    std::vector<P3> pts;
+    for (int k = 0; k < 10; ++k)
+        pts.push_back({k * 0.2, 0, 1});
+    pts.push_back(pts.back());  // repeated point
+    for (int k = 0; k < 10; ++k)
+        pts.push_back({k * 0.2, 0.5, 1});  // carriage return
+    for (int k = 0; k < 10; ++k)
+        pts.push_back({1.8 - k * 0.2, 0.6, 1});  // short reversal
+    const auto s = starts_of(pts);
+    REQUIRE(s.size() == 3);
+    CHECK(s[1] == 11);
+    CHECK(s[2] == 21);
+}
+
+TEST_CASE("split_paths: crossing check removes a long wrong edge", "[stages][split]") {
+    // Path A along x at z = 0 with a long forward gap; path B along y at z = 5 crossing the
+    // gap. The gap edge is collinear (kept by rule 2) but its z at the crossing is far off.
+    std::vector<P3> pts;
+    for (int k = 0; k < 10; ++k)
+        pts.push_back({k * 0.2, 0, 0});
+    for (int k = 0; k < 10; ++k)
+        pts.push_back({2.6 + k * 0.2, 0, 0});
+    SplitOptions opt;
+    opt.lambda_mm = 1e6;  // make the gap pass rule 2b
+    const std::size_t base = pts.size();
+    for (int k = 0; k < 10; ++k)
+        pts.push_back({2.2, -1 + k * 0.2, 5});
+    auto res = split_paths(pts, opt);
+    REQUIRE(res.path_start.size() >= 3);
+    CHECK(res.path_start[1] == 10);
+    CHECK(res.path_start[2] == base);
+    opt.crossing_check = false;
+    CHECK(split_paths(pts, opt).path_start[1] == base);
+}
+
+TEST_CASE("split_paths: statistics and degenerate input", "[stages][split]") {
+    CHECK(split_paths({}, {}).path_start.empty());
+    auto one = split_paths({{1, 2, 3}}, {});
+    CHECK(one.path_start.size() == 1);
+    std::vector<P3> same(50, P3{5, 5, 5});
+    SplitOptions opt;
+    opt.plate_auto = true;
+    auto s = split_paths(same, opt);
+    CHECK(s.path_start.size() == 1);
+    CHECK(s.header.stat_number("phi") == 0.0);
+    std::vector<P3> line;
+    for (int k = 0; k < 5; ++k)
+        line.push_back({k * 1.0, 0, k * 2.0});
+    auto r = split_paths(line, {});
+    CHECK(*r.header.stat_number("phi") == 1.0);
+    CHECK(*r.header.stat_number("sigma") == 0.0);
+    CHECK(*r.header.stat_number("phi_z") == 2.0);
+}
+
+TEST_CASE("estimate_plate: finds the plate under generated objects", "[stages][split]") {
+    synth::ScanSpec spec;
+    spec.object = GENERATE(synth::Object::Cylinders, synth::Object::Piston, synth::Object::Roof);
+    spec.target_points = 20000;
+    spec.noise_xy = spec.noise_z = 0.025;
+    const auto scan = synth::generate_scan(spec);
+    SplitOptions opt;
+    opt.plate_auto = true;
+    const auto res = split_paths(scan.points, opt);
+    const auto zp = res.header.stat_number("z_plate");
+    REQUIRE(zp);
+    CHECK(*zp > 0.05);  // above the plate's noise
+    CHECK(*zp < 0.5);
+    std::size_t agree = 0;
+    for (std::size_t i = 0; i < scan.points.size(); ++i)
+        agree += res.inf[i] == scan.inf[i];
+    CHECK(double(agree) / double(scan.points.size()) > 0.99);
+    // No plate under a tilted plane.
+    spec.object = synth::Object::Plane;
+    const auto plane = synth::generate_scan(spec);
+    CHECK_FALSE(estimate_plate(plane.points, 0.025));
+}
