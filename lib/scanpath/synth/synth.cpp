@@ -143,8 +143,9 @@ std::vector<Segment> plan_segments(const detail::Rect& r, const ScanSpec& spec, 
         for (std::size_t k = 0; k < lines.size(); ++k) {
             const Segment line = (k % 2 == 0) ? lines[k] : reversed(lines[k]);
             if (spec.strategy == Strategy::Meander && k > 0) {
-                // Connector from the previous line's end to this line's start: it opens the new
-                // path (the break is at the corner), and the line continues that path.
+                // Connector from the previous line's end to this line's start: a path of its own
+                // (a break at each corner), as a direction-based splitter sees it: the corner
+                // point where the line starts ends the connector, the line opens a new path.
                 const Segment& prev = out.back();
                 Segment c;
                 c.ox = prev.ox + prev.len * prev.dx;
@@ -157,7 +158,7 @@ std::vector<Segment> plan_segments(const detail::Rect& r, const ScanSpec& spec, 
                 c.skip_first = true;
                 out.push_back(c);
                 Segment l = line;
-                l.new_path = false;
+                l.new_path = true;
                 l.skip_first = true;
                 out.push_back(l);
             } else {

@@ -225,29 +225,28 @@ TEST_CASE("generate_scan: zig-zag reverses with line_spacing steps between lines
     }
 }
 
-TEST_CASE("generate_scan: meander connectors open the next path", "[synth]") {
+TEST_CASE("generate_scan: meander connectors are paths of their own", "[synth]") {
     const Scan s = generate_scan(spec_of(Object::Piston, Strategy::Meander, 10000));
     const auto paths = path_ranges(s);
     REQUIRE(paths.size() > 20);
+    REQUIRE(paths.size() % 2 == 1);  // line, connector, line, ..., line
     const double ls = s.line_spacing;
-    for (std::size_t k = 1; k < paths.size(); ++k) {
-        const auto [a, b] = paths[k];
+    for (std::size_t k = 1; k + 1 < paths.size(); k += 2) {
+        const auto [a, b] = paths[k];  // a connector
         const auto& corner = s.points[paths[k - 1].second];
-        // The first points run perpendicular to the lines (+y), from the corner, for ls.
-        const auto& p0 = s.points[a];
-        REQUIRE(p0[0] == Approx(corner[0]).margin(1e-9));
-        REQUIRE(p0[1] > corner[1]);
-        REQUIRE(p0[1] - corner[1] <= 1.5 * s.spacing + 1e-9);
-        std::size_t i = a;
-        while (i < b && s.points[i + 1][0] == Approx(corner[0]).margin(1e-9)) {
-            ++i;
-        }
-        REQUIRE(s.points[i][1] == Approx(corner[1] + ls)); // the line's start corner
-        REQUIRE(i - a + 1 >= 2);                           // connector sampled
-        // Then the line goes along x, opposite to the previous line.
+        // It runs perpendicular to the lines (+y) from the corner, for ls, sampled.
+        REQUIRE(b - a + 1 >= 2);
+        for (std::size_t i = a; i <= b; ++i)
+            REQUIRE(s.points[i][0] == Approx(corner[0]).margin(1e-9));
+        REQUIRE(s.points[a][1] > corner[1]);
+        REQUIRE(s.points[a][1] - corner[1] <= 1.5 * s.spacing + 1e-9);
+        REQUIRE(s.points[b][1] == Approx(corner[1] + ls));  // ends at the next line's corner
+        // The next line goes along x, opposite to the previous line.
+        const auto [c, d] = paths[k + 1];
         const double prev_dir = corner[0] - s.points[paths[k - 1].first][0];
-        const double dir = s.points[b][0] - s.points[i][0];
+        const double dir = s.points[d][0] - s.points[c][0];
         REQUIRE(dir * prev_dir < 0);
+        REQUIRE(s.points[c][1] == Approx(corner[1] + ls));
     }
 }
 
