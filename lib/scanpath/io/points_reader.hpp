@@ -8,7 +8,8 @@
 //          (CSV exports) and skipped; counted in title_lines.
 //          Lines starting with '>' (segment markers) are ignored and counted.
 // Output:  points in file order.
-// Errors:  InputError "file:line: ..." for non-numeric fields, too few columns, NaN/Inf.
+// Errors:  InputError "file:line: ..." for non-numeric fields, too few columns, NaN/Inf,
+//          and |value| > 1e100 (kMaxCoordinate: squares and sums must stay finite).
 // Memory:  whole input, 24 bytes per point.
 #pragma once
 
@@ -22,6 +23,8 @@
 namespace scanpath::io {
 
 using Vec3 = std::array<double, 3>;
+
+inline constexpr double kMaxCoordinate = 1e100;
 
 struct PointsReadOptions {
     std::vector<std::string> columns{"x", "y", "z"};

@@ -59,6 +59,7 @@ TEST_CASE("read_points: located errors", "[io]") {
     CHECK(error_of("1 2 nan\n").find("not a finite number") != std::string::npos);
     CHECK(error_of("1 2 inf\n").find("not a finite number") != std::string::npos);
     CHECK(error_of("1 2 3\n4 5 1e999\n").find(":2:") != std::string::npos);
+    CHECK(error_of("1 2 3\n1e200 0 0\n").find(":2: column 1 (x): value out of range") != std::string::npos);
     CHECK(error_of("").empty());
     CHECK(read_str("").points.empty());
 }
