@@ -134,7 +134,11 @@ std::string history_line(const CLI::App& app, const std::string& name) {
         const std::string lname = "--" + o->get_lnames().front();
         if (skip.count(lname))
             continue;
-        if (o->get_type_size() == 0) {
+        // File names do not belong in the data: options typed FILE or INPUT are left out.
+        const std::string tn = o->get_type_name();
+        if (tn == "FILE" || tn == "INPUT")
+            continue;
+        if (o->get_expected_max() == 0) {  // a flag
             s += " " + lname;
             continue;
         }

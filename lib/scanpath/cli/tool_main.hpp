@@ -103,7 +103,9 @@ int tool_main(int argc, char** argv, const ToolInfo& info,
               const std::function<void(Context&)>& run);
 
 // The history line of a parsed app: "name version --opt=value ..." without I/O and logging
-// options (so the same options give the same bytes whatever the file names).
+// options (so the same options give the same bytes whatever the file names). Options whose
+// type_name is "FILE" or "INPUT" are left out too: declare file-valued options of a tool with
+// ->type_name("FILE"). Flags are written bare ("--literal").
 std::string history_line(const CLI::App& app, const std::string& name);
 
 } // namespace scanpath::cli

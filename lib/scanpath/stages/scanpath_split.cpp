@@ -6,7 +6,10 @@
 //  * a turn of more than --turn-angle (60°) of a step l ≤ φ starts a new path when step and
 //    reference are both longer than 4 σ_xy (reversals of zig-zag lines, 90° corners of
 //    serpentines whose line step equals the in-line spacing);
-//  * the crossing check only removes edges longer than φ (those rule 1 did not vouch for).
+//  * the crossing check only removes edges longer than φ (those rule 1 did not vouch for);
+//  * the header's phi/sigma/phi_z/sigma_z are computed WITHIN the extracted paths, for the
+//    later stages (filter windows, weights); the all-pairs values the same-path rule used are
+//    kept as phi_all/sigma_all/phi_z_all/sigma_z_all.
 #include "scanpath/stages/scanpath_split.hpp"
 
 #include "scanpath/core/errors.hpp"
@@ -380,6 +383,31 @@ SplitResult split_paths(const std::vector<P3>& pts, const SplitOptions& opt,
         const std::size_t e = p + 1 < n_paths ? res.path_start[p + 1] : n;
         lens[p] = static_cast<std::uint32_t>(e - res.path_start[p]);
     }
+    // Within-path statistics: what the later stages need (their windows and weights are about
+    // the spacing along a path; the all-pairs figures include every carriage return).
+    double in_phi = 0, in_sigma = 0, in_phi_z = 0, in_sigma_z = 0;
+    {
+        double a = 0, a2 = 0, b = 0, b2 = 0;
+        std::size_t m = 0;
+        for (std::size_t i = 0; i + 1 < n; ++i) {
+            if (reason[i] != kJoin)
+                continue;
+            const double l = dist2d(pts[i], pts[i + 1]);
+            const double dz = std::fabs(pts[i + 1][2] - pts[i][2]);
+            a += l;
+            a2 += l * l;
+            b += dz;
+            b2 += dz * dz;
+            ++m;
+        }
+        if (m) {
+            const double dm = static_cast<double>(m);
+            in_phi = a / dm;
+            in_sigma = std::sqrt(std::max(0.0, a2 / dm - in_phi * in_phi));
+            in_phi_z = b / dm;
+            in_sigma_z = std::sqrt(std::max(0.0, b2 / dm - in_phi_z * in_phi_z));
+        }
+    }
     // median in-path step ("spacing")
     double spacing = 0;
     {
@@ -403,10 +431,14 @@ SplitResult split_paths(const std::vector<P3>& pts, const SplitOptions& opt,
 
     H.set_stat("points", std::to_string(n));
     H.set_stat("paths", std::to_string(n_paths));
-    H.set_stat("phi", phi);
-    H.set_stat("sigma", sigma);
-    H.set_stat("phi_z", phi_z);
-    H.set_stat("sigma_z", sigma_z);
+    H.set_stat("phi", in_phi);
+    H.set_stat("sigma", in_sigma);
+    H.set_stat("phi_z", in_phi_z);
+    H.set_stat("sigma_z", in_sigma_z);
+    H.set_stat("phi_all", phi);
+    H.set_stat("sigma_all", sigma);
+    H.set_stat("phi_z_all", phi_z);
+    H.set_stat("sigma_z_all", sigma_z);
     H.set_stat("spacing", spacing);
     H.set_stat("sigma_xy", sigma_xy);
     H.set_stat("precision", precision);
@@ -420,10 +452,14 @@ SplitResult split_paths(const std::vector<P3>& pts, const SplitOptions& opt,
     auto& R = res.report;
     R["points"] = static_cast<unsigned long long>(n);
     R["paths"] = static_cast<unsigned long long>(n_paths);
-    R["phi"] = phi;
-    R["sigma"] = sigma;
-    R["phi_z"] = phi_z;
-    R["sigma_z"] = sigma_z;
+    R["phi"] = in_phi;
+    R["sigma"] = in_sigma;
+    R["phi_z"] = in_phi_z;
+    R["sigma_z"] = in_sigma_z;
+    R["phi_all"] = phi;
+    R["sigma_all"] = sigma;
+    R["phi_z_all"] = phi_z;
+    R["sigma_z_all"] = sigma_z;
     R["spacing"] = spacing;
     R["sigma_xy"] = sigma_xy;
     R["precision"] = precision;
@@ -452,8 +488,10 @@ SplitResult split_paths(const std::vector<P3>& pts, const SplitOptions& opt,
     pl["single_point_paths"] = static_cast<unsigned long long>(singles);
 
     if (log) {
-        log->info("{} points, {} paths; phi={:.6g} sigma={:.6g} phi_z={:.6g} sigma_z={:.6g}", n,
-                  n_paths, phi, sigma, phi_z, sigma_z);
+        log->info("{} points, {} paths; over all pairs phi={:.6g} sigma={:.6g} phi_z={:.6g} "
+                  "sigma_z={:.6g}; within paths phi={:.6g} sigma={:.6g} phi_z={:.6g} "
+                  "sigma_z={:.6g}",
+                  n, n_paths, phi, sigma, phi_z, sigma_z, in_phi, in_sigma, in_phi_z, in_sigma_z);
         log->info("sigma_xy={:.6g} precision={:.6g}{} tau={:.6g}", sigma_xy, precision,
                   precision_given ? "" : " (estimated)", tau);
         if (z_plate)

@@ -160,8 +160,22 @@ TEST_CASE("split_paths: statistics and degenerate input", "[stages][split]") {
         line.push_back({k * 1.0, 0, k * 2.0});
     auto r = split_paths(line, {});
     CHECK(*r.header.stat_number("phi") == 1.0);
+    CHECK(*r.header.stat_number("phi_all") == 1.0);
     CHECK(*r.header.stat_number("sigma") == 0.0);
     CHECK(*r.header.stat_number("phi_z") == 2.0);
+}
+
+TEST_CASE("split_paths: header statistics are within paths, all-pairs ones kept", "[stages][split]") {
+    std::vector<P3> pts;
+    for (int line = 0; line < 3; ++line)
+        for (int k = 0; k < 10; ++k)
+            pts.push_back({k * 0.25, line * 0.5, line * 1.0 + (k % 2) * 0.1});
+    const auto r = split_paths(pts, {});
+    REQUIRE(r.path_start.size() == 3);
+    CHECK(*r.header.stat_number("phi") == Approx(0.25));
+    CHECK(*r.header.stat_number("sigma") == Approx(0.0).margin(1e-12));
+    CHECK(*r.header.stat_number("phi_z") == Approx(0.1));
+    CHECK(*r.header.stat_number("phi_all") > 0.35);  // includes the two carriage returns
 }
 
 TEST_CASE("estimate_plate: finds the plate under generated objects", "[stages][split]") {
