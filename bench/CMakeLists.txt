@@ -1,0 +1,5 @@
+# Benchmark helpers (scripts/bench.d/tri.sh): a path-stream generator and the CGAL CDT peer.
+add_executable(bench-gen-paths gen_paths.cpp)
+target_link_libraries(bench-gen-paths PRIVATE scanpath::core scanpath_flags)
+add_executable(cgal_cdt cgal_cdt.cpp)
+target_link_libraries(cgal_cdt PRIVATE scanpath::core scanpath_flags CGAL::CGAL)

@@ -1,0 +1,157 @@
+#include "scanpath/stages/path_triangulate.hpp"
+
+#include "scanpath/io/ply.hpp"
+
+#include <spdlog/spdlog.h>
+
+#include <chrono>
+
+namespace scanpath {
+
+namespace {
+
+double now_s() {
+    using namespace std::chrono;
+    return duration<double>(steady_clock::now().time_since_epoch()).count();
+}
+
+const char* criterion_name(tri::Criterion c) {
+    switch (c) {
+    case tri::Criterion::Abn: return "abn";
+    case tri::Criterion::Tac: return "tac";
+    default: return "delaunay";
+    }
+}
+
+// Shared tail: criteria, energies, MeshData and report from a filled builder.
+MeshData finish_mesh(tri::PathTriangulator& b, StreamHeader header,
+                     const PathTriangulateOptions& opt, io::Json* report, spdlog::logger* log,
+                     double t_start, double t_read) {
+    const bool need_work = opt.criterion != tri::Criterion::Delaunay || opt.optimize_ea ||
+                           opt.energies;
+    tri::TriangulationWork work;
+    auto res = b.finish(need_work ? &work : nullptr);
+    const double t_tri = now_s();
+    std::uint64_t crit_flips = 0;
+    tri::EaResult ea;
+    double tac_delaunay = -1, abn_delaunay = -1;
+    if (need_work && !res.degenerate) {
+        if (opt.energies && (opt.criterion != tri::Criterion::Delaunay || opt.optimize_ea)) {
+            tac_delaunay = tri::tac_energy(work);
+            abn_delaunay = tri::abn_energy(work);
+        }
+        if (opt.criterion == tri::Criterion::Abn)
+            crit_flips += tri::improve_abn(work);
+        if (opt.criterion == tri::Criterion::Tac || opt.optimize_ea)
+            crit_flips += tri::improve_tac(work);
+        if (opt.optimize_ea) {
+            ea = tri::optimize_tac_ea(work, opt.ea);
+            crit_flips += ea.flips;
+        }
+        if (opt.criterion != tri::Criterion::Delaunay || opt.optimize_ea)
+            tri::extract_mesh(work.t, work.out_id, res.faces, res.edges);
+    }
+    const double t_crit = now_s();
+    double tac = -1, abn = -1;
+    if (need_work && !res.degenerate) {
+        tac = tri::tac_energy(work);
+        abn = tri::abn_energy(work);
+    }
+    work = tri::TriangulationWork{};
+    if (log) {
+        if (res.merged)
+            log->info("merged {} points with identical x-y into earlier ones", res.merged);
+        if (res.degenerate)
+            log->warn("all points are collinear: no triangles");
+        log->info("{} vertices, {} triangles, {} Steiner points, {} forcing + {} restoring flips",
+                  res.vertices.size(), res.faces.size(), res.steiner,
+                  res.counters.force_flips, res.counters.restore_flips);
+    }
+    const std::uint64_t flips = res.counters.force_flips + res.counters.restore_flips;
+    header.kind = "mesh";
+    header.set_stat("triangles", std::to_string(res.faces.size()));
+    header.set_stat("steiner", std::to_string(res.steiner));
+    header.set_stat("flips", std::to_string(flips));
+    if (opt.criterion != tri::Criterion::Delaunay || opt.optimize_ea) {
+        header.set_stat("criterion", opt.optimize_ea ? std::string("tac-ea")
+                                                     : std::string(criterion_name(opt.criterion)));
+        header.set_stat("criterion_flips", std::to_string(crit_flips));
+    }
+    if (report) {
+        io::Json& R = *report;
+        R["input"]["points"] = static_cast<unsigned long long>(res.input_points);
+        R["input"]["dropped_inf_points"] = static_cast<unsigned long long>(res.dropped_inf);
+        R["input"]["merged_points"] = static_cast<unsigned long long>(res.merged);
+        R["input"]["path_edges"] = static_cast<unsigned long long>(res.path_edges);
+        R["mesh"]["vertices"] = static_cast<unsigned long long>(res.vertices.size());
+        R["mesh"]["triangles"] = static_cast<unsigned long long>(res.faces.size());
+        R["mesh"]["tagged_edges"] = static_cast<unsigned long long>(res.edges.size());
+        R["mesh"]["steiner_points"] = static_cast<unsigned long long>(res.steiner);
+        R["mesh"]["degenerate"] = res.degenerate;
+        R["flips"]["insertion"] = static_cast<unsigned long long>(res.counters.insert_flips);
+        R["flips"]["forcing"] = static_cast<unsigned long long>(res.counters.force_flips);
+        R["flips"]["restoring"] = static_cast<unsigned long long>(res.counters.restore_flips);
+        R["flips"]["criterion"] = static_cast<unsigned long long>(crit_flips);
+        R["forcing"]["forced_edges"] = static_cast<unsigned long long>(res.counters.forced_edges);
+        R["forcing"]["vertex_splits"] = static_cast<unsigned long long>(res.counters.vertex_splits);
+        R["criterion"] = opt.optimize_ea ? "tac-ea" : criterion_name(opt.criterion);
+        if (tac >= 0) {
+            R["energy"]["tac"] = tac;
+            R["energy"]["abn"] = abn;
+        }
+        if (tac_delaunay >= 0) {
+            R["energy"]["tac_delaunay"] = tac_delaunay;
+            R["energy"]["abn_delaunay"] = abn_delaunay;
+        }
+        if (opt.optimize_ea) {
+            R["ea"]["seed"] = static_cast<unsigned long long>(opt.ea.seed);
+            R["ea"]["generations"] = ea.generations;
+            R["ea"]["tac_start"] = ea.tac_start;
+            R["ea"]["tac_best"] = ea.tac_best;
+        }
+        R["seconds"]["read"] = t_read - t_start;
+        R["seconds"]["triangulate"] = t_tri - t_read;
+        R["seconds"]["criterion"] = t_crit - t_tri;
+    }
+    MeshData m;
+    m.header = std::move(header);
+    m.vertices = std::move(res.vertices);
+    m.faces = std::move(res.faces);
+    m.edges = std::move(res.edges);
+    return m;
+}
+
+} // namespace
+
+io::Json run_path_triangulate(io::PathReader& in, io::Output& out,
+                              const PathTriangulateOptions& opt, const std::string& history,
+                              spdlog::logger* log) {
+    const double t0 = now_s();
+    io::Json report = io::Json::object();
+    tri::PathTriangulator b(opt.tri);
+    if (in.line_reader().size())
+        b.reserve(static_cast<std::size_t>(in.line_reader().size() / 16));
+    Path p;
+    while (in.next(p))
+        b.add_path(p);
+    p = Path{};
+    StreamHeader h = in.header();
+    h.history.push_back(history);
+    const double t1 = now_s();
+    MeshData m = finish_mesh(b, std::move(h), opt, &report, log, t0, t1);
+    const double t2 = now_s();
+    io::write_ply(out, m);
+    report["seconds"]["write"] = now_s() - t2;
+    return report;
+}
+
+MeshData path_triangulate_mesh(const std::vector<Path>& paths, StreamHeader header,
+                               const PathTriangulateOptions& opt, io::Json* report) {
+    const double t0 = now_s();
+    tri::PathTriangulator b(opt.tri);
+    for (const auto& p : paths)
+        b.add_path(p);
+    return finish_mesh(b, std::move(header), opt, report, nullptr, t0, now_s());
+}
+
+} // namespace scanpath

@@ -1,0 +1,119 @@
+#include "scanpath/tri/triangulation.hpp"
+
+#include "scanpath/geom/predicates.hpp"
+#include "scanpath/tri/path_triangulation.hpp"
+#include "unit/tri/tri_check.hpp"
+#include "unit/tri/tri_gen.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <random>
+
+using namespace scanpath;
+using namespace scanpath::tri;
+
+namespace {
+
+Triangulation insert_all(const std::vector<std::array<double, 2>>& p) {
+    Triangulation t;
+    for (const auto& q : p)
+        t.add_vertex(q[0], q[1]);
+    for (std::uint32_t v = 0; v < p.size(); ++v)
+        t.insert(v);
+    return t;
+}
+
+std::size_t real_triangles(const Triangulation& t) {
+    std::size_t n = 0;
+    for (std::uint32_t i = 0; i < t.triangle_slots(); ++i)
+        n += !t.is_ghost(i);
+    return n;
+}
+
+} // namespace
+
+TEST_CASE("Triangulation: three points", "[tri]") {
+    auto t = insert_all({{0, 0}, {1, 0}, {0, 1}});
+    REQUIRE(real_triangles(t) == 1);
+    REQUIRE(check_triangulation(t, true).empty());
+}
+
+TEST_CASE("Triangulation: random points are Delaunay", "[tri]") {
+    const auto seed = GENERATE(range(1, 11));
+    std::mt19937_64 rng(static_cast<std::uint64_t>(seed));
+    std::vector<std::array<double, 2>> p;
+    for (int i = 0; i < 500; ++i)
+        p.push_back({testgen::unit(rng), testgen::unit(rng)});
+    auto t = insert_all(p);
+    INFO(check_triangulation(t, true));
+    REQUIRE(check_triangulation(t, true).empty());
+    // hull of random points: V - 1 + ... Euler is checked; count triangles = 2n - 2 - h
+    std::size_t h = 0;
+    for (std::uint32_t v = 0; v < p.size(); ++v)
+        h += t.is_hull_vertex(v);
+    REQUIRE(real_triangles(t) == 2 * p.size() - 2 - h);
+}
+
+TEST_CASE("Triangulation: grid with co-circular points, duplicates, collinear start", "[tri]") {
+    std::vector<std::array<double, 2>> p;
+    for (int i = 0; i < 30; ++i)  // a collinear run first
+        p.push_back({static_cast<double>(i), 0.0});
+    for (int j = 1; j < 30; ++j)
+        for (int i = 0; i < 30; ++i)
+            p.push_back({static_cast<double>(i), static_cast<double>(j)});
+    for (int i = 0; i < 50; ++i)  // duplicates
+        p.push_back({static_cast<double>(i % 30), static_cast<double>((i * 7) % 30)});
+    auto t = insert_all(p);
+    REQUIRE(check_triangulation(t, true).empty());
+    REQUIRE(t.counters.duplicates == 50);
+    REQUIRE(real_triangles(t) == 2 * 29 * 29);
+    for (std::uint32_t v = 900; v < 950; ++v)
+        REQUIRE(t.rep(v) < 900);
+}
+
+TEST_CASE("Triangulation: all collinear gives no triangles", "[tri]") {
+    auto t = insert_all({{0, 0}, {1, 1}, {2, 2}, {3, 3}});
+    REQUIRE_FALSE(t.has_triangles());
+}
+
+TEST_CASE("Triangulation: points in line order outside the hull", "[tri]") {
+    // each row appended above the last: hull growth every step
+    std::vector<std::array<double, 2>> p;
+    for (int j = 0; j < 15; ++j)
+        for (int i = 0; i < 15; ++i)
+            p.push_back({i + 0.01 * j, j + 0.001 * i * i});
+    auto t = insert_all(p);
+    REQUIRE(check_triangulation(t, true).empty());
+}
+
+TEST_CASE("Triangulation: forcing edges keeps a valid CDT", "[tri]") {
+    const auto seed = GENERATE(range(1, 21));
+    std::mt19937_64 rng(static_cast<std::uint64_t>(seed));
+    std::vector<std::array<double, 2>> p;
+    for (int i = 0; i < 300; ++i)
+        p.push_back({testgen::unit(rng), testgen::unit(rng)});
+    auto t = insert_all(p);
+    int steiner = 0;
+    for (int k = 0; k < 40; ++k) {
+        const auto a = static_cast<std::uint32_t>(rng() % p.size());
+        const auto b = static_cast<std::uint32_t>(rng() % p.size());
+        t.force_edge(a, b, 1, [&](std::uint32_t, std::uint32_t, std::uint32_t, std::uint8_t,
+                                  std::uint32_t, std::uint32_t, std::uint8_t) { ++steiner; });
+        INFO("seed " << seed << " constraint " << k);
+        REQUIRE(check_triangulation(t, true).empty());
+    }
+    REQUIRE(static_cast<std::uint64_t>(steiner) == t.counters.steiner);
+}
+
+TEST_CASE("triangulate_paths: raster with crossing raster", "[tri]") {
+    testgen::RasterSpec s;
+    s.cross = true;
+    s.noise = 0.3;
+    s.seed = 3;
+    const auto paths = testgen::raster(s);
+    const auto r = triangulate_paths(paths, {SteinerZ::Weighted, true});
+    REQUIRE(r.steiner > 300);
+    REQUIRE(testgen::check_path_edges(paths, r, 1e-9).empty());
+    for (const auto& v : r.vertices)
+        REQUIRE(std::isfinite(v.z));
+}
