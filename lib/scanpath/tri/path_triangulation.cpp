@@ -25,7 +25,10 @@ int count_trailing_zeros(std::uint64_t v) {
 
 } // namespace
 
-void PathTriangulator::reserve(std::size_t points) { pts_.reserve(points); }
+void PathTriangulator::reserve(std::size_t points) {
+    pts_.reserve(points);
+    advise_huge_pages(pts_.data(), pts_.capacity() * sizeof(PathPoint));
+}
 
 void PathTriangulator::add_path(const Path& path) { add_path(path.points); }
 
@@ -46,37 +49,101 @@ void PathTriangulator::add_path(const std::vector<PathPoint>& p) {
     }
 }
 
-void extract_mesh(const Triangulation& t, const std::vector<std::uint32_t>& out_id,
-                  std::vector<std::array<std::uint32_t, 3>>& faces, std::vector<MeshEdge>& edges) {
-    faces.clear();
+namespace {
+
+// Counting sort of items by key < nk into `out` (stable), then sort inside each bucket.
+template <class Item, class Key, class Less>
+void bucket_sort(std::vector<Item>& items, std::uint32_t nk, Key key, Less less) {
+    std::vector<std::uint32_t> start(static_cast<std::size_t>(nk) + 1, 0);
+    for (const auto& it : items)
+        ++start[key(it) + 1];
+    for (std::size_t i = 0; i < nk; ++i)
+        start[i + 1] += start[i];
+    std::vector<Item> out(items.size());
+    for (const auto& it : items)
+        out[start[key(it)]++] = it;  // afterwards start[k] = end of bucket k
+    items.swap(out);
+    out = {};
+    std::uint32_t b = 0;
+    for (std::size_t k = 0; k < nk; ++k) {
+        const std::uint32_t e = start[k];
+        if (e - b > 1)
+            std::sort(items.begin() + b, items.begin() + e, less);
+        b = e;
+    }
+}
+
+} // namespace
+
+void extract_edges(const Triangulation& t, const std::vector<std::uint32_t>& out_id,
+                   std::uint32_t nv, std::vector<MeshEdge>& edges) {
     edges.clear();
-    const std::size_t nt = t.triangle_slots();
-    faces.reserve(nt);
-    for (std::uint32_t tr = 0; tr < nt; ++tr) {
-        if (t.is_ghost(tr))
+    std::size_t ne = 0;
+    for (std::uint32_t e = 0; e < t.halfedge_count(); ++e)
+        ne += t.constraint(e) && t.origin(e) < t.dest(e);
+    edges.reserve(ne);
+    for (std::uint32_t e = 0; e < t.halfedge_count(); ++e) {
+        const std::uint8_t k = t.constraint(e);
+        if (!k || t.origin(e) > t.dest(e))
             continue;
+        const std::uint32_t oa = out_id[t.origin(e)], ob = out_id[t.dest(e)];
+        edges.push_back({std::min(oa, ob), std::max(oa, ob), static_cast<EdgeKind>(k)});
+    }
+    bucket_sort(edges, nv, [](const MeshEdge& m) { return m.a; },
+                [](const MeshEdge& l, const MeshEdge& r) { return l.b < r.b; });
+}
+
+void extract_faces(const Triangulation& t, const std::vector<std::uint32_t>& out_id,
+                   std::uint32_t nv, std::vector<std::array<std::uint32_t, 3>>& faces) {
+    // Canonical faces: rotated so the smallest index comes first, then sorted. Filled in
+    // place by buckets of the first index (two passes over the triangles, no second copy).
+    const std::size_t nt = t.triangle_slots();
+    auto canon = [&](std::uint32_t tr) {
         std::array<std::uint32_t, 3> f{out_id[t.origin(3 * tr)], out_id[t.origin(3 * tr + 1)],
                                        out_id[t.origin(3 * tr + 2)]};
         if (f[1] < f[0] && f[1] < f[2])
             f = {f[1], f[2], f[0]};
         else if (f[2] < f[0] && f[2] < f[1])
             f = {f[2], f[0], f[1]};
-        faces.push_back(f);
-    }
-    std::sort(faces.begin(), faces.end());
-    for (std::uint32_t e = 0; e < t.halfedge_count(); ++e) {
-        const std::uint8_t k = t.constraint(e);
-        if (!k)
+        return f;
+    };
+    std::vector<std::uint32_t> start(static_cast<std::size_t>(nv) + 1, 0);
+    std::size_t nf = 0;
+    for (std::uint32_t tr = 0; tr < nt; ++tr) {
+        if (t.is_ghost(tr))
             continue;
-        const std::uint32_t a = t.origin(e), b = t.dest(e);
-        if (a > b)
-            continue;
-        const std::uint32_t oa = out_id[a], ob = out_id[b];
-        edges.push_back({std::min(oa, ob), std::max(oa, ob), static_cast<EdgeKind>(k)});
+        ++start[canon(tr)[0] + 1];
+        ++nf;
     }
-    std::sort(edges.begin(), edges.end(), [](const MeshEdge& l, const MeshEdge& r) {
-        return l.a != r.a ? l.a < r.a : l.b < r.b;
-    });
+    for (std::size_t i = 0; i < nv; ++i)
+        start[i + 1] += start[i];
+    faces.clear();
+    faces.reserve(nf);
+    advise_huge_pages(faces.data(), nf * sizeof(faces[0]));
+    faces.resize(nf);
+    for (std::uint32_t tr = 0; tr < nt; ++tr) {
+        if (t.is_ghost(tr))
+            continue;
+        const auto f = canon(tr);
+        faces[start[f[0]]++] = f;
+    }
+    std::uint32_t b = 0;
+    for (std::size_t k = 0; k < nv; ++k) {
+        const std::uint32_t e = start[k];
+        if (e - b > 1)
+            std::sort(faces.begin() + b, faces.begin() + e);
+        b = e;
+    }
+}
+
+void extract_mesh(const Triangulation& t, const std::vector<std::uint32_t>& out_id,
+                  std::vector<std::array<std::uint32_t, 3>>& faces, std::vector<MeshEdge>& edges) {
+    std::uint32_t nv = 0;
+    for (std::uint32_t o : out_id)
+        if (o != kNone)
+            nv = std::max(nv, o + 1);
+    extract_edges(t, out_id, nv, edges);
+    extract_faces(t, out_id, nv, faces);
 }
 
 TriangulationResult PathTriangulator::finish(TriangulationWork* keep) {
@@ -118,23 +185,64 @@ TriangulationResult PathTriangulator::finish(TriangulationWork* keep) {
             order[count[level[i]]++] = i;
         level.clear();
         level.shrink_to_fit();
-        for (std::uint32_t v : order)
-            T.insert(v);
+        // Walk start: the previous point of the scan when it is in already (always in the
+        // last round: one or two triangles away), or the last vertex inserted in the point's
+        // cell of a coarse grid (about 8 points per cell), whichever is closer — jumps between
+        // scan lines and inputs in no particular order stay short walks.
+        double minx = 0, maxx = 0, miny = 0, maxy = 0;
+        for (std::uint32_t i = 0; i < n; ++i) {
+            minx = std::min(minx, T.x(i));
+            maxx = std::max(maxx, T.x(i));
+            miny = std::min(miny, T.y(i));
+            maxy = std::max(maxy, T.y(i));
+        }
+        const double w = std::max(maxx - minx, 1e-300), hgt = std::max(maxy - miny, 1e-300);
+        const double cells = std::max(1.0, static_cast<double>(n) / 8.0);
+        double cs = std::sqrt(w * hgt / cells);
+        if (!(cs > 0) || !std::isfinite(cs))
+            cs = std::max(w, hgt);
+        const auto gx = static_cast<std::uint32_t>(std::clamp(w / cs + 1, 1.0, 4096.0));
+        const auto gy = static_cast<std::uint32_t>(std::clamp(hgt / cs + 1, 1.0, 4096.0));
+        const double sx = gx / w, sy = gy / hgt;
+        std::vector<std::uint32_t> cell_last(static_cast<std::size_t>(gx) * gy, kNone);
+        auto cell_of = [&](std::uint32_t v) {
+            const auto cx = static_cast<std::uint32_t>(
+                std::clamp((T.x(v) - minx) * sx, 0.0, static_cast<double>(gx - 1)));
+            const auto cy = static_cast<std::uint32_t>(
+                std::clamp((T.y(v) - miny) * sy, 0.0, static_cast<double>(gy - 1)));
+            return static_cast<std::size_t>(cy) * gx + cx;
+        };
+        auto d2 = [&](std::uint32_t a, std::uint32_t b) {
+            const double dx = T.x(a) - T.x(b), dy = T.y(a) - T.y(b);
+            return dx * dx + dy * dy;
+        };
+        for (std::uint32_t v : order) {
+            const std::size_t c = cell_of(v);
+            std::uint32_t from = kNone;
+            if (v > 0 && T.edge_of(v - 1) != kNone)
+                from = v - 1;
+            const std::uint32_t g = cell_last[c];
+            if (g != kNone && T.edge_of(g) != kNone && (from == kNone || d2(g, v) < d2(from, v)))
+                from = g;
+            if (T.insert(v, from == kNone ? kNone : T.edge_of(from)) == v)
+                cell_last[c] = v;
+        }
     }
     res.degenerate = !T.has_triangles();
 
-    // merged z per group (mean)
-    W.z.assign(n, 0.0);
-    {
-        std::vector<std::uint32_t> cnt(n, 0);
+    // Merged z per group of equal projections: the mean, kept in the representative.
+    if (T.counters.duplicates) {
+        std::vector<std::uint32_t> cnt(n, 1);
         for (std::uint32_t i = 0; i < n; ++i) {
             const std::uint32_t r = T.rep(i);
-            W.z[r] += pts_[i].z;
-            ++cnt[r];
+            if (r != i) {
+                pts_[r].z += pts_[i].z;
+                ++cnt[r];
+            }
         }
         for (std::uint32_t i = 0; i < n; ++i)
             if (cnt[i] > 1)
-                W.z[i] /= static_cast<double>(cnt[i]);
+                pts_[i].z /= static_cast<double>(cnt[i]);
     }
 
     // Force the path edges in path order.
@@ -143,6 +251,9 @@ TriangulationResult PathTriangulator::finish(TriangulationWork* keep) {
     std::vector<std::uint32_t> steiner_slot;                 // per vertex id - n: index or kNone
     auto zx = [&](std::uint32_t v) { return T.x(v); };
     auto zy = [&](std::uint32_t v) { return T.y(v); };
+    auto zof = [&](std::uint32_t v) {
+        return v < n ? pts_[v].z : steiner_pts[steiner_slot[v - n]].z;
+    };
     auto orig_edge = [&](std::uint32_t p, std::uint32_t q) -> std::array<std::uint32_t, 2> {
         const bool ps = p >= n, qs = q >= n;
         if (!ps && !qs)
@@ -178,7 +289,7 @@ TriangulationResult PathTriangulator::finish(TriangulationWork* keep) {
         len = std::sqrt(l2);
         double t = l2 > 0 ? ((px - zx(e[0])) * dx + (py - zy(e[0])) * dy) / l2 : 0.0;
         t = std::clamp(t, 0.0, 1.0);
-        return W.z[e[0]] + t * (W.z[e[1]] - W.z[e[0]]);
+        return zof(e[0]) + t * (zof(e[1]) - zof(e[0]));
     };
     const Triangulation::SteinerFn on_steiner = [&](std::uint32_t s, std::uint32_t a,
                                                     std::uint32_t b, std::uint8_t ka,
@@ -202,9 +313,6 @@ TriangulationResult PathTriangulator::finish(TriangulationWork* keep) {
         steiner_slot[s - n] = static_cast<std::uint32_t>(steiner_pts.size());
         steiner_pts.push_back(q);
         steiner_orig.push_back({A[0], A[1], B[0], B[1]});
-        if (W.z.size() <= s)
-            W.z.resize(s + 1, 0.0);
-        W.z[s] = z;
     };
     for (std::size_t p = 0; p < start_.size(); ++p) {
         const std::uint32_t b0 = start_[p];
@@ -226,7 +334,14 @@ TriangulationResult PathTriangulator::finish(TriangulationWork* keep) {
     }
     res.counters = T.counters;
     res.steiner = steiner_pts.size();
-    W.z.resize(T.vertex_count(), 0.0);
+    if (keep) {
+        W.z.assign(T.vertex_count(), 0.0);
+        for (std::uint32_t v = 0; v < n; ++v)
+            W.z[v] = pts_[v].z;
+        for (std::uint32_t s = n; s < T.vertex_count(); ++s)
+            if (s - n < steiner_slot.size() && steiner_slot[s - n] != kNone)
+                W.z[s] = steiner_pts[steiner_slot[s - n]].z;
+    }
 
     // Output numbering: groups of equal projections in order of their first member, then
     // Steiner vertices in order of creation. Merge in place (a group's id ≤ its first index).
@@ -238,8 +353,9 @@ TriangulationResult PathTriangulator::finish(TriangulationWork* keep) {
         std::uint32_t& o = W.out_id[r];
         if (o == kNone) {
             o = next++;
+            const double zm = pts_[r].z;
             pts_[o] = pts_[i];
-            pts_[o].z = W.z[r];
+            pts_[o].z = zm;
         } else {
             PathPoint& m = pts_[o];
             const PathPoint& q = pts_[i];
@@ -262,8 +378,16 @@ TriangulationResult PathTriangulator::finish(TriangulationWork* keep) {
         W.out_id[s] = next++;
         pts_.push_back(steiner_pts[slot]);
     }
+    steiner_pts = {};
+    steiner_orig = {};
+    steiner_slot = {};
     if (!res.degenerate) {
-        extract_mesh(T, W.out_id, res.faces, res.edges);
+        extract_edges(T, W.out_id, next, res.edges);
+        if (!keep)
+            T.drop_adjacency();
+        extract_faces(T, W.out_id, next, res.faces);
+        if (!keep)
+            W = TriangulationWork{};
     } else {
         // No triangles: report the path edges as given.
         for (std::size_t p = 0; p < start_.size(); ++p) {

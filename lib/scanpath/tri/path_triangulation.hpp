@@ -93,6 +93,10 @@ TriangulationResult triangulate_paths(const std::vector<Path>& paths,
 
 // Canonical faces and edges of a triangulation under a vertex renumbering (for the criteria,
 // which change the triangulation after finish()).
+void extract_edges(const Triangulation& t, const std::vector<std::uint32_t>& out_id,
+                   std::uint32_t nv, std::vector<MeshEdge>& edges);
+void extract_faces(const Triangulation& t, const std::vector<std::uint32_t>& out_id,
+                   std::uint32_t nv, std::vector<std::array<std::uint32_t, 3>>& faces);
 void extract_mesh(const Triangulation& t, const std::vector<std::uint32_t>& out_id,
                   std::vector<std::array<std::uint32_t, 3>>& faces, std::vector<MeshEdge>& edges);
 

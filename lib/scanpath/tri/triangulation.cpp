@@ -35,9 +35,15 @@ int Triangulation::orient(std::uint32_t a, std::uint32_t b, std::uint32_t c) con
 std::uint32_t Triangulation::new_triangle() {
     const auto t = static_cast<std::uint32_t>(tri_.size() / 3);
     SCANPATH_ASSERT(tri_.size() + 3 < 0xfffffff0u, "too many triangles for 32-bit indices");
-    tri_.resize(tri_.size() + 3, kInfinite);
-    twin_.resize(twin_.size() + 3, kNone);
-    flag_.resize(flag_.size() + 3, 0);
+    const std::size_t s = tri_.size();
+    tri_.resize(s + 3);
+    twin_.resize(s + 3);
+    flag_.resize(s + 3);
+    for (std::size_t i = s; i < s + 3; ++i) {
+        tri_[i] = kInfinite;
+        twin_[i] = kNone;
+        flag_[i] = 0;
+    }
     return t;
 }
 

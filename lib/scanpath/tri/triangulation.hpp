@@ -24,6 +24,8 @@
 // Memory:  ~58 bytes per vertex (x-y 16, 2 triangles × 3 half-edges × 9 bytes, 4 vertex→edge).
 #pragma once
 
+#include "scanpath/tri/pod_array.hpp"
+
 #include <array>
 #include <cstdint>
 #include <functional>
@@ -66,7 +68,6 @@ public:
     std::size_t vertex_count() const { return xy_.size() / 2; }
     double x(std::uint32_t v) const { return xy_[2 * static_cast<std::size_t>(v)]; }
     double y(std::uint32_t v) const { return xy_[2 * static_cast<std::size_t>(v) + 1]; }
-    const std::vector<double>& xy() const { return xy_; }
 
     // Insert vertex v (already added). Returns v, or the existing vertex with the same
     // coordinates (a duplicate: v then stays unused), or kNone while no triangle exists yet
@@ -121,6 +122,13 @@ public:
 
     int orient(std::uint32_t a, std::uint32_t b, std::uint32_t c) const;
 
+    // Free the adjacency (twins, vertex links) once only origin/dest/constraint/is_ghost/rep
+    // are needed (output extraction): saves 28 bytes per vertex at the memory peak.
+    void drop_adjacency() {
+        twin_.release();
+        vt_.release();
+    }
+
     TriCounters counters;
 
 private:
@@ -148,11 +156,11 @@ private:
         return rng_;
     }
 
-    std::vector<double> xy_;
-    std::vector<std::uint32_t> tri_, twin_;
-    std::vector<std::uint8_t> flag_;
-    std::vector<std::uint32_t> vt_;
-    std::vector<std::uint32_t> rep_;
+    PodArray<double> xy_;
+    PodArray<std::uint32_t> tri_, twin_;
+    PodArray<std::uint8_t> flag_;
+    PodArray<std::uint32_t> vt_;
+    PodArray<std::uint32_t> rep_;
     std::vector<std::uint32_t> pending_;
     std::uint32_t seed1_ = kNone;
     std::vector<std::uint32_t> legal_stack_;
