@@ -23,6 +23,7 @@ std::uint32_t Triangulation::add_vertex(double px, double py) {
     SCANPATH_ASSERT(v < kInfinite - 1, "too many vertices for 32-bit indices");
     xy_.push_back(px);
     xy_.push_back(py);
+    max_abs_ = std::max(max_abs_, std::max(std::fabs(px), std::fabs(py)));
     vt_.push_back(kNone);
     rep_.push_back(v);
     return v;
@@ -414,6 +415,20 @@ void Triangulation::force_edge(std::uint32_t a0, std::uint32_t b0, std::uint8_t 
         auto ahead = [&](std::uint32_t q) {
             return (x(q) - ax) * (bx - ax) + (y(q) - ay) * (by - ay) > 0;
         };
+        // A vertex within rounding distance of the segment's interior counts as lying on it
+        // (Steiner points of earlier crossings are rounded): split there instead of creating
+        // a new crossing next to it.
+        const double dxab = bx - ax, dyab = by - ay;
+        const double len2 = dxab * dxab + dyab * dyab;
+        const double snap = snap_distance();
+        auto near = [&](std::uint32_t q) {
+            const double qx = x(q) - ax, qy = y(q) - ay;
+            const double t = qx * dxab + qy * dyab;
+            if (!(t > 0 && t < len2))
+                return false;
+            const double area = dxab * qy - dyab * qx;
+            return area * area <= snap * snap * len2;
+        };
         // 1. the triangle at a whose opposite edge the segment leaves through
         std::uint32_t h = kNone, split_at = kNone;
         {
@@ -425,11 +440,11 @@ void Triangulation::force_edge(std::uint32_t a0, std::uint32_t b0, std::uint8_t 
                 if (!is_ghost(e / 3)) {
                     const std::uint32_t u = tri_[next_he(e)], w = tri_[prev_he(e)];
                     const int ou = side(u), ow = side(w);
-                    if (ou == 0 && ahead(u)) {
+                    if ((ou == 0 && ahead(u)) || near(u)) {
                         split_at = u;
                         break;
                     }
-                    if (ow == 0 && ahead(w)) {
+                    if ((ow == 0 && ahead(w)) || near(w)) {
                         split_at = w;
                         break;
                     }
@@ -459,7 +474,7 @@ void Triangulation::force_edge(std::uint32_t a0, std::uint32_t b0, std::uint8_t 
                 if (q == b)
                     break;
                 const int oq = side(q);
-                if (oq == 0) {
+                if (oq == 0 || near(q)) {
                     split_at = q;
                     break;
                 }
@@ -489,9 +504,11 @@ void Triangulation::force_edge(std::uint32_t a0, std::uint32_t b0, std::uint8_t 
             px = std::clamp(px, std::min(rx, lx), std::max(rx, lx));
             py = std::clamp(py, std::min(ry, ly), std::max(ry, ly));
             std::uint32_t w = kNone;
-            for (std::uint32_t q : {a, b, R, L})
-                if (px == x(q) && py == y(q))
+            for (std::uint32_t q : {a, b, R, L}) {
+                const double ddx = px - x(q), ddy = py - y(q);
+                if (ddx * ddx + ddy * ddy <= snap * snap)
                     w = q;
+            }
             bool created = false;
             if (w == kNone) {
                 set_constraint(h, 0);  // re-forced below, as one edge or as two pieces

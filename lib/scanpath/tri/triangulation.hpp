@@ -129,6 +129,10 @@ public:
         vt_.release();
     }
 
+    // Distance below which a vertex counts as lying on a constraint (2^-40 of the largest
+    // local coordinate: far below any scan spacing, far above rounding).
+    double snap_distance() const { return 0x1p-40 * max_abs_; }
+
     TriCounters counters;
 
 private:
@@ -165,6 +169,7 @@ private:
     std::uint32_t seed1_ = kNone;
     std::vector<std::uint32_t> legal_stack_;
     std::uint32_t last_ = kNone;
+    double max_abs_ = 0;
     std::uint32_t rng_ = 2463534242u;
     // forcing scratch
     struct Seg {

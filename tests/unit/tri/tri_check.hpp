@@ -45,27 +45,39 @@ inline std::string check_path_edges(const std::vector<Path>& paths,
             const auto& A = r.vertices[a];
             const auto& B = r.vertices[b];
             const double dx = B.x - A.x, dy = B.y - A.y, l2 = dx * dx + dy * dy;
-            std::uint32_t cur = a;
-            double tcur = 0;
+            // depth-first search for a chain a → b along tagged edges, monotone along the
+            // segment and within tol of it
+            auto t_of = [&](std::uint32_t v) {
+                const auto& P = r.vertices[v];
+                return ((P.x - A.x) * dx + (P.y - A.y) * dy) / l2;
+            };
+            auto d_of = [&](std::uint32_t v) {
+                const auto& P = r.vertices[v];
+                return std::fabs(dx * (P.y - A.y) - dy * (P.x - A.x)) / std::sqrt(l2);
+            };
+            std::vector<std::uint32_t> stack{a};
+            std::vector<std::uint32_t> seen{a};
+            bool found = false;
             std::size_t guard = 0;
-            while (cur != b) {
-                std::uint32_t best = UINT32_MAX;
-                double bt = 2;
+            while (!stack.empty() && !found && ++guard < 100000) {
+                const std::uint32_t cur = stack.back();
+                stack.pop_back();
+                const double tc = cur == a ? 0.0 : t_of(cur);
                 for (std::uint32_t nb : adj[cur]) {
-                    const auto& P = r.vertices[nb];
-                    const double t = ((P.x - A.x) * dx + (P.y - A.y) * dy) / l2;
-                    const double d = std::fabs(dx * (P.y - A.y) - dy * (P.x - A.x)) / std::sqrt(l2);
-                    if (t > tcur && t <= 1 + 1e-12 && d <= tol && t < bt) {
-                        bt = t;
-                        best = nb;
+                    if (nb == b) {
+                        found = true;
+                        break;
+                    }
+                    const double t = t_of(nb);
+                    if (t > tc && t < 1 && d_of(nb) <= tol &&
+                        std::find(seen.begin(), seen.end(), nb) == seen.end()) {
+                        seen.push_back(nb);
+                        stack.push_back(nb);
                     }
                 }
-                if (best == UINT32_MAX || ++guard > 100000)
-                    return "path edge " + std::to_string(a) + "-" + std::to_string(b) +
-                           " missing after vertex " + std::to_string(cur);
-                cur = best;
-                tcur = bt;
             }
+            if (!found)
+                return "path edge " + std::to_string(a) + "-" + std::to_string(b) + " missing";
         }
         k += path.size();
     }
