@@ -44,8 +44,8 @@ TriangulationResult run_checked(const std::vector<Path>& paths, double tol = 1e-
         std::vector<std::array<std::uint32_t, 2>> e;
         for (const auto& f : r.faces)
             for (int k = 0; k < 3; ++k) {
-                const std::uint32_t a = f[k], b = f[(k + 1) % 3];
-                e.push_back({std::min(a, b), std::max(a, b)});
+                const std::uint32_t fa = f[k], fb = f[(k + 1) % 3];
+                e.push_back({std::min(fa, fb), std::max(fa, fb)});
             }
         std::sort(e.begin(), e.end());
         e.erase(std::unique(e.begin(), e.end()), e.end());

@@ -93,6 +93,7 @@ MeshData finish_mesh(tri::PathTriangulator& b, StreamHeader header,
         R["flips"]["restoring"] = static_cast<unsigned long long>(res.counters.restore_flips);
         R["flips"]["criterion"] = static_cast<unsigned long long>(crit_flips);
         R["forcing"]["forced_edges"] = static_cast<unsigned long long>(res.counters.forced_edges);
+        R["forcing"]["walk_steps"] = static_cast<unsigned long long>(res.counters.walk_steps);
         R["forcing"]["vertex_splits"] = static_cast<unsigned long long>(res.counters.vertex_splits);
         R["criterion"] = opt.optimize_ea ? "tac-ea" : criterion_name(opt.criterion);
         if (tac >= 0) {

@@ -23,6 +23,24 @@ int count_trailing_zeros(std::uint64_t v) {
     return n;
 }
 
+// Position of cell (x, y) along the Hilbert curve filling a 2^16 × 2^16 grid.
+std::uint32_t hilbert_index(std::uint32_t x, std::uint32_t y) {
+    constexpr std::uint32_t kN = 1u << 16;
+    std::uint32_t d = 0;
+    for (std::uint32_t s = kN / 2; s > 0; s /= 2) {
+        const std::uint32_t rx = (x & s) ? 1u : 0u, ry = (y & s) ? 1u : 0u;
+        d += s * s * ((3u * rx) ^ ry);
+        if (ry == 0) {
+            if (rx == 1) {
+                x = kN - 1 - x;
+                y = kN - 1 - y;
+            }
+            std::swap(x, y);
+        }
+    }
+    return d;
+}
+
 } // namespace
 
 void PathTriangulator::reserve(std::size_t points) {
@@ -159,36 +177,19 @@ TriangulationResult PathTriangulator::finish(TriangulationWork* keep) {
         return res;
     W.x0 = pts_[0].x;
     W.y0 = pts_[0].y;
-    T.reserve(n + n / 64 + 16);
+    T.reserve(n + n / 4 + 16);  // room for Steiner points: address space only
     for (const auto& p : pts_)
         T.add_vertex(p.x - W.x0, p.y - W.y0);
 
     // BRIO rounds: a point is in the last round with probability 1/2, the one before with 1/4,
-    // ...; within a round, input (scan) order. Stable counting sort by round.
+    // ...; within a round, Hilbert order over a 2^16 grid on the bounding box, input (scan)
+    // order among points of one grid cell. Stable radix sorts (cell key, then round): O(n).
+    // The Hilbert order gives the walks and the triangle memory locality even where the scan
+    // revisits a region (a second raster across the first).
     {
         int rounds = 0;
         while ((std::uint64_t{64} << rounds) < n && rounds < 40)
             ++rounds;
-        std::vector<std::uint8_t> level(n);
-        std::vector<std::uint32_t> count(static_cast<std::size_t>(rounds) + 2, 0);
-        std::mt19937_64 rng(0x5ca9a7u);
-        for (std::uint32_t i = 0; i < n; ++i) {
-            const int tz = count_trailing_zeros(rng() | (std::uint64_t{1} << 63));
-            const int l = rounds - std::min(rounds, tz);
-            level[i] = static_cast<std::uint8_t>(l);
-            ++count[static_cast<std::size_t>(l) + 1];
-        }
-        for (std::size_t l = 1; l < count.size(); ++l)
-            count[l] += count[l - 1];
-        std::vector<std::uint32_t> order(n);
-        for (std::uint32_t i = 0; i < n; ++i)
-            order[count[level[i]]++] = i;
-        level.clear();
-        level.shrink_to_fit();
-        // Walk start: the previous point of the scan when it is in already (always in the
-        // last round: one or two triangles away), or the last vertex inserted in the point's
-        // cell of a coarse grid (about 8 points per cell), whichever is closer — jumps between
-        // scan lines and inputs in no particular order stay short walks.
         double minx = 0, maxx = 0, miny = 0, maxy = 0;
         for (std::uint32_t i = 0; i < n; ++i) {
             minx = std::min(minx, T.x(i));
@@ -196,6 +197,50 @@ TriangulationResult PathTriangulator::finish(TriangulationWork* keep) {
             miny = std::min(miny, T.y(i));
             maxy = std::max(maxy, T.y(i));
         }
+        std::vector<std::uint32_t> order(n), tmp(n), key(n);
+        {
+            const double side = std::max(maxx - minx, maxy - miny);
+            const double q = side > 0 ? (opt_.hilbert_cells - 1) / side : 0.0;
+            for (std::uint32_t i = 0; i < n; ++i) {
+                const auto cx = static_cast<std::uint32_t>((T.x(i) - minx) * q);
+                const auto cy = static_cast<std::uint32_t>((T.y(i) - miny) * q);
+                key[i] = hilbert_index(std::min(cx, 65535u), std::min(cy, 65535u));
+                order[i] = i;
+            }
+            std::vector<std::uint32_t> cnt(65537);
+            for (int pass = 0; pass < 2; ++pass) {
+                const int sh = 16 * pass;
+                std::fill(cnt.begin(), cnt.end(), 0);
+                for (std::uint32_t i = 0; i < n; ++i)
+                    ++cnt[((key[order[i]] >> sh) & 0xffff) + 1];
+                for (std::size_t b = 1; b < cnt.size(); ++b)
+                    cnt[b] += cnt[b - 1];
+                for (std::uint32_t i = 0; i < n; ++i)
+                    tmp[cnt[(key[order[i]] >> sh) & 0xffff]++] = order[i];
+                order.swap(tmp);
+            }
+        }
+        {
+            // rounds (stable: keeps the Hilbert order inside each round)
+            std::mt19937_64 rng(0x5ca9a7u);
+            for (std::uint32_t i = 0; i < n; ++i) {
+                const int tz = count_trailing_zeros(rng() | (std::uint64_t{1} << 63));
+                key[i] = static_cast<std::uint32_t>(rounds - std::min(rounds, tz));
+            }
+            std::vector<std::uint32_t> cnt(static_cast<std::size_t>(rounds) + 2, 0);
+            for (std::uint32_t i = 0; i < n; ++i)
+                ++cnt[key[i] + 1];
+            for (std::size_t l = 1; l < cnt.size(); ++l)
+                cnt[l] += cnt[l - 1];
+            for (std::uint32_t i = 0; i < n; ++i)
+                tmp[cnt[key[order[i]]]++] = order[i];
+            order.swap(tmp);
+        }
+        tmp = {};
+        key = {};
+        // Walk start: the last inserted vertex (close in Hilbert order), the previous point
+        // of the scan when it is in already, or the last vertex inserted in the point's cell
+        // of a coarse grid (about 8 points per cell) — whichever is closest.
         const double w = std::max(maxx - minx, 1e-300), hgt = std::max(maxy - miny, 1e-300);
         const double cells = std::max(1.0, static_cast<double>(n) / 8.0);
         double cs = std::sqrt(w * hgt / cells);
@@ -216,16 +261,19 @@ TriangulationResult PathTriangulator::finish(TriangulationWork* keep) {
             const double dx = T.x(a) - T.x(b), dy = T.y(a) - T.y(b);
             return dx * dx + dy * dy;
         };
+        std::uint32_t last = kNone;
         for (std::uint32_t v : order) {
             const std::size_t c = cell_of(v);
-            std::uint32_t from = kNone;
-            if (v > 0 && T.edge_of(v - 1) != kNone)
+            std::uint32_t from = last;
+            if (v > 0 && T.edge_of(v - 1) != kNone && (from == kNone || d2(v - 1, v) < d2(from, v)))
                 from = v - 1;
             const std::uint32_t g = cell_last[c];
             if (g != kNone && T.edge_of(g) != kNone && (from == kNone || d2(g, v) < d2(from, v)))
                 from = g;
-            if (T.insert(v, from == kNone ? kNone : T.edge_of(from)) == v)
+            if (T.insert(v, from == kNone ? kNone : T.edge_of(from)) == v) {
                 cell_last[c] = v;
+                last = v;
+            }
         }
     }
     res.degenerate = !T.has_triangles();

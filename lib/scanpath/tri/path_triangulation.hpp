@@ -44,6 +44,9 @@ enum class SteinerZ { Weighted, FirstPath };
 struct PathTriangulationOptions {
     SteinerZ steiner_z = SteinerZ::Weighted;
     bool check = false;  // run check_triangulation after each phase (slow; for debugging)
+    // Insertion order inside a BRIO round: Hilbert order over this many cells per side of
+    // the bounding box (≤ 65536), input order inside a cell. 1 = pure scan order.
+    double hilbert_cells = 65536;
 };
 
 struct TriangulationResult {

@@ -3,6 +3,8 @@
 // remapping, not copying), and transparent huge pages requested for large blocks (on Linux
 // with THP in "madvise" mode this removes most page faults and TLB misses of the walks).
 //
+// Large blocks are anonymous mappings grown by mremap: reserving generously costs address
+// space only.
 // Semantics: like a minimal std::vector<T> (size, capacity, push_back, resize, operator[]);
 // new elements from resize() are uninitialised unless a fill value is given. Copyable.
 #pragma once
@@ -62,11 +64,12 @@ public:
         }
         return *this;
     }
-    ~PodArray() { std::free(p_); }
+    ~PodArray() { release(); }
     void swap(PodArray& o) noexcept {
         std::swap(p_, o.p_);
         std::swap(n_, o.n_);
         std::swap(cap_, o.cap_);
+        std::swap(mapped_, o.mapped_);
     }
 
     std::size_t size() const { return n_; }
@@ -82,16 +85,11 @@ public:
     void reserve(std::size_t c) {
         if (c <= cap_)
             return;
-        void* q = std::realloc(p_, c * sizeof(T));
-        if (!q)
-            throw std::bad_alloc();
-        p_ = static_cast<T*>(q);
-        cap_ = c;
-        advise_huge_pages(p_, cap_ * sizeof(T));
+        grow_to(c);
     }
     void resize(std::size_t n) {
         if (n > cap_)
-            reserve(std::max(n, cap_ + cap_ / 2 + 16));
+            grow_to(std::max(n, cap_ + cap_ / 2 + 16));
         n_ = n;
     }
     void resize(std::size_t n, const T& fill) {
@@ -102,20 +100,69 @@ public:
     }
     void push_back(const T& v) {
         if (n_ == cap_)
-            reserve(cap_ + cap_ / 2 + 16);
+            grow_to(cap_ + cap_ / 2 + 16);
         p_[n_++] = v;
     }
     void pop_back() { --n_; }
     void clear() { n_ = 0; }
     void release() {
-        std::free(p_);
+        free_block(p_, cap_ * sizeof(T), mapped_);
         p_ = nullptr;
         n_ = cap_ = 0;
+        mapped_ = false;
     }
 
 private:
+    // Blocks from 1 MiB up are private anonymous mappings, grown with mremap (no copy, and
+    // untouched capacity costs no memory); smaller ones come from malloc.
+    static constexpr std::size_t kMapFrom = std::size_t{1} << 20;
+    static void free_block(void* p, std::size_t bytes, bool mapped) {
+        if (!p)
+            return;
+#if defined(__linux__)
+        if (mapped) {
+            munmap(p, bytes);
+            return;
+        }
+#else
+        (void)bytes;
+        (void)mapped;
+#endif
+        std::free(p);
+    }
+    void grow_to(std::size_t c) {
+        const std::size_t bytes = c * sizeof(T);
+#if defined(__linux__)
+        if (bytes >= kMapFrom) {
+            void* q = nullptr;
+            if (mapped_) {
+                q = mremap(p_, cap_ * sizeof(T), bytes, MREMAP_MAYMOVE);
+            } else {
+                q = mmap(nullptr, bytes, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+                if (q != MAP_FAILED && n_)
+                    std::memcpy(q, p_, n_ * sizeof(T));
+                if (q != MAP_FAILED)
+                    std::free(p_);
+            }
+            if (q == MAP_FAILED)
+                throw std::bad_alloc();
+            p_ = static_cast<T*>(q);
+            cap_ = c;
+            mapped_ = true;
+            advise_huge_pages(p_, bytes);
+            return;
+        }
+#endif
+        void* q = std::realloc(p_, bytes);
+        if (!q)
+            throw std::bad_alloc();
+        p_ = static_cast<T*>(q);
+        cap_ = c;
+    }
+
     T* p_ = nullptr;
     std::size_t n_ = 0, cap_ = 0;
+    bool mapped_ = false;
 };
 
 } // namespace scanpath::tri
