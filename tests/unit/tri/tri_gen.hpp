@@ -5,6 +5,7 @@
 
 #include "scanpath/core/types.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <random>
@@ -22,6 +23,18 @@ inline double height(double x, double y) {
     return bump + (ridge > 0 ? ridge : 0.0);
 }
 
+// Three upright cylinders (radius 1.2–2, height 1–2) with steep walls on a plate at z = 0.
+inline double cylinders(double x, double y) {
+    const double cx[3] = {3, 7, 5}, cy[3] = {3, 4, 7.5}, r[3] = {2, 1.5, 1.2}, h[3] = {2, 1.5, 1};
+    double z = 0;
+    for (int i = 0; i < 3; ++i) {
+        const double d = std::hypot(x - cx[i], y - cy[i]);
+        const double wall = (r[i] + 0.1 - d) / 0.1;  // 10 % wide steep wall
+        z = std::max(z, h[i] * std::clamp(wall, 0.0, 1.0));
+    }
+    return z;
+}
+
 struct RasterSpec {
     int lines = 20;
     int points_per_line = 40;
@@ -32,6 +45,7 @@ struct RasterSpec {
     double ox = 0, oy = 0;    // offset (UTM-like tests)
     std::uint64_t seed = 1;
     double inf_below = -1e300;  // points with height below are ∞-points
+    double (*surface)(double, double) = height;
 };
 
 inline std::vector<Path> raster(const RasterSpec& s) {
@@ -56,7 +70,7 @@ inline std::vector<Path> raster(const RasterSpec& s) {
                 PathPoint q;
                 q.x = a * ux + b * vx;
                 q.y = a * uy + b * vy;
-                q.z = height(q.x, q.y);
+                q.z = s.surface(q.x, q.y);
                 q.inf = q.z < s.inf_below;
                 q.x += s.ox;
                 q.y += s.oy;
