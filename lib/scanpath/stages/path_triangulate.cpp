@@ -66,6 +66,11 @@ MeshData finish_mesh(tri::PathTriangulator& b, StreamHeader header,
         log->info("{} vertices, {} triangles, {} Steiner points, {} forcing + {} restoring flips",
                   res.vertices.size(), res.faces.size(), res.steiner,
                   res.counters.force_flips, res.counters.restore_flips);
+        log->info("times: insertion {:.3f} s, forcing {:.3f} s for {} path edges ({:.1f} ns per "
+                  "edge)",
+                  res.seconds_insert, res.seconds_force, res.path_edges,
+                  res.path_edges ? 1e9 * res.seconds_force / static_cast<double>(res.path_edges)
+                                 : 0.0);
     }
     const std::uint64_t flips = res.counters.force_flips + res.counters.restore_flips;
     header.kind = "mesh";
@@ -112,6 +117,8 @@ MeshData finish_mesh(tri::PathTriangulator& b, StreamHeader header,
         }
         R["seconds"]["read"] = t_read - t_start;
         R["seconds"]["triangulate"] = t_tri - t_read;
+        R["seconds"]["insertion"] = res.seconds_insert;
+        R["seconds"]["forcing"] = res.seconds_force;
         R["seconds"]["criterion"] = t_crit - t_tri;
     }
     MeshData m;

@@ -3,6 +3,7 @@
 #include "scanpath/core/errors.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <limits>
 #include <random>
@@ -67,48 +68,46 @@ void PathTriangulator::add_path(const std::vector<PathPoint>& p) {
     }
 }
 
-namespace {
-
-// Counting sort of items by key < nk into `out` (stable), then sort inside each bucket.
-template <class Item, class Key, class Less>
-void bucket_sort(std::vector<Item>& items, std::uint32_t nk, Key key, Less less) {
-    std::vector<std::uint32_t> start(static_cast<std::size_t>(nk) + 1, 0);
-    for (const auto& it : items)
-        ++start[key(it) + 1];
-    for (std::size_t i = 0; i < nk; ++i)
-        start[i + 1] += start[i];
-    std::vector<Item> out(items.size());
-    for (const auto& it : items)
-        out[start[key(it)]++] = it;  // afterwards start[k] = end of bucket k
-    items.swap(out);
-    out = {};
-    std::uint32_t b = 0;
-    for (std::size_t k = 0; k < nk; ++k) {
-        const std::uint32_t e = start[k];
-        if (e - b > 1)
-            std::sort(items.begin() + b, items.begin() + e, less);
-        b = e;
-    }
-}
-
-} // namespace
-
 void extract_edges(const Triangulation& t, const std::vector<std::uint32_t>& out_id,
                    std::uint32_t nv, std::vector<MeshEdge>& edges) {
-    edges.clear();
+    // Two passes over the constrained half-edges: count per smaller end, then fill buckets
+    // in place; a small sort inside each bucket. O(n), no second copy.
+    const std::size_t nh = t.halfedge_count();
+    std::vector<std::uint32_t> start(static_cast<std::size_t>(nv) + 1, 0);
+    auto ends = [&](std::uint32_t e, std::uint32_t& a, std::uint32_t& b) {
+        const std::uint32_t oa = out_id[t.origin(e)], ob = out_id[t.dest(e)];
+        a = std::min(oa, ob);
+        b = std::max(oa, ob);
+    };
     std::size_t ne = 0;
-    for (std::uint32_t e = 0; e < t.halfedge_count(); ++e)
-        ne += t.constraint(e) && t.origin(e) < t.dest(e);
-    edges.reserve(ne);
-    for (std::uint32_t e = 0; e < t.halfedge_count(); ++e) {
+    for (std::uint32_t e = 0; e < nh; ++e) {
+        if (!t.constraint(e) || t.origin(e) > t.dest(e))
+            continue;
+        std::uint32_t a = 0, b = 0;
+        ends(e, a, b);
+        ++start[a + 1];
+        ++ne;
+    }
+    for (std::size_t i = 0; i < nv; ++i)
+        start[i + 1] += start[i];
+    edges.clear();
+    edges.resize(ne);
+    for (std::uint32_t e = 0; e < nh; ++e) {
         const std::uint8_t k = t.constraint(e);
         if (!k || t.origin(e) > t.dest(e))
             continue;
-        const std::uint32_t oa = out_id[t.origin(e)], ob = out_id[t.dest(e)];
-        edges.push_back({std::min(oa, ob), std::max(oa, ob), static_cast<EdgeKind>(k)});
+        std::uint32_t a = 0, b = 0;
+        ends(e, a, b);
+        edges[start[a]++] = {a, b, static_cast<EdgeKind>(k)};
     }
-    bucket_sort(edges, nv, [](const MeshEdge& m) { return m.a; },
-                [](const MeshEdge& l, const MeshEdge& r) { return l.b < r.b; });
+    std::uint32_t lo = 0;
+    for (std::size_t k = 0; k < nv; ++k) {
+        const std::uint32_t hi = start[k];
+        if (hi - lo > 1)
+            std::sort(edges.begin() + lo, edges.begin() + hi,
+                      [](const MeshEdge& l, const MeshEdge& r) { return l.b < r.b; });
+        lo = hi;
+    }
 }
 
 void extract_faces(const Triangulation& t, const std::vector<std::uint32_t>& out_id,
@@ -175,6 +174,11 @@ TriangulationResult PathTriangulator::finish(TriangulationWork* keep) {
     const auto n = static_cast<std::uint32_t>(pts_.size());
     if (n == 0)
         return res;
+    auto now = [] {
+        using namespace std::chrono;
+        return duration<double>(steady_clock::now().time_since_epoch()).count();
+    };
+    const double t0 = now();
     W.x0 = pts_[0].x;
     W.y0 = pts_[0].y;
     T.reserve(n + n / 4 + 16);  // room for Steiner points: address space only
@@ -277,6 +281,8 @@ TriangulationResult PathTriangulator::finish(TriangulationWork* keep) {
         }
     }
     res.degenerate = !T.has_triangles();
+    const double t1 = now();
+    res.seconds_insert = t1 - t0;
 
     // Merged z per group of equal projections: the mean, kept in the representative.
     if (T.counters.duplicates) {
@@ -380,6 +386,7 @@ TriangulationResult PathTriangulator::finish(TriangulationWork* keep) {
         const std::string err = check_triangulation(T, true);
         SCANPATH_ASSERT(err.empty(), "triangulation invalid: " + err);
     }
+    res.seconds_force = now() - t1;
     res.counters = T.counters;
     res.steiner = steiner_pts.size();
     if (keep) {

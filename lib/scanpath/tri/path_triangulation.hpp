@@ -60,6 +60,8 @@ struct TriangulationResult {
     std::uint64_t steiner = 0;         // Steiner vertices
     std::uint64_t path_edges = 0;      // path and ∞ edges given (after the ∞ rule, non-zero length)
     TriCounters counters;
+    double seconds_insert = 0;   // wall time of the Delaunay insertion (report only)
+    double seconds_force = 0;    // wall time of forcing the path edges (report only)
     bool degenerate = false;           // all points collinear: no faces
 };
 
