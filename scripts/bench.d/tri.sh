@@ -66,3 +66,24 @@ for n in $sizes; do
         rm -f "$dir/$name.ply"
     done
 done
+
+# [A] Table 1 style: Delaunay / ABN / TAC times on generated cylinders (SPEC §9), plus the EA.
+if [ -x "$bin/scan-generate" ] && [ -x "$bin/scanpath-split" ]; then
+    echo
+    echo "-- criteria on generated cylinders (raster, noise 0.01): time / peak memory  ([A] Table 1: 13k pts 0.5 s / 1.6 s / 25.2 s)"
+    table_sizes=${TRI_TABLE_SIZES:-"13000 50000 220000"}
+    for n in $table_sizes; do
+        p="$dir/tri-cyl-$n.paths"
+        if [ ! -s "$p" ]; then
+            "$bin/scan-generate" --object cylinders --strategy raster --points "$n" --noise-xy 0.01 \
+                --noise-z 0.01 --seed 1 -o "$dir/tri-cyl-$n.xyz"
+            "$bin/scanpath-split" "$dir/tri-cyl-$n.xyz" -o "$p"
+        fi
+        for c in delaunay abn tac; do
+            measure "ours-$c-cyl-$n" "$bin/path-triangulate" "$p" --criterion "$c" -o /dev/null
+        done
+        if [ "$n" -le 50000 ]; then
+            measure "ours-ea-cyl-$n" "$bin/path-triangulate" "$p" --optimize ea --seed 1 -o /dev/null
+        fi
+    done
+fi
