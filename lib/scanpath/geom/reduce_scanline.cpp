@@ -1,0 +1,436 @@
+// reduce_scanline.cpp: TDS, ATDSO, ATDSZ, ULREG (see the header for the contract).
+//
+// Fast ATDSO/ATDSZ with the literal algorithm's output ("kinetic bounds").
+// The literal algorithm re-tests every point p_j (0 < j < i) of the run against each new axis
+// p_0 -> p_i: O(k^2). But a point that passed with slack s = eps - d_j cannot fail until the
+// axis has moved far enough, and that motion can be bounded per point:
+//   ATDSO: with R_j = |p_j - p_0| + eps, the segment distance changes by at most
+//          R_j * (angle between the old and new axis directions), as long as the chord length
+//          does not shrink (the part of the chord within R_j of p_0 decides a distance <= eps,
+//          and that part rotates about p_0). Angles add up along the steps (the triangle
+//          inequality on the sphere), so p_j is safe until the accumulated rotation A exceeds
+//          A_check + s / R_j.
+//   ATDSZ: while p_j's projected position stays strictly inside the chord (its x-y angle to
+//          the chord < 90 deg, |p_j - p_0|_xy <= chord length), the chord's height at p_j is
+//          z_0 + v_j . g with g = D dz / |D|^2 (D the chord's x-y vector), so the deviation
+//          changes by at most |v_j| |g - g'|; the accumulated |dg| (G) and x-y rotation (T)
+//          bound when p_j must be re-tested.
+// Points go into min-heaps keyed by the accumulated motion at which they are due; each step
+// re-tests only the due points (and the new point p_{i-1}) with the very same distance function
+// as the literal algorithm. A shrinking chord, a chord with no direction, or large accumulated
+// motion triggers a full re-test of the run. Skips keep a margin of 1e-9 x the coordinates'
+// magnitude against rounding, so the two algorithms agree decision for decision — the tests
+// compare them on thousands of random and generated paths.
+#include "scanpath/geom/reduce_scanline.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <functional>
+#include <limits>
+
+namespace scanpath::geom {
+
+namespace {
+
+struct V3 {
+    double x, y, z;
+};
+
+inline V3 sub(const PathPoint& a, const PathPoint& b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
+inline double dot(const V3& a, const V3& b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
+inline V3 cross(const V3& a, const V3& b) {
+    return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
+}
+inline double norm(const V3& a) { return std::sqrt(dot(a, a)); }
+inline double max_abs(const PathPoint& p) {
+    return std::max({std::fabs(p.x), std::fabs(p.y), std::fabs(p.z)});
+}
+inline double max_abs(const V3& p) {
+    return std::max({std::fabs(p.x), std::fabs(p.y), std::fabs(p.z)});
+}
+inline bool same_xyz(const PathPoint& a, const PathPoint& b) {
+    return a.x == b.x && a.y == b.y && a.z == b.z;
+}
+// Angle between two unit vectors, accurate for small angles.
+inline double angle_3d(const V3& u, const V3& v) { return std::atan2(norm(cross(u, v)), dot(u, v)); }
+inline double angle_2d(double ux, double uy, double vx, double vy) {
+    return std::atan2(std::fabs(ux * vy - uy * vx), ux * vx + uy * vy);
+}
+
+constexpr double kMargin = 1e-9;      // relative safety margin of the kinetic skips
+constexpr double kResetMotion = 1e3;  // accumulated motion that triggers a fresh full test
+
+struct Entry {
+    double key;
+    std::uint32_t j;    // offset from the run's anchor
+    std::uint32_t ver;  // entry version (ATDSZ: a point has entries in two heaps)
+};
+struct Later {
+    bool operator()(const Entry& a, const Entry& b) const {
+        return a.key > b.key || (a.key == b.key && a.j > b.j);
+    }
+};
+
+void heap_push(std::vector<Entry>& h, Entry e) {
+    h.push_back(e);
+    std::push_heap(h.begin(), h.end(), Later{});
+}
+Entry heap_pop(std::vector<Entry>& h) {
+    std::pop_heap(h.begin(), h.end(), Later{});
+    Entry e = h.back();
+    h.pop_back();
+    return e;
+}
+
+} // namespace
+
+AtdsCounters& atds_counters() {
+    thread_local AtdsCounters c;
+    return c;
+}
+
+double line_distance(const PathPoint& q, const PathPoint& a, const PathPoint& b) {
+    const V3 d = sub(b, a), w = sub(q, a);
+    const double dd = dot(d, d);
+    if (dd == 0)
+        return norm(w);
+    const V3 c = cross(w, d);
+    return std::sqrt(dot(c, c) / dd);
+}
+
+double segment_distance(const PathPoint& q, const PathPoint& a, const PathPoint& b) {
+    const V3 d = sub(b, a), w = sub(q, a);
+    const double dd = dot(d, d);
+    if (dd == 0)
+        return norm(w);
+    const double t = dot(w, d);
+    if (t <= 0)
+        return norm(w);
+    if (t >= dd)
+        return norm(sub(q, b));
+    const V3 c = cross(w, d);
+    return std::sqrt(dot(c, c) / dd);
+}
+
+double vertical_deviation(const PathPoint& q, const PathPoint& a, const PathPoint& b) {
+    const double dx = b.x - a.x, dy = b.y - a.y;
+    const double l2 = dx * dx + dy * dy;
+    if (l2 == 0) {
+        const double lo = std::min(a.z, b.z), hi = std::max(a.z, b.z);
+        return std::max({0.0, lo - q.z, q.z - hi});
+    }
+    double t = ((q.x - a.x) * dx + (q.y - a.y) * dy) / l2;
+    t = std::clamp(t, 0.0, 1.0);
+    return std::fabs(q.z - (a.z + t * (b.z - a.z)));
+}
+
+// ---------------------------------------------------------------------------------------------
+void reduce_tds(const std::vector<PathPoint>& pts, std::size_t begin, std::size_t end, double eps,
+                std::vector<std::size_t>& keep) {
+    if (begin >= end)
+        return;
+    keep.push_back(begin);
+    if (end - begin == 1)
+        return;
+    std::size_t a = begin;
+    while (true) {
+        std::size_t b = a + 1;  // axis point: the next point that differs from p_a
+        while (b < end && same_xyz(pts[b], pts[a]))
+            ++b;
+        if (b >= end)
+            break;
+        std::size_t j = b + 1;
+        while (j < end && line_distance(pts[j], pts[a], pts[b]) <= eps)
+            ++j;
+        if (j >= end)
+            break;
+        keep.push_back(j - 1);  // the last point inside the cylinder
+        a = j - 1;
+    }
+    keep.push_back(end - 1);
+}
+
+// ---------------------------------------------------------------------------------------------
+namespace {
+
+template <class Dist>
+void atds_reference(const std::vector<PathPoint>& pts, std::size_t begin, std::size_t end,
+                    double eps, std::vector<std::size_t>& keep, Dist dist) {
+    if (begin >= end)
+        return;
+    keep.push_back(begin);
+    if (end - begin == 1)
+        return;
+    std::size_t a = begin, i = begin + 2;
+    while (i < end) {
+        bool ok = true;
+        for (std::size_t j = a + 1; j < i && ok; ++j)
+            ok = dist(pts[j], pts[a], pts[i]) <= eps;
+        if (ok) {
+            ++i;
+        } else {
+            keep.push_back(i - 1);
+            a = i - 1;
+            i = a + 2;
+        }
+    }
+    keep.push_back(end - 1);
+}
+
+} // namespace
+
+void reduce_atdso_reference(const std::vector<PathPoint>& pts, std::size_t begin,
+                            std::size_t end, double eps, std::vector<std::size_t>& keep) {
+    atds_reference(pts, begin, end, eps, keep, segment_distance);
+}
+
+void reduce_atdsz_reference(const std::vector<PathPoint>& pts, std::size_t begin,
+                            std::size_t end, double eps, std::vector<std::size_t>& keep) {
+    atds_reference(pts, begin, end, eps, keep, vertical_deviation);
+}
+
+void reduce_atdso(const std::vector<PathPoint>& pts, std::size_t begin, std::size_t end,
+                  double eps, std::vector<std::size_t>& keep) {
+    if (begin >= end)
+        return;
+    keep.push_back(begin);
+    if (end - begin == 1)
+        return;
+    AtdsCounters& C = atds_counters();
+    std::vector<Entry> heap, due;
+    std::size_t a = begin;
+    while (true) {
+        const PathPoint& pa = pts[a];
+        const double scale_a = max_abs(pa) + eps;
+        heap.clear();
+        double A = 0;  // accumulated rotation of the axis since the last full test
+        bool have_prev = false;
+        V3 prev_dir{0, 0, 0};
+        double prev_len = 0;
+        bool failed = false;
+        std::size_t i = a + 2;
+        for (; i < end; ++i) {
+            const PathPoint& pi = pts[i];
+            const V3 d = sub(pi, pa);
+            const double len = norm(d);
+            const V3 u = len > 0 ? V3{d.x / len, d.y / len, d.z / len} : V3{0, 0, 0};
+            bool full = !have_prev || len == 0 || len < prev_len || A > kResetMotion;
+            if (!full)
+                A += angle_3d(prev_dir, u);
+            C.reference += i - a - 1;
+            // Direct test of p_j against the axis p_a -> p_i; on success schedule its re-test.
+            auto test = [&](std::size_t j) {
+                ++C.direct;
+                const double f = segment_distance(pts[j], pa, pi);
+                if (!(f <= eps))
+                    return false;
+                const V3 w = sub(pts[j], pa);
+                const double r = norm(w);
+                const double slack = eps - f - kMargin * (scale_a + max_abs(w));
+                const double key = slack > 0 ? A + slack / (r + eps) : A;
+                heap_push(heap, {key, static_cast<std::uint32_t>(j - a), 0});
+                return true;
+            };
+            if (full) {
+                heap.clear();
+                A = 0;
+                for (std::size_t j = a + 1; j < i && !failed; ++j)
+                    failed = !test(j);
+            } else {
+                due.clear();
+                while (!heap.empty() && heap.front().key <= A)
+                    due.push_back(heap_pop(heap));
+                for (const Entry& e : due)
+                    if (!test(a + e.j)) {
+                        failed = true;
+                        break;
+                    }
+                if (!failed)
+                    failed = !test(i - 1);
+            }
+            if (failed)
+                break;
+            have_prev = len > 0;
+            prev_dir = u;
+            prev_len = len;
+        }
+        if (!failed)
+            break;
+        keep.push_back(i - 1);
+        a = i - 1;
+    }
+    keep.push_back(end - 1);
+}
+
+void reduce_atdsz(const std::vector<PathPoint>& pts, std::size_t begin, std::size_t end,
+                  double eps, std::vector<std::size_t>& keep) {
+    if (begin >= end)
+        return;
+    keep.push_back(begin);
+    if (end - begin == 1)
+        return;
+    AtdsCounters& C = atds_counters();
+    constexpr double kInf = std::numeric_limits<double>::infinity();
+    constexpr double kHalfPi = 1.5707963267948966;
+    std::vector<Entry> heap_g, heap_t, due;
+    std::vector<std::uint32_t> ver;
+    std::size_t a = begin;
+    while (true) {
+        const PathPoint& pa = pts[a];
+        const double scale_a = max_abs(pa) + eps;
+        heap_g.clear();
+        heap_t.clear();
+        ver.assign(1, 0);
+        double G = 0, T = 0;  // accumulated |dg| and x-y rotation since the last full test
+        bool have_prev = false;
+        double prev_gx = 0, prev_gy = 0, prev_ex = 0, prev_ey = 0, prev_len = 0;
+        bool failed = false;
+        std::size_t i = a + 2;
+        for (; i < end; ++i) {
+            const PathPoint& pi = pts[i];
+            const double dx = pi.x - pa.x, dy = pi.y - pa.y, dz = pi.z - pa.z;
+            const double l2 = dx * dx + dy * dy;
+            const double len = std::sqrt(l2);
+            double gx = 0, gy = 0, ex = 0, ey = 0;
+            if (l2 > 0) {
+                gx = dx * dz / l2;
+                gy = dy * dz / l2;
+                ex = dx / len;
+                ey = dy / len;
+            }
+            bool full = !have_prev || l2 == 0 || len < prev_len || G > kResetMotion ||
+                        T > kResetMotion || !std::isfinite(gx) || !std::isfinite(gy);
+            if (!full) {
+                G += std::hypot(gx - prev_gx, gy - prev_gy);
+                T += angle_2d(prev_ex, prev_ey, ex, ey);
+                if (!std::isfinite(G))
+                    full = true;
+            }
+            if (ver.size() < i - a)
+                ver.resize(i - a, 0);
+            C.reference += i - a - 1;
+            auto test = [&](std::size_t j) {
+                ++C.direct;
+                const PathPoint& q = pts[j];
+                const double f = vertical_deviation(q, pa, pi);
+                if (!(f <= eps))
+                    return false;
+                const std::uint32_t off = static_cast<std::uint32_t>(j - a);
+                const std::uint32_t v = ++ver[off];
+                const double vx = q.x - pa.x, vy = q.y - pa.y;
+                const double rho = std::hypot(vx, vy);
+                const double slack =
+                    eps - f -
+                    kMargin * (scale_a + std::max({std::fabs(vx), std::fabs(vy),
+                                                   std::fabs(q.z - pa.z)}) + std::fabs(dz));
+                double kg = G, kt = T;  // default: due at the next step
+                if (slack > 0) {
+                    if (rho == 0) {
+                        kg = kt = kInf;  // at p_0's x-y position: deviation |z_j - z_0| fixed
+                    } else if (rho <= len && vx * dx + vy * dy > 0) {
+                        const double budget = kHalfPi - angle_2d(vx, vy, ex, ey) - kMargin;
+                        if (budget > 0) {
+                            kg = G + slack / rho;
+                            kt = T + budget;
+                        }
+                    }
+                }
+                heap_push(heap_g, {kg, off, v});
+                heap_push(heap_t, {kt, off, v});
+                return true;
+            };
+            if (full) {
+                heap_g.clear();
+                heap_t.clear();
+                G = T = 0;
+                for (std::size_t j = a + 1; j < i && !failed; ++j)
+                    failed = !test(j);
+            } else {
+                due.clear();
+                while (!heap_g.empty() && heap_g.front().key <= G) {
+                    const Entry e = heap_pop(heap_g);
+                    if (e.ver == ver[e.j])
+                        due.push_back(e);
+                }
+                while (!heap_t.empty() && heap_t.front().key <= T) {
+                    const Entry e = heap_pop(heap_t);
+                    if (e.ver == ver[e.j])
+                        due.push_back(e);
+                }
+                // A point due in both heaps is tested once (the first test bumps its version).
+                for (const Entry& e : due) {
+                    if (e.ver != ver[e.j])
+                        continue;
+                    if (!test(a + e.j)) {
+                        failed = true;
+                        break;
+                    }
+                }
+                if (!failed)
+                    failed = !test(i - 1);
+                // Drop stale entries now and then so the heaps stay O(run length).
+                const std::size_t cap = 4 * (i - a) + 64;
+                for (auto* h : {&heap_g, &heap_t})
+                    if (h->size() > cap) {
+                        h->erase(std::remove_if(h->begin(), h->end(),
+                                                [&](const Entry& e) { return e.ver != ver[e.j]; }),
+                                 h->end());
+                        std::make_heap(h->begin(), h->end(), Later{});
+                    }
+            }
+            if (failed)
+                break;
+            have_prev = l2 > 0;
+            prev_gx = gx;
+            prev_gy = gy;
+            prev_ex = ex;
+            prev_ey = ey;
+            prev_len = len;
+        }
+        if (!failed)
+            break;
+        keep.push_back(i - 1);
+        a = i - 1;
+    }
+    keep.push_back(end - 1);
+}
+
+// ---------------------------------------------------------------------------------------------
+void reduce_ulreg(const std::vector<PathPoint>& pts, std::size_t begin, std::size_t end,
+                  double gamma, double noise_floor, std::vector<std::size_t>& keep) {
+    if (begin >= end)
+        return;
+    keep.push_back(begin);
+    if (end - begin == 1)
+        return;
+    // Running sums (Welford) of w (projected arc length from the run start) and z.
+    double n = 1, w = 0, mw = 0, mz = pts[begin].z, m2w = 0, m2z = 0, cwz = 0;
+    for (std::size_t j = begin + 1; j < end; ++j) {
+        const PathPoint& p = pts[j];
+        w += std::hypot(p.x - pts[j - 1].x, p.y - pts[j - 1].y);
+        n += 1;
+        const double dw = w - mw;
+        mw += dw / n;
+        const double dz = p.z - mz;
+        mz += dz / n;
+        m2w += dw * (w - mw);
+        m2z += dz * (p.z - mz);
+        cwz += dw * (p.z - mz);
+        double r = 1;
+        if (m2w > 0 && m2z > 0 && std::sqrt(m2z / (n - 1)) > noise_floor)
+            r = cwz / std::sqrt(m2w * m2z);
+        if (1 - std::fabs(r) > gamma) {
+            if (j == end - 1)
+                break;
+            keep.push_back(j);  // the last point read; it starts the next run
+            n = 1;
+            w = mw = 0;
+            mz = p.z;
+            m2w = m2z = cwz = 0;
+        }
+    }
+    keep.push_back(end - 1);
+}
+
+} // namespace scanpath::geom
