@@ -1,0 +1,77 @@
+#!/usr/bin/env bash
+# bench.d/reduce.sh: tds-reduce, every method, on the split output of the bench scans.
+# Run by scripts/bench (which exports SCANPATH_BIN, BENCH_DIR, BENCH_SIZES, measure, ratio);
+# standalone: BENCH_SIZES="1000000 4000000" scripts/bench.d/reduce.sh
+# Prints wall time, CPU time and peak memory per method and size, the ratios to scanpath-split
+# on the same scan (targets: tds/atdso/atdsz/ulreg <= 1.0x split's time, mlreg <= 5x), and for
+# the streaming methods the memory at the largest size over the smallest (target ~1.0: memory
+# independent of the file's length).
+set -uo pipefail
+root=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
+SCANPATH_BIN=${SCANPATH_BIN:-$root/build/release}
+BENCH_DIR=${BENCH_DIR:-$root/bench-out}
+export PATH="$SCANPATH_BIN:$PATH"
+mkdir -p "$BENCH_DIR"
+sizes=${BENCH_SIZES:-1000000}
+if ! declare -F measure > /dev/null; then
+    measure() {
+        local name=$1; shift
+        local t="$BENCH_DIR/.time.$$"
+        /usr/bin/time -f '%e %U %S %M' -o "$t" "$@" > /dev/null
+        read -r wall user sys rss < "$t"
+        rm -f "$t"
+        local cpu
+        cpu=$(awk -v u="$user" -v s="$sys" 'BEGIN{printf "%.2f", u+s}')
+        printf '%-34s wall %7.2f s   cpu %7.2f s   peak %8.1f MB\n' "$name" "$wall" "$cpu" \
+            "$(awk -v r="$rss" 'BEGIN{print r/1024}')"
+        echo "$name $wall $cpu $rss" >> "$BENCH_DIR/times.txt"
+    }
+    ratio() {
+        awk -v a="$1" -v b="$2" -v label="$3" -v target="$4" '
+            $1==a {aw=$2; ac=$3; am=$4} $1==b {bw=$2; bc=$3; bm=$4}
+            END { if (bw>0 && bc>0 && bm>0)
+                  printf "  ratio %-40s wall %.2fx  cpu %.2fx  memory %.2fx   (target %s)\n", label, aw/bw, ac/bc, am/bm, target }' \
+            "$BENCH_DIR/times.txt"
+    }
+    touch "$BENCH_DIR/times.txt"
+fi
+methods="tds atdso atdsz ulreg mlreg"
+declare -A eps=([tds]="--epsilon 0.01" [atdso]="--epsilon 0.01" [atdsz]="--epsilon 0.01"
+                [ulreg]="--gamma 0.001" [mlreg]="--gamma 0.03")
+tags=()
+for n in $sizes; do
+    tag=$((n / 1000000))m
+    [ "$n" -lt 1000000 ] && tag=$((n / 1000))k
+    tags+=("$tag")
+    scan="$BENCH_DIR/scan-$tag.xyz"
+    paths="$BENCH_DIR/split-$tag.paths"
+    if [ ! -s "$scan" ]; then
+        if command -v scan-generate > /dev/null; then
+            scan-generate --object cylinders --strategy raster --points "$n" --noise-xy 0.01 \
+                --noise-z 0.01 --seed 1 -o "$scan"
+        else
+            echo "  no $scan and no scan-generate: skipping $tag"; continue
+        fi
+    fi
+    if [ ! -s "$paths" ] || ! grep -q "^split-$tag " "$BENCH_DIR/times.txt"; then
+        measure "split-$tag" scanpath-split "$scan" -o "$paths"
+    fi
+    echo "  input: $paths ($(grep -vc '^[#>]' "$paths") points, $(grep -c '^>' "$paths") paths)"
+    for m in $methods; do
+        # shellcheck disable=SC2086
+        measure "reduce-$m-$tag" tds-reduce --method "$m" ${eps[$m]} "$paths" -o "$BENCH_DIR/reduce-$m-$tag.paths"
+        kept=$(grep -vc '^[#>]' "$BENCH_DIR/reduce-$m-$tag.paths")
+        target="<= 1.0x time"
+        [ "$m" = mlreg ] && target="<= 5x time"
+        ratio "reduce-$m-$tag" "split-$tag" "tds-reduce $m / scanpath-split ($kept kept)" "$target"
+    done
+done
+if [ "${#tags[@]}" -ge 2 ]; then
+    first=${tags[0]}
+    last=${tags[${#tags[@]}-1]}
+    echo "  memory of the streaming methods, $last over $first (target ~1.0x: independent of length)"
+    for m in tds atdso atdsz ulreg; do
+        ratio "reduce-$m-$last" "reduce-$m-$first" "tds-reduce $m $last / $first" "memory ~1.0x"
+    done
+    ratio "reduce-mlreg-$last" "reduce-mlreg-$first" "tds-reduce mlreg $last / $first (whole input)" "grows"
+fi
