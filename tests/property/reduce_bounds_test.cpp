@@ -257,6 +257,31 @@ TEST_CASE("reduce_atdso: kinetic bounds save work on long smooth runs", "[proper
     }
 }
 
+TEST_CASE("reduce_atdso/atdsz: kinetic bounds save work on long noisy flat runs",
+          "[property][reduce]") {
+    // The case a naive bound handles badly: the chord direction jitters with the noise.
+    Rng r(7);
+    std::vector<PathPoint> pts;
+    auto g = [&] { return 0.01 * (r.u() + r.u() + r.u() + r.u() - 2) * 1.7; };
+    for (int i = 0; i < 3000; ++i)
+        pts.push_back(P(0.06 * i + g(), g(), g()));
+    auto& C = atds_counters();
+    for (int which = 0; which < 2; ++which) {
+        C = AtdsCounters{};
+        std::vector<std::size_t> fast, ref;
+        if (which == 0) {
+            reduce_atdso(pts, 0, pts.size(), 0.1, fast);
+            reduce_atdso_reference(pts, 0, pts.size(), 0.1, ref);
+        } else {
+            reduce_atdsz(pts, 0, pts.size(), 0.1, fast);
+            reduce_atdsz_reference(pts, 0, pts.size(), 0.1, ref);
+        }
+        REQUIRE(fast == ref);
+        INFO("direct " << C.direct << " literal " << C.reference);
+        REQUIRE(C.direct * 50 < C.reference);
+    }
+}
+
 TEST_CASE("reduce_indices: inf-runs collapse to their ends, surface neighbours kept",
           "[property][reduce]") {
     const auto seed = GENERATE(range(1u, 31u));

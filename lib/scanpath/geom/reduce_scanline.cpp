@@ -60,6 +60,9 @@ inline double angle_2d(double ux, double uy, double vx, double vy) {
 
 constexpr double kMargin = 1e-9;      // relative safety margin of the kinetic skips
 constexpr double kResetMotion = 1e3;  // accumulated motion that triggers a fresh full test
+constexpr double kRebase = 2.5;       // re-base when the motion from the reference exceeds
+                                      // this many mean steps
+constexpr double kHuge = 1e300;
 
 struct Entry {
     double key;
@@ -204,21 +207,42 @@ void reduce_atdso(const std::vector<PathPoint>& pts, std::size_t begin, std::siz
         const PathPoint& pa = pts[a];
         const double scale_a = max_abs(pa) + eps;
         heap.clear();
-        double A = 0;  // accumulated rotation of the axis since the last full test
+        // Motion of the axis direction u_t is measured against a reference direction ref:
+        // angle(u_s, u_t) <= angle(u_s, ref) + D + angle(ref', u_t), D the rotation between
+        // the reference a test was made against and the current one (the sum of the re-basing
+        // jumps). A point tested at step s with budget b = slack / R is due when
+        // angle(ref, u_t) + D >= b - angle(u_s, ref) + D_s =: key.
+        V3 ref{0, 0, 0}, prev_dir{0, 0, 0}, ema{0, 0, 0};
+        double D = 0, X = 0, step_mean = 0;
         bool have_prev = false;
-        V3 prev_dir{0, 0, 0};
         double prev_len = 0;
         bool failed = false;
         std::size_t i = a + 2;
         for (; i < end; ++i) {
             const PathPoint& pi = pts[i];
+            C.reference += i - a - 1;
             const V3 d = sub(pi, pa);
             const double len = norm(d);
             const V3 u = len > 0 ? V3{d.x / len, d.y / len, d.z / len} : V3{0, 0, 0};
-            bool full = !have_prev || len == 0 || len < prev_len || A > kResetMotion;
-            if (!full)
-                A += angle_3d(prev_dir, u);
-            C.reference += i - a - 1;
+            bool full = !have_prev || len == 0 || len < prev_len || D > kResetMotion;
+            if (!full) {
+                step_mean = 0.875 * step_mean + 0.125 * angle_3d(prev_dir, u);
+                ema = V3{ema.x + 0.0625 * (u.x - ema.x), ema.y + 0.0625 * (u.y - ema.y),
+                         ema.z + 0.0625 * (u.z - ema.z)};
+                X = angle_3d(ref, u);
+                if (X > kRebase * step_mean) {
+                    // Re-base. On noisy data the smoothed direction is the better reference
+                    // (closer to where u_t jitters around); on a smooth curve it lags, and u_t
+                    // itself is better.
+                    const double en = norm(ema);
+                    const V3 e = en > 0 ? V3{ema.x / en, ema.y / en, ema.z / en} : u;
+                    const double xe = angle_3d(e, u);
+                    const V3 nref = xe < 2 * step_mean ? e : u;
+                    D += angle_3d(ref, nref);
+                    ref = nref;
+                    X = angle_3d(ref, u);
+                }
+            }
             // Direct test of p_j against the axis p_a -> p_i; on success schedule its re-test.
             auto test = [&](std::size_t j) {
                 ++C.direct;
@@ -228,18 +252,19 @@ void reduce_atdso(const std::vector<PathPoint>& pts, std::size_t begin, std::siz
                 const V3 w = sub(pts[j], pa);
                 const double r = norm(w);
                 const double slack = eps - f - kMargin * (scale_a + max_abs(w));
-                const double key = slack > 0 ? A + slack / (r + eps) : A;
+                const double key = slack > 0 ? D + slack / (r + eps) - X : -kHuge;
                 heap_push(heap, {key, static_cast<std::uint32_t>(j - a), 0});
                 return true;
             };
             if (full) {
                 heap.clear();
-                A = 0;
+                ref = ema = u;
+                D = X = step_mean = 0;
                 for (std::size_t j = a + 1; j < i && !failed; ++j)
                     failed = !test(j);
             } else {
                 due.clear();
-                while (!heap.empty() && heap.front().key <= A)
+                while (!heap.empty() && heap.front().key <= X + D)
                     due.push_back(heap_pop(heap));
                 for (const Entry& e : due)
                     if (!test(a + e.j)) {
@@ -282,7 +307,11 @@ void reduce_atdsz(const std::vector<PathPoint>& pts, std::size_t begin, std::siz
         heap_g.clear();
         heap_t.clear();
         ver.assign(1, 0);
-        double G = 0, T = 0;  // accumulated |dg| and x-y rotation since the last full test
+        // Motion of the slope vector g and of the x-y direction e, each against a reference
+        // (see reduce_atdso): X* = distance from the reference now, D* = sum of re-basing jumps.
+        double rgx = 0, rgy = 0, rex = 0, rey = 0;      // references
+        double mgx = 0, mgy = 0, mex = 0, mey = 0;      // smoothed g and e
+        double DG = 0, DT = 0, XG = 0, XT = 0, step_g = 0, step_t = 0;
         bool have_prev = false;
         double prev_gx = 0, prev_gy = 0, prev_ex = 0, prev_ey = 0, prev_len = 0;
         bool failed = false;
@@ -299,12 +328,35 @@ void reduce_atdsz(const std::vector<PathPoint>& pts, std::size_t begin, std::siz
                 ex = dx / len;
                 ey = dy / len;
             }
-            bool full = !have_prev || l2 == 0 || len < prev_len || G > kResetMotion ||
-                        T > kResetMotion || !std::isfinite(gx) || !std::isfinite(gy);
+            bool full = !have_prev || l2 == 0 || len < prev_len || DG > kResetMotion ||
+                        DT > kResetMotion || !std::isfinite(gx) || !std::isfinite(gy);
             if (!full) {
-                G += std::hypot(gx - prev_gx, gy - prev_gy);
-                T += angle_2d(prev_ex, prev_ey, ex, ey);
-                if (!std::isfinite(G))
+                step_g = 0.875 * step_g + 0.125 * std::hypot(gx - prev_gx, gy - prev_gy);
+                step_t = 0.875 * step_t + 0.125 * angle_2d(prev_ex, prev_ey, ex, ey);
+                mgx += 0.0625 * (gx - mgx);
+                mgy += 0.0625 * (gy - mgy);
+                mex += 0.0625 * (ex - mex);
+                mey += 0.0625 * (ey - mey);
+                XG = std::hypot(gx - rgx, gy - rgy);
+                if (XG > kRebase * step_g) {
+                    const bool smooth = std::hypot(gx - mgx, gy - mgy) < 2 * step_g;
+                    const double nx = smooth ? mgx : gx, ny = smooth ? mgy : gy;
+                    DG += std::hypot(nx - rgx, ny - rgy);
+                    rgx = nx;
+                    rgy = ny;
+                    XG = std::hypot(gx - rgx, gy - rgy);
+                }
+                XT = angle_2d(rex, rey, ex, ey);
+                if (XT > kRebase * step_t) {
+                    const double mn = std::hypot(mex, mey);
+                    const bool smooth = mn > 0 && angle_2d(mex, mey, ex, ey) < 2 * step_t;
+                    const double nx = smooth ? mex / mn : ex, ny = smooth ? mey / mn : ey;
+                    DT += angle_2d(rex, rey, nx, ny);
+                    rex = nx;
+                    rey = ny;
+                    XT = angle_2d(rex, rey, ex, ey);
+                }
+                if (!std::isfinite(DG) || !std::isfinite(XG))
                     full = true;
             }
             if (ver.size() < i - a)
@@ -324,15 +376,15 @@ void reduce_atdsz(const std::vector<PathPoint>& pts, std::size_t begin, std::siz
                     eps - f -
                     kMargin * (scale_a + std::max({std::fabs(vx), std::fabs(vy),
                                                    std::fabs(q.z - pa.z)}) + std::fabs(dz));
-                double kg = G, kt = T;  // default: due at the next step
+                double kg = -kHuge, kt = -kHuge;  // default: due at the next step
                 if (slack > 0) {
                     if (rho == 0) {
                         kg = kt = kInf;  // at p_0's x-y position: deviation |z_j - z_0| fixed
                     } else if (rho <= len && vx * dx + vy * dy > 0) {
                         const double budget = kHalfPi - angle_2d(vx, vy, ex, ey) - kMargin;
                         if (budget > 0) {
-                            kg = G + slack / rho;
-                            kt = T + budget;
+                            kg = DG + slack / rho - XG;
+                            kt = DT + budget - XT;
                         }
                     }
                 }
@@ -343,17 +395,21 @@ void reduce_atdsz(const std::vector<PathPoint>& pts, std::size_t begin, std::siz
             if (full) {
                 heap_g.clear();
                 heap_t.clear();
-                G = T = 0;
+                rgx = mgx = gx;
+                rgy = mgy = gy;
+                rex = mex = ex;
+                rey = mey = ey;
+                DG = DT = XG = XT = step_g = step_t = 0;
                 for (std::size_t j = a + 1; j < i && !failed; ++j)
                     failed = !test(j);
             } else {
                 due.clear();
-                while (!heap_g.empty() && heap_g.front().key <= G) {
+                while (!heap_g.empty() && heap_g.front().key <= XG + DG) {
                     const Entry e = heap_pop(heap_g);
                     if (e.ver == ver[e.j])
                         due.push_back(e);
                 }
-                while (!heap_t.empty() && heap_t.front().key <= T) {
+                while (!heap_t.empty() && heap_t.front().key <= XT + DT) {
                     const Entry e = heap_pop(heap_t);
                     if (e.ver == ver[e.j])
                         due.push_back(e);
