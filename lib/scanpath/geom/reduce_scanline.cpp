@@ -7,20 +7,27 @@
 //   ATDSO: with R_j = |p_j - p_0| + eps, the segment distance changes by at most
 //          R_j * (angle between the old and new axis directions), as long as the chord length
 //          does not shrink (the part of the chord within R_j of p_0 decides a distance <= eps,
-//          and that part rotates about p_0). Angles add up along the steps (the triangle
-//          inequality on the sphere), so p_j is safe until the accumulated rotation A exceeds
-//          A_check + s / R_j.
+//          and that part rotates about p_0). So p_j stays inside while the axis has turned by
+//          less than s / R_j since p_j's test.
 //   ATDSZ: while p_j's projected position stays strictly inside the chord (its x-y angle to
 //          the chord < 90 deg, |p_j - p_0|_xy <= chord length), the chord's height at p_j is
 //          z_0 + v_j . g with g = D dz / |D|^2 (D the chord's x-y vector), so the deviation
-//          changes by at most |v_j| |g - g'|; the accumulated |dg| (G) and x-y rotation (T)
-//          bound when p_j must be re-tested.
-// Points go into min-heaps keyed by the accumulated motion at which they are due; each step
-// re-tests only the due points (and the new point p_{i-1}) with the very same distance function
-// as the literal algorithm. A shrinking chord, a chord with no direction, or large accumulated
-// motion triggers a full re-test of the run. Skips keep a margin of 1e-9 x the coordinates'
-// magnitude against rounding, so the two algorithms agree decision for decision — the tests
-// compare them on thousands of random and generated paths.
+//          changes by at most |v_j| |g - g'|; the motion of g and of the x-y direction bound
+//          when p_j must be re-tested.
+// The motion since a test is bounded with the triangle inequality through a reference
+// (direction, slope vector): motion(s, t) <= dist(x_s, ref_s) + [sum of the reference's jumps
+// between s and t] + dist(ref_t, x_t). The reference is re-based when the current value has
+// moved 2.5 mean steps away from it, to the smoothed value when the motion is noise (the chord
+// from a noisy p_0 jitters with the noise of p_i) and to the current value when it is a drift
+// (a curved path). Summing the step angles instead would add up the jitter and re-test far
+// too often on noisy data. Points go into min-heaps keyed by the motion at which they are
+// due; each step re-tests only the due points (and the new point p_{i-1}) with the very same
+// distance function as the literal algorithm. A shrinking chord, a chord with no direction, or
+// large accumulated motion triggers a full re-test of the run. Skips keep a margin of 1e-9 x the
+// coordinates' magnitude against rounding, so the two algorithms agree decision for decision —
+// the tests compare them on thousands of random and generated paths. Worst case (the bounds
+// never pay): O(k^2 log k) per run; measured on noisy 1M-point scans: 10-1000x fewer distance
+// tests than the literal algorithm (docs/reduction.md).
 #include "scanpath/geom/reduce_scanline.hpp"
 
 #include <algorithm>
