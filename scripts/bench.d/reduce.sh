@@ -65,6 +65,14 @@ for n in $sizes; do
         [ "$m" = mlreg ] && target="<= 5x time"
         ratio "reduce-$m-$tag" "split-$tag" "tds-reduce $m / scanpath-split ($kept kept)" "$target"
     done
+    if [ "$tag" = "${tags[0]}" ]; then
+        # kinetic bounds versus the literal O(k^2) ATDSO/ATDSZ at a tolerance with long runs
+        for m in atdso atdsz; do
+            measure "reduce-$m-e0.1-$tag" tds-reduce --method "$m" --epsilon 0.1 "$paths"
+            measure "reduce-$m-e0.1-literal-$tag" tds-reduce --method "$m" --epsilon 0.1 --literal-atds "$paths"
+            ratio "reduce-$m-e0.1-$tag" "reduce-$m-e0.1-literal-$tag" "$m eps 0.1: kinetic / literal O(k^2)" "< 1x, same output"
+        done
+    fi
 done
 if [ "${#tags[@]}" -ge 2 ]; then
     first=${tags[0]}
