@@ -1,0 +1,153 @@
+#include "scanpath/stages/bend_detect.hpp"
+
+#include "scanpath/core/errors.hpp"
+
+#include <spdlog/spdlog.h>
+
+#include <algorithm>
+#include <array>
+
+namespace scanpath {
+
+namespace {
+const std::array<const char*, 4> kValCols = {"av", "cv", "uv", "nv"};
+}
+
+geom::BendParams make_bend_params(const BendDetectOptions& opt, const geom::ProfileStats& st) {
+    if (!(opt.mm_per_unit > 0))
+        throw UsageError("bad unit scale");
+    geom::BendParams p = opt.params;
+    p.mm_per_unit = opt.mm_per_unit;
+    p.max_gap = opt.max_gap ? *opt.max_gap : st.phi + st.sigma;
+    p.max_dz = opt.max_dz ? *opt.max_dz : st.phi_z + st.sigma_z;
+    if (p.angle_high_deg <= p.angle_low_deg)
+        throw UsageError("--angle-high must be above --angle-low");
+    if (p.curv_high <= p.curv_low)
+        throw UsageError("--curv-high must be above --curv-low");
+    return p;
+}
+
+BendDetectSummary run_bend_detect(io::PathReader& in, io::Output& out,
+                                  const BendDetectOptions& opt, const std::string& history,
+                                  spdlog::logger& log, io::Json* report) {
+    StreamHeader h = in.header();
+    const std::vector<std::string> in_extra = h.extra_columns();
+    std::vector<Path> all;
+    bool batch = false;
+    geom::ProfileStats st;
+    if (auto hs = geom::profile_stats_from_header(h); hs && !opt.recompute_stats) {
+        st = *hs;
+    } else {
+        batch = true;
+        all = in.read_all();
+        geom::ProfileStatsAccumulator acc;
+        for (const auto& p : all)
+            acc.add_path(p.points);
+        st = acc.result();
+        if (!opt.recompute_stats)
+            log.warn("input has no phi/sigma/phi_z/sigma_z statistics (not from scanpath-split?): "
+                     "computed them from its within-path steps (phi={} phi_z={}); memory is the "
+                     "whole input",
+                     st.phi, st.phi_z);
+        else
+            log.info("recomputed statistics: phi={} sigma={} phi_z={} sigma_z={}", st.phi,
+                     st.sigma, st.phi_z, st.sigma_z);
+        geom::set_profile_stats(h, st);
+    }
+    if (!opt.units.empty())
+        h.set_stat("units", opt.units);
+    const geom::BendParams prm = make_bend_params(opt, st);
+    log.info("regression sides: steps <= {}, accumulated |dz| <= {}, <= {} points", prm.max_gap,
+             prm.max_dz, prm.max_points);
+
+    // output columns: drop stale valuation columns, add feature value [av cv uv nv]
+    h.columns.erase(std::remove_if(h.columns.begin(), h.columns.end(),
+                                   [](const std::string& c) {
+                                       return std::find(kValCols.begin(), kValCols.end(), c) !=
+                                              kValCols.end();
+                                   }),
+                    h.columns.end());
+    h.add_column("feature");
+    h.add_column("value");
+    if (opt.all_valuations)
+        for (const char* c : kValCols)
+            h.add_column(c);
+    const std::vector<std::string> out_extra = h.extra_columns();
+    // per output extra column: index into the input extras, or -1 - k for valuation k
+    std::vector<long> map(out_extra.size(), 0);
+    for (std::size_t c = 0; c < out_extra.size(); ++c) {
+        const auto vk = std::find(kValCols.begin(), kValCols.end(), out_extra[c]);
+        if (vk != kValCols.end()) {
+            map[c] = -1 - static_cast<long>(vk - kValCols.begin());
+            continue;
+        }
+        const auto it = std::find(in_extra.begin(), in_extra.end(), out_extra[c]);
+        SCANPATH_ASSERT(it != in_extra.end(), "extra column lost");
+        map[c] = static_cast<long>(it - in_extra.begin());
+    }
+    const bool same_extra = out_extra == in_extra;
+    h.history.push_back(history);
+    io::PathWriter writer(out, h);
+
+    BendDetectSummary sum;
+    geom::BendValuations vals;
+    std::vector<double> extra;
+    auto process = [&](Path& p) {
+        geom::detect_bends(p.points, prm, vals);
+        const std::size_t n = p.points.size();
+        for (const auto& q : p.points) {
+            if (q.feature == FeatureKind::Upper)
+                ++sum.upper;
+            else if (q.feature == FeatureKind::Lower)
+                ++sum.lower;
+        }
+        if (!same_extra) {
+            const std::size_t ni = in_extra.size(), no = out_extra.size();
+            extra.assign(n * no, 0.0);
+            for (std::size_t i = 0; i < n; ++i)
+                for (std::size_t c = 0; c < no; ++c) {
+                    const long m = map[c];
+                    double v = 0;
+                    if (m >= 0)
+                        v = p.extra[i * ni + static_cast<std::size_t>(m)];
+                    else if (m == -1)
+                        v = vals.av[i];
+                    else if (m == -2)
+                        v = vals.cv[i];
+                    else if (m == -3)
+                        v = vals.uv[i];
+                    else
+                        v = vals.nv(i);
+                    extra[i * no + c] = v;
+                }
+            p.extra.swap(extra);
+        }
+        ++sum.paths;
+        sum.points += n;
+        writer.write(p);
+    };
+    if (batch) {
+        for (auto& p : all)
+            process(p);
+    } else {
+        Path p;
+        while (in.next(p))
+            process(p);
+    }
+    writer.finish();
+    log.info("{} paths, {} points: {} upper and {} lower feature points", sum.paths, sum.points,
+             sum.upper, sum.lower);
+    if (report) {
+        auto& R = (*report)["bends"];
+        R["paths"] = static_cast<unsigned long long>(sum.paths);
+        R["points"] = static_cast<unsigned long long>(sum.points);
+        R["upper"] = static_cast<unsigned long long>(sum.upper);
+        R["lower"] = static_cast<unsigned long long>(sum.lower);
+        R["max_gap"] = prm.max_gap;
+        R["max_dz"] = prm.max_dz;
+        R["stats_from_header"] = !batch;
+    }
+    return sum;
+}
+
+} // namespace scanpath
