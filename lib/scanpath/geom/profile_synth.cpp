@@ -25,10 +25,10 @@ double ProfileRng::normal() {
 const TestProfileTruth& test_profile_truth() {
     static const TestProfileTruth t = [] {
         TestProfileTruth r;
-        r.creases = {{8, FeatureKind::Lower},
-                     {12, FeatureKind::Upper},
-                     {26, FeatureKind::Upper},
-                     {32, FeatureKind::Lower}};
+        r.creases = {{8, FeatureKind::Lower, 30},
+                     {12, FeatureKind::Upper, 30},
+                     {26, FeatureKind::Upper, 20},
+                     {32, FeatureKind::Lower, 20}};
         r.flats = {{0, 8}, {12, 20}, {20, 26}, {32, 40}};
         return r;
     }();

@@ -20,6 +20,7 @@ namespace scanpath::geom {
 struct ProfileCrease {
     double x = 0;
     FeatureKind kind = FeatureKind::None;
+    double angle_deg = 0;  // turning angle of the profile there
 };
 
 struct TestProfileTruth {

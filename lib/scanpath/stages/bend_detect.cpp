@@ -18,7 +18,8 @@ geom::BendParams make_bend_params(const BendDetectOptions& opt, const geom::Prof
         throw UsageError("bad unit scale");
     geom::BendParams p = opt.params;
     p.mm_per_unit = opt.mm_per_unit;
-    p.max_gap = opt.max_gap ? *opt.max_gap : st.phi + st.sigma;
+    // a hair of slack so that a perfectly even spacing (σ = 0) is not cut by rounding
+    p.max_gap = opt.max_gap ? *opt.max_gap : (st.phi + st.sigma) * (1 + 1e-9);
     p.max_dz = opt.max_dz ? *opt.max_dz : st.phi_z + st.sigma_z;
     if (p.angle_high_deg <= p.angle_low_deg)
         throw UsageError("--angle-high must be above --angle-low");
