@@ -1,0 +1,188 @@
+// path-filter invariants on seeded random profiles: determinism, streaming = per-path,
+// x–y and z filters independent, ∞-points and run ends fixed, units.
+#include "scanpath/geom/profile_stats.hpp"
+#include "scanpath/geom/profile_synth.hpp"
+#include "scanpath/io/path_stream.hpp"
+#include "scanpath/stages/path_filter.hpp"
+
+#include "support/temp_file.hpp"
+
+#include <catch2/catch.hpp>
+#include <spdlog/sinks/null_sink.h>
+#include <spdlog/spdlog.h>
+
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+
+using namespace scanpath;
+using namespace scanpath::geom;
+
+namespace {
+
+std::vector<Path> random_paths(std::uint64_t seed, int n_paths, double scale = 1) {
+    std::vector<Path> out;
+    ProfileRng rng(seed * 7919);
+    for (int k = 0; k < n_paths; ++k) {
+        TestProfileSpec s;
+        s.spacing = 0.02 + 0.3 * rng.uniform01();
+        s.noise_z = 0.02 * rng.uniform01();
+        s.noise_xy = 0.01 * rng.uniform01();
+        s.jitter = 0.4 * rng.uniform01();
+        s.y = k;
+        s.seed = seed * 100 + static_cast<std::uint64_t>(k);
+        Path p = make_test_profile(s);
+        p.attrs = {{"path", std::to_string(k)}, {"keep", "me"}};
+        for (auto& q : p.points) {
+            q.inf = q.z < 0.01 && (static_cast<int>(q.x) % 3 == 0);  // a few ∞-runs
+            q.x *= scale;
+            q.y *= scale;
+            q.z *= scale;
+        }
+        out.push_back(std::move(p));
+    }
+    return out;
+}
+
+std::string to_text(const StreamHeader& h, const std::vector<Path>& paths) {
+    const auto f = scanpath::testing::temp_name("pf");
+    {
+        io::Output out(f);
+        io::PathWriter w(out, h);
+        for (const auto& p : paths)
+            w.write(p);
+        w.finish();
+        out.commit();
+    }
+    std::ifstream in(f, std::ios::binary);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    std::remove(f.c_str());
+    return ss.str();
+}
+
+std::string run_tool(const std::string& text, const PathFilterOptions& opt) {
+    const auto in_name = scanpath::testing::temp_file(text, "pfi");
+    const auto out_name = scanpath::testing::temp_name("pfo");
+    auto log = std::make_shared<spdlog::logger>("t", std::make_shared<spdlog::sinks::null_sink_mt>());
+    {
+        io::LineReader lr(in_name);
+        io::PathReader r(lr);
+        io::Output out(out_name);
+        run_path_filter(r, out, opt, "path-filter test", *log);
+        out.commit();
+    }
+    std::ifstream in(out_name, std::ios::binary);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    std::remove(in_name.c_str());
+    std::remove(out_name.c_str());
+    return ss.str();
+}
+
+StreamHeader header_with_stats(const std::vector<Path>& paths) {
+    StreamHeader h;
+    h.columns = {"x", "y", "z", "inf"};
+    ProfileStatsAccumulator acc;
+    for (const auto& p : paths)
+        acc.add_path(p.points);
+    set_profile_stats(h, acc.result());
+    h.history.push_back("gen");
+    return h;
+}
+
+} // namespace
+
+TEST_CASE("path_filter: stream run equals per-path filter_path, and is deterministic",
+          "[property]") {
+    const auto seed = GENERATE(range(1u, 11u));
+    const auto paths = random_paths(seed, 5);
+    const StreamHeader h = header_with_stats(paths);
+    PathFilterOptions opt;
+    opt.iterations = 1 + static_cast<int>(seed % 3);
+    const std::string a = run_tool(to_text(h, paths), opt);
+    REQUIRE(a == run_tool(to_text(h, paths), opt));
+    auto expect = paths;
+    const auto prm = make_path_filter_params(opt, *profile_stats_from_header(h));
+    PathFilterScratch s;
+    for (auto& p : expect)
+        filter_path(p, prm, s);
+    StreamHeader h2 = h;
+    h2.history.push_back("path-filter test");
+    REQUIRE(a == to_text(h2, expect));
+}
+
+TEST_CASE("path_filter: inf-points and run ends never move; x-y and z filters independent",
+          "[property]") {
+    const auto seed = GENERATE(range(1u, 21u));
+    const auto paths = random_paths(seed, 4);
+    const StreamHeader h = header_with_stats(paths);
+    const auto st = *profile_stats_from_header(h);
+    PathFilterOptions both, xy, z;
+    both.d_a_mm = xy.d_a_mm = 0.1;  // make the x–y filter active on these spacings
+    both.d_b_mm = xy.d_b_mm = 0.3;
+    xy.z = false;
+    z.xy = false;
+    PathFilterScratch s;
+    for (const auto& p : paths) {
+        Path pb = p, px = p, pz = p;
+        filter_path(pb, make_path_filter_params(both, st), s);
+        filter_path(px, make_path_filter_params(xy, st), s);
+        filter_path(pz, make_path_filter_params(z, st), s);
+        const auto& q = p.points;
+        for (std::size_t i = 0; i < q.size(); ++i) {
+            const bool end = i == 0 || i + 1 == q.size() || q[i - 1].inf || q[i + 1].inf;
+            if (q[i].inf || end) {
+                REQUIRE(pb.points[i].x == q[i].x);
+                REQUIRE(pb.points[i].y == q[i].y);
+                REQUIRE(pb.points[i].z == q[i].z);
+            }
+            REQUIRE(px.points[i].z == q[i].z);
+            REQUIRE(pz.points[i].x == q[i].x);
+            REQUIRE(pz.points[i].y == q[i].y);
+            REQUIRE(pb.points[i].x == px.points[i].x);
+            REQUIRE(pb.points[i].y == px.points[i].y);
+            REQUIRE(pb.points[i].z == pz.points[i].z);
+            REQUIRE(pb.points[i].inf == q[i].inf);
+        }
+        REQUIRE(pb.attrs == p.attrs);
+    }
+}
+
+TEST_CASE("path_filter: a scan in metres behaves like the same scan in mm", "[property]") {
+    const auto seed = GENERATE(range(1u, 11u));
+    const auto mm = random_paths(seed, 3);
+    const auto m = random_paths(seed, 3, 0.001);
+    PathFilterOptions o_mm, o_m;
+    o_m.mm_per_unit = 1000;
+    o_mm.d_a_mm = o_m.d_a_mm = 0.1;
+    o_mm.d_b_mm = o_m.d_b_mm = 0.3;
+    const auto s_mm = *profile_stats_from_header(header_with_stats(mm));
+    const auto s_m = *profile_stats_from_header(header_with_stats(m));
+    PathFilterScratch s;
+    for (std::size_t k = 0; k < mm.size(); ++k) {
+        Path a = mm[k], b = m[k];
+        filter_path(a, make_path_filter_params(o_mm, s_mm), s);
+        filter_path(b, make_path_filter_params(o_m, s_m), s);
+        for (std::size_t i = 0; i < a.points.size(); ++i) {
+            REQUIRE(b.points[i].x * 1000 == Approx(a.points[i].x).margin(1e-9));
+            REQUIRE(b.points[i].y * 1000 == Approx(a.points[i].y).margin(1e-9));
+            REQUIRE(b.points[i].z * 1000 == Approx(a.points[i].z).margin(1e-9));
+        }
+    }
+}
+
+TEST_CASE("path_filter: zero iterations are the identity (history line added)",
+          "[property]") {
+    const auto paths = random_paths(3, 3);
+    const StreamHeader h = header_with_stats(paths);
+    PathFilterOptions opt;
+    opt.iterations = 0;
+    const std::string in = to_text(h, paths);
+    const std::string out = run_tool(in, opt);
+    // identical apart from the appended history line
+    REQUIRE(out.size() > in.size());
+    StreamHeader h2 = h;
+    h2.history.push_back("path-filter test");
+    REQUIRE(out == to_text(h2, paths));
+}
