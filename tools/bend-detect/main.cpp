@@ -8,6 +8,7 @@ int main(int argc, char** argv) {
     BendDetectOptions opt;
     auto& P = opt.params;
     double max_gap = -1, max_dz = -1;
+    std::string curvature = "angle", nbhd_distance = "arc";
     cli::ToolInfo info;
     info.name = "bend-detect";
     info.purpose = "Mark sharp bends (upper/lower feature points) along scan paths";
@@ -20,9 +21,12 @@ int main(int argc, char** argv) {
         "  cv  compensation valuation: min(0.8, F(angle between two regression lines)) before\n"
         "      and after the point (steps <= --max-gap, accumulated |dz| <= --max-dz, at most\n"
         "      --max-points; total-least-squares fits);\n"
-        "  uv  curvature valuation: min(0.8, Fc(c)), c from the lines' extents, 1/mm;\n"
+        "  uv  curvature valuation: min(0.8, Fc(c)), c = turning angle between the lines\n"
+        "      (radians) over their extent, 1/mm; --curvature slope: [A]'s slope difference\n"
+        "      over the extent, which saturates on steep walls with x-y noise;\n"
         "  v = av (+) cv (+) uv with the algebraic or r + s - rs; nv = v reinforced by the\n"
-        "  same-kind neighbours' v x 0.63 exp(-0.231 dw^2) (dw in mm); a run of points of one\n"
+        "  same-kind neighbours' v x 0.63 exp(-0.231 ds^2), ds their distance along the\n"
+        "  profile in mm (--nbhd-distance projected: [A]'s w); a run of points of one\n"
         "  kind with nv >= --threshold is a selection interval; its point of largest\n"
         "  fv = xi nv + (1 - xi) exp(-0.693 (z - z_u)^2) becomes the feature point.\n"
         "F(a) = 0 up to --angle-low, 1 from --angle-high (degrees); Fc likewise --curv-low,\n"
@@ -66,6 +70,11 @@ int main(int argc, char** argv) {
                 ->check(CLI::NonNegativeNumber);
             app.add_option("--curv-limit", P.curv_limit, "Cap of uv (default 0.8)")
                 ->check(CLI::Range(0.0, 1.0));
+            app.add_option("--curvature", curvature,
+                           "uv's curvature: 'angle' (turning angle between the regression "
+                           "lines over their length; default) or 'slope' ([A]'s slope "
+                           "difference, unstable on steep walls)")
+                ->check(CLI::IsMember({"angle", "slope"}));
             app.add_option("--nbhd-gain", P.nbhd_gain,
                            "Reinforcement: weight of a neighbour at distance 0 (default 0.63)")
                 ->check(CLI::Range(0.0, 1.0));
@@ -75,6 +84,10 @@ int main(int argc, char** argv) {
             app.add_option("--nbhd-cutoff", P.nbhd_cutoff,
                            "Reinforcement: ignore neighbours weighted below this (default 0.01)")
                 ->check(CLI::Range(0.0, 1.0));
+            app.add_option("--nbhd-distance", nbhd_distance,
+                           "Reinforcement distance: 'arc' (the profile's arc length; default) "
+                           "or 'projected' ([A]'s w, which collapses on steep walls)")
+                ->check(CLI::IsMember({"arc", "projected"}));
             app.add_option("--threshold", P.threshold,
                            "Selection: nv at least this opens an interval (default 0.5)")
                 ->check(CLI::Range(0.0, 1.0));
@@ -88,6 +101,10 @@ int main(int argc, char** argv) {
                          "steps instead of the header's (whole input in memory)");
         },
         [&](cli::Context& ctx) {
+            P.curvature = curvature == "slope" ? geom::CurvatureMode::Slope
+                                               : geom::CurvatureMode::Angle;
+            P.nbhd_distance = nbhd_distance == "projected" ? geom::NbhdDistance::Projected
+                                                           : geom::NbhdDistance::Arc;
             if (max_gap >= 0)
                 opt.max_gap = max_gap;
             if (max_dz >= 0)

@@ -196,7 +196,9 @@ void bend_valuations(const std::vector<PathPoint>& pts, const BendParams& P, Ben
             o.cv[i] = 0;
         const double len = std::hypot(l1.dw + l2.dw, l1.dz + l2.dz) * P.mm_per_unit;
         if (len > 0) {
-            const double c = (slope(l1) - slope(l2)) / len;
+            const double c = P.curvature == CurvatureMode::Slope
+                                 ? (slope(l1) - slope(l2)) / len
+                                 : -delta / kRadToDeg / len;
             o.uv[i] = (c > 0 ? 1.0 : -1.0) *
                       std::min(P.curv_limit, f_bigcurv(c, P.curv_low, P.curv_high));
             if (c == 0)
@@ -207,8 +209,6 @@ void bend_valuations(const std::vector<PathPoint>& pts, const BendParams& P, Ben
     // --- 4. aggregation per channel ---
     for (std::size_t i = 0; i < n; ++i) {
         o.av[i] = av_up[i] >= av_low[i] ? av_up[i] : -av_low[i];
-        if (pts[i].inf)
-            continue;
         double up = av_up[i], low = av_low[i];
         if (o.cv[i] > 0)
             up = fuzzy_or(up, o.cv[i]);
@@ -228,6 +228,14 @@ void bend_valuations(const std::vector<PathPoint>& pts, const BendParams& P, Ben
         gain > P.nbhd_cutoff && P.nbhd_rate > 0 ? std::log(gain / P.nbhd_cutoff) / P.nbhd_rate : 0;
     const double cut = std::sqrt(cut_mm2) / P.mm_per_unit;  // input units
     const double rate = P.nbhd_rate * P.mm_per_unit * P.mm_per_unit;  // per input unit²
+    // reinforcement distance: profile arc length or w
+    std::vector<double> arc;
+    if (P.nbhd_distance == NbhdDistance::Arc) {
+        arc.assign(n, 0.0);
+        for (std::size_t i = 1; i < n; ++i)
+            arc[i] = arc[i - 1] + std::hypot(w[i] - w[i - 1], pts[i].z - pts[i - 1].z);
+    }
+    const std::vector<double>& sd = P.nbhd_distance == NbhdDistance::Arc ? arc : w;
     std::vector<std::size_t> nz;
     for (int ch = 0; ch < 2; ++ch) {
         const std::vector<double>& v = ch == 0 ? o.v_up : o.v_low;
@@ -238,17 +246,17 @@ void bend_valuations(const std::vector<PathPoint>& pts, const BendParams& P, Ben
                 nz.push_back(i);
         std::size_t lo = 0;
         for (std::size_t i = 0; i < n; ++i) {
-            while (lo < nz.size() && w[nz[lo]] < w[i] - cut)
+            while (lo < nz.size() && sd[nz[lo]] < sd[i] - cut)
                 ++lo;
             double keep = 1.0;  // Π (1 − x_j) over the neighbours
-            for (std::size_t k = lo; k < nz.size() && w[nz[k]] <= w[i] + cut; ++k) {
+            for (std::size_t k = lo; k < nz.size() && sd[nz[k]] <= sd[i] + cut; ++k) {
                 const std::size_t j = nz[k];
                 if (j == i)
                     continue;
-                const double d = w[j] - w[i];
+                const double d = sd[j] - sd[i];
                 keep *= 1.0 - v[j] * gain * std::exp(-rate * d * d);
             }
-            nv[i] = pts[i].inf ? 0.0 : fuzzy_or(v[i], 1.0 - keep);
+            nv[i] = fuzzy_or(v[i], 1.0 - keep);
         }
     }
 }

@@ -18,16 +18,29 @@
 //      which stay well defined on vertical walls where a z-on-w fit is not. δ = signed angle
 //      between the lines, cv_i = min(0.8, F(δ)).
 //   3. Δw_k, Δz_k: the extent of line k over its points (projections onto the line);
-//      c = (Δz_1/Δw_1 − Δz_2/Δw_2)/√((Δw_1 + Δw_2)² + (Δz_1 + Δz_2)²), in 1/mm;
+//      [A]: c = (Δz_1/Δw_1 − Δz_2/Δw_2)/L, L = √((Δw_1 + Δw_2)² + (Δz_1 + Δz_2)²), in 1/mm;
 //      uv_i = min(0.8, F_bigcurv(c)); c > 0 is an upper bend.
+//      Going beyond [A] (CurvatureMode::Angle, the default): the slope difference is replaced
+//      by the turning angle between the lines, c = −δ/L (δ in radians). Both agree to first
+//      order on gentle profiles (Δ slope ≈ Δ angle), but the slopes blow up on the steep walls
+//      a touch probe climbs: there x–y noise of a few µm on x–y steps of a few tens of µm
+//      turns tan(84° ± 3°) into 6…19 and [A]'s c saturates uv at every wall point, so a whole
+//      wall becomes one bend interval and its foot and top edge merge. CurvatureMode::Slope
+//      is [A]'s literal formula.
 //   4. v = ⊕(av, cv, uv), ⊕(r, s) = r + s − r s.
-//   5. nv_i = ⊕(v_i, ⊕_{j≠i} v_j · 0.63 · exp(−0.231 (w_j − w_i)²)) (w in mm) over the points j
-//      of the same kind, cut where the weight drops below 0.01.
+//   5. nv_i = ⊕(v_i, ⊕_{j≠i} v_j · 0.63 · exp(−0.231 (s_j − s_i)²)) (s in mm) over the points j
+//      of the same kind, cut where the weight drops below 0.01. [A] takes s = w. Going beyond
+//      [A] (NbhdDistance::Arc, the default): s is the profile's own arc length
+//      Σ √(Δw² + Δz²). On a steep wall (84° in the synthetic objects, a touch probe's
+//      climb) w hardly advances — a 15 mm wall is 1.6 mm of w — so with s = w the top edge
+//      reinforces every point down to the foot and the wall fills with bend intervals;
+//      on gentle profiles the two agree. NbhdDistance::Projected is [A]'s literal choice.
 // Kinds: the valuations disagree in sign now and then (noise, an S-bend). We keep two channels:
 // the upper valuation of p_i aggregates only its upper-signed valuations, the lower one only
 // its lower-signed ones, each reinforced by its own kind. This is SPEC §4 exactly when a point's
 // valuations agree in sign; a point's kind is its stronger channel.
-// ∞-points take part in the geometry (angles, lines) but have valuation 0 and are never marked.
+// ∞-points are measured points too: they take part in the geometry and the reinforcement (the
+// foot of a wall is often sampled exactly on the plate) but are never marked (bend_selection).
 #pragma once
 
 #include "scanpath/core/types.hpp"
@@ -35,6 +48,9 @@
 #include <vector>
 
 namespace scanpath::geom {
+
+enum class CurvatureMode { Angle, Slope };
+enum class NbhdDistance { Arc, Projected };
 
 struct BendParams {
     double mm_per_unit = 1.0;       // converts input units to mm for the mm constants
@@ -51,10 +67,12 @@ struct BendParams {
     double curv_low = 0.1;          // F_bigcurv = 0 up to here (1/mm)
     double curv_high = 1.0;         // F_bigcurv = 1 from here (1/mm)
     double curv_limit = 0.8;        // cap of uv
+    CurvatureMode curvature = CurvatureMode::Angle;
     // 5. neighbourhood reinforcement
     double nbhd_gain = 0.63;
     double nbhd_rate = 0.231;       // 1/mm²
     double nbhd_cutoff = 0.01;      // neighbours with a weight below this are ignored
+    NbhdDistance nbhd_distance = NbhdDistance::Arc;
     // 6. selection (bend_selection.hpp)
     double threshold = 0.5;         // t: nv ≥ t opens a selection interval
     double xi = 0.9;                // ξ

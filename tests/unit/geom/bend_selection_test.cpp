@@ -60,6 +60,18 @@ TEST_CASE("select_bends: a kind change splits an interval, inf-points break it",
     CHECK(f[3].index == 5);
 }
 
+TEST_CASE("detect_bends: an inf-point at the bend leaves the mark to its neighbour", "[geom]") {
+    auto p = pts(21);
+    for (std::size_t i = 0; i < p.size(); ++i) {
+        p[i].z = std::max(0.0, (p[i].x - 1) * 2);  // plate, then a steep rise at x = 1
+        p[i].inf = p[i].z <= 0;
+    }
+    BendValuations v;
+    detect_bends(p, params(), v);
+    CHECK(p[10].feature == FeatureKind::None);  // the foot itself is on the plate
+    CHECK(p[11].feature == FeatureKind::Lower);
+}
+
 TEST_CASE("detect_bends: marks a V profile at its apex, resets old marks", "[geom]") {
     auto p = pts(21);
     for (std::size_t i = 0; i < p.size(); ++i)

@@ -39,6 +39,28 @@ TEST_CASE("f_bigangle, f_bigcurv: the fuzzy sets of [A]", "[geom]") {
     CHECK(fuzzy_or(0.5, 0.5) == 0.75);
 }
 
+TEST_CASE("bend_valuations: [A]'s slope curvature saturates on a noisy steep wall", "[geom]") {
+    std::vector<PathPoint> p;
+    double x = 0;
+    for (int i = 0; i < 40; ++i) {
+        x += 0.026 + (i % 2 ? 0.012 : -0.012);  // x–y noise on the tiny steps of a wall
+        p.push_back(PathPoint{x, 0, 0.25 * i});
+    }
+    BendParams P = params();
+    P.max_dz = 0.1;
+    BendValuations a, s;
+    bend_valuations(p, P, a);
+    P.curvature = CurvatureMode::Slope;
+    bend_valuations(p, P, s);
+    int sat_slope = 0, sat_angle = 0;
+    for (std::size_t i = 2; i + 2 < p.size(); ++i) {
+        sat_slope += std::fabs(s.uv[i]) >= 0.8;
+        sat_angle += std::fabs(a.uv[i]) >= 0.8;
+    }
+    CHECK(sat_slope > 30);
+    CHECK(sat_angle == 0);
+}
+
 TEST_CASE("bend_valuations: a straight profile has no valuation", "[geom]") {
     BendValuations v;
     bend_valuations(sample([](double x) { return 0.3 * x; }, 20, 0.2), params(), v);
@@ -101,7 +123,9 @@ TEST_CASE("bend_valuations: reinforcement adds same-kind neighbours only", "[geo
         },
         40, 0.1);
     BendValuations v;
-    bend_valuations(p, params(), v);
+    BendParams P = params();
+    P.nbhd_distance = NbhdDistance::Projected;  // [A]'s literal distance w
+    bend_valuations(p, P, v);
     // the reinforced value follows the formula of SPEC §4 step 5
     for (std::size_t i = 0; i < p.size(); ++i) {
         double keep = 1;
@@ -114,6 +138,37 @@ TEST_CASE("bend_valuations: reinforcement adds same-kind neighbours only", "[geo
             }
         CHECK(v.nv_up[i] == Approx(fuzzy_or(v.v_up[i], 1 - keep)).margin(1e-12));
     }
+}
+
+TEST_CASE("bend_valuations: along a tall steep wall the arc distance keeps the top edge's "
+          "reinforcement off the foot region",
+          "[geom]") {
+    // plate, an 84° wall 20 mm high (80 samples of 0.25 mm along it), a flat top
+    std::vector<PathPoint> p;
+    const double c = std::cos(84 * 3.141592653589793 / 180), sn = std::sin(84 * 3.141592653589793 / 180);
+    double x = 0, z = 0;
+    for (int i = 0; i < 20; ++i, x += 0.25)
+        p.push_back(PathPoint{x, 0, 0});
+    x -= 0.25;  // back to the last plate point
+    for (int i = 0; i < 80; ++i) {
+        x += 0.25 * c;
+        z += 0.25 * sn;
+        p.push_back(PathPoint{x, 0, z});
+    }
+    for (int i = 0; i < 20; ++i) {
+        x += 0.25;
+        p.push_back(PathPoint{x, 0, z});
+    }
+    BendParams P = params();
+    BendValuations arc, proj;
+    bend_valuations(p, P, arc);
+    P.nbhd_distance = NbhdDistance::Projected;
+    bend_valuations(p, P, proj);
+    // the wall is 2.1 mm of w: with w the top edge (p_99) reinforces the wall's lower half
+    CHECK(proj.nv_up[40] > 0.3);
+    CHECK(arc.nv_up[40] == 0);  // 15 mm of profile away: beyond the cut-off
+    CHECK(arc.nv(19) < -0.9);   // the foot
+    CHECK(arc.nv(99) > 0.9);    // the top edge
 }
 
 TEST_CASE("bend_valuations: the same scan in metres gives the same valuations", "[geom]") {
@@ -129,14 +184,14 @@ TEST_CASE("bend_valuations: the same scan in metres gives the same valuations", 
     }
 }
 
-TEST_CASE("bend_valuations: inf-points get no valuation", "[geom]") {
+TEST_CASE("bend_valuations: inf-points are valued (and reinforce) like any point", "[geom]") {
     auto p = sample([](double x) { return 2 - std::fabs(x - 2); }, 21, 0.2);
+    BendValuations plain, with_inf;
+    bend_valuations(p, params(), plain);
     p[10].inf = true;
-    BendValuations v;
-    bend_valuations(p, params(), v);
-    CHECK(v.v_up[10] == 0);
-    CHECK(v.nv_up[10] == 0);
-    CHECK(v.nv_up[9] == 0);  // straight on both sides, and p_10 contributes nothing
+    bend_valuations(p, params(), with_inf);
+    for (std::size_t i = 0; i < p.size(); ++i)
+        CHECK(with_inf.nv(i) == plain.nv(i));
 }
 
 TEST_CASE("bend_valuations: vertical walls and repeated points are handled", "[geom]") {
