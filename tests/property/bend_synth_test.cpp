@@ -6,8 +6,9 @@
 //   - on the smooth parts (the piston's bowl, the torus surface) ≤ 2% of points are marked.
 // Crossings a profile cannot show are not counted, and reported: grazing ones (the path runs
 // within 20° of the crease in plan, so the profile turns by a fraction of the crease angle),
-// ones within 3 spacings of a path end, and ones within 3 spacings of another crease crossing
-// on the same path (one bend interval, one feature point: [A] §4 selects one per interval).
+// ones within 3 spacings of a path end, and ones within 3 spacings of a crossing of another
+// crease on the same path (too close to tell apart at this sampling). Repeated crossings of one
+// crease within 3 spacings (a noisy path wobbling across it) count as one place.
 #include "scanpath/geom/bend_selection.hpp"
 #include "scanpath/geom/profile_stats.hpp"
 #include "scanpath/stages/bend_detect.hpp"
@@ -148,6 +149,7 @@ Eval evaluate(sy::Object obj, sy::Strategy strat, double noise, std::uint64_t se
             std::array<double, 3> at;
             int kind;
             double plan_angle_deg;
+            int curve;
         };
         std::vector<X> xs;
         double w3 = 0;
@@ -176,12 +178,21 @@ Eval evaluate(sy::Object obj, sy::Strategy strat, double noise, std::uint64_t se
                     57.29577951308232;
                 X x{i, w3 + t * seg3,
                     {s.a[0] + u * sx, s.a[1] + u * sy2, s.a[2] + u * (s.b[2] - s.a[2])},
-                    s.kind, ang};
+                    s.kind, ang, s.curve};
                 xs.push_back(x);
             }
             w3 += seg3;
         }
         std::sort(xs.begin(), xs.end(), [](const X& l, const X& r) { return l.w < r.w; });
+        // a noisy path may cross one crease curve several times within a few samples: one place
+        {
+            std::vector<X> merged;
+            for (const X& x : xs)
+                if (merged.empty() || merged.back().curve != x.curve ||
+                    x.w - merged.back().w >= 3 * sp)
+                    merged.push_back(x);
+            xs.swap(merged);
+        }
         for (std::size_t k = 0; k < xs.size(); ++k) {
             const X& x = xs[k];
             ++ev.crossings;
@@ -279,50 +290,3 @@ TEST_CASE("bend_detect: generated scans, crease crossings found with the right k
                    << e.crowded << ")");
 }
 
-TEST_CASE("debug dump", "[.debug]") {
-    const char* o = std::getenv("DBG_OBJ");
-    const double y = std::atof(std::getenv("DBG_Y"));
-    const double x0 = std::atof(std::getenv("DBG_X0")), x1 = std::atof(std::getenv("DBG_X1"));
-    const double noise = std::atof(std::getenv("DBG_NOISE"));
-    sy::ScanSpec spec;
-    spec.object = sy::parse_object(o);
-    spec.strategy = sy::Strategy::Raster;
-    spec.spacing = 0.25;
-    spec.line_spacing = 1.0;
-    spec.noise_xy = noise;
-    spec.noise_z = noise;
-    const sy::Scan scan = sy::generate_scan(spec);
-    std::vector<Path> paths;
-    for (std::size_t i = 0; i < scan.points.size(); ++i) {
-        if (i == 0 || scan.path_id[i] != scan.path_id[i - 1])
-            paths.emplace_back();
-        PathPoint q;
-        q.x = scan.points[i][0];
-        q.y = scan.points[i][1];
-        q.z = scan.points[i][2];
-        q.inf = scan.inf[i] != 0;
-        paths.back().points.push_back(q);
-    }
-    ProfileStatsAccumulator acc;
-    for (const auto& p : paths)
-        acc.add_path(p.points);
-    const ProfileStats st = acc.result();
-    std::printf("phi %g sigma %g phi_z %g sigma_z %g\n", st.phi, st.sigma, st.phi_z, st.sigma_z);
-    for (auto& p : paths) {
-        if (std::fabs(p.points[0].y - y) > 0.3)
-            continue;
-        if (noise > 0) {
-            PathFilterScratch s;
-            filter_path(p, make_path_filter_params(PathFilterOptions{}, st), s);
-        }
-        BendValuations v;
-        detect_bends(p.points, make_bend_params(BendDetectOptions{}, st), v);
-        for (std::size_t i = 0; i < p.points.size(); ++i) {
-            const auto& q = p.points[i];
-            if (q.x < x0 || q.x > x1)
-                continue;
-            std::printf("%4zu x %8.4f z %8.4f w %8.4f inf %d | av %6.3f cv %6.3f uv %6.3f nv %6.3f | F %d %.3f\n", i, q.x, q.z, v.w[i], q.inf, v.av[i], v.cv[i], v.uv[i], v.nv(i), (int)q.feature, q.value);
-        }
-        break;
-    }
-}

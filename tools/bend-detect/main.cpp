@@ -28,7 +28,9 @@ int main(int argc, char** argv) {
         "  same-kind neighbours' v x 0.63 exp(-0.231 ds^2), ds their distance along the\n"
         "  profile in mm (--nbhd-distance projected: [A]'s w); a run of points of one\n"
         "  kind with nv >= --threshold is a selection interval; its point of largest\n"
-        "  fv = xi nv + (1 - xi) exp(-0.693 (z - z_u)^2) becomes the feature point.\n"
+        "  fv = xi nv + (1 - xi) exp(-0.693 (z - z_u)^2) becomes the feature point; an\n"
+        "  interval holding several strong bends (own v >= --split-level, separated by\n"
+        "  --split-gap weak points) gives one feature point per bend (beyond [A]).\n"
         "F(a) = 0 up to --angle-low, 1 from --angle-high (degrees); Fc likewise --curv-low,\n"
         "--curv-high. Upper = the profile turns clockwise (ridge), lower = valley. Points with\n"
         "mixed signs keep an upper and a lower channel; the stronger one is the point's kind.\n"
@@ -90,6 +92,14 @@ int main(int argc, char** argv) {
                 ->check(CLI::IsMember({"arc", "projected"}));
             app.add_option("--threshold", P.threshold,
                            "Selection: nv at least this opens an interval (default 0.5)")
+                ->check(CLI::Range(0.0, 1.0));
+            app.add_option("--split-gap", P.split_gap,
+                           "Split a selection interval at this many consecutive points whose "
+                           "own valuation is below --split-level, one feature per strong "
+                           "piece (default 2; 0 = [A]: one feature per interval)")
+                ->check(CLI::Range(0, 1000000));
+            app.add_option("--split-level", P.split_level,
+                           "Own valuation v of a strong point for --split-gap (default 0.25)")
                 ->check(CLI::Range(0.0, 1.0));
             app.add_option("--xi", P.xi, "Selection: weight of nv in fv (default 0.9)")
                 ->check(CLI::Range(0.0, 1.0));

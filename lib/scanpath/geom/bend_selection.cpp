@@ -19,6 +19,28 @@ std::vector<BendFeature> select_bends(const std::vector<PathPoint>& pts, const B
         return s > 0 ? FeatureKind::Upper : FeatureKind::Lower;
     };
     const double zr = P.z_rate * P.mm_per_unit * P.mm_per_unit;
+    // one feature for the piece [b, e) of kind k: the point of largest fv
+    auto select = [&](std::size_t b, std::size_t e, FeatureKind k, std::size_t ib,
+                      std::size_t ie) {
+        double zu = pts[b].z;
+        for (std::size_t j = b; j < e; ++j)
+            zu = k == FeatureKind::Upper ? std::max(zu, pts[j].z) : std::min(zu, pts[j].z);
+        BendFeature f;
+        f.kind = k;
+        f.begin = ib;
+        f.end = ie;
+        bool first = true;
+        for (std::size_t j = b; j < e; ++j) {
+            const double dz = pts[j].z - zu;
+            const double fv = P.xi * std::fabs(v.nv(j)) + (1 - P.xi) * std::exp(-zr * dz * dz);
+            if (first || fv > f.fv) {
+                f.fv = fv;
+                f.index = j;
+                first = false;
+            }
+        }
+        out.push_back(f);
+    };
     std::size_t i = 0;
     while (i < n) {
         const FeatureKind k = kind_of(i);
@@ -29,24 +51,35 @@ std::vector<BendFeature> select_bends(const std::vector<PathPoint>& pts, const B
         std::size_t e = i + 1;
         while (e < n && kind_of(e) == k)
             ++e;
-        double zu = pts[i].z;
-        for (std::size_t j = i; j < e; ++j)
-            zu = k == FeatureKind::Upper ? std::max(zu, pts[j].z) : std::min(zu, pts[j].z);
-        BendFeature f;
-        f.kind = k;
-        f.begin = i;
-        f.end = e;
-        bool first = true;
-        for (std::size_t j = i; j < e; ++j) {
-            const double dz = pts[j].z - zu;
-            const double fv = P.xi * std::fabs(v.nv(j)) + (1 - P.xi) * std::exp(-zr * dz * dz);
-            if (first || fv > f.fv) {
-                f.fv = fv;
-                f.index = j;
-                first = false;
+        const std::vector<double>& own = k == FeatureKind::Upper ? v.v_up : v.v_low;
+        bool strong = false;
+        for (std::size_t j = i; j < e && own.size() == n; ++j)
+            strong = strong || own[j] >= P.split_level;
+        if (P.split_gap <= 0 || !strong || own.size() != n) {
+            select(i, e, k, i, e);  // [A]: one feature per interval
+        } else {
+            // pieces: maximal runs not containing split_gap consecutive weak points; pieces
+            // without a strong point are flanks and give no feature
+            std::size_t b = i;
+            while (b < e) {
+                while (b < e && own[b] < P.split_level)
+                    ++b;  // skip leading weak points (flank)
+                if (b >= e)
+                    break;
+                std::size_t j = b, last_strong = b;
+                int weak = 0;
+                for (; j < e; ++j) {
+                    if (own[j] >= P.split_level) {
+                        last_strong = j;
+                        weak = 0;
+                    } else if (++weak >= P.split_gap) {
+                        break;
+                    }
+                }
+                select(b, last_strong + 1, k, i, e);
+                b = last_strong + 1;
             }
         }
-        out.push_back(f);
         i = e;
     }
     return out;

@@ -6,6 +6,14 @@
 //     fv_i = ξ · nv_i + (1 − ξ) · exp(−0.693 (z_i − z_u)²)     (z in mm)
 // is the feature point, p_u the interval's highest point for an upper bend, its lowest for a
 // lower bend. Ties go to the first point.
+//
+// Going beyond [A] (split_gap > 0, default 2): [A] picks one point per interval, so two sharp
+// bends of one kind closer than about 2 mm (a 1 mm chamfer, an eave next to a hip) share one
+// interval and one of them is lost. An interval that holds points with an own valuation
+// v ≥ split_level (0.25) is cut wherever split_gap consecutive points have v below it; each
+// piece from its first to its last such strong point gives a feature point, the weak flanks
+// none. An interval without any strong point (a bend smeared over many points, reinforcement
+// only) keeps [A]'s single choice. split_gap = 0 is [A] exactly.
 #pragma once
 
 #include "scanpath/core/types.hpp"

@@ -77,6 +77,8 @@ struct BendParams {
     double threshold = 0.5;         // t: nv ≥ t opens a selection interval
     double xi = 0.9;                // ξ
     double z_rate = 0.693;          // 1/mm²
+    int split_gap = 2;              // weak points that split an interval (0 = [A]: never)
+    double split_level = 0.25;      // own valuation v of a strong point
 };
 
 // Fuzzy sets of SPEC §4 (angles in degrees).
