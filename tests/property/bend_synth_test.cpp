@@ -283,10 +283,5 @@ TEST_CASE("bend_detect: generated scans, crease crossings found with the right k
     CHECK(e.detected >= 0.95 * e.counted);
     if (e.smooth > 0)
         CHECK(e.smooth_marked <= 0.02 * e.smooth);
-    WARN(name(obj) << " " << sy::to_string(strat) << " noise " << noise << ": " << e.detected
-                   << "/" << e.counted << " found, smooth marked " << e.smooth_marked << "/"
-                   << e.smooth << ", elsewhere " << e.elsewhere_marked << "/" << e.elsewhere
-                   << " (grazing " << e.grazing << ", end " << e.near_end << ", crowded "
-                   << e.crowded << ")");
 }
 
