@@ -17,6 +17,7 @@
 
 #include "scanpath/mesh/triangle_distance.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cstdint>
 #include <limits>
@@ -48,8 +49,14 @@ public:
             if (x < n.lo.x || x > n.hi.x || y < n.lo.y || y > n.hi.y)
                 continue;
             if (n.count > 0) {
-                for (std::uint32_t i = n.first; i < n.first + n.count; ++i)
+                for (std::uint32_t i = n.first; i < n.first + n.count; ++i) {
+                    const auto& t = faces_[order_[i]];
+                    const V3 &a = points_[t[0]], &b = points_[t[1]], &c = points_[t[2]];
+                    if (x < std::min({a.x, b.x, c.x}) || x > std::max({a.x, b.x, c.x}) ||
+                        y < std::min({a.y, b.y, c.y}) || y > std::max({a.y, b.y, c.y}))
+                        continue;
                     f(order_[i]);
+                }
             } else {
                 stack[sp++] = n.first;
                 stack[sp++] = n.first + 1;
