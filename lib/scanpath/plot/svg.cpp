@@ -266,7 +266,10 @@ void Svg::legend(double x, double y, const std::vector<Entry>& entries) {
         else
             line(x, y - 4, x + 14, y - 4, e.colour, 2.5);
         text(x + 18, y, e.label, 11);
-        x += 26 + 6.2 * static_cast<double>(e.label.size());
+        std::size_t chars = 0;  // code points, not bytes (labels may hold "∞", "µ")
+        for (unsigned char c : e.label)
+            chars += (c & 0xC0) != 0x80;
+        x += 26 + 6.2 * static_cast<double>(chars);
     }
     close_group();
 }
