@@ -16,8 +16,12 @@ check() { if eval "$2"; then pass=$((pass + 1)); else fail=$((fail + 1)); echo "
 mkdir -p "$tmp/in"
 if [ -x "$bin/scan-generate" ] && "$bin/scan-generate" --help > /dev/null 2>&1; then
     gen=scan-generate
+    objects=(cylinders roof piston steps plane cylinders torus-cut roof steps plane)
+    strategies=(raster zigzag raster oblique meander zigzag raster cross-raster raster zigzag)
     for k in 0 1 2 3 4 5 6 7 8 9; do
-        "$bin/scan-generate" --seed "$((k + 1))" -o "$tmp/in/scan$k.xyz" > /dev/null 2>&1 || gen=python
+        "$bin/scan-generate" --object "${objects[$k]}" --strategy "${strategies[$k]}" \
+            --points 20000 --noise-z 0.002 --seed "$((k + 1))" -o "$tmp/in/scan$k.xyz" \
+            > /dev/null 2>&1 || gen=python
     done
 else
     gen=python
