@@ -28,16 +28,24 @@ double json_number(const std::string& text, const std::string& key) {
     return std::strtod(text.c_str() + k + key.size() + 3, nullptr);
 }
 
+// A roof scanned by 9 wavy paths with x-y jitter: no three points collinear, so no sliver
+// triangles (on slivers — nearly collinear neighbours — K⁺ is ill-conditioned and any two
+// implementations may differ by rounding).
 void write_scan(const std::string& name) {
     std::ofstream f(name);
+    f.precision(17);
     f << "# scanpath-paths v1\n# columns: x y z\n# stats: units=mm\n";
-    for (int j = 0; j < 9; ++j) {
+    auto jitter = [](unsigned a, unsigned b) {
+        const unsigned h = (a * 2654435761u) ^ (b * 2246822519u) ^ ((a + b) * 3266489917u);
+        return static_cast<double>(h % 10007u) / 10007.0 - 0.5;
+    };
+    for (unsigned j = 0; j < 9; ++j) {
         f << "> path=" << j << "\n";
-        for (int i = 0; i < 25; ++i) {
-            const double x = 0.5 * i + 0.13 * (j % 3), y = 0.6 * j + 0.02 * i;
-            const unsigned h = (static_cast<unsigned>(i) * 2654435761u) ^ (static_cast<unsigned>(j) * 40503u);
+        for (unsigned i = 0; i < 25; ++i) {
+            const double x = 0.5 * i + 0.13 * (j % 3) + 0.12 * jitter(i, j);
+            const double y = 0.6 * j + 0.15 * std::sin(0.7 * i + j) + 0.08 * jitter(j + 50, i);
             const double z = 4 - 0.7 * std::fabs(x - 6) + 0.3 * std::sin(y) +
-                             0.01 * static_cast<double>(h % 1000) / 1000.0;
+                             0.02 * jitter(i + 100, j + 7);
             f << x << " " << y << " " << z << "\n";
         }
     }
