@@ -1,0 +1,235 @@
+#include "scanpath/mesh/segment_path.hpp"
+
+#include "scanpath/core/errors.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <queue>
+#include <string>
+
+namespace scanpath::mesh {
+
+namespace {
+
+double dist(const Vec3d& a, const Vec3d& b) {
+    const double dx = a[0] - b[0], dy = a[1] - b[1], dz = a[2] - b[2];
+    return std::sqrt(dx * dx + dy * dy + dz * dz);
+}
+
+} // namespace
+
+PartitionGraph::PartitionGraph(const MeshData& mesh, const SegmentTopology& topo,
+                               const std::vector<double>& curvature, const CutPathOptions& opt)
+    : mesh_(mesh), topo_(topo), K_(curvature), beta_(opt.curvature_weight), nv_(topo.n_vertices) {
+    SCANPATH_ASSERT(K_.size() == nv_, "curvature size");
+    SCANPATH_ASSERT(!opt.edge_partition || opt.min_interval > 0, "min_interval must be > 0");
+    const std::size_t ne = topo.n_edges();
+    edge_node_start_.assign(ne + 1, 0);
+    std::uint64_t total = 0;
+    const std::uint64_t cap = std::max(1u, opt.max_intervals);
+    for (std::size_t e = 0; e < ne; ++e) {
+        edge_node_start_[e] = static_cast<std::uint32_t>(total);
+        std::uint64_t n = 1;
+        if (opt.edge_partition) {
+            const auto& a = mesh.vertices[topo.edges[e][0]];
+            const auto& b = mesh.vertices[topo.edges[e][1]];
+            const double L = std::sqrt((a.x - b.x) * (a.x - b.x) + (a.y - b.y) * (a.y - b.y) +
+                                       (a.z - b.z) * (a.z - b.z));
+            const double q = std::floor(L / opt.min_interval);
+            n = q < 1 ? 1 : q >= static_cast<double>(cap) ? cap : static_cast<std::uint64_t>(q);
+        }
+        total += n - 1;
+        if (total + nv_ >= kNone)
+            throw std::runtime_error("edge partition too fine: more than 4e9 graph nodes "
+                                     "(raise --min-interval)");
+    }
+    edge_node_start_[ne] = static_cast<std::uint32_t>(total);
+    n_nodes_ = nv_ + total;
+    double kmin = 0;
+    for (std::size_t v = 0; v < K_.size(); ++v)
+        kmin = v == 0 ? K_[v] : std::min(kmin, K_[v]);
+    c_min_ = std::exp(beta_ * kmin);
+}
+
+void PartitionGraph::locate(std::uint32_t node, std::uint32_t& edge, std::uint32_t& k,
+                            std::uint32_t& n) const {
+    SCANPATH_ASSERT(node >= nv_ && node < n_nodes_, "not an edge node");
+    const std::uint32_t i = node - nv_;
+    // The last edge whose start is <= i and that has inner nodes.
+    auto it = std::upper_bound(edge_node_start_.begin(), edge_node_start_.end(), i);
+    edge = static_cast<std::uint32_t>(it - edge_node_start_.begin()) - 1;
+    k = i - edge_node_start_[edge] + 1;
+    n = intervals(edge);
+}
+
+std::uint32_t PartitionGraph::edge_node(std::uint32_t edge, std::uint32_t k) const {
+    const std::uint32_t n = intervals(edge);
+    if (k == 0)
+        return topo_.edges[edge][0];
+    if (k >= n)
+        return topo_.edges[edge][1];
+    return nv_ + edge_node_start_[edge] + k - 1;
+}
+
+Vec3d PartitionGraph::position(std::uint32_t node) const {
+    if (node < nv_) {
+        const auto& p = mesh_.vertices[node];
+        return {p.x, p.y, p.z};
+    }
+    std::uint32_t e = 0, k = 0, n = 1;
+    locate(node, e, k, n);
+    const auto& a = mesh_.vertices[topo_.edges[e][0]];
+    const auto& b = mesh_.vertices[topo_.edges[e][1]];
+    const double t = static_cast<double>(k) / n;
+    return {a.x + (b.x - a.x) * t, a.y + (b.y - a.y) * t, a.z + (b.z - a.z) * t};
+}
+
+double PartitionGraph::curvature(std::uint32_t node) const {
+    if (node < nv_)
+        return K_[node];
+    std::uint32_t e = 0, k = 0, n = 1;
+    locate(node, e, k, n);
+    const double t = static_cast<double>(k) / n;
+    return K_[topo_.edges[e][0]] * (1 - t) + K_[topo_.edges[e][1]] * t;
+}
+
+double PartitionGraph::cost_factor(std::uint32_t node) const {
+    return std::exp(beta_ * curvature(node));
+}
+
+void PartitionGraph::neighbors(std::uint32_t node, std::vector<std::uint32_t>& out) const {
+    out.clear();
+    if (node < nv_) {
+        const std::uint32_t v = node;
+        for (auto it = topo_.vertex_faces_begin(v); it != topo_.vertex_faces_end(v); ++it) {
+            for (auto e : topo_.face_edges[*it]) {
+                const auto a = topo_.edges[e][0], b = topo_.edges[e][1];
+                const std::uint32_t n = intervals(e);
+                if (a == v)
+                    out.push_back(edge_node(e, 1));
+                else if (b == v)
+                    out.push_back(edge_node(e, n - 1));
+                else
+                    for (std::uint32_t k = 1; k < n; ++k)
+                        out.push_back(edge_node(e, k));
+            }
+        }
+        return;
+    }
+    std::uint32_t e = 0, k = 0, n = 1;
+    locate(node, e, k, n);
+    out.push_back(edge_node(e, k - 1));
+    out.push_back(edge_node(e, k + 1));
+    const auto a = topo_.edges[e][0], b = topo_.edges[e][1];
+    for (auto it = topo_.edge_faces_begin(e); it != topo_.edge_faces_end(e); ++it) {
+        bool opposite_done = false;
+        for (auto e2 : topo_.face_edges[*it]) {
+            if (e2 == e)
+                continue;
+            const std::uint32_t n2 = intervals(e2);
+            for (std::uint32_t j = 0; j <= n2; ++j) {
+                const auto m = edge_node(e2, j);
+                if (m == a || m == b)
+                    continue;
+                if (j == 0 || j == n2) {  // the vertex opposite e, shared by both other edges
+                    if (opposite_done)
+                        continue;
+                    opposite_done = true;
+                }
+                out.push_back(m);
+            }
+        }
+    }
+}
+
+CutPath shortest_cut_path(const PartitionGraph& g, const std::vector<std::uint32_t>& control,
+                          bool closed) {
+    CutPath path;
+    if (control.empty())
+        return path;
+    const std::size_t N = g.n_nodes();
+    const double inf = std::numeric_limits<double>::infinity();
+    std::vector<double> dist_to(N, inf);
+    std::vector<std::uint32_t> pred(N, PartitionGraph::kNone);
+    std::vector<std::uint8_t> done(N, 0);
+    std::vector<std::uint32_t> touched, nb, rev;
+    using Item = std::pair<double, std::uint32_t>;
+    std::priority_queue<Item, std::vector<Item>, std::greater<Item>> open;
+    const double hscale = 2 * g.min_cost_factor();
+    const std::size_t n_legs = closed ? control.size() : control.size() - 1;
+    path.nodes.push_back(control[0]);
+    for (std::size_t leg = 0; leg < n_legs; ++leg) {
+        const std::uint32_t s = control[leg], t = control[(leg + 1) % control.size()];
+        CutLeg L;
+        L.from = s;
+        L.to = t;
+        L.first_node = path.nodes.size() - 1;
+        if (s == t) {
+            path.legs.push_back(L);
+            continue;
+        }
+        const Vec3d pt = g.position(t);
+        auto h = [&](std::uint32_t u) { return hscale * dist(g.position(u), pt); };
+        dist_to[s] = 0;
+        touched.push_back(s);
+        open.push({h(s), s});
+        bool found = false;
+        while (!open.empty()) {
+            const auto [f, u] = open.top();
+            open.pop();
+            if (done[u])
+                continue;
+            done[u] = 1;
+            ++L.settled;
+            if (u == t) {
+                found = true;
+                break;
+            }
+            const Vec3d pu = g.position(u);
+            const double cu = g.cost_factor(u);
+            g.neighbors(u, nb);
+            for (auto w : nb) {
+                if (done[w])
+                    continue;
+                const Vec3d pw = g.position(w);
+                const double nd = dist_to[u] + dist(pu, pw) * (cu + g.cost_factor(w));
+                if (nd < dist_to[w]) {
+                    if (dist_to[w] == inf)
+                        touched.push_back(w);
+                    dist_to[w] = nd;
+                    pred[w] = u;
+                    open.push({nd + hscale * dist(pw, pt), w});
+                }
+            }
+        }
+        if (!found)
+            throw NoPathError(leg, "control points " + std::to_string(leg + 1) + " and " +
+                                       std::to_string((leg + 1) % control.size() + 1) +
+                                       " are not connected on the mesh (different components?)");
+        L.cost = dist_to[t];
+        rev.clear();
+        for (std::uint32_t u = t; u != s; u = pred[u])
+            rev.push_back(u);
+        Vec3d prev = g.position(s);
+        for (auto it = rev.rbegin(); it != rev.rend(); ++it) {
+            const Vec3d p = g.position(*it);
+            L.length += dist(prev, p);
+            prev = p;
+            path.nodes.push_back(*it);
+        }
+        path.length += L.length;
+        path.cost += L.cost;
+        path.legs.push_back(L);
+        for (auto u : touched) {
+            dist_to[u] = inf;
+            pred[u] = PartitionGraph::kNone;
+            done[u] = 0;
+        }
+        touched.clear();
+        open = decltype(open)();
+    }
+    return path;
+}
+
+} // namespace scanpath::mesh
