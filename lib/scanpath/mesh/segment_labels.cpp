@@ -5,6 +5,7 @@
 #include <boost/graph/boykov_kolmogorov_max_flow.hpp>
 #include <boost/graph/compressed_sparse_row_graph.hpp>
 #include <boost/property_map/property_map.hpp>
+#include <boost/range/iterator_range.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -200,7 +201,7 @@ std::vector<std::uint8_t> label_faces(const MeshData& mesh, const SegmentTopolog
     // --- 3. Components over arcs with capacity > 0.
     std::vector<std::uint32_t> comp(nf, kNone);
     std::vector<std::uint32_t> members, stack, local(nf, kNone);
-    std::vector<std::uint32_t> row, tgt, arc_edge;
+    std::vector<std::uint32_t> row, src, tgt, arc_edge;
     std::vector<std::int64_t> res;
     std::vector<GEdge> rev;
     std::uint32_t ncomp = 0;
@@ -245,89 +246,135 @@ std::vector<std::uint8_t> label_faces(const MeshData& mesh, const SegmentTopolog
                 label[f] = l;
             continue;
         }
-        // Both seeds: max-flow on this component.
+        // Both seeds: max-flow on this component. Seed faces are merged into the terminals
+        // (they hang on them with infinite capacity anyway), so only the faces between the
+        // two seed regions become graph nodes.
         ++st.graph_cut;
         st.graph_cut_faces += members.size();
         std::sort(members.begin(), members.end());
-        const auto n = static_cast<std::uint32_t>(members.size());
-        for (std::uint32_t i = 0; i < n; ++i)
-            local[members[i]] = i;
+        std::uint32_t n = 0;
+        for (auto f : members) {
+            if (is_top(f))
+                label[f] = kUpper;
+            else if (is_bottom(f))
+                label[f] = kLower;
+            else
+                local[f] = n++;
+        }
         const std::uint32_t S = n, T = n + 1;
-        row.assign(static_cast<std::size_t>(n) + 3, 0);
+        src.clear();
         tgt.clear();
         res.clear();
         arc_edge.clear();
-        std::vector<std::uint32_t> tops, bottoms;
-        for (std::uint32_t i = 0; i < n; ++i) {
-            const auto f = members[i];
-            row[i] = static_cast<std::uint32_t>(tgt.size());
+        row.assign(static_cast<std::size_t>(n) + 3, 0);
+        std::vector<std::pair<std::uint32_t, std::int64_t>> to_s, to_t;
+        std::int64_t direct = 0;  // top seed next to bottom seed: always cut
+        for (auto f : members) {
+            if (local[f] != kNone)
+                continue;
+            if (!is_top(f))
+                continue;
             for (auto e : topo.face_edges[f])
                 for (auto it = topo.edge_faces_begin(e); it != topo.edge_faces_end(e); ++it)
-                    if (arc_ok(f, e, *it)) {
-                        tgt.push_back(local[*it]);
+                    if (arc_ok(f, e, *it) && is_bottom(*it))
+                        direct += ecap[e];
+        }
+        for (auto f : members) {
+            const auto u = local[f];
+            if (u == kNone)
+                continue;
+            row[u] = static_cast<std::uint32_t>(tgt.size());
+            std::int64_t cs = 0, ct = 0;
+            for (auto e : topo.face_edges[f])
+                for (auto it = topo.edge_faces_begin(e); it != topo.edge_faces_end(e); ++it) {
+                    const auto g2 = *it;
+                    if (!arc_ok(f, e, g2))
+                        continue;
+                    if (local[g2] != kNone) {
+                        src.push_back(u);
+                        tgt.push_back(local[g2]);
                         res.push_back(ecap[e]);
                         arc_edge.push_back(e);
+                    } else if (is_top(g2)) {
+                        cs += ecap[e];
+                    } else {
+                        ct += ecap[e];
                     }
-            if (is_top(f)) {
-                tops.push_back(i);
-                tgt.push_back(S);
-                res.push_back(0);
+                }
+            for (int term = 0; term < 2; ++term) {
+                const std::int64_t c = term ? ct : cs;
+                if (!c)
+                    continue;
+                src.push_back(u);
+                tgt.push_back(term ? T : S);
+                res.push_back(c);
                 arc_edge.push_back(kNone);
-            } else if (is_bottom(f)) {
-                bottoms.push_back(i);
-                tgt.push_back(T);
-                res.push_back(kInf);
+                (term ? to_t : to_s).emplace_back(u, c);
+            }
+        }
+        for (int term = 0; term < 2; ++term) {
+            row[term ? T : S] = static_cast<std::uint32_t>(tgt.size());
+            for (const auto& [v, c] : term ? to_t : to_s) {
+                src.push_back(term ? T : S);
+                tgt.push_back(v);
+                res.push_back(c);
                 arc_edge.push_back(kNone);
             }
         }
-        row[S] = static_cast<std::uint32_t>(tgt.size());
-        for (auto i : tops) {
-            tgt.push_back(i);
-            res.push_back(kInf);
-            arc_edge.push_back(kNone);
-        }
-        row[T] = static_cast<std::uint32_t>(tgt.size());
-        for (auto i : bottoms) {
-            tgt.push_back(i);
-            res.push_back(0);
-            arc_edge.push_back(kNone);
-        }
         row[T + 1] = static_cast<std::uint32_t>(tgt.size());
+        st.flow += static_cast<double>(direct) * unit;
+        if (n == 0 || to_s.empty() || to_t.empty()) {
+            // The faces between the seeds touch at most one seed region: they join it.
+            const std::uint8_t l = to_s.empty() ? kLower : kUpper;
+            for (auto f : members)
+                if (local[f] != kNone) {
+                    label[f] = l;
+                    local[f] = kNone;
+                }
+            continue;
+        }
         const std::size_t na = tgt.size();
         rev.assign(na, GEdge());
         for (std::uint32_t x = 0; x <= T; ++x) {
-            for (std::uint32_t a = row[x]; a < row[x + 1]; ++a) {
-                const std::uint32_t y = tgt[a];
-                std::uint32_t b = kNone;
-                if (x == S || x == T || y == S || y == T) {
-                    // Seed rows are sorted by face; faces hold one terminal arc, last.
-                    if (x == S || x == T) {
-                        b = row[y + 1] - 1;
-                    } else {
-                        const auto* lo = tgt.data() + row[y];
-                        const auto* hi = tgt.data() + row[y + 1];
-                        b = static_cast<std::uint32_t>(std::lower_bound(lo, hi, x) - tgt.data());
-                    }
+            for (std::uint32_t a2 = row[x]; a2 < row[x + 1]; ++a2) {
+                const std::uint32_t y = tgt[a2];
+                std::uint32_t b2 = kNone;
+                if (x == S || x == T) {
+                    for (std::uint32_t c = row[y + 1]; c-- > row[y];)
+                        if (tgt[c] == x) {
+                            b2 = c;
+                            break;
+                        }
+                } else if (y == S || y == T) {
+                    const auto* lo = tgt.data() + row[y];
+                    const auto* hi = tgt.data() + row[y + 1];
+                    b2 = static_cast<std::uint32_t>(std::lower_bound(lo, hi, x) - tgt.data());
                 } else {
                     for (std::uint32_t c = row[y]; c < row[y + 1]; ++c)
-                        if (tgt[c] == x && arc_edge[c] == arc_edge[a]) {
-                            b = c;
+                        if (tgt[c] == x && arc_edge[c] == arc_edge[a2]) {
+                            b2 = c;
                             break;
                         }
                 }
-                SCANPATH_ASSERT(b != kNone && b < row[y + 1] && tgt[b] == x, "reverse arc");
-                rev[a] = GEdge(y, b);
+                SCANPATH_ASSERT(b2 != kNone && b2 < row[y + 1] && tgt[b2] == x, "reverse arc");
+                rev[a2] = GEdge(y, b2);
             }
         }
         std::vector<std::uint32_t>().swap(arc_edge);
-        std::vector<std::pair<std::uint32_t, std::uint32_t>> pairs;
-        pairs.reserve(na);
-        for (std::uint32_t x = 0; x <= T; ++x)
-            for (std::uint32_t a = row[x]; a < row[x + 1]; ++a)
-                pairs.emplace_back(x, tgt[a]);
-        Graph g(boost::edges_are_sorted, pairs.begin(), pairs.end(), n + 2);
-        std::vector<std::pair<std::uint32_t, std::uint32_t>>().swap(pairs);
-        std::vector<std::uint32_t>().swap(tgt);
+        std::vector<std::uint32_t> check(tgt);
+        Graph g(boost::construct_inplace_from_sources_and_targets, src, tgt, n + 2);
+        std::vector<std::uint32_t>().swap(src);
+        {
+            // The in-place histogram sort must have kept our (already sorted) arc order.
+            std::size_t i = 0;
+            for (std::uint32_t x = 0; x <= T; ++x)
+                for (const auto& ed : boost::make_iterator_range(out_edges(x, g))) {
+                    SCANPATH_ASSERT(get(boost::edge_index, g, ed) == i && target(ed, g) == check[i],
+                                    "CSR arc order");
+                    ++i;
+                }
+        }
+        std::vector<std::uint32_t>().swap(check);
         {
             std::vector<GEdge> pred(static_cast<std::size_t>(n) + 2);
             std::vector<boost::default_color_type> color(static_cast<std::size_t>(n) + 2);
@@ -342,13 +389,15 @@ std::vector<std::uint8_t> label_faces(const MeshData& mesh, const SegmentTopolog
                 boost::make_iterator_property_map(distv.begin(), vidx), vidx, S, T);
             st.flow += static_cast<double>(flow) * unit;
             const auto black = boost::color_traits<boost::default_color_type>::black();
-            for (std::uint32_t i = 0; i < n; ++i)
-                label[members[i]] = color[i] == black ? kUpper : kLower;
+            for (auto f : members)
+                if (local[f] != kNone) {
+                    label[f] = color[local[f]] == black ? kUpper : kLower;
+                    local[f] = kNone;
+                }
         }
-        for (auto f : members)
-            local[f] = kNone;
         std::vector<std::int64_t>().swap(res);
         std::vector<GEdge>().swap(rev);
+        std::vector<std::uint32_t>().swap(tgt);
     }
     st.components = ncomp;
 

@@ -5,12 +5,95 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
-#include <queue>
 #include <string>
 
 namespace scanpath::mesh {
 
 namespace {
+
+// Indexed 4-ary min-heap on (key, node) with decrease-key: every node is in the heap at most
+// once, so the heap holds only the search frontier.
+class NodeHeap {
+public:
+    static constexpr std::uint32_t kUnseen = 0xFFFFFFFFu, kDone = 0xFFFFFFFEu;
+    explicit NodeHeap(std::size_t n) : pos_(n, kUnseen) {}
+    bool empty() const { return heap_.empty(); }
+    std::uint32_t state(std::uint32_t node) const { return pos_[node]; }
+    bool done(std::uint32_t node) const { return pos_[node] == kDone; }
+    void reset(std::uint32_t node) { pos_[node] = kUnseen; }
+    // Insert, or lower the key of a node in the heap.
+    void push_or_decrease(std::uint32_t node, double key) {
+        std::size_t i = pos_[node];
+        if (i == kUnseen) {
+            i = heap_.size();
+            heap_.push_back({key, node});
+        } else {
+            heap_[i].key = key;
+        }
+        sift_up(i);
+    }
+    std::uint32_t pop() {
+        const std::uint32_t top = heap_[0].node;
+        pos_[top] = kDone;
+        const Entry last = heap_.back();
+        heap_.pop_back();
+        if (!heap_.empty()) {
+            heap_[0] = last;
+            pos_[last.node] = 0;
+            sift_down(0);
+        }
+        return top;
+    }
+    void clear_heap() {
+        for (const auto& e : heap_)
+            pos_[e.node] = kUnseen;
+        heap_.clear();
+    }
+
+private:
+    struct Entry {
+        double key;
+        std::uint32_t node;
+    };
+    static bool less(const Entry& a, const Entry& b) {
+        return a.key < b.key || (a.key == b.key && a.node < b.node);
+    }
+    void sift_up(std::size_t i) {
+        const Entry e = heap_[i];
+        while (i > 0) {
+            const std::size_t p = (i - 1) / 4;
+            if (!less(e, heap_[p]))
+                break;
+            heap_[i] = heap_[p];
+            pos_[heap_[i].node] = static_cast<std::uint32_t>(i);
+            i = p;
+        }
+        heap_[i] = e;
+        pos_[e.node] = static_cast<std::uint32_t>(i);
+    }
+    void sift_down(std::size_t i) {
+        const Entry e = heap_[i];
+        const std::size_t n = heap_.size();
+        while (true) {
+            const std::size_t c0 = 4 * i + 1;
+            if (c0 >= n)
+                break;
+            std::size_t best = c0;
+            for (std::size_t c = c0 + 1; c < std::min(c0 + 4, n); ++c)
+                if (less(heap_[c], heap_[best]))
+                    best = c;
+            if (!less(heap_[best], e))
+                break;
+            heap_[i] = heap_[best];
+            pos_[heap_[i].node] = static_cast<std::uint32_t>(i);
+            i = best;
+        }
+        heap_[i] = e;
+        pos_[e.node] = static_cast<std::uint32_t>(i);
+    }
+    std::vector<std::uint32_t> pos_;
+    std::vector<Entry> heap_;
+};
 
 double dist(const Vec3d& a, const Vec3d& b) {
     const double dx = a[0] - b[0], dy = a[1] - b[1], dz = a[2] - b[2];
@@ -98,49 +181,80 @@ double PartitionGraph::cost_factor(std::uint32_t node) const {
     return std::exp(beta_ * curvature(node));
 }
 
-void PartitionGraph::neighbors(std::uint32_t node, std::vector<std::uint32_t>& out) const {
-    out.clear();
-    if (node < nv_) {
+namespace {
+
+// Emits the neighbours of a node, each as (edge, k) with k in 0..n on that edge.
+template <class Emit>
+void for_each_neighbor(const PartitionGraph& g, const SegmentTopology& topo, std::uint32_t node,
+                       Emit&& emit) {
+    if (g.is_vertex(node)) {
         const std::uint32_t v = node;
-        for (auto it = topo_.vertex_faces_begin(v); it != topo_.vertex_faces_end(v); ++it) {
-            for (auto e : topo_.face_edges[*it]) {
-                const auto a = topo_.edges[e][0], b = topo_.edges[e][1];
-                const std::uint32_t n = intervals(e);
-                if (a == v)
-                    out.push_back(edge_node(e, 1));
-                else if (b == v)
-                    out.push_back(edge_node(e, n - 1));
+        for (auto it = topo.vertex_faces_begin(v); it != topo.vertex_faces_end(v); ++it) {
+            for (auto e : topo.face_edges[*it]) {
+                const std::uint32_t n = g.intervals(e);
+                if (topo.edges[e][0] == v)
+                    emit(e, 1u, n);
+                else if (topo.edges[e][1] == v)
+                    emit(e, n - 1, n);
                 else
                     for (std::uint32_t k = 1; k < n; ++k)
-                        out.push_back(edge_node(e, k));
+                        emit(e, k, n);
             }
         }
         return;
     }
     std::uint32_t e = 0, k = 0, n = 1;
-    locate(node, e, k, n);
-    out.push_back(edge_node(e, k - 1));
-    out.push_back(edge_node(e, k + 1));
-    const auto a = topo_.edges[e][0], b = topo_.edges[e][1];
-    for (auto it = topo_.edge_faces_begin(e); it != topo_.edge_faces_end(e); ++it) {
+    g.locate(node, e, k, n);
+    emit(e, k - 1, n);
+    emit(e, k + 1, n);
+    const auto a = topo.edges[e][0], b = topo.edges[e][1];
+    for (auto it = topo.edge_faces_begin(e); it != topo.edge_faces_end(e); ++it) {
         bool opposite_done = false;
-        for (auto e2 : topo_.face_edges[*it]) {
+        for (auto e2 : topo.face_edges[*it]) {
             if (e2 == e)
                 continue;
-            const std::uint32_t n2 = intervals(e2);
+            const std::uint32_t n2 = g.intervals(e2);
             for (std::uint32_t j = 0; j <= n2; ++j) {
-                const auto m = edge_node(e2, j);
-                if (m == a || m == b)
-                    continue;
-                if (j == 0 || j == n2) {  // the vertex opposite e, shared by both other edges
-                    if (opposite_done)
+                if (j == 0 || j == n2) {
+                    const auto m = topo.edges[e2][j == 0 ? 0 : 1];
+                    if (m == a || m == b)
+                        continue;
+                    if (opposite_done)  // the vertex opposite e, shared by both other edges
                         continue;
                     opposite_done = true;
                 }
-                out.push_back(m);
+                emit(e2, j, n2);
             }
         }
     }
+}
+
+} // namespace
+
+void PartitionGraph::neighbors(std::uint32_t node, std::vector<std::uint32_t>& out) const {
+    out.clear();
+    for_each_neighbor(*this, topo_, node, [&](std::uint32_t e, std::uint32_t k, std::uint32_t) {
+        out.push_back(edge_node(e, k));
+    });
+}
+
+void PartitionGraph::neighbors(std::uint32_t node, std::vector<Neighbor>& out) const {
+    out.clear();
+    for_each_neighbor(*this, topo_, node, [&](std::uint32_t e, std::uint32_t k, std::uint32_t n) {
+        const auto va = topo_.edges[e][0], vb = topo_.edges[e][1];
+        const auto& a = mesh_.vertices[va];
+        const auto& b = mesh_.vertices[vb];
+        if (k == 0) {
+            out.push_back({va, {a.x, a.y, a.z}, K_[va]});
+        } else if (k >= n) {
+            out.push_back({vb, {b.x, b.y, b.z}, K_[vb]});
+        } else {
+            const double t = static_cast<double>(k) / n;
+            out.push_back({nv_ + edge_node_start_[e] + k - 1,
+                           {a.x + (b.x - a.x) * t, a.y + (b.y - a.y) * t, a.z + (b.z - a.z) * t},
+                           K_[va] * (1 - t) + K_[vb] * t});
+        }
+    });
 }
 
 CutPath shortest_cut_path(const PartitionGraph& g, const std::vector<std::uint32_t>& control,
@@ -152,10 +266,9 @@ CutPath shortest_cut_path(const PartitionGraph& g, const std::vector<std::uint32
     const double inf = std::numeric_limits<double>::infinity();
     std::vector<double> dist_to(N, inf);
     std::vector<std::uint32_t> pred(N, PartitionGraph::kNone);
-    std::vector<std::uint8_t> done(N, 0);
-    std::vector<std::uint32_t> touched, nb, rev;
-    using Item = std::pair<double, std::uint32_t>;
-    std::priority_queue<Item, std::vector<Item>, std::greater<Item>> open;
+    NodeHeap open(N);
+    std::vector<std::uint32_t> touched, rev;
+    std::vector<PartitionGraph::Neighbor> nb;
     const double hscale = 2 * g.min_cost_factor();
     const std::size_t n_legs = closed ? control.size() : control.size() - 1;
     path.nodes.push_back(control[0]);
@@ -173,14 +286,10 @@ CutPath shortest_cut_path(const PartitionGraph& g, const std::vector<std::uint32
         auto h = [&](std::uint32_t u) { return hscale * dist(g.position(u), pt); };
         dist_to[s] = 0;
         touched.push_back(s);
-        open.push({h(s), s});
+        open.push_or_decrease(s, h(s));
         bool found = false;
         while (!open.empty()) {
-            const auto [f, u] = open.top();
-            open.pop();
-            if (done[u])
-                continue;
-            done[u] = 1;
+            const std::uint32_t u = open.pop();
             ++L.settled;
             if (u == t) {
                 found = true;
@@ -189,17 +298,18 @@ CutPath shortest_cut_path(const PartitionGraph& g, const std::vector<std::uint32
             const Vec3d pu = g.position(u);
             const double cu = g.cost_factor(u);
             g.neighbors(u, nb);
-            for (auto w : nb) {
-                if (done[w])
+            for (const auto& q : nb) {
+                const auto w = q.node;
+                if (open.done(w))
                     continue;
-                const Vec3d pw = g.position(w);
-                const double nd = dist_to[u] + dist(pu, pw) * (cu + g.cost_factor(w));
+                const Vec3d& pw = q.p;
+                const double nd = dist_to[u] + dist(pu, pw) * (cu + g.cost_of(q.K));
                 if (nd < dist_to[w]) {
                     if (dist_to[w] == inf)
                         touched.push_back(w);
                     dist_to[w] = nd;
                     pred[w] = u;
-                    open.push({nd + hscale * dist(pw, pt), w});
+                    open.push_or_decrease(w, nd + hscale * dist(pw, pt));
                 }
             }
         }
@@ -224,10 +334,11 @@ CutPath shortest_cut_path(const PartitionGraph& g, const std::vector<std::uint32
         for (auto u : touched) {
             dist_to[u] = inf;
             pred[u] = PartitionGraph::kNone;
-            done[u] = 0;
         }
+        open.clear_heap();
+        for (auto u : touched)
+            open.reset(u);
         touched.clear();
-        open = decltype(open)();
     }
     return path;
 }

@@ -20,6 +20,7 @@
 #include "scanpath/mesh/segment_topology.hpp"
 
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <limits>
 #include <stdexcept>
@@ -65,8 +66,16 @@ public:
     Vec3d position(std::uint32_t node) const;
     double curvature(std::uint32_t node) const;
     double cost_factor(std::uint32_t node) const;  // c(K)
+    double cost_of(double K) const { return std::exp(beta_ * K); }
     double min_cost_factor() const { return c_min_; }
     void neighbors(std::uint32_t node, std::vector<std::uint32_t>& out) const;
+    // Neighbours with their positions and curvatures (no per-neighbour lookup).
+    struct Neighbor {
+        std::uint32_t node;
+        Vec3d p;
+        double K;
+    };
+    void neighbors(std::uint32_t node, std::vector<Neighbor>& out) const;
     const SegmentTopology& topology() const { return topo_; }
 
 private:

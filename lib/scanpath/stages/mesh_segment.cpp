@@ -2,6 +2,7 @@
 
 #include "scanpath/core/errors.hpp"
 #include "scanpath/geom/directional_curvature.hpp"
+#include "scanpath/io/format_number.hpp"
 #include "scanpath/mesh/segment_topology.hpp"
 
 #include <algorithm>
@@ -137,7 +138,7 @@ MeshSegmentResult segment_mesh(const MeshData& m, const std::vector<mesh::Vec3d>
         C["mean"] = r.curvature.empty() ? 0.0 : ksum / static_cast<double>(r.curvature.size());
         C["concave_vertices"] = neg;
         C["convex_vertices"] = pos;
-        C["cost_map"] = "c(K) = exp(" + io::Json(opt.curvature_weight).dump(0) + " K)";
+        C["cost_map"] = "c(K) = exp(" + io::format_number(opt.curvature_weight) + " K)";
     }
     {
         auto& P = R["path"];
