@@ -135,7 +135,23 @@ int main(int argc, char** argv) {
                 throw InputError(points_file, 0, e.what());
             }
             ctx.report["segment"] = res.report;
-            m.header.history.push_back(ctx.history);
+            // History without file names (same options → same bytes, whatever the names).
+            std::string hist;
+            {
+                std::size_t pos = 0;
+                const std::string& H = ctx.history;
+                while (pos <= H.size()) {
+                    std::size_t e = H.find(' ', pos);
+                    if (e == std::string::npos)
+                        e = H.size();
+                    const std::string tok = H.substr(pos, e - pos);
+                    if (tok.rfind("--points=", 0) != 0 && tok.rfind("--split=", 0) != 0 &&
+                        tok.rfind("--cut-path=", 0) != 0 && !tok.empty())
+                        hist += (hist.empty() ? "" : " ") + tok;
+                    pos = e + 1;
+                }
+            }
+            m.header.history.push_back(hist);
             const bool explicit_out = ctx.common.output != "-" && !ctx.common.output.empty();
             std::unique_ptr<io::Output> oa, ob, oc;
             if (!split.empty()) {

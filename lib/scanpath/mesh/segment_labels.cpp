@@ -159,7 +159,6 @@ std::vector<std::uint8_t> label_faces(const MeshData& mesh, const SegmentTopolog
     std::vector<double>().swap(elen);
     if (cap_sum > 1e17L)
         throw std::runtime_error("graph cut capacities overflow (mesh edge lengths too uneven)");
-    const std::int64_t kInf = static_cast<std::int64_t>(cap_sum) + 1;
     auto arc_ok = [&](std::uint32_t f, std::uint32_t e, std::uint32_t g) {
         return g != f && topo.face_ok[g] && ecap[e] > 0 && cut_seg[f] == kNone &&
                cut_seg[g] == kNone;
@@ -268,6 +267,11 @@ std::vector<std::uint8_t> label_faces(const MeshData& mesh, const SegmentTopolog
         arc_edge.clear();
         row.assign(static_cast<std::size_t>(n) + 3, 0);
         std::vector<std::pair<std::uint32_t, std::int64_t>> to_s, to_t;
+        const std::size_t guess = static_cast<std::size_t>(n) * 3 + 16;
+        src.reserve(guess);
+        tgt.reserve(guess);
+        res.reserve(guess);
+        arc_edge.reserve(guess);
         std::int64_t direct = 0;  // top seed next to bottom seed: always cut
         for (auto f : members) {
             if (local[f] != kNone)
@@ -361,20 +365,23 @@ std::vector<std::uint8_t> label_faces(const MeshData& mesh, const SegmentTopolog
             }
         }
         std::vector<std::uint32_t>().swap(arc_edge);
-        std::vector<std::uint32_t> check(tgt);
         Graph g(boost::construct_inplace_from_sources_and_targets, src, tgt, n + 2);
         std::vector<std::uint32_t>().swap(src);
         {
-            // The in-place histogram sort must have kept our (already sorted) arc order.
+            // The in-place histogram sort must have kept our (already sorted) arc order: then
+            // every arc's reverse starts at its target and points back to its source.
             std::size_t i = 0;
             for (std::uint32_t x = 0; x <= T; ++x)
                 for (const auto& ed : boost::make_iterator_range(out_edges(x, g))) {
-                    SCANPATH_ASSERT(get(boost::edge_index, g, ed) == i && target(ed, g) == check[i],
+                    const auto& r = rev[get(boost::edge_index, g, ed)];
+                    SCANPATH_ASSERT(get(boost::edge_index, g, ed) == i && r.src == target(ed, g),
                                     "CSR arc order");
                     ++i;
                 }
+            for (const auto& ed : boost::make_iterator_range(edges(g)))
+                SCANPATH_ASSERT(target(rev[get(boost::edge_index, g, ed)], g) == source(ed, g),
+                                "CSR reverse arc");
         }
-        std::vector<std::uint32_t>().swap(check);
         {
             std::vector<GEdge> pred(static_cast<std::size_t>(n) + 2);
             std::vector<boost::default_color_type> color(static_cast<std::size_t>(n) + 2);

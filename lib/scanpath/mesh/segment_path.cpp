@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
+#include <new>
 #include <functional>
 #include <string>
 
@@ -13,21 +15,42 @@ namespace {
 
 // Indexed 4-ary min-heap on (key, node) with decrease-key: every node is in the heap at most
 // once, so the heap holds only the search frontier.
+// Zero-filled array from calloc: pages the search never touches cost nothing.
+template <class T>
+class ZeroArray {
+public:
+    explicit ZeroArray(std::size_t n) : p_(static_cast<T*>(std::calloc(n ? n : 1, sizeof(T)))) {
+        if (!p_)
+            throw std::bad_alloc();
+    }
+    ~ZeroArray() { std::free(p_); }
+    ZeroArray(const ZeroArray&) = delete;
+    ZeroArray& operator=(const ZeroArray&) = delete;
+    T& operator[](std::size_t i) { return p_[i]; }
+    const T& operator[](std::size_t i) const { return p_[i]; }
+
+private:
+    T* p_;
+};
+
 class NodeHeap {
 public:
-    static constexpr std::uint32_t kUnseen = 0xFFFFFFFFu, kDone = 0xFFFFFFFEu;
-    explicit NodeHeap(std::size_t n) : pos_(n, kUnseen) {}
+    // pos_: 0 unseen, 1 settled, i + 2 at heap index i.
+    static constexpr std::uint32_t kUnseen = 0, kDone = 1;
+    explicit NodeHeap(std::size_t n) : pos_(n) {}
+    bool seen(std::uint32_t node) const { return pos_[node] != kUnseen; }
     bool empty() const { return heap_.empty(); }
     std::uint32_t state(std::uint32_t node) const { return pos_[node]; }
     bool done(std::uint32_t node) const { return pos_[node] == kDone; }
     void reset(std::uint32_t node) { pos_[node] = kUnseen; }
     // Insert, or lower the key of a node in the heap.
     void push_or_decrease(std::uint32_t node, double key) {
-        std::size_t i = pos_[node];
-        if (i == kUnseen) {
+        std::size_t i = 0;
+        if (pos_[node] == kUnseen) {
             i = heap_.size();
             heap_.push_back({key, node});
         } else {
+            i = pos_[node] - 2;
             heap_[i].key = key;
         }
         sift_up(i);
@@ -39,7 +62,6 @@ public:
         heap_.pop_back();
         if (!heap_.empty()) {
             heap_[0] = last;
-            pos_[last.node] = 0;
             sift_down(0);
         }
         return top;
@@ -65,11 +87,11 @@ private:
             if (!less(e, heap_[p]))
                 break;
             heap_[i] = heap_[p];
-            pos_[heap_[i].node] = static_cast<std::uint32_t>(i);
+            pos_[heap_[i].node] = static_cast<std::uint32_t>(i + 2);
             i = p;
         }
         heap_[i] = e;
-        pos_[e.node] = static_cast<std::uint32_t>(i);
+        pos_[e.node] = static_cast<std::uint32_t>(i + 2);
     }
     void sift_down(std::size_t i) {
         const Entry e = heap_[i];
@@ -85,13 +107,13 @@ private:
             if (!less(heap_[best], e))
                 break;
             heap_[i] = heap_[best];
-            pos_[heap_[i].node] = static_cast<std::uint32_t>(i);
+            pos_[heap_[i].node] = static_cast<std::uint32_t>(i + 2);
             i = best;
         }
         heap_[i] = e;
-        pos_[e.node] = static_cast<std::uint32_t>(i);
+        pos_[e.node] = static_cast<std::uint32_t>(i + 2);
     }
-    std::vector<std::uint32_t> pos_;
+    ZeroArray<std::uint32_t> pos_;
     std::vector<Entry> heap_;
 };
 
@@ -263,9 +285,9 @@ CutPath shortest_cut_path(const PartitionGraph& g, const std::vector<std::uint32
     if (control.empty())
         return path;
     const std::size_t N = g.n_nodes();
-    const double inf = std::numeric_limits<double>::infinity();
-    std::vector<double> dist_to(N, inf);
-    std::vector<std::uint32_t> pred(N, PartitionGraph::kNone);
+    // dist_to and pred are valid only for nodes the heap has seen.
+    ZeroArray<double> dist_to(N);
+    ZeroArray<std::uint32_t> pred(N);
     NodeHeap open(N);
     std::vector<std::uint32_t> touched, rev;
     std::vector<PartitionGraph::Neighbor> nb;
@@ -304,8 +326,9 @@ CutPath shortest_cut_path(const PartitionGraph& g, const std::vector<std::uint32
                     continue;
                 const Vec3d& pw = q.p;
                 const double nd = dist_to[u] + dist(pu, pw) * (cu + g.cost_of(q.K));
-                if (nd < dist_to[w]) {
-                    if (dist_to[w] == inf)
+                const bool fresh = !open.seen(w);
+                if (fresh || nd < dist_to[w]) {
+                    if (fresh)
                         touched.push_back(w);
                     dist_to[w] = nd;
                     pred[w] = u;
@@ -331,10 +354,6 @@ CutPath shortest_cut_path(const PartitionGraph& g, const std::vector<std::uint32
         path.length += L.length;
         path.cost += L.cost;
         path.legs.push_back(L);
-        for (auto u : touched) {
-            dist_to[u] = inf;
-            pred[u] = PartitionGraph::kNone;
-        }
         open.clear_heap();
         for (auto u : touched)
             open.reset(u);

@@ -43,6 +43,8 @@ SegmentTopology build_segment_topology(const MeshData& mesh) {
     // Edges (v, w), v < w, grouped by v: from the faces around v.
     std::vector<std::uint32_t> edge_start(static_cast<std::size_t>(nv) + 1, 0);
     std::vector<std::uint32_t> nb;
+    // A closed manifold mesh has 1.5 edges per face; open boundaries add a few.
+    t.edges.reserve(static_cast<std::size_t>(nf) * 3 / 2 + static_cast<std::size_t>(nf) / 16 + 16);
     for (std::uint32_t v = 0; v < nv; ++v) {
         edge_start[v] = static_cast<std::uint32_t>(t.edges.size());
         nb.clear();
@@ -56,7 +58,8 @@ SegmentTopology build_segment_topology(const MeshData& mesh) {
             t.edges.push_back({v, w});
     }
     edge_start[nv] = static_cast<std::uint32_t>(t.edges.size());
-    t.edges.shrink_to_fit();
+    if (t.edges.capacity() > t.edges.size() + t.edges.size() / 4)
+        t.edges.shrink_to_fit();
     auto find_edge = [&](std::uint32_t a, std::uint32_t b) {
         if (a > b)
             std::swap(a, b);

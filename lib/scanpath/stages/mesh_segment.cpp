@@ -6,6 +6,7 @@
 #include "scanpath/mesh/segment_topology.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <limits>
 #include <string>
@@ -13,6 +14,22 @@
 namespace scanpath {
 
 namespace {
+
+// Phase timing for -vv (stderr only; never in data or report).
+class PhaseClock {
+public:
+    explicit PhaseClock(spdlog::logger* log) : log_(log), t_(std::chrono::steady_clock::now()) {}
+    void lap(const char* phase) {
+        const auto now = std::chrono::steady_clock::now();
+        if (log_)
+            log_->debug("{}: {:.3f} s", phase, std::chrono::duration<double>(now - t_).count());
+        t_ = now;
+    }
+
+private:
+    spdlog::logger* log_;
+    std::chrono::steady_clock::time_point t_;
+};
 
 io::Json vec_json(const mesh::Vec3d& p) {
     io::Json a = io::Json::array();
@@ -42,6 +59,7 @@ MeshSegmentResult segment_mesh(const MeshData& m, const std::vector<mesh::Vec3d>
     if (!L.bottom_below && !(L.bottom_fraction > 0 && L.bottom_fraction < 1))
         throw UsageError("--bottom-fraction must be in (0, 1)");
 
+    PhaseClock clock(log);
     const mesh::SegmentTopology topo = mesh::build_segment_topology(m);
     std::vector<std::uint32_t> comp;
     const std::uint32_t n_comp = mesh::face_components(topo, comp);
@@ -68,7 +86,9 @@ MeshSegmentResult segment_mesh(const MeshData& m, const std::vector<mesh::Vec3d>
         log->info("{} vertices, {} faces, {} edges, mean edge {}, d_min {}", m.vertices.size(),
                   m.faces.size(), topo.edges.size(), r.mean_edge_length, r.min_interval);
 
+    clock.lap("topology");
     r.curvature = geom::directional_curvature(m, opt.up, topo.face_ok);
+    clock.lap("curvature");
 
     // Snap control points to the nearest vertex that has a usable triangle.
     const double inf = std::numeric_limits<double>::infinity();
@@ -97,8 +117,10 @@ MeshSegmentResult segment_mesh(const MeshData& m, const std::vector<mesh::Vec3d>
     copt.edge_partition = opt.edge_partition;
     copt.min_interval = r.min_interval;
     copt.curvature_weight = opt.curvature_weight;
+    clock.lap("snap");
     const mesh::PartitionGraph graph(m, topo, r.curvature, copt);
     r.path = mesh::shortest_cut_path(graph, r.control_vertices, opt.closed);
+    clock.lap("cut path");
     r.path_points.reserve(r.path.nodes.size());
     for (auto n : r.path.nodes)
         r.path_points.push_back(graph.position(n));
@@ -109,6 +131,7 @@ MeshSegmentResult segment_mesh(const MeshData& m, const std::vector<mesh::Vec3d>
     mesh::LabelOptions lopt = opt.labels;
     lopt.up = opt.up;
     r.part = mesh::label_faces(m, topo, graph, r.path, lopt, r.labels);
+    clock.lap("labels");
 
     // Report.
     auto& R = r.report;
