@@ -284,10 +284,10 @@ std::vector<std::uint8_t> label_faces(const MeshData& mesh, const SegmentTopolog
                         direct += ecap[e];
         }
         for (auto f : members) {
-            const auto u = local[f];
-            if (u == kNone)
+            const auto x = local[f];
+            if (x == kNone)
                 continue;
-            row[u] = static_cast<std::uint32_t>(tgt.size());
+            row[x] = static_cast<std::uint32_t>(tgt.size());
             std::int64_t cs = 0, ct = 0;
             for (auto e : topo.face_edges[f])
                 for (auto it = topo.edge_faces_begin(e); it != topo.edge_faces_end(e); ++it) {
@@ -295,7 +295,7 @@ std::vector<std::uint8_t> label_faces(const MeshData& mesh, const SegmentTopolog
                     if (!arc_ok(f, e, g2))
                         continue;
                     if (local[g2] != kNone) {
-                        src.push_back(u);
+                        src.push_back(x);
                         tgt.push_back(local[g2]);
                         res.push_back(ecap[e]);
                         arc_edge.push_back(e);
@@ -309,11 +309,11 @@ std::vector<std::uint8_t> label_faces(const MeshData& mesh, const SegmentTopolog
                 const std::int64_t c = term ? ct : cs;
                 if (!c)
                     continue;
-                src.push_back(u);
+                src.push_back(x);
                 tgt.push_back(term ? T : S);
                 res.push_back(c);
                 arc_edge.push_back(kNone);
-                (term ? to_t : to_s).emplace_back(u, c);
+                (term ? to_t : to_s).emplace_back(x, c);
             }
         }
         for (int term = 0; term < 2; ++term) {
