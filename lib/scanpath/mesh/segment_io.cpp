@@ -6,6 +6,10 @@
 #include "scanpath/io/path_stream.hpp"
 #include "scanpath/io/ply.hpp"
 
+// OpenMesh's property containers trip GCC 12's -Wmaybe-uninitialized when inlined here.
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
 // MeshIO must come before the kernel so that the readers register.
 #include <OpenMesh/Core/IO/MeshIO.hh>
 #include <OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh>

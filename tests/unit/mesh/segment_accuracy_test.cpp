@@ -37,7 +37,7 @@ Outcome run(const testing::TwoPartMesh& tp, const std::vector<mesh::Vec3d>& cps,
 
 } // namespace
 
-TEST_CASE("segment_mesh: open wavy crevice, closed loop through 4 points", "[mesh][segment]") {
+TEST_CASE("segment_mesh: open wavy crevice and a closed loop through 4 points", "[mesh][segment]") {
     testing::TwoPartSpec s;
     s.seed = GENERATE(1u, 2u);
     const auto tp = testing::make_two_part_mesh(s);
@@ -51,7 +51,7 @@ TEST_CASE("segment_mesh: open wavy crevice, closed loop through 4 points", "[mes
     CHECK(o.res.labels.graph_cut == 0);  // the loop separates on its own
 }
 
-TEST_CASE("segment_mesh: open path, graph cut closes the rest", "[mesh][segment]") {
+TEST_CASE("segment_mesh: open path and the graph cut closes the rest", "[mesh][segment]") {
     testing::TwoPartSpec s;
     s.seed = GENERATE(1u, 2u);
     const auto tp = testing::make_two_part_mesh(s);

@@ -41,7 +41,7 @@ double at(const MeshData& m, const std::vector<double>& K, double x, double y) {
 
 } // namespace
 
-TEST_CASE("directional_curvature: groove concave, ridge convex, plane zero", "[geom][segment]") {
+TEST_CASE("directional_curvature: groove concave and ridge convex and plane zero", "[geom][segment]") {
     const auto groove = height_field(8, 0.5, [](double x, double) { return std::abs(x); });
     const auto ridge = height_field(8, 0.5, [](double x, double) { return -std::abs(x); });
     const auto plane = height_field(8, 0.5, [](double x, double y) { return 0.3 * x + 0.1 * y; });
@@ -74,7 +74,7 @@ TEST_CASE("directional_curvature: curvature around the up axis does not count", 
             CHECK(std::abs(K[v]) < 1e-6);
 }
 
-TEST_CASE("directional_curvature: concave along the interface, convex on the crowns",
+TEST_CASE("directional_curvature: concave along the interface and convex on the crowns",
           "[geom][segment]") {
     testing::TwoPartSpec s;
     s.seed = GENERATE(1u, 2u);

@@ -39,7 +39,7 @@ std::string read_text(const std::string& name) {
 
 } // namespace
 
-TEST_CASE("write_labelled_ply: our reader reads it back, part per face", "[mesh][segment]") {
+TEST_CASE("write_labelled_ply: our reader reads it back with a part per face", "[mesh][segment]") {
     testing::TwoPartSpec s;
     s.n_theta = 12;
     s.n_z = 4;
@@ -90,7 +90,7 @@ TEST_CASE("extract_part: faces of one label with their vertices", "[mesh][segmen
     CHECK(lo.edges[0].kind == EdgeKind::Feature);
 }
 
-TEST_CASE("read_segment_mesh: OFF, OBJ and STL through OpenMesh", "[mesh][segment]") {
+TEST_CASE("read_segment_mesh: OFF and OBJ and STL through OpenMesh", "[mesh][segment]") {
     SECTION("OFF with a non-manifold edge keeps its connectivity") {
         const std::string name = temp_name(".off");
         // Three triangles on edge 0-1 (OpenMesh cannot hold that; we merge its copies back).

@@ -35,7 +35,7 @@ double agreement_first(const std::vector<std::uint8_t>& a, const std::vector<std
 
 } // namespace
 
-TEST_CASE("segment_topology: edges, boundary, non-manifold, degenerate", "[mesh][segment]") {
+TEST_CASE("segment_topology: edges and boundary and non-manifold and degenerate faces", "[mesh][segment]") {
     MeshData m;
     for (int i = 0; i < 5; ++i) {
         PathPoint p;
