@@ -3,7 +3,7 @@ BUILD   ?= build/release
 PRESET  ?= release
 JOBS    ?= 2
 
-.PHONY: all deps build test demo bench docs golden-update asan format clean
+.PHONY: all deps build test demo bench docs man golden-update asan format clean
 
 all: build
 
@@ -27,6 +27,9 @@ bench: build
 
 docs: build
 	scripts/make-docs
+
+man: build
+	scripts/make-man
 
 golden-update: build
 	UPDATE_GOLDEN=1 ctest --preset $(PRESET) -L golden

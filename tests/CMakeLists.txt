@@ -51,3 +51,11 @@ endif()
 
 add_test(NAME cli/common_behaviour COMMAND ${PROJECT_SOURCE_DIR}/tests/cli/common_behaviour.sh)
 set_tests_properties(cli/common_behaviour PROPERTIES LABELS cli ENVIRONMENT "SCANPATH_BIN=${PROJECT_BINARY_DIR}")
+
+# Batch runs over a folder (GNU parallel), one corrupt file among ten.
+find_program(PARALLEL_EXE parallel)
+if(PARALLEL_EXE)
+  add_test(NAME batch/ten-scans COMMAND ${PROJECT_SOURCE_DIR}/tests/batch/run.sh)
+  set_tests_properties(batch/ten-scans PROPERTIES LABELS batch
+    ENVIRONMENT "SCANPATH_BIN=${PROJECT_BINARY_DIR}")
+endif()
