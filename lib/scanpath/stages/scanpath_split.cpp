@@ -33,7 +33,8 @@ inline double dist2d(const P3& a, const P3& b) {
 }
 
 // Median of a vector (modified in place); 0 when empty.
-double median_of(std::vector<float>& v) {
+template <class T>
+double median_of(std::vector<T>& v) {
     if (v.empty())
         return 0;
     const std::size_t mid = v.size() / 2;
@@ -411,10 +412,10 @@ SplitResult split_paths(const std::vector<P3>& pts, const SplitOptions& opt,
     // median in-path step ("spacing")
     double spacing = 0;
     {
-        std::vector<float> st;
+        std::vector<double> st;
         for (std::size_t i = 0; i + 1 < n; i += stride)
             if (reason[i] == kJoin)
-                st.push_back(static_cast<float>(dist2d(pts[i], pts[i + 1])));
+                st.push_back(dist2d(pts[i], pts[i + 1]));
         spacing = median_of(st);
     }
     std::vector<std::uint32_t> sorted = lens;
@@ -443,9 +444,13 @@ SplitResult split_paths(const std::vector<P3>& pts, const SplitOptions& opt,
     H.set_stat("sigma_xy", sigma_xy);
     H.set_stat("precision", precision);
     H.set_stat("tau", tau);
+    H.set_stat("path_points_min", std::to_string(q(0.0)));
+    H.set_stat("path_points_median", std::to_string(q(0.5)));
+    H.set_stat("path_points_max", std::to_string(q(1.0)));
     if (z_plate) {
         H.set_stat("z_plate", *z_plate);
         H.set_stat("inf_points", std::to_string(n_inf));
+        H.set_stat("inf_fraction", n ? static_cast<double>(n_inf) / static_cast<double>(n) : 0.0);
         H.columns = {"x", "y", "z", "inf"};
     }
 
