@@ -2,6 +2,7 @@
 #include "scanpath/cli/tool_main.hpp"
 #include "scanpath/core/errors.hpp"
 #include "scanpath/io/path_stream.hpp"
+#include "scanpath/mesh/openmesh_io.hpp"
 #include "scanpath/io/ply.hpp"
 #include "scanpath/stages/trim_boundary.hpp"
 
@@ -35,7 +36,8 @@ int main(int argc, char** argv) {
         "taken as object. Repeated until nothing changes.\n"
         "Output: the kept triangles; vertices no kept triangle uses are dropped (the others\n"
         "keep their order); boundary edges are tagged 'boundary' (kind 4) in the PLY edge\n"
-        "element unless they are feature edges. --format off|obj|stl writes geometry only.\n"
+        "element unless they are feature edges. --format off|obj|stl writes geometry only:\n"
+        "to a file -o FILE through OpenMesh (STL binary), to stdout as ASCII (STL too).\n"
         "--boundary FILE writes the boundary loops as a path stream: one closed path per loop\n"
         "(first point repeated, attribute closed=1), the object on the left (outer loops\n"
         "counter-clockwise, holes clockwise).";
@@ -88,6 +90,9 @@ int main(int argc, char** argv) {
                 w.finish();
                 bout.commit();
             }
-            write_mesh_format(ctx.output(), res.mesh, f);
+            if (f != MeshFormat::Ply && ctx.common.output != "-" && !ctx.common.output.empty())
+                mesh::write_mesh_as(res.mesh, ctx.common.output, format);  // OpenMesh writers
+            else
+                write_mesh_format(ctx.output(), res.mesh, f);
         });
 }
