@@ -34,6 +34,10 @@ int main(int argc, char** argv) {
         "is filled with the triangle u-w-v when u-w is at most --fill-factor (2) path spacings\n"
         "long and no vertex at all (surface or ∞) lies in it: no ∞ evidence, so the notch is\n"
         "taken as object. Repeated until nothing changes.\n"
+        "Gap spanning (beyond Alberts, with the ∞ rule): where ∞-paths were replaced by single\n"
+        "∞-edges, points of a steep rim can form slivers across the ∞ region touching neither an\n"
+        "∞-point nor an ∞-edge; a face whose free edge is longer than 2 x its longest path edge\n"
+        "+ --span-factor path spacings can be removed too (off by default).\n"
         "Output: the kept triangles; vertices no kept triangle uses are dropped (the others\n"
         "keep their order); boundary edges are tagged 'boundary' (kind 4) in the PLY edge\n"
         "element unless they are feature edges. --format off|obj|stl writes geometry only:\n"
@@ -60,6 +64,10 @@ int main(int argc, char** argv) {
             app.add_option("--fill-factor", opt.fill_factor,
                            "Notch filling: longest new edge in path spacings (default 2)")
                 ->check(CLI::PositiveNumber);
+            app.add_option("--span-factor", opt.span_factor,
+                           "Remove faces spanning a gap: a free edge longer than 2 x the face's "
+                           "longest path edge + F path spacings (default 0 = off; 2 cleans slivers over ∞ holes but also cuts reduced flat regions)")
+                ->check(CLI::NonNegativeNumber);
             app.add_flag("--no-inf", no_inf,
                          "Ignore ∞-points and ∞-edges (use with --max-edge to compare)");
         },

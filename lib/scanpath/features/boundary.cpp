@@ -38,34 +38,62 @@ struct HalfEdges {
 
 } // namespace
 
-std::vector<std::uint8_t> classify_faces(const MeshData& m, bool use_inf, double max_edge_len) {
-    std::vector<Key> inf_edges;
+std::vector<std::uint8_t> classify_faces(const MeshData& m, bool use_inf, double max_edge_len,
+                                         double span_slack) {
+    std::vector<Key> inf_edges, tagged;
     if (use_inf) {
-        for (const auto& e : m.edges)
+        for (const auto& e : m.edges) {
             if (e.kind == EdgeKind::Inf)
                 inf_edges.push_back(ukey(e.a, e.b));
+            if (e.kind != EdgeKind::Other)
+                tagged.push_back(ukey(e.a, e.b));
+        }
         std::sort(inf_edges.begin(), inf_edges.end());
+        std::sort(tagged.begin(), tagged.end());
+    }
+    // A surface point whose path edges are all ∞-edges (a one-point surface run inside an
+    // ∞-path: plate noise above z_plate) counts as an ∞-point.
+    std::vector<std::uint8_t> lone(m.vertices.size(), 0);
+    if (use_inf) {
+        std::vector<std::uint8_t> has_path(m.vertices.size(), 0), has_inf(m.vertices.size(), 0);
+        for (const auto& e : m.edges) {
+            if (e.kind == EdgeKind::Inf) {
+                has_inf[e.a] = has_inf[e.b] = 1;
+            } else if (e.kind == EdgeKind::Path || e.kind == EdgeKind::Feature) {
+                has_path[e.a] = has_path[e.b] = 1;
+            }
+        }
+        for (std::size_t v = 0; v < lone.size(); ++v)
+            lone[v] = has_inf[v] && !has_path[v] && !m.vertices[v].inf;
     }
     const double l2max = max_edge_len * max_edge_len;
     std::vector<std::uint8_t> out(m.faces.size(), kKeep);
     for (std::size_t f = 0; f < m.faces.size(); ++f) {
         const auto& t = m.faces[f];
         std::uint8_t r = kKeep;
+        double free_max = 0, tag_max = 0;
         for (int i = 0; i < 3; ++i) {
             const std::uint32_t a = t[i], b = t[(i + 1) % 3];
             if (use_inf) {
-                if (m.vertices[a].inf)
+                if (m.vertices[a].inf || lone[a])
                     r |= kInfPoint;
                 if (std::binary_search(inf_edges.begin(), inf_edges.end(), ukey(a, b)))
                     r |= kInfEdge;
             }
-            if (max_edge_len > 0) {
-                const double dx = m.vertices[a].x - m.vertices[b].x;
-                const double dy = m.vertices[a].y - m.vertices[b].y;
-                if (dx * dx + dy * dy > l2max)
-                    r |= kLongEdge;
+            const double dx = m.vertices[a].x - m.vertices[b].x;
+            const double dy = m.vertices[a].y - m.vertices[b].y;
+            if (max_edge_len > 0 && dx * dx + dy * dy > l2max)
+                r |= kLongEdge;
+            if (use_inf && span_slack > 0) {
+                const double l = std::sqrt(dx * dx + dy * dy);
+                if (std::binary_search(tagged.begin(), tagged.end(), ukey(a, b)))
+                    tag_max = std::max(tag_max, l);
+                else
+                    free_max = std::max(free_max, l);
             }
         }
+        if (use_inf && span_slack > 0 && free_max > 2 * tag_max + span_slack)
+            r |= kSpan;
         out[f] = r;
     }
     return out;

@@ -11,13 +11,24 @@
 namespace scanpath::features {
 
 // Why a face is removed (bit flags).
-enum TrimReason : std::uint8_t { kKeep = 0, kInfPoint = 1, kInfEdge = 2, kLongEdge = 4 };
+enum TrimReason : std::uint8_t {
+    kKeep = 0, kInfPoint = 1, kInfEdge = 2, kLongEdge = 4, kSpan = 8
+};
 
 // Per face: 0 to keep, else the TrimReason bits.
-//   use_inf       remove faces with an ∞-point or an ∞-edge (EdgeKind::Inf in m.edges)
+//   use_inf       remove faces with an ∞-point or an ∞-edge (EdgeKind::Inf in m.edges); a
+//                 surface point whose path edges are all ∞-edges (a one-point surface run
+//                 inside an ∞-path, e.g. plate noise just above z_plate) counts as ∞-point
 //   max_edge_len  > 0: remove faces with an edge longer than this (x–y length, input units)
 // Cost: O(F + E log E).
-std::vector<std::uint8_t> classify_faces(const MeshData& m, bool use_inf, double max_edge_len);
+//   span_slack    > 0 (with use_inf): also remove faces spanning a gap — a free (untagged) edge
+//                 longer than 2 × the face's longest tagged edge + span_slack (x–y). Over an
+//                 ∞ region whose ∞-paths were replaced by single ∞-edges, surface points of a
+//                 steep rim can form slivers that touch neither an ∞-point nor an ∞-edge; a
+//                 surface triangle between reduced paths has free edges of at most its path
+//                 edge plus one path spacing, so slack = 2 path spacings keeps those.
+std::vector<std::uint8_t> classify_faces(const MeshData& m, bool use_inf, double max_edge_len,
+                                         double span_slack = 0);
 
 // The mesh of the kept faces (keep[f] == 0): vertices no kept face uses are dropped (the
 // others keep their order), tagged edges that are no longer edges of a kept face are dropped,

@@ -403,7 +403,7 @@ void EditableTriangulation::walk(std::uint32_t a, std::uint32_t b, std::array<do
         int j = -1;
         std::uint32_t along = kNone;  // a vertex on the ray cur → P
         std::uint32_t along_t = kNone;
-        for (std::uint32_t s : star(cur)) {
+        around(cur, [&](std::uint32_t s) {
             const int jj = corner(s, cur);
             const std::uint32_t p = tv_[s][nxt(jj)], r = tv_[s][prv(jj)];
             const int o1 = orient_pt(cur, p, P), o2 = orient_pt(cur, r, P);
@@ -413,19 +413,20 @@ void EditableTriangulation::walk(std::uint32_t a, std::uint32_t b, std::array<do
             if (o1 == 0 && on_ray(p)) {
                 along = p;
                 along_t = s;
-                break;
+                return true;
             }
             if (o2 == 0 && on_ray(r)) {
                 along = r;
                 along_t = s;
-                break;
+                return true;
             }
             if (o1 > 0 && o2 < 0) {
                 t = s;
                 j = jj;
-                break;
+                return true;
             }
-        }
+            return false;
+        });
         if (along != kNone) {
             if (!to_vertex) {
                 // Is P between cur and the vertex on the ray?

@@ -144,6 +144,35 @@ public:
     void check() const;
 
 private:
+    // Calls f(t) for the triangles around v (ccw from vt_[v], then cw after a hull gap) until
+    // f returns true; returns whether it did. No allocation.
+    template <class F>
+    bool around(std::uint32_t v, F&& f) const {
+        const std::uint32_t t0 = vt_[v];
+        if (t0 == kNone)
+            return false;
+        std::uint32_t t = t0;
+        for (std::size_t g = 0; g <= tv_.size(); ++g) {
+            if (f(t))
+                return true;
+            const int j = corner(t, v);
+            t = tn_[t][j == 2 ? 0 : j + 1];
+            if (t == t0)
+                return false;
+            if (t == kNone)
+                break;
+        }
+        t = t0;
+        for (std::size_t g = 0; g <= tv_.size(); ++g) {
+            const int j = corner(t, v);
+            t = tn_[t][j == 0 ? 2 : j - 1];
+            if (t == kNone || t == t0)
+                return false;
+            if (f(t))
+                return true;
+        }
+        return false;
+    }
     void set_tri(std::uint32_t t, std::array<std::uint32_t, 3> v, std::array<std::uint32_t, 3> n,
                  std::array<EdgeKind, 3> k);
     void relink(std::uint32_t t, int i);  // make the neighbour across edge i point back at t

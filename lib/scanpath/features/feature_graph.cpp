@@ -144,29 +144,33 @@ CreaseVerdict crease_test(const EditableTriangulation& tri, std::uint32_t a, std
     const double nx = -uy / len, ny = ux / len;  // left normal
     const double sign = kind == FeatureKind::Upper ? 1.0 : -1.0;
     const double min_bend = min_bend_deg * kPi / 180.0;
-    // Per position: -1 no profile, 0 no bend, 1 bend.
+    // Per position: -1 no profile, 0 no bend, 1 bend. Offsets 1, 0.5, 2 spacings; the first
+    // that shows the bend decides.
     auto position = [&](double t) {
         const std::array<double, 2> m{A[0] + t * ux, A[1] + t * uy};
         const double zm = za + t * (zb - za);
         const std::uint32_t from = t <= 0.5 ? a : b;
         bool have = false;
-        double best = 0;
-        for (double hf : {0.5, 1.0, 2.0}) {
+        for (double hf : {1.0, 0.5, 2.0}) {
             const double h = hf * spacing;
             double zl = 0, zr = 0;
             if (!tri.height_at(from, {m[0] + h * nx, m[1] + h * ny}, zl) ||
                 !tri.height_at(from, {m[0] - h * nx, m[1] - h * ny}, zr))
                 continue;
-            const double v = sign * (std::atan((zm - zl) / h) - std::atan((zr - zm) / h));
-            if (!have || v > best)
-                best = v;
             have = true;
+            if (sign * (std::atan((zm - zl) / h) - std::atan((zr - zm) / h)) >= min_bend)
+                return 1;
         }
-        return have ? (best >= min_bend ? 1 : 0) : -1;
+        return have ? 0 : -1;
     };
-    const int e0 = position(0), e1 = position(1);
+    const int e0 = position(0);
+    if (e0 == 0)
+        return CreaseVerdict::NoCrease;
+    const int e1 = position(1);
+    if (e1 == 0)
+        return CreaseVerdict::NoCrease;
     int decided = 0, pass = 0;
-    for (double t : {0.25, 0.5, 0.75}) {
+    for (double t : {0.5, 0.25, 0.75}) {
         const int r = position(t);
         if (r < 0)
             continue;

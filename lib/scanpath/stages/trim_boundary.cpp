@@ -37,24 +37,26 @@ TrimResult run_trim_boundary(const MeshData& in, const TrimOptions& opt, io::Jso
     if (log && opt.use_inf && !has_inf && !(max_len > 0))
         log->warn("the mesh has no ∞-points or ∞-edges and no --max-edge was given: nothing "
                   "is trimmed (the convex hull stays)");
-    const auto cls = features::classify_faces(in, opt.use_inf, max_len);
-    std::uint64_t by_inf_point = 0, by_inf_edge = 0, by_length = 0, removed = 0;
+    double S = opt.path_spacing;
+    if (!(S > 0))
+        if (auto h = in.header.stat_number("path_spacing"); h && *h > 0)
+            S = *h;
+    if (!(S > 0) && opt.use_inf && has_inf && (opt.fill || opt.span_factor > 0))
+        S = features::estimate_path_spacing(features::EditableTriangulation(in));
+    const auto cls = features::classify_faces(in, opt.use_inf && has_inf, max_len,
+                                              opt.span_factor > 0 ? opt.span_factor * S : 0);
+    std::uint64_t by_inf_point = 0, by_inf_edge = 0, by_length = 0, by_span = 0, removed = 0;
     for (auto c : cls) {
         removed += c != features::kKeep;
         by_inf_point += (c & features::kInfPoint) != 0;
         by_inf_edge += (c & features::kInfEdge) != 0;
         by_length += (c & features::kLongEdge) != 0;
+        by_span += (c & features::kSpan) != 0;
     }
     TrimResult res;
     std::uint64_t filled = 0;
     double fill_len = 0;
     if (opt.fill && opt.use_inf && has_inf && removed) {
-        double S = opt.path_spacing;
-        if (!(S > 0))
-            if (auto h = in.header.stat_number("path_spacing"); h && *h > 0)
-                S = *h;
-        if (!(S > 0))
-            S = features::estimate_path_spacing(features::EditableTriangulation(in));
         fill_len = opt.fill_factor * S;
         auto extra = features::fill_notches(in, cls, fill_len);
         filled = extra.size();
@@ -104,6 +106,7 @@ TrimResult run_trim_boundary(const MeshData& in, const TrimOptions& opt, io::Jso
     R["removed"]["inf_point"] = by_inf_point;
     R["removed"]["inf_edge"] = by_inf_edge;
     R["removed"]["long_edge"] = by_length;
+    R["removed"]["span"] = by_span;
     R["max_edge_length"] = max_len;
     R["filled"]["triangles"] = filled;
     R["filled"]["max_edge"] = fill_len;

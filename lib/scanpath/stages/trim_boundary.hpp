@@ -34,6 +34,8 @@ struct TrimOptions {
     bool fill = true;        // fill boundary notches free of ∞ evidence (features::fill_notches)
     double fill_factor = 2;  // ... whose new edge is at most this × the path spacing
     double path_spacing = 0; // 0 = header stat path_spacing, else estimated
+    double span_factor = 0;  // > 0: remove gap-spanning faces (classify_faces span_slack = this × S);
+                             // off by default: it also cuts legitimate faces of reduced data
 };
 
 struct TrimResult {
