@@ -1,13 +1,15 @@
 // Issue 3 acceptance 2: the reduction curve of [W] Fig. 2 on the generated piston top
-// (synth::piston_wfig2: raster, about 11,314 points, 5 um noise in x, y and z), split with the
-// default scanpath-split options as scripts/reduction-curve does.
+// (synth::piston_wfig2: raster, about 11,314 points, 5 um noise in z, exact x-y as a tactile
+// digitizer commands them), split with the default scanpath-split options as
+// scripts/reduction-curve does.
 //
 // [W]: "The increased reduction factor of the ATDSZ and ATDSO compared to the TDS can be seen".
-// Measured here (docs/reduction.md): ATDSO keeps fewer points than TDS at every eps >= 0.001;
-// ATDSZ too, except at eps = 0.05, where the piston's 84-degree walls turn the 5 um x-y noise
-// along the chord into ~50 um of vertical deviation (slope ~9.5) and ATDSZ keeps wall points
-// that TDS's 3D distance drops. Off the walls ATDSZ keeps fewer points than TDS at every eps.
-// At eps = 0.0001 (1/50 of the noise) no method removes anything of note: only "<=" holds.
+// Asserted for every eps >= 0.01 of [W]'s list (the range [W] discusses): ATDSO < TDS and
+// ATDSZ < TDS. ATDSO < TDS holds at every eps. Below the noise level (eps = 0.001, 0.0001 against
+// sigma_z = 5 um) ATDSZ keeps MORE points than TDS, all of them on the piston's steep walls
+// (84 degrees, slope ~9.5): there the vertical distance is ~9.5x the orthogonal one, so ATDSZ
+// keeps wall points that TDS's 3D distance drops; off the walls ATDSZ keeps fewer than TDS at
+// every eps. Both facts are asserted so docs/reduction.md stays true.
 #include "scanpath/stages/scanpath_split.hpp"
 #include "scanpath/stages/tds_reduce.hpp"
 #include "scanpath/synth/synth.hpp"
@@ -94,15 +96,15 @@ TEST_CASE("tds-reduce: ATDSO and ATDSZ keep fewer points than TDS on the piston 
         INFO("eps " << eps << ": tds " << tds.all << " atdso " << ao.all << " atdsz " << az.all
                     << " (off the walls: " << tds.off_wall << " " << ao.off_wall << " "
                     << az.off_wall << ")");
-        if (eps < 0.001) {
-            CHECK(ao.all <= tds.all);
-            CHECK(az.all <= tds.all);
-            continue;
-        }
         CHECK(ao.all < tds.all);
         CHECK(az.off_wall < tds.off_wall);
-        if (eps != 0.05)
+        if (eps >= 0.01) {
             CHECK(az.all < tds.all);
+        } else {
+            // below the noise: the order flips, and only on the steep walls
+            CHECK(az.all > tds.all);
+            CHECK(az.all - az.off_wall > tds.all - tds.off_wall);
+        }
     }
     // The curve falls: more tolerance, fewer points, for every method.
     for (auto m : {ReduceMethod::Tds, ReduceMethod::Atdso, ReduceMethod::Atdsz})

@@ -91,7 +91,7 @@ int main(int argc, char** argv) {
             opts["seed"] = app.add_option("--seed", opt.seed, "Random seed (default 1)");
             app.add_option("--preset", preset,
                            "piston-wfig2: the piston raster scan of about 11,314 points, 5 um "
-                           "noise (other options given override it)")
+                           "z noise, exact x-y (other options given override it)")
                 ->check(CLI::IsMember({"piston-wfig2"}));
             app.add_option("--truth", truth,
                            "Write ground truth to PREFIX.truth, PREFIX.creases, PREFIX.outline")

@@ -16,7 +16,7 @@ int main(int argc, char** argv) {
     cli::ToolInfo info;
     info.name = "tds-reduce";
     info.purpose = "Keep the relevant points of each scan path within an auditable tolerance "
-                   "(TDS, ATDSO, ATDSZ, ULREG, MLREG)";
+                   "(TDS, ATDSO, ATDSZ, ULREG, MLREG, 2DTDS, DTPSS)";
     info.example = "scanpath-split scan.xyz --plate auto | tds-reduce --method atdso --epsilon "
                    "0.01 --report red.json | path-filter | bend-detect | path-triangulate -o "
                    "mesh.ply";
@@ -38,7 +38,19 @@ int main(int argc, char** argv) {
         "         more than 3 points; each final square gives its centre of gravity. It ignores\n"
         "         paths: it WRITES ONE-POINT PATHS (no path edges for the triangulator), then\n"
         "         every inf-run as a 2-point path (kind=inf). Memory: whole input.\n"
-        "  2dtds, dtpss need the path-triangulate library (not in this build).\n"
+        "  2dtds  order-independent, over the projected Delaunay graph of ALL surface points:\n"
+        "         flood fill of slabs of height 2 eps around planes through three relevant\n"
+        "         neighbouring points; the hull, path ends and each slab's border stay. Every\n"
+        "         removed point and all its Delaunay neighbours lie within eps (orthogonal, 3D)\n"
+        "         of its slab's plane. Memory: whole input.\n"
+        "  dtpss  Delaunay triangulation of ALL surface points; repeatedly removes the interior\n"
+        "         vertex with the smallest total absolute curvature TAC < eps (RADIANS, not a\n"
+        "         length; default 0.01 in any units) and re-triangulates its hole (Delaunay).\n"
+        "         No distance bound; the report gives each removed point's vertical distance\n"
+        "         from its re-triangulated hole. Memory: whole input. O(n log n).\n"
+        "  2dtds and dtpss KEEP THE PATHS: a point stays in its path when selected; every path\n"
+        "  keeps its first and last point (and the ends of each surface run next to an\n"
+        "  inf-run); points with identical x-y are all kept. Paths are never merged.\n"
         "inf-points (column inf): each inf-run collapses to its first and last point, and the\n"
         "surface runs between are reduced separately, so the surface points next to every\n"
         "inf-run stay (TDS-inf; the same rule for atdso/atdsz/ulreg). --ignore-inf treats\n"
@@ -57,10 +69,11 @@ int main(int argc, char** argv) {
         argc, argv, info,
         [&](CLI::App& app, cli::CommonOptions&) {
             app.add_option("--method", method,
-                           "tds (default), atdso, atdsz, ulreg, mlreg (2dtds, dtpss: not yet)");
+                           "tds (default), atdso, atdsz, ulreg, mlreg, 2dtds, dtpss");
             eps_opt = app.add_option("--epsilon", epsilon,
-                                     "Tolerance for tds/atdso/atdsz, input units, >= 0 "
-                                     "(default 0.01 mm in the data's units)");
+                                     "Tolerance for tds/atdso/atdsz/2dtds, input units, >= 0 "
+                                     "(default 0.01 mm in the data's units); dtpss: TAC "
+                                     "threshold in radians (default 0.01)");
             gamma_opt = app.add_option("--gamma", gamma,
                                        "Correlation tolerance for ulreg/mlreg, >= 0 (default "
                                        "0.001 for ulreg, 0.03 for mlreg)");
@@ -92,7 +105,8 @@ int main(int argc, char** argv) {
             io::PathReader in(ctx.input());
             const std::string units = ctx.units(in.header().stat("units"));
             const double mm = cli::mm_per_unit(units);
-            opt.epsilon = eps_opt->count() ? epsilon : 0.01 / mm;
+            opt.epsilon = eps_opt->count() ? epsilon
+                                           : (opt.method == ReduceMethod::Dtpss ? 0.01 : 0.01 / mm);
             opt.gamma = gamma_opt->count() ? gamma
                                            : (opt.method == ReduceMethod::Mlreg ? 0.03 : 0.001);
             if (nf_opt->count()) {
@@ -110,7 +124,8 @@ int main(int argc, char** argv) {
                 ctx.log.info("{}: gamma {} noise floor {} ({})", method, opt.gamma,
                              opt.noise_floor, units);
             else
-                ctx.log.info("{}: epsilon {} {}", method, opt.epsilon, units);
+                ctx.log.info("{}: epsilon {} {}", method, opt.epsilon,
+                             opt.method == ReduceMethod::Dtpss ? std::string("rad (TAC)") : units);
             auto prog = ctx.progress("reducing", ctx.input().size());
             const bool per_path = !ctx.common.report.empty();
             const auto s = run_tds_reduce(in, ctx.output(), opt, ctx.history, &ctx.log, per_path,

@@ -1,6 +1,8 @@
 #include "scanpath/stages/tds_reduce.hpp"
 
 #include "scanpath/core/errors.hpp"
+#include "scanpath/geom/reduce_2dtds.hpp"
+#include "scanpath/geom/reduce_dtpss.hpp"
 #include "scanpath/geom/reduce_mlreg.hpp"
 #include "scanpath/geom/reduce_scanline.hpp"
 #include "scanpath/io/format_number.hpp"
@@ -8,6 +10,7 @@
 #include <spdlog/spdlog.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 
 namespace scanpath {
@@ -19,6 +22,8 @@ std::string_view to_string(ReduceMethod m) {
     case ReduceMethod::Atdsz: return "atdsz";
     case ReduceMethod::Ulreg: return "ulreg";
     case ReduceMethod::Mlreg: return "mlreg";
+    case ReduceMethod::Tds2d: return "2dtds";
+    case ReduceMethod::Dtpss: return "dtpss";
     }
     return "?";
 }
@@ -34,14 +39,17 @@ ReduceMethod parse_reduce_method(std::string_view n) {
         return ReduceMethod::Ulreg;
     if (n == "mlreg")
         return ReduceMethod::Mlreg;
-    if (n == "2dtds" || n == "dtpss")
-        throw UsageError("--method " + std::string(n) +
-                         ": not available yet (it needs the path-triangulate library)");
+    if (n == "2dtds")
+        return ReduceMethod::Tds2d;
+    if (n == "dtpss")
+        return ReduceMethod::Dtpss;
     throw UsageError("--method: unknown method '" + std::string(n) +
-                     "' (tds, atdso, atdsz, ulreg, mlreg)");
+                     "' (tds, atdso, atdsz, ulreg, mlreg, 2dtds, dtpss)");
 }
 
-bool is_streaming(ReduceMethod m) { return m != ReduceMethod::Mlreg; }
+bool is_whole_set(ReduceMethod m) { return m == ReduceMethod::Tds2d || m == ReduceMethod::Dtpss; }
+
+bool is_streaming(ReduceMethod m) { return m != ReduceMethod::Mlreg && !is_whole_set(m); }
 
 bool vertical_metric(ReduceMethod m) {
     return m == ReduceMethod::Atdsz || m == ReduceMethod::Ulreg;
@@ -78,9 +86,12 @@ void reduce_run(const std::vector<PathPoint>& pts, std::size_t b, std::size_t e,
     case ReduceMethod::Ulreg:
         geom::reduce_ulreg(pts, b, e, opt.gamma, opt.noise_floor, keep);
         return;
-    case ReduceMethod::Mlreg: break;
+    case ReduceMethod::Mlreg:
+    case ReduceMethod::Tds2d:
+    case ReduceMethod::Dtpss: break;
     }
-    SCANPATH_ASSERT(false, "reduce_run: mlreg is not a per-path method");
+    SCANPATH_ASSERT(false, "reduce_run: " + std::string(to_string(opt.method)) +
+                               " is not a per-path method");
 }
 
 namespace {
@@ -192,6 +203,75 @@ void reduce_path(const Path& in, const ReduceOptions& opt, Path& out, PathAudit*
     reduce_path_impl(in, opt, out, audit, keep);
 }
 
+std::vector<std::vector<std::size_t>> select_whole_set(const std::vector<Path>& paths,
+                                                       const ReduceOptions& opt,
+                                                       ReduceSummary* summary) {
+    SCANPATH_ASSERT(is_whole_set(opt.method), "select_whole_set: not a whole-set method");
+    // surface points of all paths, their origin, and the pinned run ends
+    std::vector<PathPoint> pts;
+    std::vector<std::uint8_t> pinned;
+    std::vector<std::size_t> first(paths.size() + 1, 0);
+    for (std::size_t p = 0; p < paths.size(); ++p) {
+        first[p] = pts.size();
+        for_each_run(paths[p].points, opt.inf_aware, [&](std::size_t b, std::size_t e, bool inf) {
+            if (inf)
+                return;
+            for (std::size_t i = b; i < e; ++i) {
+                pts.push_back(paths[p].points[i]);
+                pinned.push_back(i == b || i + 1 == e);
+            }
+        });
+    }
+    first[paths.size()] = pts.size();
+    const auto t0 = std::chrono::steady_clock::now();
+    std::vector<std::uint8_t> sel;
+    if (opt.method == ReduceMethod::Tds2d) {
+        geom::Tds2Stats st;
+        sel = geom::select_2dtds(pts, pinned, opt.epsilon, &st);
+        if (summary) {
+            summary->slabs = st.slabs;
+            summary->singular = st.singular;
+            summary->pinned = st.pinned;
+            summary->max_plane_distance = st.max_plane_distance;
+            summary->mean_plane_distance =
+                st.removed ? st.sum_plane_distance / static_cast<double>(st.removed) : 0.0;
+        }
+    } else {
+        geom::DtpssStats st;
+        sel = geom::select_dtpss(pts, pinned, opt.epsilon, &st);
+        if (summary) {
+            summary->dtpss_candidates = st.candidates;
+            summary->pinned = pts.size() - st.candidates;
+            summary->tac_evaluations = st.tac_evaluations;
+            summary->fallback_ears = st.fallback_ears;
+            summary->max_removed_tac = st.max_removed_tac;
+            summary->max_hole_deviation = st.max_dev;
+            summary->mean_hole_deviation =
+                st.removed ? st.sum_dev / static_cast<double>(st.removed) : 0.0;
+        }
+    }
+    if (summary)
+        summary->seconds_select =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    std::vector<std::vector<std::size_t>> keep(paths.size());
+    for (std::size_t p = 0; p < paths.size(); ++p) {
+        std::size_t k = first[p];
+        for_each_run(paths[p].points, opt.inf_aware, [&](std::size_t b, std::size_t e, bool inf) {
+            if (inf) {
+                keep[p].push_back(b);
+                if (e - b > 1)
+                    keep[p].push_back(e - 1);
+                return;
+            }
+            for (std::size_t i = b; i < e; ++i, ++k)
+                if (sel[k])
+                    keep[p].push_back(i);
+        });
+        SCANPATH_ASSERT(k == first[p + 1], "select_whole_set: point count mismatch");
+    }
+    return keep;
+}
+
 StreamHeader reduced_header(const StreamHeader& in, const ReduceOptions& opt,
                             const std::string& history) {
     StreamHeader h = in;
@@ -202,6 +282,8 @@ StreamHeader reduced_header(const StreamHeader& in, const ReduceOptions& opt,
     if (regression) {
         h.set_stat("gamma", opt.gamma);
         h.set_stat("noise_floor", opt.noise_floor);
+    } else if (opt.method == ReduceMethod::Dtpss) {
+        h.set_stat("tac_epsilon", opt.epsilon);  // radians, not a length
     } else {
         h.set_stat("epsilon", opt.epsilon);
     }
@@ -238,6 +320,31 @@ ReduceSummary run_tds_reduce(io::PathReader& in, io::Output& out, const ReduceOp
             if (progress)
                 progress(in.line_reader().bytes_read());
         }
+    } else if (is_whole_set(opt.method)) {
+        // 2dtds, dtpss: select over all surface points at once, keep the path structure.
+        std::vector<Path> paths;
+        while (in.next(path)) {
+            paths.push_back(std::move(path));
+            path = Path{};
+            if (progress)
+                progress(in.line_reader().bytes_read());
+        }
+        const auto kept = select_whole_set(paths, opt, &s);
+        for (std::size_t p = 0; p < paths.size(); ++p) {
+            PathAudit a;
+            std::size_t inf_runs = 0;
+            for_each_run(paths[p].points, opt.inf_aware,
+                         [&](std::size_t, std::size_t, bool inf) { inf_runs += inf; });
+            a.inf_runs = inf_runs;
+            audit_reduction(paths[p].points, kept[p], false, a);
+            copy_kept(paths[p], kept[p], reduced);
+            w.write(reduced);
+            s.total.add(a);
+            if (per_path)
+                s.per_path.emplace_back(path_label(paths[p], p), a);
+            paths[p] = Path{};
+        }
+        s.paths_in = s.paths_out = paths.size();
     } else {
         // mlreg: pool the surface points; keep ∞-runs as ∞-paths of their end points.
         std::vector<PathPoint> surf;
@@ -369,6 +476,26 @@ io::Json summary_json(const ReduceSummary& s, const ReduceOptions& opt) {
         j["squares_fitted"] = static_cast<unsigned long long>(s.squares);
         j["selected_points"] = static_cast<unsigned long long>(s.cells);
         j["max_depth"] = s.max_depth;
+    }
+    if (opt.method == ReduceMethod::Tds2d) {
+        j["slabs"] = static_cast<unsigned long long>(s.slabs);
+        j["singular"] = static_cast<unsigned long long>(s.singular);
+        j["pinned"] = static_cast<unsigned long long>(s.pinned);
+        j["max_plane_distance"] = s.max_plane_distance;
+        j["mean_plane_distance"] = s.mean_plane_distance;
+        j["seconds_select"] = s.seconds_select;
+    }
+    if (opt.method == ReduceMethod::Dtpss) {
+        j["epsilon_units"] = "rad";
+        j["candidates"] = static_cast<unsigned long long>(s.dtpss_candidates);
+        j["pinned"] = static_cast<unsigned long long>(s.pinned);
+        j["tac_evaluations"] = static_cast<unsigned long long>(s.tac_evaluations);
+        j["max_removed_tac"] = s.max_removed_tac;
+        j["max_hole_deviation"] = s.max_hole_deviation;
+        j["mean_hole_deviation"] = s.mean_hole_deviation;
+        if (s.fallback_ears)
+            j["fallback_ears"] = static_cast<unsigned long long>(s.fallback_ears);
+        j["seconds_select"] = s.seconds_select;
     }
     if (s.atds_reference) {
         j["distance_tests"] = s.atds_direct;

@@ -14,7 +14,12 @@
 //          mlreg pools the surface points of the whole stream and writes one-point paths (the
 //          centres of gravity of its quadtree squares), then each ∞-run as a path of its first
 //          and last point (kind=inf).
-// Memory:  per path for tds, atdso, atdsz, ulreg (one path in memory); whole input for mlreg.
+//          2dtds and dtpss select from the surface points of the whole stream at once (the
+//          projected Delaunay graph / triangulation of all of them) but keep the path
+//          structure: a point stays in its path when selected; the ends of every surface run
+//          (path ends, the points next to ∞-runs) are pinned, ∞-runs collapse as above.
+// Memory:  per path for tds, atdso, atdsz, ulreg (one path in memory); whole input for mlreg,
+//          2dtds, dtpss.
 #pragma once
 
 #include "scanpath/core/types.hpp"
@@ -34,17 +39,17 @@ class logger;
 
 namespace scanpath {
 
-enum class ReduceMethod { Tds, Atdso, Atdsz, Ulreg, Mlreg };
+enum class ReduceMethod { Tds, Atdso, Atdsz, Ulreg, Mlreg, Tds2d, Dtpss };
 
 std::string_view to_string(ReduceMethod m);
-// "tds", "atdso", "atdsz", "ulreg", "mlreg"; throws UsageError otherwise (2dtds and dtpss get
-// their own message: they need the path-triangulate library).
+// "tds", "atdso", "atdsz", "ulreg", "mlreg", "2dtds", "dtpss"; throws UsageError otherwise.
 ReduceMethod parse_reduce_method(std::string_view name);
 bool is_streaming(ReduceMethod m);
 
 struct ReduceOptions {
     ReduceMethod method = ReduceMethod::Tds;
-    double epsilon = 0.01;      // tolerance ε, input units, >= 0 (tds, atdso, atdsz)
+    double epsilon = 0.01;      // tolerance ε, >= 0: input units (tds, atdso, atdsz, 2dtds),
+                                // radians of TAC (dtpss)
     double gamma = 0.001;       // correlation tolerance γ, >= 0 (ulreg, mlreg)
     double noise_floor = 0;     // s_z at or below it counts as r = 1 (ulreg, mlreg), input units
     bool inf_aware = true;      // cut paths at ∞ transitions (TDS∞); off: ∞ flags ignored
@@ -64,7 +69,9 @@ struct PathAudit {
     void add(const PathAudit& o);
 };
 
-// Indices (ascending) of the points of `pts` the method keeps. Not for mlreg.
+bool is_whole_set(ReduceMethod m);  // 2dtds, dtpss: selection over all paths, paths kept
+
+// Indices (ascending) of the points of `pts` the method keeps. Only the per-path methods.
 std::vector<std::size_t> reduce_indices(const std::vector<PathPoint>& pts,
                                         const ReduceOptions& opt);
 // Append to keep: the kept indices of the run [b, e) of pts for a per-path method.
@@ -91,7 +98,23 @@ struct ReduceSummary {
     int max_depth = 0;
     double max_residual = 0, mean_residual = 0;
     unsigned long long atds_direct = 0, atds_reference = 0;
+    // 2dtds
+    std::size_t slabs = 0, singular = 0;
+    double max_plane_distance = 0, mean_plane_distance = 0;
+    // dtpss
+    std::size_t dtpss_candidates = 0, tac_evaluations = 0, fallback_ears = 0;
+    double max_removed_tac = 0, max_hole_deviation = 0, mean_hole_deviation = 0;
+    // 2dtds, dtpss
+    std::size_t pinned = 0;
+    double seconds_select = 0;
 };
+
+// The whole-set selection (2dtds, dtpss) over paths: per path the kept indices (ascending;
+// ∞-runs collapsed to their ends, surface-run ends pinned). summary (optional) gets the
+// method's statistics (not the audit).
+std::vector<std::vector<std::size_t>> select_whole_set(const std::vector<Path>& paths,
+                                                       const ReduceOptions& opt,
+                                                       ReduceSummary* summary = nullptr);
 
 // The output header: input header + stats + history line.
 StreamHeader reduced_header(const StreamHeader& in, const ReduceOptions& opt,

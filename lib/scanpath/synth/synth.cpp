@@ -480,7 +480,9 @@ ScanSpec piston_wfig2() {
     spec.object = Object::Piston;
     spec.strategy = Strategy::Raster;
     spec.target_points = 11314;
-    spec.noise_xy = 0.005;
+    // A tactile digitizer commands its x-y positions exactly ([W]'s Renishaw Cyclone; see
+    // testdata-real/lego_knight10b/NOTES.md): the noise is in z only.
+    spec.noise_xy = 0;
     spec.noise_z = 0.005;
     spec.seed = 1;
     return spec;

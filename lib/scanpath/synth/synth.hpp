@@ -103,7 +103,8 @@ struct Scan {
 Scan generate_scan(const ScanSpec& spec);
 
 // The "piston" reference scan: the piston top raster-scanned to about 11,314 points (the size
-// of the piston data set in [W]), 5 um noise in x, y and z, seed 1.
+// of the piston data set in [W]), 5 um noise in z, exact x-y (a tactile digitizer commands
+// its x-y positions), seed 1.
 ScanSpec piston_wfig2();
 
 // Names used by the CLI and the truth header: "cylinders", "torus-cut", "roof", "piston",

@@ -153,7 +153,11 @@ TEST_CASE("run_tds_reduce: bad tolerances are usage errors", "[stages][reduce]")
     opt.epsilon = -1;
     CHECK_THROWS_AS(reduce_text(kInput, opt), UsageError);
     CHECK_THROWS_AS(parse_reduce_method("rdp"), UsageError);
-    CHECK_THROWS_AS(parse_reduce_method("2dtds"), UsageError);
+    CHECK(parse_reduce_method("2dtds") == ReduceMethod::Tds2d);
+    CHECK(parse_reduce_method("dtpss") == ReduceMethod::Dtpss);
+    opt.epsilon = -1;
+    opt.method = ReduceMethod::Tds2d;
+    CHECK_THROWS_AS(reduce_text(kInput, opt), UsageError);
     CHECK(parse_reduce_method("atdsz") == ReduceMethod::Atdsz);
 }
 

@@ -413,8 +413,25 @@ TEST_CASE("generate_scan: bad specs throw UsageError", "[synth]") {
 TEST_CASE("piston_wfig2: about 11314 points of the piston", "[synth]") {
     const ScanSpec sp = piston_wfig2();
     REQUIRE(sp.object == Object::Piston);
+    // tactile: commanded x-y (no x-y noise), 5 um z noise
+    CHECK(sp.noise_xy == 0);
+    CHECK(sp.noise_z == 0.005);
     const Scan s = generate_scan(sp);
     CHECK(static_cast<double>(s.points.size()) == Approx(11314).epsilon(0.03));
+    // exact x-y: the points sit on the noise-free scan's x-y positions, only z differs
+    ScanSpec clean = sp;
+    clean.noise_z = 0;
+    const Scan c = generate_scan(clean);
+    REQUIRE(c.points.size() == s.points.size());
+    double max_dxy = 0, max_dz = 0;
+    for (std::size_t i = 0; i < s.points.size(); ++i) {
+        max_dxy = std::max({max_dxy, std::fabs(s.points[i][0] - c.points[i][0]),
+                            std::fabs(s.points[i][1] - c.points[i][1])});
+        max_dz = std::max(max_dz, std::fabs(s.points[i][2] - c.points[i][2]));
+    }
+    CHECK(max_dxy == 0);
+    CHECK(max_dz > 0.01);
+    CHECK(max_dz < 0.04);
 }
 
 TEST_CASE("generate_scan: 4 million points in a few seconds", "[synth][slow]") {
