@@ -161,6 +161,44 @@ TEST_CASE("run_tds_reduce: bad tolerances are usage errors", "[stages][reduce]")
     CHECK(parse_reduce_method("atdsz") == ReduceMethod::Atdsz);
 }
 
+TEST_CASE("run_tds_reduce: 2dtds and dtpss keep the paths and their inf-runs",
+          "[stages][reduce]") {
+    for (auto m : {ReduceMethod::Tds2d, ReduceMethod::Dtpss}) {
+        ReduceOptions opt;
+        opt.method = m;
+        opt.epsilon = 0.05;
+        ReduceSummary s;
+        const std::string out = reduce_text(kInput, opt, &s);
+        INFO(out);
+        // every surface point here is on the convex hull or pinned: nothing but the inner
+        // inf-point goes
+        const std::string body = "> path=0 pass=3\n"
+                                 "0 0 0 0 0 0 0 10\n"
+                                 "1 0 0 0 1 0.75 0 11\n"
+                                 "2 0 0 0 0 0 1 12\n"
+                                 "3 0 0 0 0 0 0 13\n"
+                                 "4 0 -1 1 0 0 0 14\n"
+                                 "6 0 -1 1 0 0 0 16\n"
+                                 "7 0 0 0 0 0 0 17\n"
+                                 "8 0 0 0 -1 0.5 0 18\n"
+                                 "> path=1\n"
+                                 "0 1 0 0 0 0 0 20\n";
+        CHECK(out.find(body) != std::string::npos);
+        CHECK(s.paths_out == 2);
+        CHECK(s.total.removed_inf == 1);
+        CHECK(s.total.out == 9);
+        if (m == ReduceMethod::Tds2d) {
+            CHECK(out.find(" epsilon=0.05 reduction_method=2dtds\n") != std::string::npos);
+        } else {
+            CHECK(out.find(" tac_epsilon=0.05 reduction_method=dtpss\n") != std::string::npos);
+            CHECK(out.find(" epsilon=") == std::string::npos);
+        }
+        const auto j = summary_json(s, opt);
+        CHECK(j.dump(0).find("\"method\":\"" + std::string(to_string(m)) + "\"") !=
+              std::string::npos);
+    }
+}
+
 TEST_CASE("run_tds_reduce: a second pass keeps a subset and appends its history",
           "[stages][reduce]") {
     ReduceOptions opt;
