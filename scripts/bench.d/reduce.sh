@@ -5,7 +5,8 @@
 # Prints wall time, CPU time and peak memory per method and size, the ratios to scanpath-split
 # on the same scan (targets: tds/atdso/atdsz/ulreg <= 1.0x split's time, mlreg <= 5x), and for
 # the streaming methods the memory at the largest size over the smallest (target ~1.0: memory
-# independent of the file's length).
+# independent of the file's length). The whole-set methods 2dtds and dtpss (Delaunay graph of
+# all points, ~340 bytes per point) run only at sizes <= BENCH_WHOLESET_MAX (default 1000000).
 set -uo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
 SCANPATH_BIN=${SCANPATH_BIN:-$root/build/release}
@@ -35,9 +36,11 @@ if ! declare -F measure > /dev/null; then
     }
     touch "$BENCH_DIR/times.txt"
 fi
-methods="tds atdso atdsz ulreg mlreg"
+methods="tds atdso atdsz ulreg mlreg 2dtds dtpss"
 declare -A eps=([tds]="--epsilon 0.01" [atdso]="--epsilon 0.01" [atdsz]="--epsilon 0.01"
-                [ulreg]="--gamma 0.001" [mlreg]="--gamma 0.03")
+                [ulreg]="--gamma 0.001" [mlreg]="--gamma 0.03" [2dtds]="--epsilon 0.01"
+                [dtpss]="--epsilon 0.01")
+wholeset_max=${BENCH_WHOLESET_MAX:-1000000}
 tags=()
 for n in $sizes; do
     tag=$((n / 1000000))m
@@ -58,11 +61,19 @@ for n in $sizes; do
     fi
     echo "  input: $paths ($(grep -vc '^[#>]' "$paths") points, $(grep -c '^>' "$paths") paths)"
     for m in $methods; do
+        case $m in
+        2dtds|dtpss)
+            if [ "$n" -gt "$wholeset_max" ]; then
+                echo "  tds-reduce $m: skipped at $tag (whole-set method, ~340 bytes/point; BENCH_WHOLESET_MAX=$wholeset_max)"
+                continue
+            fi ;;
+        esac
         # shellcheck disable=SC2086
         measure "reduce-$m-$tag" tds-reduce --method "$m" ${eps[$m]} "$paths" -o "$BENCH_DIR/reduce-$m-$tag.paths"
         kept=$(grep -vc '^[#>]' "$BENCH_DIR/reduce-$m-$tag.paths")
         target="<= 1.0x time"
         [ "$m" = mlreg ] && target="<= 5x time"
+        [ "$m" = 2dtds ] || [ "$m" = dtpss ] && target="whole set, no target"
         ratio "reduce-$m-$tag" "split-$tag" "tds-reduce $m / scanpath-split ($kept kept)" "$target"
     done
     if [ "$tag" = "${tags[0]}" ]; then
