@@ -1,5 +1,7 @@
 #include "scanpath/stages/bend_detect.hpp"
 
+#include "scanpath/stages/profile_input.hpp"
+
 #include "scanpath/core/errors.hpp"
 
 #include <spdlog/spdlog.h>
@@ -31,32 +33,12 @@ geom::BendParams make_bend_params(const BendDetectOptions& opt, const geom::Prof
 BendDetectSummary run_bend_detect(io::PathReader& in, io::Output& out,
                                   const BendDetectOptions& opt, const std::string& history,
                                   spdlog::logger& log, io::Json* report) {
-    StreamHeader h = in.header();
-    const std::vector<std::string> in_extra = h.extra_columns();
-    std::vector<Path> all;
-    bool batch = false;
-    geom::ProfileStats st;
-    if (auto hs = geom::profile_stats_from_header(h); hs && !opt.recompute_stats) {
-        st = *hs;
-    } else {
-        batch = true;
-        all = in.read_all();
-        geom::ProfileStatsAccumulator acc;
-        for (const auto& p : all)
-            acc.add_path(p.points);
-        st = acc.result();
-        if (!opt.recompute_stats)
-            log.warn("input has no phi/sigma/phi_z/sigma_z statistics (not from scanpath-split?): "
-                     "computed them from its within-path steps (phi={} phi_z={}); memory is the "
-                     "whole input",
-                     st.phi, st.phi_z);
-        else
-            log.info("recomputed statistics: phi={} sigma={} phi_z={} sigma_z={}", st.phi,
-                     st.sigma, st.phi_z, st.sigma_z);
-        geom::set_profile_stats(h, st);
-    }
-    if (!opt.units.empty())
-        h.set_stat("units", opt.units);
+    const std::vector<std::string> in_extra = in.header().extra_columns();
+    ProfileInput pin = open_profile_input(in, opt.recompute_stats, opt.units, log);
+    StreamHeader& h = pin.header;
+    const geom::ProfileStats& st = pin.stats;
+    const bool batch = pin.batch;
+    std::vector<Path>& all = pin.all;
     const geom::BendParams prm = make_bend_params(opt, st);
     log.info("regression sides: steps <= {}, accumulated |dz| <= {}, <= {} points", prm.max_gap,
              prm.max_dz, prm.max_points);

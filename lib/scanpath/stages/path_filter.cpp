@@ -1,5 +1,7 @@
 #include "scanpath/stages/path_filter.hpp"
 
+#include "scanpath/stages/profile_input.hpp"
+
 #include "scanpath/core/errors.hpp"
 
 #include <spdlog/spdlog.h>
@@ -66,31 +68,11 @@ void filter_path(Path& path, const PathFilterParams& prm, PathFilterScratch& s) 
 PathFilterSummary run_path_filter(io::PathReader& in, io::Output& out,
                                   const PathFilterOptions& opt, const std::string& history,
                                   spdlog::logger& log, io::Json* report) {
-    StreamHeader h = in.header();
-    std::vector<Path> all;  // only when the statistics must be computed
-    bool batch = false;
-    geom::ProfileStats st;
-    if (auto hs = geom::profile_stats_from_header(h); hs && !opt.recompute_stats) {
-        st = *hs;
-    } else {
-        batch = true;
-        all = in.read_all();
-        geom::ProfileStatsAccumulator acc;
-        for (const auto& p : all)
-            acc.add_path(p.points);
-        st = acc.result();
-        if (!opt.recompute_stats)
-            log.warn("input has no phi/sigma/phi_z/sigma_z statistics (not from scanpath-split?): "
-                     "computed them from its within-path steps (phi={} phi_z={}); memory is the "
-                     "whole input",
-                     st.phi, st.phi_z);
-        else
-            log.info("recomputed statistics: phi={} sigma={} phi_z={} sigma_z={}", st.phi,
-                     st.sigma, st.phi_z, st.sigma_z);
-        geom::set_profile_stats(h, st);
-    }
-    if (!opt.units.empty())
-        h.set_stat("units", opt.units);
+    ProfileInput pin = open_profile_input(in, opt.recompute_stats, opt.units, log);
+    StreamHeader& h = pin.header;
+    const geom::ProfileStats& st = pin.stats;
+    const bool batch = pin.batch;
+    std::vector<Path>& all = pin.all;
     const PathFilterParams prm = make_path_filter_params(opt, st);
     if (prm.xy && !(st.phi > 0))
         log.warn("phi is 0: the x-y filter's attraction is off (nu = 0)");
