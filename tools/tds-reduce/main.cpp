@@ -60,11 +60,13 @@ int main(int argc, char** argv) {
         "rotation resp. slope change, with a rounding margin): same output as the literal\n"
         "algorithm (tested; --literal-atds runs it), typically O(k log k).\n"
         "Distances: atdso/atdsz measure to the chord segment (clamped), so the bound holds on\n"
-        "paths that fold back. Header: stats epsilon= (or gamma=, noise_floor=) and\n"
-        "reduction_method= are set; all other stats, history and per-point columns of kept\n"
+        "paths that fold back. Header: stats epsilon= (or gamma=, noise_floor=; dtpss:\n"
+        "tac_epsilon=) and reduction_method= are set; all other stats, history and per-point columns of kept\n"
         "points are copied. --report: points in/out per path and in total, ratio (out/in),\n"
         "max and mean deviation of removed surface points from the reduced polyline (3D for\n"
-        "tds/atdso, vertical for atdsz/ulreg; mlreg: vertical residual from the square's plane).";
+        "tds/atdso/2dtds/dtpss, vertical for atdsz/ulreg; mlreg: vertical residual from the\n"
+        "square's plane); 2dtds adds slabs and the max plane distance, dtpss the max TAC removed\n"
+        "and the hole deviations. Memory: per path except mlreg, 2dtds, dtpss (whole input).";
     return cli::tool_main(
         argc, argv, info,
         [&](CLI::App& app, cli::CommonOptions&) {
