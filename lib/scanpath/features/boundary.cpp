@@ -1,0 +1,274 @@
+#include "scanpath/features/boundary.hpp"
+
+#include "scanpath/core/errors.hpp"
+#include "scanpath/geom/predicates.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <set>
+#include <tuple>
+
+namespace scanpath::features {
+
+namespace {
+
+using Key = std::pair<std::uint32_t, std::uint32_t>;
+
+Key ukey(std::uint32_t a, std::uint32_t b) { return {std::min(a, b), std::max(a, b)}; }
+
+// Sorted directed half-edges (a, b) → face.
+struct HalfEdges {
+    std::vector<std::tuple<std::uint32_t, std::uint32_t, std::uint32_t>> h;
+    explicit HalfEdges(const MeshData& m) {
+        h.reserve(m.faces.size() * 3);
+        for (std::uint32_t f = 0; f < m.faces.size(); ++f)
+            for (int i = 0; i < 3; ++i)
+                h.emplace_back(m.faces[f][i], m.faces[f][(i + 1) % 3], f);
+        std::sort(h.begin(), h.end());
+    }
+    // Face holding the directed edge a → b, or UINT32_MAX.
+    std::uint32_t face(std::uint32_t a, std::uint32_t b) const {
+        auto it = std::lower_bound(h.begin(), h.end(), std::make_tuple(a, b, 0u));
+        if (it != h.end() && std::get<0>(*it) == a && std::get<1>(*it) == b)
+            return std::get<2>(*it);
+        return UINT32_MAX;
+    }
+};
+
+} // namespace
+
+std::vector<std::uint8_t> classify_faces(const MeshData& m, bool use_inf, double max_edge_len) {
+    std::vector<Key> inf_edges;
+    if (use_inf) {
+        for (const auto& e : m.edges)
+            if (e.kind == EdgeKind::Inf)
+                inf_edges.push_back(ukey(e.a, e.b));
+        std::sort(inf_edges.begin(), inf_edges.end());
+    }
+    const double l2max = max_edge_len * max_edge_len;
+    std::vector<std::uint8_t> out(m.faces.size(), kKeep);
+    for (std::size_t f = 0; f < m.faces.size(); ++f) {
+        const auto& t = m.faces[f];
+        std::uint8_t r = kKeep;
+        for (int i = 0; i < 3; ++i) {
+            const std::uint32_t a = t[i], b = t[(i + 1) % 3];
+            if (use_inf) {
+                if (m.vertices[a].inf)
+                    r |= kInfPoint;
+                if (std::binary_search(inf_edges.begin(), inf_edges.end(), ukey(a, b)))
+                    r |= kInfEdge;
+            }
+            if (max_edge_len > 0) {
+                const double dx = m.vertices[a].x - m.vertices[b].x;
+                const double dy = m.vertices[a].y - m.vertices[b].y;
+                if (dx * dx + dy * dy > l2max)
+                    r |= kLongEdge;
+            }
+        }
+        out[f] = r;
+    }
+    return out;
+}
+
+MeshData keep_faces(const MeshData& m, const std::vector<std::uint8_t>& keep) {
+    SCANPATH_ASSERT(keep.size() == m.faces.size(), "keep_faces: one flag per face");
+    MeshData out;
+    out.header = m.header;
+    std::vector<std::uint32_t> remap(m.vertices.size(), UINT32_MAX);
+    std::vector<std::array<std::uint32_t, 3>> faces;
+    for (std::size_t f = 0; f < m.faces.size(); ++f)
+        if (keep[f] == kKeep) {
+            faces.push_back(m.faces[f]);
+            for (auto v : m.faces[f])
+                remap[v] = 0;
+        }
+    for (std::uint32_t v = 0; v < m.vertices.size(); ++v)
+        if (remap[v] == 0) {
+            remap[v] = static_cast<std::uint32_t>(out.vertices.size());
+            out.vertices.push_back(m.vertices[v]);
+        }
+    for (auto& t : faces) {
+        for (auto& v : t)
+            v = remap[v];
+        // canonical: smallest index first (order preserved), then sorted
+        int k = 0;
+        if (t[1] < t[k]) k = 1;
+        if (t[2] < t[k]) k = 2;
+        t = {t[k], t[(k + 1) % 3], t[(k + 2) % 3]};
+    }
+    std::sort(faces.begin(), faces.end());
+    out.faces = std::move(faces);
+    // Edges of the kept faces: interior (both directions present) or boundary.
+    HalfEdges he(out);
+    std::vector<std::pair<Key, EdgeKind>> tagged;
+    for (const auto& e : m.edges) {
+        if (remap[e.a] == UINT32_MAX || remap[e.b] == UINT32_MAX)
+            continue;
+        const std::uint32_t a = remap[e.a], b = remap[e.b];
+        if (he.face(a, b) == UINT32_MAX && he.face(b, a) == UINT32_MAX)
+            continue;
+        tagged.emplace_back(ukey(a, b), e.kind);
+    }
+    std::sort(tagged.begin(), tagged.end());
+    std::vector<std::pair<Key, EdgeKind>> bnd;
+    for (const auto& [a, b, f] : he.h)
+        if (he.face(b, a) == UINT32_MAX)
+            bnd.emplace_back(ukey(a, b), EdgeKind::Boundary);
+    std::sort(bnd.begin(), bnd.end());
+    // Merge: a boundary edge becomes Boundary unless it is a feature edge.
+    std::size_t i = 0, j = 0;
+    while (i < tagged.size() || j < bnd.size()) {
+        if (j == bnd.size() || (i < tagged.size() && tagged[i].first < bnd[j].first)) {
+            if (out.edges.empty() || ukey(out.edges.back().a, out.edges.back().b) != tagged[i].first)
+                out.edges.push_back({tagged[i].first.first, tagged[i].first.second, tagged[i].second});
+            ++i;
+        } else if (i == tagged.size() || bnd[j].first < tagged[i].first) {
+            out.edges.push_back({bnd[j].first.first, bnd[j].first.second, EdgeKind::Boundary});
+            ++j;
+        } else {
+            const EdgeKind k =
+                tagged[i].second == EdgeKind::Feature ? EdgeKind::Feature : EdgeKind::Boundary;
+            out.edges.push_back({bnd[j].first.first, bnd[j].first.second, k});
+            ++i;
+            ++j;
+            while (i < tagged.size() && tagged[i].first == bnd[j - 1].first)
+                ++i;
+        }
+    }
+    return out;
+}
+
+std::vector<std::vector<std::uint32_t>> boundary_loops(const MeshData& m) {
+    HalfEdges he(m);
+    // Boundary half-edges: no twin. Sorted by (source, target).
+    std::vector<Key> bnd;
+    for (const auto& [a, b, f] : he.h)
+        if (he.face(b, a) == UINT32_MAX)
+            bnd.emplace_back(a, b);
+    std::vector<std::uint8_t> used(bnd.size(), 0);
+    auto index_of = [&](std::uint32_t a, std::uint32_t b) {
+        auto it = std::lower_bound(bnd.begin(), bnd.end(), Key{a, b});
+        SCANPATH_ASSERT(it != bnd.end() && *it == Key(a, b), "boundary_loops: lost half-edge");
+        return static_cast<std::size_t>(it - bnd.begin());
+    };
+    auto third = [&](std::uint32_t f, std::uint32_t a, std::uint32_t b) {
+        for (auto v : m.faces[f])
+            if (v != a && v != b)
+                return v;
+        return UINT32_MAX;
+    };
+    std::vector<std::vector<std::uint32_t>> loops;
+    for (std::size_t s = 0; s < bnd.size(); ++s) {
+        if (used[s])
+            continue;
+        std::vector<std::uint32_t> loop;
+        std::size_t k = s;
+        std::size_t guard = 0;
+        while (!used[k]) {
+            SCANPATH_ASSERT(++guard <= bnd.size() + 1, "boundary_loops: runaway loop");
+            used[k] = 1;
+            const auto [u, v] = bnd[k];
+            loop.push_back(u);
+            // From u → v (face on the left), rotate around v through the faces to the next
+            // boundary half-edge leaving v.
+            std::uint32_t f = he.face(u, v);
+            std::uint32_t w = third(f, u, v);  // face (u, v, w): next half-edge v → w
+            std::size_t g2 = 0;
+            while (he.face(w, v) != UINT32_MAX) {
+                SCANPATH_ASSERT(++g2 <= m.faces.size(), "boundary_loops: rotation runaway");
+                f = he.face(w, v);
+                w = third(f, w, v);
+            }
+            k = index_of(v, w);
+        }
+        loops.push_back(std::move(loop));
+    }
+    return loops;
+}
+
+std::vector<std::array<std::uint32_t, 3>> fill_notches(const MeshData& m,
+                                                       const std::vector<std::uint8_t>& keep,
+                                                       double max_edge) {
+    std::vector<std::array<std::uint32_t, 3>> added;
+    if (!(max_edge > 0) || m.vertices.empty())
+        return added;
+    MeshData sub;
+    sub.vertices = m.vertices;
+    for (std::size_t f = 0; f < m.faces.size(); ++f)
+        if (keep[f] == kKeep)
+            sub.faces.push_back(m.faces[f]);
+    std::set<std::pair<std::uint32_t, std::uint32_t>> used;  // directed half-edges
+    for (const auto& f : sub.faces)
+        for (int i = 0; i < 3; ++i)
+            used.insert({f[i], f[(i + 1) % 3]});
+    // Local coordinates and a vertex grid (cell = max_edge).
+    const double ox = m.vertices[0].x, oy = m.vertices[0].y;
+    auto X = [&](std::uint32_t v) { return m.vertices[v].x - ox; };
+    auto Y = [&](std::uint32_t v) { return m.vertices[v].y - oy; };
+    std::map<std::pair<long long, long long>, std::vector<std::uint32_t>> grid;
+    auto cell = [&](double x, double y) {
+        return std::make_pair(static_cast<long long>(std::floor(x / max_edge)),
+                              static_cast<long long>(std::floor(y / max_edge)));
+    };
+    for (std::uint32_t v = 0; v < m.vertices.size(); ++v)
+        grid[cell(X(v), Y(v))].push_back(v);
+    auto orient = [&](std::uint32_t a, std::uint32_t b, std::uint32_t c) {
+        return geom::orient2d(X(a), Y(a), X(b), Y(b), X(c), Y(c));
+    };
+    auto empty_triangle = [&](std::uint32_t a, std::uint32_t b, std::uint32_t c) {
+        // a, b, c ccw; any other vertex in the closed triangle blocks.
+        const double x0 = std::min({X(a), X(b), X(c)}), x1 = std::max({X(a), X(b), X(c)});
+        const double y0 = std::min({Y(a), Y(b), Y(c)}), y1 = std::max({Y(a), Y(b), Y(c)});
+        const auto c0 = cell(x0, y0), c1 = cell(x1, y1);
+        for (long long i = c0.first; i <= c1.first; ++i)
+            for (long long j = c0.second; j <= c1.second; ++j) {
+                auto it = grid.find({i, j});
+                if (it == grid.end())
+                    continue;
+                for (std::uint32_t p : it->second) {
+                    if (p == a || p == b || p == c)
+                        continue;
+                    const double px = X(p), py = Y(p);
+                    if (px < x0 || px > x1 || py < y0 || py > y1)
+                        continue;
+                    if (orient(a, b, p) >= 0 && orient(b, c, p) >= 0 && orient(c, a, p) >= 0)
+                        return false;
+                }
+            }
+        return true;
+    };
+    const double l2max = max_edge * max_edge;
+    for (auto loop : boundary_loops(sub)) {
+        std::size_t guard = 0;
+        bool changed = true;
+        while (changed && loop.size() >= 3) {
+            changed = false;
+            for (std::size_t k = 0; k < loop.size() && loop.size() >= 3; ++k) {
+                SCANPATH_ASSERT(++guard < 100 * (loop.size() + 10) * 10, "fill_notches: runaway");
+                const std::size_t n = loop.size();
+                const std::uint32_t u = loop[(k + n - 1) % n], v = loop[k], w = loop[(k + 1) % n];
+                if (u == w || orient(u, v, w) >= 0)
+                    continue;
+                const double dx = X(u) - X(w), dy = Y(u) - Y(w);
+                if (dx * dx + dy * dy > l2max)
+                    continue;
+                if (used.count({u, w}) || used.count({w, v}) || used.count({v, u}))
+                    continue;
+                if (!empty_triangle(u, w, v))
+                    continue;
+                added.push_back({u, w, v});
+                used.insert({u, w});
+                used.insert({w, v});
+                used.insert({v, u});
+                loop.erase(loop.begin() + static_cast<std::ptrdiff_t>(k));
+                changed = true;
+                if (k > 0)
+                    --k;  // look at u again (its next changed)
+            }
+        }
+    }
+    return added;
+}
+
+} // namespace scanpath::features
