@@ -6,6 +6,8 @@
 #include <spdlog/sinks/stdout_color_sinks.h>
 
 #include <atomic>
+#include <condition_variable>
+#include <thread>
 #include <chrono>
 #include <csignal>
 #include <cstdio>
@@ -88,8 +90,10 @@ Context::Context(const ToolInfo& info, const CommonOptions& c, spdlog::logger& l
     : common(c), log(l), history(std::move(h)), info_(info) {}
 
 io::LineReader& Context::input() {
-    if (!in_)
+    if (!in_) {
         in_ = std::make_unique<io::LineReader>(common.input);
+        reader_.store(in_.get());
+    }
     return *in_;
 }
 
@@ -227,9 +231,46 @@ int tool_main(int argc, char** argv, const ToolInfo& info,
             report_error(info.name, e.what());
         }
     };
+    // Input progress for every tool: a watcher thread shows how much of the input has been
+    // read, on stderr, only when enabled (terminal or --progress). Tools with long phases of
+    // their own add Context::progress on top.
+    std::mutex pm;
+    std::condition_variable pcv;
+    bool pdone = false;
+    std::thread watcher;
+    if (ctx.progress_enabled()) {
+        watcher = std::thread([&] {
+            Progress p(true, info.name, "reading input", 0);
+            std::unique_lock<std::mutex> lk(pm);
+            while (!pcv.wait_for(lk, std::chrono::milliseconds(500), [&] { return pdone; })) {
+                const io::LineReader* r = ctx.reader_.load();
+                if (!r || r->bytes_read() == 0)
+                    continue;
+                if (r->size() && r->bytes_read() >= r->size())
+                    continue;
+                p.set_total(r->size());
+                p.draw(r->size() ? r->bytes_read() : r->bytes_read() >> 20);
+            }
+        });
+    }
+    auto stop_watcher = [&] {
+        if (watcher.joinable()) {
+            {
+                std::lock_guard<std::mutex> lk(pm);
+                pdone = true;
+            }
+            pcv.notify_all();
+            watcher.join();
+        }
+    };
+    struct Joiner {
+        std::function<void()> f;
+        ~Joiner() { f(); }
+    } joiner{stop_watcher};
     try {
         mm_per_unit(common.units);
         run(ctx);
+        stop_watcher();
         ctx.commit();
         write_report("ok");
         if (common.strict && ctx.warnings() > 0) {

@@ -16,6 +16,7 @@
 #include <CLI/CLI.hpp>
 #include <spdlog/spdlog.h>
 
+#include <atomic>
 #include <cstdint>
 #include <functional>
 #include <memory>
@@ -65,6 +66,7 @@ public:
             draw(done);
     }
     void draw(std::uint64_t done);
+    void set_total(std::uint64_t total) { total_ = total; }
 
 private:
     bool enabled_;
@@ -94,6 +96,7 @@ public:
     // internal
     void commit();
     std::unique_ptr<io::LineReader> in_;
+    std::atomic<const io::LineReader*> reader_{nullptr};
     std::unique_ptr<io::Output> out_;
     const ToolInfo& info_;
 };

@@ -49,7 +49,7 @@ bool LineReader::fill() {
         eof_ = true;
         return false;
     }
-    bytes_ += end_;
+    bytes_.fetch_add(end_, std::memory_order_relaxed);
     return true;
 }
 

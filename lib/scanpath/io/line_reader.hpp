@@ -6,6 +6,7 @@
 // Memory: one 1 MiB buffer plus the longest line.
 #pragma once
 
+#include <atomic>
 #include <cstdint>
 #include <cstdio>
 #include <string>
@@ -31,7 +32,8 @@ public:
         --line_no_;
     }
     // Bytes consumed so far (for progress).
-    std::uint64_t bytes_read() const { return bytes_; }
+    // Safe to call from another thread (a progress display).
+    std::uint64_t bytes_read() const { return bytes_.load(std::memory_order_relaxed); }
     // Total size when known (regular file), else 0.
     std::uint64_t size() const { return size_; }
 
@@ -48,7 +50,8 @@ private:
     bool unread_ = false;
     std::uint64_t line_no_ = 0;
     std::size_t max_line_;
-    std::uint64_t bytes_ = 0, size_ = 0;
+    std::atomic<std::uint64_t> bytes_{0};
+    std::uint64_t size_ = 0;
 };
 
 // Split a line into fields on space, tab, comma or semicolon (runs of blanks are one separator;
