@@ -12,24 +12,8 @@ bin=${SCANPATH_BIN:?}
 dir=${BENCH_DIR:?}
 root=$(cd "$(dirname "$0")/../.." && pwd)
 s2m=$root/scripts/scan2mesh
-if ! declare -F measure > /dev/null; then
-    measure() {
-        local name=$1; shift
-        local t="$dir/.time.$$"
-        /usr/bin/time -f '%e %U %S %M' -o "$t" "$@" > /dev/null
-        read -r wall user sys rss < "$t"; rm -f "$t"
-        local cpu; cpu=$(awk -v u="$user" -v s="$sys" 'BEGIN{printf "%.2f", u+s}')
-        printf '%-34s wall %7.2f s   cpu %7.2f s   peak %8.1f MB\n' "$name" "$wall" "$cpu" "$(awk -v r="$rss" 'BEGIN{print r/1024}')"
-        echo "$name $wall $cpu $rss" >> "$dir/times.txt"
-    }
-    ratio() {
-        awk -v a="$1" -v b="$2" -v label="$3" -v target="$4" '
-            $1==a {aw=$2; ac=$3; am=$4} $1==b {bw=$2; bc=$3; bm=$4}
-            END { if (bw>0 && bc>0 && bm>0)
-                  printf "  ratio %-40s wall %.2fx  cpu %.2fx  memory %.2fx   (target %s)\n", label, aw/bw, ac/bc, am/bm, target }' \
-            "$dir/times.txt"
-    }
-fi
+# measure/ratio come from scripts/bench; when run alone, from bench-lib.sh.
+declare -F measure > /dev/null || . "$(dirname "$0")/../bench-lib.sh"
 touch "$dir/times.txt"
 cgal=""
 for c in "$bin/bench/cgal_cdt" "$bin/cgal_cdt"; do [ -x "$c" ] && { cgal=$c; break; }; done

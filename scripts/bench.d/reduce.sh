@@ -14,28 +14,8 @@ BENCH_DIR=${BENCH_DIR:-$root/bench-out}
 export PATH="$SCANPATH_BIN:$PATH"
 mkdir -p "$BENCH_DIR"
 sizes=${BENCH_SIZES:-1000000}
-if ! declare -F measure > /dev/null; then
-    measure() {
-        local name=$1; shift
-        local t="$BENCH_DIR/.time.$$"
-        /usr/bin/time -f '%e %U %S %M' -o "$t" "$@" > /dev/null
-        read -r wall user sys rss < "$t"
-        rm -f "$t"
-        local cpu
-        cpu=$(awk -v u="$user" -v s="$sys" 'BEGIN{printf "%.2f", u+s}')
-        printf '%-34s wall %7.2f s   cpu %7.2f s   peak %8.1f MB\n' "$name" "$wall" "$cpu" \
-            "$(awk -v r="$rss" 'BEGIN{print r/1024}')"
-        echo "$name $wall $cpu $rss" >> "$BENCH_DIR/times.txt"
-    }
-    ratio() {
-        awk -v a="$1" -v b="$2" -v label="$3" -v target="$4" '
-            $1==a {aw=$2; ac=$3; am=$4} $1==b {bw=$2; bc=$3; bm=$4}
-            END { if (bw>0 && bc>0 && bm>0)
-                  printf "  ratio %-40s wall %.2fx  cpu %.2fx  memory %.2fx   (target %s)\n", label, aw/bw, ac/bc, am/bm, target }' \
-            "$BENCH_DIR/times.txt"
-    }
-    touch "$BENCH_DIR/times.txt"
-fi
+# measure/ratio come from scripts/bench; when run alone, from bench-lib.sh.
+declare -F measure > /dev/null || . "$(dirname "$0")/../bench-lib.sh"
 methods="tds atdso atdsz ulreg mlreg 2dtds dtpss"
 declare -A eps=([tds]="--epsilon 0.01" [atdso]="--epsilon 0.01" [atdsz]="--epsilon 0.01"
                 [ulreg]="--gamma 0.001" [mlreg]="--gamma 0.03" [2dtds]="--epsilon 0.01"

@@ -1,0 +1,28 @@
+# bench-lib.sh: the measuring helpers of scripts/bench and its fragments (scripts/bench.d/),
+# sourced, never run. Needs BENCH_DIR.
+#   measure NAME CMD...   runs CMD (stdout discarded), prints wall, CPU (user+sys), peak memory,
+#                         and appends "NAME wall cpu maxrss_kb" to $BENCH_DIR/times.txt
+#   ratio A B LABEL TARGET  prints A/B for wall, CPU and memory from times.txt
+: "${BENCH_DIR:?bench-lib.sh needs BENCH_DIR}"
+touch "$BENCH_DIR/times.txt"
+
+measure() {
+    local name=$1; shift
+    local t="$BENCH_DIR/.time.$$"
+    /usr/bin/time -f '%e %U %S %M' -o "$t" "$@" > /dev/null
+    local wall user sys rss
+    read -r wall user sys rss < "$t"
+    rm -f "$t"
+    local cpu
+    cpu=$(awk -v u="$user" -v s="$sys" 'BEGIN{printf "%.2f", u+s}')
+    printf '%-34s wall %7.2f s   cpu %7.2f s   peak %8.1f MB\n' "$name" "$wall" "$cpu" "$(awk -v r="$rss" 'BEGIN{print r/1024}')"
+    echo "$name $wall $cpu $rss" >> "$BENCH_DIR/times.txt"
+}
+
+ratio() {
+    awk -v a="$1" -v b="$2" -v label="$3" -v target="$4" '
+        $1==a {aw=$2; ac=$3; am=$4} $1==b {bw=$2; bc=$3; bm=$4}
+        END { if (bw>0 && bc>0 && bm>0)
+              printf "  ratio %-40s wall %.2fx  cpu %.2fx  memory %.2fx   (target %s)\n", label, aw/bw, ac/bc, am/bm, target }' \
+        "$BENCH_DIR/times.txt"
+}
