@@ -1,15 +1,16 @@
 // Issue 3 acceptance 2: the reduction curve of [W] Fig. 2 on the generated piston top
-// (synth::piston_wfig2: raster, about 11,314 points, 5 um noise in z, exact x-y as a tactile
-// digitizer commands them), split with the default scanpath-split options as
-// scripts/reduction-curve does.
+// (synth::piston_wfig2: raster over the crown, diameter 79.9 mm, about 11,314 points, 5 um
+// noise in z, exact x-y as a tactile digitizer commands them), split with the default
+// scanpath-split options as scripts/reduction-curve does.
 //
-// [W]: "The increased reduction factor of the ATDSZ and ATDSO compared to the TDS can be seen".
-// Asserted for every eps >= 0.01 of [W]'s list (the range [W] discusses): ATDSO < TDS and
-// ATDSZ < TDS. ATDSO < TDS holds at every eps. Below the noise level (eps = 0.001, 0.0001 against
-// sigma_z = 5 um) ATDSZ keeps MORE points than TDS, all of them on the piston's steep walls
-// (84 degrees, slope ~9.5): there the vertical distance is ~9.5x the orthogonal one, so ATDSZ
-// keeps wall points that TDS's 3D distance drops; off the walls ATDSZ keeps fewer than TDS at
-// every eps. Both facts are asserted so docs/reduction.md stays true.
+// [W]: "The increased reduction factor of the ATDSZ and ATDSO compared to the TDS can be seen"
+// and "On the average, the ATDSO is a little more efficient than the ATDSZ". Asserted for every
+// eps of [W]'s list: ATDSO < ATDSZ < TDS.
+//
+// A second case documents what happens when the scan also runs down the piston's 84-degree
+// flanks to a plate (clip_radius = 0): below the noise level (eps = 0.001, 0.0001 against
+// sigma_z = 5 um) ATDSZ keeps MORE points than TDS, all of the difference on the steep walls:
+// there the vertical distance is ~9.5x the orthogonal one. docs/reduction.md explains both.
 #include "scanpath/stages/scanpath_split.hpp"
 #include "scanpath/stages/tds_reduce.hpp"
 #include "scanpath/synth/synth.hpp"
@@ -30,10 +31,14 @@ struct PistonPaths {
     std::size_t points = 0;
 };
 
-const PistonPaths& piston() {
-    static const PistonPaths P = [] {
-        PistonPaths r;
-        const auto scan = synth::generate_scan(synth::piston_wfig2());
+PistonPaths make_piston(bool crown_only) {
+    PistonPaths r;
+    synth::ScanSpec spec = synth::piston_wfig2();
+    if (!crown_only) {
+        spec.clip_radius = 0; // the whole scan region: crown, flanks and plate
+    }
+    {
+        const auto scan = synth::generate_scan(spec);
         const auto split = split_paths(scan.points, SplitOptions{});
         r.points = scan.points.size();
         for (std::size_t p = 0; p < split.path_start.size(); ++p) {
@@ -58,8 +63,12 @@ const PistonPaths& piston() {
             r.paths.push_back(std::move(v));
             r.wall.push_back(std::move(w));
         }
-        return r;
-    }();
+    }
+    return r;
+}
+
+const PistonPaths& piston() {
+    static const PistonPaths P = make_piston(true);
     return P;
 }
 
@@ -67,12 +76,11 @@ struct Count {
     std::size_t all = 0, off_wall = 0;
 };
 
-Count kept(ReduceMethod m, double eps) {
+Count kept(ReduceMethod m, double eps, const PistonPaths& P = piston()) {
     ReduceOptions opt;
     opt.method = m;
     opt.epsilon = eps;
     Count c;
-    const auto& P = piston();
     for (std::size_t p = 0; p < P.paths.size(); ++p) {
         const auto keep = reduce_indices(P.paths[p], opt);
         c.all += keep.size();
@@ -96,6 +104,27 @@ TEST_CASE("tds-reduce: ATDSO and ATDSZ keep fewer points than TDS on the piston 
         INFO("eps " << eps << ": tds " << tds.all << " atdso " << ao.all << " atdsz " << az.all
                     << " (off the walls: " << tds.off_wall << " " << ao.off_wall << " "
                     << az.off_wall << ")");
+        CHECK(ao.all < az.all);
+        CHECK(az.all < tds.all);
+    }
+    // The curve falls: more tolerance, fewer points, for every method.
+    for (auto m : {ReduceMethod::Tds, ReduceMethod::Atdso, ReduceMethod::Atdsz})
+        CHECK(kept(m, 0.3).all < kept(m, 0.01).all);
+    // ATDSO's advantage is large where the tolerance is above the noise ([W]: 4,728 vs 4,116
+    // at eps = 0.01 on the real piston).
+    CHECK(kept(ReduceMethod::Atdso, 0.01).all * 10 < kept(ReduceMethod::Tds, 0.01).all * 8);
+}
+
+TEST_CASE("tds-reduce: on the piston with its steep flanks ATDSZ flips below the noise",
+          "[property][reduce]") {
+    const PistonPaths P = make_piston(false);
+    for (double eps : {0.0001, 0.001, 0.01, 0.05, 0.1, 0.2, 0.3}) {
+        const Count tds = kept(ReduceMethod::Tds, eps, P);
+        const Count ao = kept(ReduceMethod::Atdso, eps, P);
+        const Count az = kept(ReduceMethod::Atdsz, eps, P);
+        INFO("eps " << eps << ": tds " << tds.all << " atdso " << ao.all << " atdsz " << az.all
+                    << " (off the walls: " << tds.off_wall << " " << ao.off_wall << " "
+                    << az.off_wall << ")");
         CHECK(ao.all < tds.all);
         CHECK(az.off_wall < tds.off_wall);
         if (eps >= 0.01) {
@@ -106,10 +135,4 @@ TEST_CASE("tds-reduce: ATDSO and ATDSZ keep fewer points than TDS on the piston 
             CHECK(az.all - az.off_wall > tds.all - tds.off_wall);
         }
     }
-    // The curve falls: more tolerance, fewer points, for every method.
-    for (auto m : {ReduceMethod::Tds, ReduceMethod::Atdso, ReduceMethod::Atdsz})
-        CHECK(kept(m, 0.3).all < kept(m, 0.01).all);
-    // ATDSO's advantage is large where the tolerance is above the noise ([W]: 4,728 vs 4,116
-    // at eps = 0.01 on the real piston).
-    CHECK(kept(ReduceMethod::Atdso, 0.01).all * 10 < kept(ReduceMethod::Tds, 0.01).all * 8);
 }

@@ -84,14 +84,20 @@ int main(int argc, char** argv) {
             opts["nonuniform"] =
                 app.add_flag("--nonuniform", opt.nonuniform,
                              "Vary the along-line spacing by about +-40% (smooth and random)");
+            opts["clip-radius"] =
+                app.add_option("--clip-radius", opt.clip_radius,
+                               "Scan only inside the disc of this radius about the centre of "
+                               "the object's scan region (input units; 0 = the whole region)")
+                    ->check(CLI::NonNegativeNumber);
             opts["sampling"] =
                 app.add_option("--sampling", sampling,
                                "arc (equal 3D arc length, default) | projected (equal x-y steps)")
                     ->check(CLI::IsMember({"arc", "projected"}));
             opts["seed"] = app.add_option("--seed", opt.seed, "Random seed (default 1)");
             app.add_option("--preset", preset,
-                           "piston-wfig2: the piston raster scan of about 11,314 points, 5 um "
-                           "z noise, exact x-y (other options given override it)")
+                           "piston-wfig2: [W]'s piston-top scan: raster over the crown (disc of "
+                           "diameter 79.9 mm), about 11,314 points, 5 um z noise, exact x-y "
+                           "(other options given override it)")
                 ->check(CLI::IsMember({"piston-wfig2"}));
             app.add_option("--truth", truth,
                            "Write ground truth to PREFIX.truth, PREFIX.creases, PREFIX.outline")
@@ -108,6 +114,7 @@ int main(int argc, char** argv) {
             spec.line_spacing *= mpu;
             spec.noise_xy *= mpu;
             spec.noise_z *= mpu;
+            spec.clip_radius *= mpu;
             spec.object = synth::parse_object(object);
             spec.strategy = synth::parse_strategy(strategy);
             spec.sampling = synth::parse_sampling(sampling);
@@ -148,6 +155,9 @@ int main(int argc, char** argv) {
                 }
                 if (given("nonuniform")) {
                     p.nonuniform = spec.nonuniform;
+                }
+                if (given("clip-radius")) {
+                    p.clip_radius = spec.clip_radius;
                 }
                 if (given("seed")) {
                     p.seed = spec.seed;

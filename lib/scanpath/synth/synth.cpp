@@ -62,9 +62,11 @@ struct Segment {
 };
 
 // Parallel lines at direction `d` over rectangle `r`, `ls` apart, centred across it; each line
-// is clipped to the rectangle, lines shorter than min_len are dropped. Ordered by increasing
-// offset along the left normal (-d.y, d.x), each running in +d.
-std::vector<Segment> parallel_lines(const detail::Rect& r, Dir d, double ls, double min_len) {
+// is clipped to the rectangle (and, when clip_r > 0, to the disc of radius clip_r about the
+// rectangle's centre), lines shorter than min_len are dropped. Ordered by increasing offset
+// along the left normal (-d.y, d.x), each running in +d.
+std::vector<Segment> parallel_lines(const detail::Rect& r, Dir d, double ls, double min_len,
+                                    double clip_r) {
     const Dir n{-d.y, d.x};
     const double cx[4] = {r.x0, r.x1, r.x0, r.x1};
     const double cy[4] = {r.y0, r.y0, r.y1, r.y1};
@@ -96,6 +98,17 @@ std::vector<Segment> parallel_lines(const detail::Rect& r, Dir d, double ls, dou
         };
         clip(px, d.x, r.x0, r.x1);
         clip(py, d.y, r.y0, r.y1);
+        if (clip_r > 0) { // |p + t d - c| <= clip_r
+            const double ccx = (r.x0 + r.x1) / 2 - px, ccy = (r.y0 + r.y1) / 2 - py;
+            const double tc = ccx * d.x + ccy * d.y;
+            const double e = ccx * d.y - ccy * d.x; // distance of the centre from the line
+            const double h2 = clip_r * clip_r - e * e;
+            if (h2 <= 0) {
+                continue;
+            }
+            t0 = std::max(t0, tc - std::sqrt(h2));
+            t1 = std::min(t1, tc + std::sqrt(h2));
+        }
         if (t1 - t0 < min_len) {
             continue;
         }
@@ -126,20 +139,20 @@ std::vector<Segment> plan_segments(const detail::Rect& r, const ScanSpec& spec, 
     std::vector<Segment> out;
     switch (spec.strategy) {
     case Strategy::Raster:
-        out = parallel_lines(r, {1, 0}, ls, min_len);
+        out = parallel_lines(r, {1, 0}, ls, min_len, spec.clip_radius);
         break;
     case Strategy::Oblique:
-        out = parallel_lines(r, dir_from_deg(spec.angle_deg), ls, min_len);
+        out = parallel_lines(r, dir_from_deg(spec.angle_deg), ls, min_len, spec.clip_radius);
         break;
     case Strategy::CrossRaster: {
-        out = parallel_lines(r, dir_from_deg(spec.angle_deg), ls, min_len);
-        const auto second = parallel_lines(r, dir_from_deg(spec.angle_deg + 90), ls, min_len);
+        out = parallel_lines(r, dir_from_deg(spec.angle_deg), ls, min_len, spec.clip_radius);
+        const auto second = parallel_lines(r, dir_from_deg(spec.angle_deg + 90), ls, min_len, spec.clip_radius);
         out.insert(out.end(), second.begin(), second.end());
         break;
     }
     case Strategy::ZigZag:
     case Strategy::Meander: {
-        const auto lines = parallel_lines(r, {1, 0}, ls, min_len);
+        const auto lines = parallel_lines(r, {1, 0}, ls, min_len, spec.clip_radius);
         for (std::size_t k = 0; k < lines.size(); ++k) {
             const Segment line = (k % 2 == 0) ? lines[k] : reversed(lines[k]);
             if (spec.strategy == Strategy::Meander && k > 0) {
@@ -344,7 +357,8 @@ double profile_length(const detail::Shape& shape, const Segment& seg, Sampling s
 struct Coverage {
     double g = 0, width = 0;
 };
-Coverage coverage(const detail::Shape& shape, const detail::Rect& r, Dir d, Sampling sampling) {
+Coverage coverage(const detail::Shape& shape, const detail::Rect& r, Dir d, Sampling sampling,
+                  double clip_r) {
     constexpr int kLines = 256;
     const Dir n{-d.y, d.x};
     const double cx[4] = {r.x0, r.x1, r.x0, r.x1};
@@ -358,7 +372,7 @@ Coverage coverage(const detail::Shape& shape, const detail::Rect& r, Dir d, Samp
     Coverage cov;
     cov.width = nmax - nmin;
     const double dn = cov.width / kLines;
-    const auto lines = parallel_lines(r, d, dn, 0);
+    const auto lines = parallel_lines(r, d, dn, 0, clip_r);
     for (const Segment& s : lines) {
         cov.g += profile_length(shape, s, sampling, 0.1) * dn;
     }
@@ -375,6 +389,7 @@ void check_spec(const ScanSpec& spec) {
     finite_nonneg(spec.line_spacing, "line_spacing");
     finite_nonneg(spec.noise_xy, "noise_xy");
     finite_nonneg(spec.noise_z, "noise_z");
+    finite_nonneg(spec.clip_radius, "clip_radius");
     if (!std::isfinite(spec.angle_deg)) {
         throw UsageError("synth: angle_deg must be finite");
     }
@@ -411,14 +426,16 @@ Scan generate_scan(const ScanSpec& spec_in) {
     if (s == 0) {
         Coverage cov;
         if (spec_in.strategy == Strategy::Oblique || spec_in.strategy == Strategy::CrossRaster) {
-            cov = coverage(shape, region, dir_from_deg(spec_in.angle_deg), spec_in.sampling);
+            cov = coverage(shape, region, dir_from_deg(spec_in.angle_deg), spec_in.sampling,
+                           spec_in.clip_radius);
             if (spec_in.strategy == Strategy::CrossRaster) {
                 const Coverage c2 =
-                    coverage(shape, region, dir_from_deg(spec_in.angle_deg + 90), spec_in.sampling);
+                    coverage(shape, region, dir_from_deg(spec_in.angle_deg + 90),
+                             spec_in.sampling, spec_in.clip_radius);
                 cov.g += c2.g;
             }
         } else {
-            cov = coverage(shape, region, {1, 0}, spec_in.sampling);
+            cov = coverage(shape, region, {1, 0}, spec_in.sampling, spec_in.clip_radius);
         }
         const double w = spec_in.strategy == Strategy::Meander ? cov.width : 0.0;
         const auto n = static_cast<double>(spec_in.target_points);
@@ -484,6 +501,9 @@ ScanSpec piston_wfig2() {
     // testdata-real/lego_knight10b/NOTES.md): the noise is in z only.
     spec.noise_xy = 0;
     spec.noise_z = 0.005;
+    // [W] digitized the piston's top surface: the raster covers the crown (diameter 79.9 mm,
+    // chamfer, bowl, valve pockets), not the flanks down to a plate.
+    spec.clip_radius = 79.9 / 2;
     spec.seed = 1;
     return spec;
 }

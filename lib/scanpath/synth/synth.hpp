@@ -54,6 +54,8 @@ struct ScanSpec {
     double noise_z = 0;      // Gaussian sigma added to z (mm, >= 0)
     bool nonuniform = false; // vary the along-line spacing by about +-40% (smooth + random)
     Sampling sampling = Sampling::ArcLength;
+    double clip_radius = 0; // > 0: scan only inside the disc of this radius (mm) about the centre
+                            // of the object's scan region (a boundary-limited digitizer scan)
     std::uint64_t seed = 1;
 };
 
