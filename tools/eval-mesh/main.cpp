@@ -168,6 +168,9 @@ int main(int argc, char** argv) {
             put("crease_length", cc.length);
             put("crease_covered", cc.covered);
             put("sharp_edges", static_cast<double>(cc.sharp_edges));
+            put("crease_missed_along_not_sharp", cc.along_not_sharp);
+            put("crease_missed_sharp_not_along", cc.sharp_not_along);
+            put("crease_missed_neither", cc.neither);
             put("boundary_loops", static_cast<double>(be.loops));
             put("boundary_mean_distance", be.mean_distance);
             put("boundary_max_distance", be.max_distance);

@@ -136,20 +136,20 @@ CreaseCoverage crease_coverage(const MeshData& m, const std::vector<TruthCurve>&
         }
     std::sort(he.begin(), he.end());
     const double cos_dih = std::cos(opt.min_dihedral_deg * kPi / 180);
-    std::vector<std::array<V3, 2>> sharp;
+    std::vector<std::array<V3, 2>> sharp, blunt;
     for (std::size_t k = 0; k + 1 < he.size(); ++k) {
         if (std::get<0>(he[k]) != std::get<0>(he[k + 1]) ||
             std::get<1>(he[k]) != std::get<1>(he[k + 1]))
             continue;
         const V3 n1 = face_normal(m, m.faces[std::get<2>(he[k])]);
         const V3 n2 = face_normal(m, m.faces[std::get<2>(he[k + 1])]);
-        if (dot(n1, n2) < cos_dih)
-            sharp.push_back({pos(m.vertices[std::get<0>(he[k])]),
-                             pos(m.vertices[std::get<1>(he[k])])});
+        (dot(n1, n2) < cos_dih ? sharp : blunt)
+            .push_back({pos(m.vertices[std::get<0>(he[k])]), pos(m.vertices[std::get<1>(he[k])])});
         ++k;
     }
     res.sharp_edges = sharp.size();
     SegGrid grid(sharp, 2 * opt.radius);
+    SegGrid blunt_grid(blunt, 2 * opt.radius);
     const double cos_ang = std::cos(opt.max_angle_deg * kPi / 180);
     const double step = opt.step > 0 ? opt.step : opt.radius / 4;
     res.curve_length.assign(creases.size(), 0);
@@ -182,7 +182,21 @@ CreaseCoverage crease_coverage(const MeshData& m, const std::vector<TruthCurve>&
             if (hit) {
                 res.covered += len / n;
                 res.curve_covered[ci] += len / n;
+                continue;
             }
+            bool sharp_near = false, along = false;
+            grid.near(p[0], p[1], 1, [&](std::uint32_t k) {
+                sharp_near = sharp_near || seg_dist3(p, sharp[k][0], sharp[k][1]) <= opt.radius;
+            });
+            blunt_grid.near(p[0], p[1], 1, [&](std::uint32_t k) {
+                const auto& e = blunt[k];
+                const V3 ed = sub(e[1], e[0]);
+                const double el = norm(ed);
+                along = along || (el > 0 && std::fabs(dot(ed, t)) / el >= cos_ang &&
+                                  seg_dist3(p, e[0], e[1]) <= opt.radius);
+            });
+            (along ? res.along_not_sharp : sharp_near ? res.sharp_not_along : res.neither) +=
+                len / n;
         }
     }
     res.fraction = res.length > 0 ? res.covered / res.length : 0;

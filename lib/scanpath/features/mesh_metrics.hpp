@@ -36,6 +36,10 @@ struct CreaseCoverage {
     double fraction = 0;        // covered / length (0 when there is no crease)
     std::size_t sharp_edges = 0;
     std::vector<double> curve_length, curve_covered;  // per input curve
+    // Why the rest is not covered (length; they add up to length - covered): an interior edge
+    // within reach runs along the crease but is not sharp; a sharp edge is within reach but
+    // none along the crease; no edge within reach is either.
+    double along_not_sharp = 0, sharp_not_along = 0, neither = 0;
 };
 
 // Fraction of the true crease length that lies within `radius` of a mesh edge that runs along

@@ -46,6 +46,11 @@ TEST_CASE("crease_coverage and vertical_error: feature edges restore the ridge",
     REQUIRE(c0.length == Approx(std::hypot(3.6, 9)).epsilon(1e-6));
     REQUIRE(c1.fraction >= 0.99);
     REQUIRE(c0.fraction < c1.fraction);
+    // the reasons for the uncovered length add up to it
+    for (const auto* c : {&c0, &c1})
+        CHECK(c->covered + c->along_not_sharp + c->sharp_not_along + c->neither ==
+              Approx(c->length).epsilon(1e-9));
+    CHECK(c0.covered < c0.length);
     const auto v0 = vertical_error(before, roof_z), v1 = vertical_error(after, roof_z);
     REQUIRE(v1.rms < v0.rms);
     REQUIRE(v1.max_abs < 1e-9);  // every face is now planar on the roof
