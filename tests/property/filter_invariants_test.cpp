@@ -186,3 +186,34 @@ TEST_CASE("path_filter: zero iterations are the identity (history line added)",
     h2.history.push_back("path-filter test");
     REQUIRE(out == to_text(h2, paths));
 }
+
+TEST_CASE("path_filter: z moves by at most max_shift x precision; noise-free data stays",
+          "[property]") {
+    const auto seed = GENERATE(range(1u, 11u));
+    const auto paths = random_paths(seed, 4);
+    const StreamHeader h = header_with_stats(paths);
+    const auto st = *profile_stats_from_header(h);
+    PathFilterOptions z;
+    z.xy = false;
+    PathFilterScratch s;
+    const double precision = 0.002;
+    std::size_t limited = 0;
+    for (const auto& p : paths) {
+        Path free = p, lim = p, none = p;
+        filter_path(free, make_path_filter_params(z, st), s);  // no precision: [A]'s filter
+        filter_path(lim, make_path_filter_params(z, st, precision), s);
+        filter_path(none, make_path_filter_params(z, st, 1e-300), s);  // "no noise" estimate
+        for (std::size_t i = 0; i < p.points.size(); ++i) {
+            const double d0 = free.points[i].z - p.points[i].z;
+            const double d1 = lim.points[i].z - p.points[i].z;
+            REQUIRE(std::fabs(d1) <= z.max_shift * precision * (1 + 1e-12));
+            // the clamp: the same as the unlimited filter where that stays within the limit
+            if (std::fabs(d0) <= z.max_shift * precision)
+                REQUIRE(d1 == d0);
+            else
+                ++limited;
+            REQUIRE(std::fabs(none.points[i].z - p.points[i].z) <= 1e-290);
+        }
+    }
+    CHECK(limited > 0);  // the random noise (up to 0.02) exceeds 3 x 0.002 somewhere
+}

@@ -53,6 +53,10 @@ int main(int argc, char** argv) {
             app.add_option("--zeta-high", opt.zeta_high,
                            "z: pure median once |lp - med| >= this x phi_z (default 1)")
                 ->check(CLI::NonNegativeNumber);
+            app.add_option("--max-shift", opt.max_shift,
+                           "z: move a point by at most this x the header's precision (the "
+                           "split's noise estimate; default 3; 0 = no limit, as [A])")
+                ->check(CLI::NonNegativeNumber);
             app.add_flag("--recompute-stats", opt.recompute_stats,
                          "Compute phi, sigma, phi_z, sigma_z from this input's within-path "
                          "steps instead of the header's (whole input in memory)");

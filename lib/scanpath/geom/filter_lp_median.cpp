@@ -87,6 +87,10 @@ void filter_lp_median_z(const std::vector<PathPoint>& in, std::size_t begin, std
             const double zeta = phi_dz(std::fabs(lp - med), a, b);
             z = zeta * lp + (1.0 - zeta) * med;
         }
+        if (prm.max_shift > 0) {
+            const double z0 = in[begin + k].z;
+            z = std::clamp(z, z0 - prm.max_shift, z0 + prm.max_shift);
+        }
         out[begin + k].z = z;
     }
 }

@@ -14,6 +14,7 @@
 // of the two middle values when the half falls exactly between two samples).
 // A large |lp − med| means a slope or a step (keep the median), a small one noise (keep lp).
 // Plain low-pass (--plain): z'_i = lp_i.
+// Limit (beyond [A]): with max_shift > 0, z'_i is clamped to [z_i − max_shift, z_i + max_shift].
 // Only z changes. The run's end points keep their z (their window is empty).
 #pragma once
 
@@ -30,6 +31,7 @@ struct LpMedianParams {
     double zeta_low = 0.1;   // a: pure low-pass for |lp − med| ≤ a φ_z
     double zeta_high = 1.0;  // b: pure median for |lp − med| ≥ b φ_z
     bool plain = false;      // plain low-pass instead
+    double max_shift = 0;    // > 0: the result moves z by at most this (clamped); 0 = no limit
 };
 
 // ϕ_Δz of SPEC §3 with breakpoints lo = a φ_z, hi = b φ_z.

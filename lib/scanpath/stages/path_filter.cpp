@@ -12,11 +12,13 @@
 namespace scanpath {
 
 PathFilterParams make_path_filter_params(const PathFilterOptions& opt,
-                                         const geom::ProfileStats& st) {
+                                         const geom::ProfileStats& st, double precision) {
     if (opt.iterations < 0)
         throw UsageError("--iterations must be >= 0");
     if (!(opt.mm_per_unit > 0))
         throw UsageError("bad unit scale");
+    if (!(opt.max_shift >= 0))
+        throw UsageError("--max-shift must be >= 0");
     PathFilterParams p;
     p.xy = opt.xy;
     p.z = opt.z;
@@ -30,6 +32,8 @@ PathFilterParams make_path_filter_params(const PathFilterOptions& opt,
     p.lpm.zeta_low = opt.zeta_low;
     p.lpm.zeta_high = opt.zeta_high;
     p.lpm.plain = opt.plain;
+    if (precision > 0 && std::isfinite(precision))
+        p.lpm.max_shift = opt.max_shift * precision;
     return p;
 }
 
@@ -73,15 +77,18 @@ PathFilterSummary run_path_filter(io::PathReader& in, io::Output& out,
     const geom::ProfileStats& st = pin.stats;
     const bool batch = pin.batch;
     std::vector<Path>& all = pin.all;
-    const PathFilterParams prm = make_path_filter_params(opt, st);
+    const double precision = h.stat_number("precision").value_or(0.0);
+    const PathFilterParams prm = make_path_filter_params(opt, st, precision);
+    if (prm.z && opt.max_shift > 0 && !(prm.lpm.max_shift > 0))
+        log.info("no precision stat in the header: the z shift is not limited");
     if (prm.xy && !(st.phi > 0))
         log.warn("phi is 0: the x-y filter's attraction is off (nu = 0)");
-    log.info("x-y filter: {}, d_a={} d_b={} phi={}; z filter: {}, window={} phi_z={}; "
-             "{} iteration(s)",
+    log.info("x-y filter: {}, d_a={} d_b={} phi={}; z filter: {}, window={} phi_z={} "
+             "max shift={}; {} iteration(s)",
              prm.xy ? (opt.plain ? "plain Laplacian" : "limited gravitation") : "off",
              prm.grav.d_a, prm.grav.d_b, st.phi,
              prm.z ? (opt.plain ? "plain low-pass" : "low-pass/median") : "off",
-             2 * prm.lpm.half_window, st.phi_z, prm.iterations);
+             2 * prm.lpm.half_window, st.phi_z, prm.lpm.max_shift, prm.iterations);
     h.history.push_back(history);
     io::PathWriter writer(out, h);
 
@@ -124,6 +131,7 @@ PathFilterSummary run_path_filter(io::PathReader& in, io::Output& out,
         R["inf_points"] = static_cast<unsigned long long>(sum.inf_points);
         R["phi"] = st.phi;
         R["phi_z"] = st.phi_z;
+        R["max_shift"] = prm.lpm.max_shift;
         R["stats_from_header"] = !batch;
         R["max_xy_shift"] = sum.max_xy_shift;
         R["max_z_shift"] = sum.max_z_shift;

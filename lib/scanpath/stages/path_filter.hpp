@@ -43,6 +43,8 @@ struct PathFilterOptions {
     double window_phi = 3.0;    // z window length in multiples of φ
     double zeta_low = 0.1;      // ϕ_Δz: pure low-pass up to zeta_low · φ_z
     double zeta_high = 1.0;     // ϕ_Δz: pure median from zeta_high · φ_z on
+    double max_shift = 3.0;     // z moves by at most this x the header's precision (the
+                                // split's noise estimate); 0 or no precision stat: no limit
     bool recompute_stats = false;  // ignore the header's φ, σ, φ_z, σ_z (whole-input memory)
     double mm_per_unit = 1.0;   // the data's unit in mm (--units)
     std::string units;          // written to the header's units stat when not empty
@@ -55,9 +57,10 @@ struct PathFilterParams {
     geom::LpMedianParams lpm;
 };
 
-// The per-path parameters for the given raw-data statistics.
+// The per-path parameters for the given raw-data statistics; `precision` is the header's
+// noise estimate (0: unknown, no limit on the z shift).
 PathFilterParams make_path_filter_params(const PathFilterOptions& opt,
-                                         const geom::ProfileStats& stats);
+                                         const geom::ProfileStats& stats, double precision = 0);
 
 struct PathFilterScratch {
     std::vector<PathPoint> buf;
