@@ -6,7 +6,7 @@
 int main(int argc, char** argv) {
     using namespace scanpath;
     FeatureGraphStageOptions opt;
-    bool no_crease = false, no_leaves = false, no_insert = false, no_restore = false;
+    bool no_crease = false, no_leaves = false, no_insert = false, no_restore = false, no_refine = false;
     cli::ToolInfo info;
     info.name = "feature-graph";
     info.purpose = "Connect sharp feature points into feature graphs and force their edges into "
@@ -56,6 +56,19 @@ int main(int argc, char** argv) {
             app.add_option("--crease-angle", opt.graph.crease_angle_deg,
                            "Crease test: minimum bend across a connection, degrees (default 10)")
                 ->check(CLI::Range(0.0, 180.0));
+            app.add_flag("--no-refine", no_refine,
+                         "Skip step 0, the crease fit (relocation onto the fitted crease and "
+                         "the direction test), as Alberts 2004");
+            app.add_option("--refine-radius", opt.refine_radius,
+                           "Crease fit: neighbourhood radius in path spacings (default 1.5)")
+                ->check(CLI::PositiveNumber);
+            app.add_option("--max-turn", opt.graph.max_turn_deg,
+                           "Direction test: a connection runs within this many degrees of the "
+                           "fitted crease direction at its ends (default 30)")
+                ->check(CLI::Range(0.0, 90.0));
+            app.add_option("--refine-bend", opt.refine_opt.min_bend_deg,
+                           "Crease fit: the two planes must bend by this, degrees (default 10)")
+                ->check(CLI::Range(0.0, 180.0));
             app.add_flag("--no-leaf-connection", no_leaves,
                          "Feature trees only (skip step 2, the leaf connections)");
             app.add_flag("--no-insert", no_insert,
@@ -66,6 +79,7 @@ int main(int argc, char** argv) {
         [&](cli::Context& ctx) {
             opt.graph.crease_test = !no_crease;
             opt.graph.connect_leaves = !no_leaves;
+            opt.refine = !no_refine;
             opt.insert = !no_insert;
             opt.restore_delaunay = !no_restore;
             opt.delaunay_fraction = !ctx.common.report.empty();  // only the report needs it

@@ -206,6 +206,25 @@ FeatureGraphs build_feature_graphs(const EditableTriangulation& tri,
     if (!(dmax > 0))
         return G;
 
+    // Direction test (cheap, before the walk).
+    const double cos_turn = std::cos(opt.max_turn_deg * kPi / 180);
+    auto along = [&](std::uint32_t i, std::uint32_t j) {
+        if (!opt.crease_dir)
+            return true;
+        const auto& D = *opt.crease_dir;
+        const auto &A = tri.xy(i), &B = tri.xy(j);
+        const double ux = B[0] - A[0], uy = B[1] - A[1];
+        const double l = std::hypot(ux, uy);
+        if (!(l > 0))
+            return true;
+        for (std::uint32_t e : {i, j}) {
+            if (e >= D.size() || (D[e][0] == 0 && D[e][1] == 0))
+                continue;
+            if (std::fabs(ux * D[e][0] + uy * D[e][1]) < cos_turn * l)
+                return false;
+        }
+        return true;
+    };
     // Candidate test with a cache (pairs are tested once).
     std::map<std::pair<std::uint32_t, std::uint32_t>, bool> cache;
     auto allowed = [&](std::uint32_t i, std::uint32_t j, FeatureKind k) {
@@ -213,6 +232,11 @@ FeatureGraphs build_feature_graphs(const EditableTriangulation& tri,
         auto it = cache.find(key);
         if (it != cache.end())
             return it->second;
+        if (!along(key.first, key.second)) {
+            ++G.rejected_direction;
+            cache.emplace(key, false);
+            return false;
+        }
         bool ok = connection_allowed(tri, key.first, key.second);
         if (!ok) {
             ++G.rejected_connection;

@@ -54,6 +54,11 @@ struct FeatureGraphOptions {
     bool crease_test = true;        // --no-crease-test switches it off
     double crease_angle_deg = 10;   // minimum bend of the crease test, degrees
     bool connect_leaves = true;     // step 2 (feature graphs)
+    // Direction test (beyond [A], with crease_refine.hpp): a feature point with a fitted crease
+    // direction connects only along it — the candidate edge's x–y direction within
+    // max_turn_deg of the direction at each end that has one. nullptr: no test.
+    const std::vector<std::array<double, 2>>* crease_dir = nullptr;
+    double max_turn_deg = 30;
 };
 
 struct FeatureEdge {
@@ -75,6 +80,7 @@ struct FeatureGraphs {
     std::uint64_t graphs[2] = {0, 0};      // connected components (≥ 1 edge) of the final edges
     std::uint64_t rejected_connection = 0; // candidates blocked by boundary / ∞ / outside
     std::uint64_t rejected_crease = 0;     // candidates that failed the crease test
+    std::uint64_t rejected_direction = 0;  // candidates across a fitted crease direction
     std::uint64_t crease_undecided = 0;
     std::uint64_t removed_crossing_kinds = 0;  // upper/lower edges removed where they crossed
     std::uint64_t removed_crossing_same = 0;   // longer of two crossing same-kind edges

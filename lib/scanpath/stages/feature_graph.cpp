@@ -15,6 +15,20 @@ MeshData run_feature_graph(const MeshData& in, const FeatureGraphStageOptions& o
     if (!(gopt.path_spacing > 0))
         if (auto s = in.header.stat_number("path_spacing"); s && *s > 0)
             gopt.path_spacing = *s;
+    if (!(gopt.path_spacing > 0))
+        gopt.path_spacing = features::estimate_path_spacing(tri);
+    // Step 0 (beyond [A]): fit the crease at each feature point.
+    features::CreaseRefineResult fit;
+    if (opt.refine && gopt.path_spacing > 0) {
+        features::CreaseRefineOptions ro = opt.refine_opt;
+        ro.radius = opt.refine_radius * gopt.path_spacing;
+        fit = features::refine_creases(tri, ro);
+        gopt.crease_dir = &fit.dir;
+        if (log)
+            log->info("crease fit: {} of {} feature points fitted; {} moved to a path vertex, "
+                      "{} to a new Steiner vertex, {} merged",
+                      fit.fitted, fit.features, fit.moved, fit.inserted, fit.merged);
+    }
     const auto G = features::build_feature_graphs(tri, gopt);
     if (log) {
         log->info("path spacing {} (estimated: {}), d_max {}", G.path_spacing,
@@ -63,6 +77,13 @@ MeshData run_feature_graph(const MeshData& in, const FeatureGraphStageOptions& o
     R["path_spacing"] = G.path_spacing;
     R["max_distance"] = G.max_distance;
     R["crease_test"] = opt.graph.crease_test;
+    R["refine"]["enabled"] = opt.refine;
+    R["refine"]["features"] = fit.features;
+    R["refine"]["fitted"] = fit.fitted;
+    R["refine"]["moved"] = fit.moved;
+    R["refine"]["inserted"] = fit.inserted;
+    R["refine"]["merged"] = fit.merged;
+    R["refine"]["apex_capped"] = fit.capped;
     R["trees"]["upper"] = G.trees[0];
     R["trees"]["lower"] = G.trees[1];
     R["singletons"]["upper"] = G.singletons[0];
@@ -74,6 +95,7 @@ MeshData run_feature_graph(const MeshData& in, const FeatureGraphStageOptions& o
     R["edges"]["leaf_connections"] = G.leaf_edges[0] + G.leaf_edges[1];
     R["rejected"]["boundary_or_inf"] = G.rejected_connection;
     R["rejected"]["crease_test"] = G.rejected_crease;
+    R["rejected"]["direction"] = G.rejected_direction;
     R["rejected"]["crease_undecided_kept"] = G.crease_undecided;
     R["removed_crossings"]["upper_lower"] = G.removed_crossing_kinds;
     R["removed_crossings"]["same_kind"] = G.removed_crossing_same;

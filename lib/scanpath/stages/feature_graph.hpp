@@ -12,6 +12,7 @@
 #pragma once
 
 #include "scanpath/core/mesh_data.hpp"
+#include "scanpath/features/crease_refine.hpp"
 #include "scanpath/features/feature_graph.hpp"
 #include "scanpath/io/json.hpp"
 
@@ -27,6 +28,10 @@ struct FeatureGraphStageOptions {
     bool restore_delaunay = true;  // Lawson-flip the free edges around each insertion
     bool delaunay_fraction = true; // report the share of feature edges not in the Delaunay
                                    // triangulation of the mesh's vertices
+    bool refine = true;            // step 0: crease fit, relocation, directions
+                                   // (features/crease_refine.hpp); false = [A]
+    double refine_radius = 1.5;    // its neighbourhood radius, in path spacings
+    features::CreaseRefineOptions refine_opt;  // radius is set from refine_radius
 };
 
 // Runs SPEC §6 steps 1–5 on `in`. Fills `report` (feature points, trees, graphs, edges per

@@ -1,0 +1,115 @@
+#include "fixtures.hpp"
+
+#include "scanpath/features/crease_refine.hpp"
+#include "scanpath/features/editable_triangulation.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <cmath>
+
+using namespace scanpath;
+using namespace scanpath::features;
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+double ridge_x(double y) { return 3.03 + 0.41 * y; }  // never on a sample
+double roof_z(double x, double y) { return 2 - 0.8 * std::fabs(x - ridge_x(y)); }
+
+} // namespace
+
+TEST_CASE("fit_two_planes: a noise-free ridge is found with its direction and offset",
+          "[features]") {
+    // ridge through (0.1, 0) at 30 degrees; rows 0.5 apart, samples 0.1 apart
+    const double tx = std::cos(kPi / 6), ty = std::sin(kPi / 6);
+    std::vector<std::array<double, 3>> pts;
+    for (double y = -1; y <= 1.001; y += 0.5)
+        for (double x = -1; x <= 1.001; x += 0.1) {
+            const double d = (x - 0.1) * -ty + y * tx;  // signed distance to the ridge
+            pts.push_back({x, y, 1 - 0.5 * std::fabs(d)});
+        }
+    CreaseRefineOptions opt;
+    opt.radius = 1.5;
+    const auto f = fit_two_planes(pts, opt);
+    REQUIRE(f.ok);
+    CHECK(f.sse < 1e-3);
+    // the split normal is the ridge's normal (up to sign and the angular resolution)
+    CHECK(std::fabs(f.nx * -ty + f.ny * tx) > std::cos(3 * kPi / 180));
+    // the planes' intersection is the ridge
+    const auto &A = f.side[0], &B = f.side[1];
+    for (double s : {-0.5, 0.0, 0.5}) {
+        const double x = 0.1 + s * tx, y = s * ty;
+        CHECK(A.a * x + A.b * y + A.c == Approx(1).margin(1e-9));
+        CHECK(B.a * x + B.b * y + B.c == Approx(1).margin(1e-9));
+    }
+}
+
+TEST_CASE("fit_two_planes: too few or collinear points give no fit", "[features]") {
+    CreaseRefineOptions opt;
+    opt.radius = 1;
+    std::vector<std::array<double, 3>> line;
+    for (int i = 0; i < 20; ++i)
+        line.push_back({0.1 * i - 1, 0, std::fabs(0.1 * i - 1)});
+    CHECK_FALSE(fit_two_planes(line, opt).ok);  // one path alone: no plane on either side
+    CHECK_FALSE(fit_two_planes({{0, 0, 0}, {1, 0, 0}, {0, 1, 1}}, opt).ok);
+    CHECK_FALSE(fit_two_planes({}, opt).ok);
+}
+
+TEST_CASE("refine_creases: feature points a sample off the ridge move onto it", "[features]") {
+    // raster rows y = 0..9 (path spacing 1), samples every 0.25 in x; the ridge x = 3 + 0.4 y
+    // falls between samples. Mark the sample one step right of the ridge as the feature.
+    auto paths = testing::raster_paths(10, 0, 1, 0, 10, 0.25, roof_z);
+    for (auto& p : paths)
+        for (std::size_t i = 0; i + 1 < p.size(); ++i)
+            if (p[i].x < ridge_x(p[i].y) && p[i + 1].x > ridge_x(p[i].y) && i + 2 < p.size()) {
+                p[i + 2].feature = FeatureKind::Upper;
+                p[i + 2].value = 0.8;
+            }
+    EditableTriangulation tri(testing::cdt_mesh(paths));
+    const std::size_t n0 = tri.vertex_count();
+    CreaseRefineOptions opt;
+    opt.radius = 1.5;
+    const auto r = refine_creases(tri, opt);
+    tri.check();
+    CHECK(r.features == 10);
+    CHECK(r.fitted == 10);
+    // onto a new vertex, or onto a sample within the snap distance (radius / 50) of the ridge
+    CHECK(r.inserted + r.moved == 10);
+    CHECK(r.inserted >= 5);
+    CHECK(tri.vertex_count() == n0 + r.inserted);
+    std::size_t on_ridge = 0;
+    const double l = std::hypot(0.41, 1);
+    for (std::uint32_t v = 0; v < tri.vertex_count(); ++v) {
+        const auto& p = tri.point(v);
+        if (p.feature == FeatureKind::None)
+            continue;
+        INFO("feature at " << p.x << " " << p.y << " " << p.z);
+        CHECK(p.value == 0.8);
+        if (v >= n0) {  // a new Steiner vertex: exactly on the ridge, at the apex height
+            CHECK(p.steiner);
+            CHECK(p.x == Approx(ridge_x(p.y)).margin(1e-9));
+            CHECK(p.z == Approx(2).margin(1e-9));
+        } else {
+            CHECK(std::fabs(p.x - ridge_x(p.y)) <= opt.radius / 50);
+        }
+        CHECK(std::fabs(r.dir[v][0] * 0.41 / l + r.dir[v][1] / l) == Approx(1).margin(1e-9));
+        ++on_ridge;
+    }
+    CHECK(on_ridge == 10);
+}
+
+TEST_CASE("refine_creases: a valley is not taken for a ridge", "[features]") {
+    auto paths = testing::raster_paths(10, 0, 1, 0, 10, 0.25,
+                                       [](double x, double y) { return -roof_z(x, y); });
+    for (auto& p : paths)
+        for (auto& q : p)
+            if (std::fabs(q.x - ridge_x(q.y)) < 0.13)
+                q.feature = FeatureKind::Upper;  // wrong kind
+    EditableTriangulation tri(testing::cdt_mesh(paths));
+    CreaseRefineOptions opt;
+    opt.radius = 1.5;
+    const auto r = refine_creases(tri, opt);
+    CHECK(r.features > 0);
+    CHECK(r.fitted == 0);
+    CHECK(r.inserted + r.moved == 0);
+}
