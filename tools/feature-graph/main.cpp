@@ -62,6 +62,16 @@ int main(int argc, char** argv) {
             app.add_option("--refine-radius", opt.refine_radius,
                            "Crease fit: neighbourhood radius in path spacings (default 1.5)")
                 ->check(CLI::PositiveNumber);
+            app.add_option("--refine-radius-max", opt.refine_radius_max,
+                           "Crease fit: the larger neighbourhood tried where --refine-radius "
+                           "shows no crease, in path spacings (default 2.5; <= "
+                           "--refine-radius: one scale only)")
+                ->check(CLI::NonNegativeNumber);
+            app.add_option("--trace-step", opt.trace_step,
+                           "Crease fit: trace each fitted crease in steps of this many path "
+                           "spacings, adding feature points between the paths (default 1; 0 "
+                           "= no tracing)")
+                ->check(CLI::NonNegativeNumber);
             app.add_option("--max-turn", opt.graph.max_turn_deg,
                            "Direction test: a connection runs within this many degrees of the "
                            "fitted crease direction at its ends (default 30)")

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <map>
 #include <numeric>
+#include <limits>
 #include <tuple>
 
 namespace scanpath::features {
@@ -115,6 +116,283 @@ double dist_xy(const std::array<double, 2>& a, const std::array<double, 2>& b) {
     return std::hypot(a[0] - b[0], a[1] - b[1]);
 }
 
+// Squared residual of the least-squares quadric z = c0 + c1 x + c2 y + c3 x² + c4 xy + c5 y²
+// (a smooth surface); +inf when the points do not determine it.
+double quadric_sse(const std::vector<std::array<double, 3>>& pts) {
+    double M[6][7] = {};
+    for (const auto& p : pts) {
+        const double b[6] = {1, p[0], p[1], p[0] * p[0], p[0] * p[1], p[1] * p[1]};
+        for (int i = 0; i < 6; ++i) {
+            for (int j = 0; j < 6; ++j)
+                M[i][j] += b[i] * b[j];
+            M[i][6] += b[i] * p[2];
+        }
+    }
+    double scale = 0;
+    for (int i = 0; i < 6; ++i)
+        scale = std::max(scale, std::fabs(M[i][i]));
+    for (int col = 0; col < 6; ++col) {
+        int piv = col;
+        for (int r = col + 1; r < 6; ++r)
+            if (std::fabs(M[r][col]) > std::fabs(M[piv][col]))
+                piv = r;
+        if (!(std::fabs(M[piv][col]) > 1e-12 * scale))
+            return std::numeric_limits<double>::infinity();
+        if (piv != col)
+            for (int j = 0; j < 7; ++j)
+                std::swap(M[piv][j], M[col][j]);
+        for (int r = 0; r < 6; ++r) {
+            if (r == col)
+                continue;
+            const double f = M[r][col] / M[col][col];
+            for (int j = col; j < 7; ++j)
+                M[r][j] -= f * M[col][j];
+        }
+    }
+    double c[6];
+    for (int i = 0; i < 6; ++i)
+        c[i] = M[i][6] / M[i][i];
+    double sse = 0;
+    for (const auto& p : pts) {
+        const double z = c[0] + c[1] * p[0] + c[2] * p[1] + c[3] * p[0] * p[0] +
+                         c[4] * p[0] * p[1] + c[5] * p[1] * p[1];
+        sse += (p[2] - z) * (p[2] - z);
+    }
+    return sse;
+}
+
+// A crease of the given kind in points relative to a centre, or !ok.
+struct Crease {
+    bool ok = false;
+    double ga = 0, gb = 0, gc = 0;  // crease line: ga x + gb y + gc = 0 (zA − zB)
+    std::array<double, 2> dir{0, 0};
+    PlaneFit A;
+};
+Crease find_crease(const std::vector<std::array<double, 3>>& pts, FeatureKind kind,
+                   const CreaseRefineOptions& opt, double max_offset, double cos_bend,
+                   double R) {
+    Crease cr;
+    const TwoPlaneFit fit = fit_two_planes(pts, opt);
+    if (!fit.ok)
+        return cr;
+    const PlaneFit &A = fit.side[0], &B = fit.side[1];
+    const double na = std::sqrt(A.a * A.a + A.b * A.b + 1);
+    const double nb = std::sqrt(B.a * B.a + B.b * B.b + 1);
+    const double cosang = (A.a * B.a + A.b * B.b + 1) / (na * nb);
+    if (!(cosang <= cos_bend))
+        return cr;
+    const double ga = A.a - B.a, gb = A.b - B.b, gc = A.c - B.c;  // f = zA − zB
+    const double gl = std::hypot(ga, gb);
+    if (!(gl > 0) || std::fabs(gc) / gl > max_offset)
+        return cr;
+    // sense: a ridge is the lower envelope of its planes (zA < zB on side 0), a valley the
+    // upper one; probe one point on each side along the split normal
+    const double probe = std::max(max_offset, R / 2);
+    const double f0 = ga * (fit.offset - probe) * fit.nx + gb * (fit.offset - probe) * fit.ny + gc;
+    const double f1 = ga * (fit.offset + probe) * fit.nx + gb * (fit.offset + probe) * fit.ny + gc;
+    const bool ridge = f0 < 0 && f1 > 0, valley = f0 > 0 && f1 < 0;
+    if (!(kind == FeatureKind::Upper ? ridge : valley))
+        return cr;
+    // a crease, not a smooth bend: two planes explain the points clearly better than a quadric
+    if (opt.min_gain > 0 && !(fit.sse <= opt.min_gain * quadric_sse(pts)))
+        return cr;
+    cr.ok = true;
+    cr.ga = ga;
+    cr.gb = gb;
+    cr.gc = gc;
+    cr.dir = {-gb / gl, ga / gl};
+    cr.A = A;
+    return cr;
+}
+
+// find_crease at the radius opt.radius, then (if that finds none) at opt.radius_max: the
+// smallest neighbourhood that shows the crease (close creases stay apart; noisy data gets
+// the points it needs). `dist` holds each point's x–y distance from the centre.
+Crease find_crease_scales(const std::vector<std::array<double, 3>>& pts,
+                          const std::vector<double>& dist, FeatureKind kind,
+                          const CreaseRefineOptions& opt, double cos_bend,
+                          std::vector<std::array<double, 3>>& sub) {
+    const double radii[2] = {opt.radius, opt.radius_max};
+    for (double r : radii) {
+        if (!(r > 0) || (r != opt.radius && r <= opt.radius))
+            continue;
+        CreaseRefineOptions o = opt;
+        o.radius = r;
+        if (opt.radius_max > opt.radius) {  // options derived from the radius scale with it
+            if (opt.max_offset > 0)
+                o.max_offset = opt.max_offset * r / opt.radius;
+            if (opt.min_spread > 0)
+                o.min_spread = opt.min_spread * r / opt.radius;
+        }
+        sub.clear();
+        for (std::size_t i = 0; i < pts.size(); ++i)
+            if (dist[i] <= r)
+                sub.push_back(pts[i]);
+        const double max_offset = o.max_offset > 0 ? o.max_offset : r / 2;
+        Crease cr = find_crease(sub, kind, o, max_offset, cos_bend, r);
+        if (cr.ok)
+            return cr;
+    }
+    return Crease{};
+}
+
+
+// Step 6: trace every fitted crease from its feature points, both ways, in steps of
+// opt.trace_step: predict the next point along the direction, fit the crease around it, and
+// put a feature point on the fitted line (a new vertex, or an existing one within `snap`).
+// A trace stops at a feature point of its kind within 0.6 steps, where the fit fails or turns
+// by more than 30 degrees, or at the outside.
+void trace(EditableTriangulation& tri, const CreaseRefineOptions& opt, double R,
+           double cos_bend, double snap, CreaseRefineResult& res) {
+    const double h = opt.trace_step;
+    const double cos_turn = std::cos(30 * kPi / 180);
+    auto surface = [&](std::uint32_t u) {
+        return !tri.point(u).inf && tri.vertex_triangle(u) != kNone;
+    };
+    auto outside_tri = [&](std::uint32_t t) {
+        const auto& f = tri.tri(t);
+        for (int i = 0; i < 3; ++i)
+            if (tri.point(f[i]).inf || tri.edge_kind(t, i) == EdgeKind::Inf)
+                return true;
+        return false;
+    };
+    // feature points per kind in a grid of cell h (lookups only: no iteration order matters)
+    std::map<std::tuple<int, long long, long long>, std::vector<std::uint32_t>> grid;
+    auto cell = [&](FeatureKind k, const std::array<double, 2>& q) {
+        return std::make_tuple(k == FeatureKind::Upper ? 0 : 1,
+                               static_cast<long long>(std::floor(q[0] / h)),
+                               static_cast<long long>(std::floor(q[1] / h)));
+    };
+    for (std::uint32_t v = 0; v < tri.vertex_count(); ++v)
+        if (tri.point(v).feature != FeatureKind::None && surface(v))
+            grid[cell(tri.point(v).feature, tri.xy(v))].push_back(v);
+    auto near_feature = [&](FeatureKind k, const std::array<double, 2>& q, double r,
+                            std::uint32_t self) {
+        const auto c = cell(k, q);
+        for (long long dx = -1; dx <= 1; ++dx)
+            for (long long dy = -1; dy <= 1; ++dy) {
+                auto it = grid.find({std::get<0>(c), std::get<1>(c) + dx, std::get<2>(c) + dy});
+                if (it == grid.end())
+                    continue;
+                for (std::uint32_t w : it->second)
+                    if (w != self && tri.point(w).feature == k && dist_xy(tri.xy(w), q) <= r)
+                        return true;
+            }
+        return false;
+    };
+    std::vector<std::uint32_t> stamp(tri.vertex_count(), 0), queue;
+    std::uint32_t gen = 0;
+    std::vector<std::array<double, 3>> pts, sub;
+    std::vector<double> dist;
+    const double Rg = std::max(R, opt.radius_max);
+    const std::uint64_t limit = 20 * (res.features + 1);
+    const std::size_t nseeds = tri.vertex_count();
+    for (std::uint32_t v = 0; v < nseeds; ++v) {
+        if (v >= res.dir.size() || (res.dir[v][0] == 0 && res.dir[v][1] == 0))
+            continue;
+        const FeatureKind kind = tri.point(v).feature;
+        if (kind == FeatureKind::None)
+            continue;
+        for (double sense : {1.0, -1.0}) {
+            std::uint32_t cur = v;
+            std::array<double, 2> p = tri.xy(v);
+            std::array<double, 2> t{sense * res.dir[v][0], sense * res.dir[v][1]};
+            double zc = tri.point(v).z;
+            for (int step = 0; step < opt.trace_max && res.traced < limit; ++step) {
+                const std::array<double, 2> q{p[0] + h * t[0], p[1] + h * t[1]};
+                if (near_feature(kind, q, 0.6 * h, cur))
+                    break;
+                const std::uint32_t tq = tri.locate(cur, q);
+                if (tq == kNone || outside_tri(tq))
+                    break;
+                // neighbourhood of q
+                ++gen;
+                if (stamp.size() < tri.vertex_count())
+                    stamp.resize(tri.vertex_count(), 0);
+                queue.clear();
+                pts.clear();
+                dist.clear();
+                for (std::uint32_t u : tri.tri(tq))
+                    if (stamp[u] != gen) {
+                        stamp[u] = gen;
+                        if (surface(u) && dist_xy(tri.xy(u), q) <= Rg)
+                            queue.push_back(u);
+                    }
+                for (std::size_t k = 0; k < queue.size(); ++k) {
+                    const std::uint32_t u = queue[k];
+                    const auto& xu = tri.xy(u);
+                    pts.push_back({xu[0] - q[0], xu[1] - q[1], tri.point(u).z - zc});
+                    dist.push_back(dist_xy(xu, q));
+                    for (std::uint32_t tt : tri.star(u))
+                        for (std::uint32_t w : tri.tri(tt)) {
+                            if (stamp[w] == gen)
+                                continue;
+                            stamp[w] = gen;
+                            if (surface(w) && dist_xy(tri.xy(w), q) <= Rg)
+                                queue.push_back(w);
+                        }
+                }
+                const Crease cr = find_crease_scales(pts, dist, kind, opt, cos_bend, sub);
+                if (!cr.ok)
+                    break;
+                std::array<double, 2> d = cr.dir;
+                double dd = d[0] * t[0] + d[1] * t[1];
+                if (dd < 0) {
+                    d = {-d[0], -d[1]};
+                    dd = -dd;
+                }
+                if (dd < cos_turn)
+                    break;
+                // the point of the crease line nearest q
+                const double g2 = cr.ga * cr.ga + cr.gb * cr.gb;
+                const double cx = -cr.gc * cr.ga / g2, cy = -cr.gc * cr.gb / g2;
+                const std::array<double, 2> c{q[0] + cx, q[1] + cy};
+                if (dist_xy(c, p) < 0.5 * h)
+                    break;
+                const double z = zc + cr.A.a * cx + cr.A.b * cy + cr.A.c;
+                const std::uint32_t tc = tri.locate(cur, c);
+                if (tc == kNone || outside_tri(tc))
+                    break;
+                // onto an existing vertex within snap, else a new one
+                std::uint32_t nv = kNone;
+                for (std::uint32_t u : tri.tri(tc))
+                    if (dist_xy(tri.xy(u), c) <= snap)
+                        nv = u;
+                if (nv != kNone) {
+                    PathPoint& pu = tri.point(nv);
+                    if (pu.inf || pu.feature != FeatureKind::None)
+                        break;
+                    pu.feature = kind;
+                    pu.value = tri.point(v).value;
+                    ++res.traced_onto;
+                } else {
+                    PathPoint np;
+                    const PathPoint& pc = tri.point(cur);
+                    np.x = pc.x + (c[0] - tri.xy(cur)[0]);
+                    np.y = pc.y + (c[1] - tri.xy(cur)[1]);
+                    np.z = z;
+                    np.feature = kind;
+                    np.value = tri.point(v).value;
+                    np.steiner = true;
+                    nv = tri.insert_point(cur, np);
+                    if (nv == kNone)
+                        break;
+                    ++res.traced;
+                }
+                if (res.dir.size() <= nv)
+                    res.dir.resize(nv + 1, {0.0, 0.0});
+                res.dir[nv] = d;
+                grid[cell(kind, tri.xy(nv))].push_back(nv);
+                cur = nv;
+                p = tri.xy(nv);
+                t = d;
+                zc = tri.point(nv).z;
+            }
+        }
+    }
+    res.dir.resize(tri.vertex_count(), {0.0, 0.0});
+}
+
 } // namespace
 
 TwoPlaneFit fit_two_planes(const std::vector<std::array<double, 3>>& pts,
@@ -147,7 +425,6 @@ CreaseRefineResult refine_creases(EditableTriangulation& tri, const CreaseRefine
     if (!(opt.radius > 0))
         return res;
     const double R = opt.radius;
-    const double max_offset = opt.max_offset > 0 ? opt.max_offset : R / 2;
     const double max_shift = opt.max_shift > 0 ? opt.max_shift : R / 2;
     const double snap = opt.snap > 0 ? opt.snap : R / 50;
     const double max_dz = opt.max_dz > 0 ? opt.max_dz : R / 2;
@@ -179,7 +456,9 @@ CreaseRefineResult refine_creases(EditableTriangulation& tri, const CreaseRefine
     std::vector<std::uint32_t> stamp(nv0, 0);
     std::uint32_t gen = 0;
     std::vector<std::uint32_t> queue;
-    std::vector<std::array<double, 3>> pts;
+    std::vector<std::array<double, 3>> pts, sub;
+    std::vector<double> dist;
+    const double Rg = std::max(R, opt.radius_max);
 
     for (std::uint32_t v = 0; v < nv0; ++v) {
         const PathPoint& pv = tri.point(v);
@@ -191,45 +470,29 @@ CreaseRefineResult refine_creases(EditableTriangulation& tri, const CreaseRefine
         queue.assign(1, v);
         stamp[v] = gen;
         pts.clear();
+        dist.clear();
         const auto& xv = tri.xy(v);
         for (std::size_t q = 0; q < queue.size(); ++q) {
             const std::uint32_t u = queue[q];
             const auto& xu = tri.xy(u);
             pts.push_back({xu[0] - xv[0], xu[1] - xv[1], tri.point(u).z - pv.z});
+            dist.push_back(dist_xy(xu, xv));
             for_neighbours(u, [&](std::uint32_t w) {
                 if (stamp[w] == gen)
                     return;
                 stamp[w] = gen;
-                if (surface(w) && dist_xy(tri.xy(w), xv) <= R)
+                if (surface(w) && dist_xy(tri.xy(w), xv) <= Rg)
                     queue.push_back(w);
             });
         }
-        // 2. fit
-        const TwoPlaneFit fit = fit_two_planes(pts, opt);
-        if (!fit.ok)
+        // 2.-3. fit and verdict
+        const Crease cr = find_crease_scales(pts, dist, pv.feature, opt, cos_bend, sub);
+        if (!cr.ok)
             continue;
-        // 3. verdict
-        const PlaneFit &A = fit.side[0], &B = fit.side[1];
-        const double na = std::sqrt(A.a * A.a + A.b * A.b + 1);
-        const double nb = std::sqrt(B.a * B.a + B.b * B.b + 1);
-        const double cosang = (A.a * B.a + A.b * B.b + 1) / (na * nb);
-        if (!(cosang <= cos_bend))
-            continue;
-        const double ga = A.a - B.a, gb = A.b - B.b, gc = A.c - B.c;  // f = zA − zB
-        const double gl = std::hypot(ga, gb);
-        if (!(gl > 0) || std::fabs(gc) / gl > max_offset)
-            continue;
-        // sense: on side 0 (n·p < offset) a ridge has zA < zB, i.e. f < 0; pick a point of
-        // side 0 and one of side 1 along the split normal
-        const double probe = std::max(max_offset, R / 2);
-        const double p0x = (fit.offset - probe) * fit.nx, p0y = (fit.offset - probe) * fit.ny;
-        const double p1x = (fit.offset + probe) * fit.nx, p1y = (fit.offset + probe) * fit.ny;
-        const double f0 = ga * p0x + gb * p0y + gc, f1 = ga * p1x + gb * p1y + gc;
-        const bool ridge = f0 < 0 && f1 > 0, valley = f0 > 0 && f1 < 0;
-        if (!(pv.feature == FeatureKind::Upper ? ridge : valley))
-            continue;
+        const PlaneFit& A = cr.A;
+        const double ga = cr.ga, gb = cr.gb, gc = cr.gc;
         ++res.fitted;
-        const std::array<double, 2> dir{-gb / gl, ga / gl};
+        const std::array<double, 2> dir = cr.dir;
         res.dir[v] = dir;
         if (!opt.relocate)
             continue;
@@ -391,6 +654,8 @@ CreaseRefineResult refine_creases(EditableTriangulation& tri, const CreaseRefine
         i = j;
     }
     res.dir.resize(tri.vertex_count(), {0.0, 0.0});
+    if (opt.trace_step > 0)
+        trace(tri, opt, R, cos_bend, snap, res);
     return res;
 }
 

@@ -44,6 +44,8 @@ namespace scanpath::features {
 
 struct CreaseRefineOptions {
     double radius = 0;          // neighbourhood radius (x–y), input units; > 0
+    double radius_max = 0;      // > radius: a second, larger neighbourhood tried where the
+                                // first shows no crease (noisy data)
     double max_offset = 0;      // crease line within this of v (x–y); 0 = radius / 2
     double max_shift = 0;       // relocation at most this along the path; 0 = radius / 2
     double snap = 0;            // onto a path vertex within this; 0 = radius / 50
@@ -53,7 +55,11 @@ struct CreaseRefineOptions {
     int min_side = 5;           // points per side
     double min_spread = 0;      // per side: sqrt of the smaller covariance eigenvalue; 0 =
                                 // radius / 8
+    double min_gain = 0.5;      // two planes must leave at most this share of a quadric's
+                                // squared residual (a crease, not a smooth bend); 0 = no test
     bool relocate = true;       // false: directions only
+    double trace_step = 0;      // > 0: trace each fitted crease in steps of this (x–y)
+    int trace_max = 200;        // steps per direction of one trace
 };
 
 struct CreaseRefineResult {
@@ -64,6 +70,8 @@ struct CreaseRefineResult {
     std::uint64_t inserted = 0;   // relocated onto a new Steiner vertex
     std::uint64_t merged = 0;     // landed where a feature of the same kind already was
     std::uint64_t capped = 0;     // apex z capped by max_dz
+    std::uint64_t traced = 0;     // feature points added by tracing (new vertices)
+    std::uint64_t traced_onto = 0;  // tracing steps that marked an existing vertex
 };
 
 struct PlaneFit {

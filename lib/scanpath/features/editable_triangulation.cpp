@@ -782,6 +782,55 @@ void EditableTriangulation::lawson(std::vector<std::array<std::uint32_t, 2>> que
     }
 }
 
+std::uint32_t EditableTriangulation::insert_point(std::uint32_t near, const PathPoint& p) {
+    const std::array<double, 2> s = to_local(p.x, p.y);
+    const std::uint32_t t = locate(near, s);
+    if (t == kNone)
+        return kNone;
+    const auto f = tv_[t];
+    int on_edge = -1, zeros = 0;
+    for (int i = 0; i < 3; ++i) {  // edge i runs f[i+1] -> f[i+2]
+        const int o = orient_xy(xy_[f[nxt(i)]], xy_[f[prv(i)]], s);
+        if (o < 0)
+            return kNone;
+        if (o == 0) {
+            on_edge = i;
+            ++zeros;
+        }
+    }
+    if (zeros >= 2)
+        return kNone;  // on a vertex
+    std::uint32_t sv = kNone;
+    if (zeros == 1) {
+        sv = split_edge(f[nxt(on_edge)], f[prv(on_edge)], p);
+        if (sv == kNone)
+            return kNone;
+    } else {
+        sv = static_cast<std::uint32_t>(pts_.size());
+        pts_.push_back(p);
+        xy_.push_back(s);
+        vt_.push_back(kNone);
+        const auto n = tn_[t];
+        const auto k = tk_[t];
+        const auto t1 = static_cast<std::uint32_t>(tv_.size()), t2 = t1 + 1;
+        const EdgeKind o = EdgeKind::Other;
+        set_tri(t, {f[0], f[1], sv}, {t1, t2, n[2]}, {o, o, k[2]});
+        set_tri(t1, {f[1], f[2], sv}, {t2, t, n[0]}, {o, o, k[0]});
+        set_tri(t2, {f[2], f[0], sv}, {t, t1, n[1]}, {o, o, k[1]});
+        relink(t, 2);
+        relink(t1, 2);
+        relink(t2, 2);
+    }
+    std::vector<std::array<std::uint32_t, 2>> q;
+    for (std::uint32_t tt : star(sv)) {
+        const auto& g = tv_[tt];
+        const int j = corner(tt, sv);
+        q.push_back({g[nxt(j)], g[prv(j)]});
+    }
+    lawson(std::move(q), false, nullptr);
+    return sv;
+}
+
 std::size_t EditableTriangulation::make_delaunay(bool ignore_constraints) {
     std::vector<std::array<std::uint32_t, 2>> all;
     for (std::uint32_t t = 0; t < tv_.size(); ++t)

@@ -102,6 +102,11 @@ public:
     // and b so that all new triangles stay ccw — checked exactly; returns kNone and changes
     // nothing otherwise). The two halves keep the edge's kind; the new edges are Other.
     std::uint32_t split_edge(std::uint32_t a, std::uint32_t b, const PathPoint& p);
+    // Insert p (input coordinates) into the triangulated region: split the triangle that
+    // contains it (or the edge it lies on — the halves keep the edge's kind), then Lawson-flip
+    // the free edges around it back to (constrained) Delaunay. Returns the new vertex, or
+    // kNone (nothing changed) when p lies outside or on a vertex. The walk starts at `near`.
+    std::uint32_t insert_point(std::uint32_t near, const PathPoint& p);
 
     // Straight walk in x–y from vertex a towards vertex b (or the local point q when b is
     // kNone). visit is called for each event in order; returning false stops the walk.

@@ -4,6 +4,8 @@
 
 #include <spdlog/spdlog.h>
 
+#include <cmath>
+
 namespace scanpath {
 
 using features::EditableTriangulation;
@@ -22,12 +24,15 @@ MeshData run_feature_graph(const MeshData& in, const FeatureGraphStageOptions& o
     if (opt.refine && gopt.path_spacing > 0) {
         features::CreaseRefineOptions ro = opt.refine_opt;
         ro.radius = opt.refine_radius * gopt.path_spacing;
+        ro.trace_step = opt.trace_step * gopt.path_spacing;
+        ro.radius_max = opt.refine_radius_max * gopt.path_spacing;
         fit = features::refine_creases(tri, ro);
         gopt.crease_dir = &fit.dir;
         if (log)
             log->info("crease fit: {} of {} feature points fitted; {} moved to a path vertex, "
-                      "{} to a new Steiner vertex, {} merged",
-                      fit.fitted, fit.features, fit.moved, fit.inserted, fit.merged);
+                      "{} to a new Steiner vertex, {} merged; tracing added {} (+{} on vertices)",
+                      fit.fitted, fit.features, fit.moved, fit.inserted, fit.merged, fit.traced,
+                      fit.traced_onto);
     }
     const auto G = features::build_feature_graphs(tri, gopt);
     if (log) {
@@ -84,6 +89,8 @@ MeshData run_feature_graph(const MeshData& in, const FeatureGraphStageOptions& o
     R["refine"]["inserted"] = fit.inserted;
     R["refine"]["merged"] = fit.merged;
     R["refine"]["apex_capped"] = fit.capped;
+    R["refine"]["traced"] = fit.traced;
+    R["refine"]["traced_onto_vertices"] = fit.traced_onto;
     R["trees"]["upper"] = G.trees[0];
     R["trees"]["lower"] = G.trees[1];
     R["singletons"]["upper"] = G.singletons[0];
