@@ -67,6 +67,9 @@ int main(int argc, char** argv) {
                            "shows no crease, in path spacings (default 2.5; <= "
                            "--refine-radius: one scale only)")
                 ->check(CLI::NonNegativeNumber);
+            app.add_option("--threads", opt.threads,
+                           "Threads for the crease fit (default 0 = all cores; the output is "
+                           "the same for any number)");
             app.add_option("--trace-step", opt.trace_step,
                            "Crease fit: trace each fitted crease in steps of this many path "
                            "spacings, adding feature points between the paths (default 1; 0 "

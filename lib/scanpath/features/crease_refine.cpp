@@ -5,7 +5,9 @@
 #include <map>
 #include <numeric>
 #include <limits>
+#include <thread>
 #include <tuple>
+#include <exception>
 
 namespace scanpath::features {
 
@@ -41,15 +43,13 @@ PlaneFit fit_plane(const Moments& m, int min_side, double min_spread2, double& s
     const double mx = m.sx / m.n, my = m.sy / m.n, mz = m.sz / m.n;
     const double cxx = m.sxx / m.n - mx * mx, cyy = m.syy / m.n - my * my;
     const double cxy = m.sxy / m.n - mx * my;
-    const double half = 0.5 * (cxx + cyy);
-    const double rad = std::sqrt(0.25 * (cxx - cyy) * (cxx - cyy) + cxy * cxy);
-    if (!(half - rad >= min_spread2))
+    // smaller eigenvalue of the covariance >= min_spread2, without a square root:
+    // lambda_min >= s  <=>  trace >= 2 s  and  det >= s (trace - s)
+    const double tr = cxx + cyy, det = cxx * cyy - cxy * cxy;
+    if (!(tr >= 2 * min_spread2) || !(det >= min_spread2 * (tr - min_spread2)) || !(det > 0))
         return f;
     const double cxz = m.sxz / m.n - mx * mz, cyz = m.syz / m.n - my * mz;
     const double czz = m.szz / m.n - mz * mz;
-    const double det = cxx * cyy - cxy * cxy;
-    if (!(det > 0))
-        return f;
     f.a = (cxz * cyy - cyz * cxy) / det;
     f.b = (cyz * cxx - cxz * cxy) / det;
     f.c = mz - f.a * mx - f.b * my;
@@ -59,45 +59,54 @@ PlaneFit fit_plane(const Moments& m, int min_side, double min_spread2, double& s
 }
 
 struct Scan {
-    std::vector<std::uint32_t> order;
-    std::vector<double> s;
-    std::vector<Moments> prefix;
+    std::vector<std::pair<double, std::uint32_t>> band;  // (s, index) of the points near the line
+    Moments total;                                      // of all points (any direction)
 };
 
-// Best split for one direction of the normal (angle phi); updates best when better.
+// Best split for one direction of the normal (angle phi); updates best when better. Points
+// farther than max_offset from the centre along the normal are on the same side for every
+// split tried, so only the band |s| <= max_offset is sorted.
 void scan_direction(const std::vector<std::array<double, 3>>& pts, double phi,
                     const CreaseRefineOptions& opt, double max_offset, double min_spread2,
                     Scan& w, TwoPlaneFit& best) {
     const std::size_t m = pts.size();
     const double nx = std::cos(phi), ny = std::sin(phi);
-    w.s.resize(m);
-    for (std::size_t i = 0; i < m; ++i)
-        w.s[i] = pts[i][0] * nx + pts[i][1] * ny;
-    w.order.resize(m);
-    std::iota(w.order.begin(), w.order.end(), 0u);
-    std::sort(w.order.begin(), w.order.end(), [&](std::uint32_t a, std::uint32_t b) {
-        return std::tie(w.s[a], a) < std::tie(w.s[b], b);
-    });
-    w.prefix.assign(m + 1, Moments{});
-    for (std::size_t k = 0; k < m; ++k) {
-        w.prefix[k + 1] = w.prefix[k];
-        w.prefix[k + 1].add(pts[w.order[k]]);
+    Moments A;  // side 0: s < split
+    double max_low = -1e300, min_high = 1e300;
+    w.band.clear();
+    for (std::uint32_t i = 0; i < m; ++i) {
+        const double si = pts[i][0] * nx + pts[i][1] * ny;
+        if (si < -max_offset) {
+            A.add(pts[i]);
+            max_low = std::max(max_low, si);
+        } else if (si > max_offset) {
+            min_high = std::min(min_high, si);
+        } else {
+            w.band.emplace_back(si, i);
+        }
     }
-    const Moments& total = w.prefix[m];
-    const auto ms = static_cast<std::size_t>(std::max(1, opt.min_side));
-    for (std::size_t k = ms; k + ms <= m; ++k) {
-        const double s0 = w.s[w.order[k - 1]], s1 = w.s[w.order[k]];
-        if (!(s1 > s0))
+    std::sort(w.band.begin(), w.band.end());
+    const double ms = std::max(1, opt.min_side);
+    // split positions at least max_offset / 16 apart (a finer offset changes little)
+    const double min_step = max_offset / 16;
+    double last_off = -1e300;
+    const std::size_t nb = w.band.size();
+    for (std::size_t k = 0; k <= nb; ++k) {
+        if (k > 0)
+            A.add(pts[w.band[k - 1].second]);
+        const double s0 = k > 0 ? w.band[k - 1].first : max_low;
+        const double s1 = k < nb ? w.band[k].first : min_high;
+        if (!(s1 > s0) || A.n < ms || static_cast<double>(m) - A.n < ms)
             continue;
         const double off = 0.5 * (s0 + s1);
-        if (std::fabs(off) > max_offset)
+        if (std::fabs(off) > max_offset || off - last_off < min_step)
             continue;
+        last_off = off;
         double e0 = 0, e1 = 0;
-        const Moments& A = w.prefix[k];
         const PlaneFit f0 = fit_plane(A, opt.min_side, min_spread2, e0);
         if (!f0.ok || (best.ok && e0 >= best.sse))
             continue;
-        const PlaneFit f1 = fit_plane(total.minus(A), opt.min_side, min_spread2, e1);
+        const PlaneFit f1 = fit_plane(w.total.minus(A), opt.min_side, min_spread2, e1);
         if (!f1.ok || (best.ok && e0 + e1 >= best.sse))
             continue;
         best.ok = true;
@@ -107,8 +116,8 @@ void scan_direction(const std::vector<std::array<double, 3>>& pts, double phi,
         best.ny = ny;
         best.offset = off;
         best.sse = e0 + e1;
-        best.count[0] = k;
-        best.count[1] = m - k;
+        best.count[0] = static_cast<std::size_t>(A.n);
+        best.count[1] = m - best.count[0];
     }
 }
 
@@ -172,6 +181,12 @@ Crease find_crease(const std::vector<std::array<double, 3>>& pts, FeatureKind ki
                    const CreaseRefineOptions& opt, double max_offset, double cos_bend,
                    double R) {
     Crease cr;
+    // a smooth quadric that explains the points to within the noise leaves no crease to find
+    // (cheap: one 6 x 6 solve; most feature points on noisy data stop here)
+    const double quad = quadric_sse(pts);
+    const double dof = static_cast<double>(pts.size()) - 6;
+    if (opt.noise > 0 && dof > 0 && quad <= 1.5 * dof * opt.noise * opt.noise)
+        return cr;
     const TwoPlaneFit fit = fit_two_planes(pts, opt);
     if (!fit.ok)
         return cr;
@@ -194,7 +209,7 @@ Crease find_crease(const std::vector<std::array<double, 3>>& pts, FeatureKind ki
     if (!(kind == FeatureKind::Upper ? ridge : valley))
         return cr;
     // a crease, not a smooth bend: two planes explain the points clearly better than a quadric
-    if (opt.min_gain > 0 && !(fit.sse <= opt.min_gain * quadric_sse(pts)))
+    if (opt.min_gain > 0 && !(fit.sse <= opt.min_gain * quad))
         return cr;
     cr.ok = true;
     cr.ga = ga;
@@ -225,8 +240,16 @@ Crease find_crease_scales(const std::vector<std::array<double, 3>>& pts,
                 o.min_spread = opt.min_spread * r / opt.radius;
         }
         sub.clear();
+        std::size_t inside = 0;
         for (std::size_t i = 0; i < pts.size(); ++i)
-            if (dist[i] <= r)
+            inside += dist[i] <= r;
+        // at most max_points: every k-th (the list runs outwards ring by ring, so a stride
+        // keeps the subset spread over the disc)
+        const std::size_t cap = static_cast<std::size_t>(std::max(2 * opt.min_side, opt.max_points));
+        const std::size_t stride = opt.max_points > 0 ? (inside + cap - 1) / cap : 1;
+        std::size_t seen = 0;
+        for (std::size_t i = 0; i < pts.size(); ++i)
+            if (dist[i] <= r && seen++ % std::max<std::size_t>(stride, 1) == 0)
                 sub.push_back(pts[i]);
         const double max_offset = o.max_offset > 0 ? o.max_offset : r / 2;
         Crease cr = find_crease(sub, kind, o, max_offset, cos_bend, r);
@@ -405,11 +428,20 @@ TwoPlaneFit fit_two_planes(const std::vector<std::array<double, 3>>& pts,
     const double spread = opt.min_spread > 0 ? opt.min_spread : opt.radius / 8;
     const double step = std::clamp(opt.angle_step_deg, 0.5, 90.0) * kPi / 180;
     Scan w;
+    for (const auto& p : pts)
+        w.total.add(p);
     const int n = static_cast<int>(std::ceil(kPi / step - 1e-9));
     for (int i = 0; i < n; ++i)
         scan_direction(pts, i * step, opt, max_offset, spread * spread, w, best);
     if (!best.ok)
         return best;
+    {  // no refinement when the coarse best bends by less than half the minimum
+        const PlaneFit &A = best.side[0], &B = best.side[1];
+        const double c = (A.a * B.a + A.b * B.b + 1) /
+                         std::sqrt((A.a * A.a + A.b * A.b + 1) * (B.a * B.a + B.b * B.b + 1));
+        if (c > std::cos(0.5 * opt.min_bend_deg * kPi / 180))
+            return best;
+    }
     // refine around the best direction
     const double phi0 = std::atan2(best.ny, best.nx);
     for (int j = -3; j <= 3; ++j)
@@ -452,21 +484,28 @@ CreaseRefineResult refine_creases(EditableTriangulation& tri, const CreaseRefine
         FeatureKind kind = FeatureKind::None;
         double value = 0;
     };
-    std::vector<Target> targets;
-    std::vector<std::uint32_t> stamp(nv0, 0);
-    std::uint32_t gen = 0;
-    std::vector<std::uint32_t> queue;
-    std::vector<std::array<double, 3>> pts, sub;
-    std::vector<double> dist;
+    struct Outcome {
+        bool fitted = false, target = false, capped = false;
+        std::array<double, 2> dir{0, 0};
+        Target tg;
+    };
+    struct Local {
+        std::vector<std::uint32_t> stamp, queue;
+        std::uint32_t gen = 0;
+        std::vector<std::array<double, 3>> pts, sub;
+        std::vector<double> dist;
+    };
     const double Rg = std::max(R, opt.radius_max);
-
-    for (std::uint32_t v = 0; v < nv0; ++v) {
+    // Steps 1-4 only read the triangulation: each feature point on its own, on up to
+    // opt.threads threads (the results do not depend on their number), applied in order below.
+    auto work = [&](std::uint32_t v, Local& L, Outcome& O) {
         const PathPoint& pv = tri.point(v);
-        if (pv.feature == FeatureKind::None || !surface(v))
-            continue;
-        ++res.features;
         // 1. neighbourhood
-        ++gen;
+        auto& stamp = L.stamp;
+        auto& queue = L.queue;
+        auto& pts = L.pts;
+        auto& dist = L.dist;
+        const std::uint32_t gen = ++L.gen;
         queue.assign(1, v);
         stamp[v] = gen;
         pts.clear();
@@ -486,16 +525,16 @@ CreaseRefineResult refine_creases(EditableTriangulation& tri, const CreaseRefine
             });
         }
         // 2.-3. fit and verdict
-        const Crease cr = find_crease_scales(pts, dist, pv.feature, opt, cos_bend, sub);
+        const Crease cr = find_crease_scales(pts, dist, pv.feature, opt, cos_bend, L.sub);
         if (!cr.ok)
-            continue;
+            return;
         const PlaneFit& A = cr.A;
         const double ga = cr.ga, gb = cr.gb, gc = cr.gc;
-        ++res.fitted;
+        O.fitted = true;
         const std::array<double, 2> dir = cr.dir;
-        res.dir[v] = dir;
+        O.dir = dir;
         if (!opt.relocate)
-            continue;
+            return;
         // 4. where the crease line crosses v's path
         auto f_at = [&](std::uint32_t u) {
             const auto& xu = tri.xy(u);
@@ -503,7 +542,7 @@ CreaseRefineResult refine_creases(EditableTriangulation& tri, const CreaseRefine
         };
         const double fv = f_at(v);
         if (fv == 0)
-            continue;  // on the line already
+            return;  // on the line already
         bool found = false;
         double best_arc = 0;
         Target tg;
@@ -516,7 +555,7 @@ CreaseRefineResult refine_creases(EditableTriangulation& tri, const CreaseRefine
         });
         for (std::uint32_t first : starts) {
             if (first == kNone)
-                continue;
+                return;
             std::uint32_t prev = v, cur = first;
             double arc = dist_xy(tri.xy(v), tri.xy(first));
             double fp = fv;
@@ -552,7 +591,7 @@ CreaseRefineResult refine_creases(EditableTriangulation& tri, const CreaseRefine
             }
         }
         if (!found)
-            continue;
+            return;
         if (tg.a > tg.b) {
             std::swap(tg.a, tg.b);
             tg.lam = 1 - tg.lam;
@@ -570,15 +609,60 @@ CreaseRefineResult refine_creases(EditableTriangulation& tri, const CreaseRefine
             const double z_apex = pv.z + A.a * x + A.b * y + A.c;
             const double z_path = pa.z + tg.lam * (pb.z - pa.z);
             tg.z = std::clamp(z_apex, z_path - max_dz, z_path + max_dz);
-            res.capped += tg.z != z_apex;
+            O.capped = tg.z != z_apex;
         }
         if (tg.a == tg.b && tg.a == v)
-            continue;  // snapped back onto itself
+            return;  // snapped back onto itself
         tg.src = v;
         tg.dir = dir;
         tg.kind = pv.feature;
         tg.value = pv.value;
-        targets.push_back(tg);
+        O.tg = tg;
+        O.target = true;
+    };
+    std::vector<std::uint32_t> feats;
+    for (std::uint32_t v = 0; v < nv0; ++v)
+        if (tri.point(v).feature != FeatureKind::None && surface(v))
+            feats.push_back(v);
+    res.features = feats.size();
+    std::vector<Outcome> outcome(feats.size());
+    const unsigned nthreads =
+        static_cast<unsigned>(std::clamp<std::size_t>(opt.threads, 1, 64));
+    auto run = [&](unsigned id) {
+        Local L;
+        L.stamp.assign(nv0, 0);
+        for (std::size_t k = id; k < feats.size(); k += nthreads)
+            work(feats[k], L, outcome[k]);
+    };
+    if (nthreads <= 1 || feats.size() < 256) {
+        run(0);
+    } else {
+        std::vector<std::thread> pool;
+        std::vector<std::exception_ptr> errors(nthreads);
+        for (unsigned id = 0; id < nthreads; ++id)
+            pool.emplace_back([&, id] {
+                try {
+                    run(id);
+                } catch (...) {
+                    errors[id] = std::current_exception();
+                }
+            });
+        for (auto& t : pool)
+            t.join();
+        for (auto& e : errors)
+            if (e)
+                std::rethrow_exception(e);
+    }
+    std::vector<Target> targets;
+    for (std::size_t k = 0; k < feats.size(); ++k) {
+        const Outcome& O = outcome[k];
+        if (O.fitted) {
+            ++res.fitted;
+            res.dir[feats[k]] = O.dir;
+        }
+        res.capped += O.capped;
+        if (O.target)
+            targets.push_back(O.tg);
     }
 
     // 5. apply: clear the sources, then mark the targets in (edge, position) order

@@ -51,13 +51,18 @@ struct CreaseRefineOptions {
     double snap = 0;            // onto a path vertex within this; 0 = radius / 50
     double max_dz = 0;          // apex z within this of the path edge's z; 0 = radius / 2
     double min_bend_deg = 10;   // planes must bend by this
-    double angle_step_deg = 7.5;
+    double angle_step_deg = 15;
     int min_side = 5;           // points per side
+    int max_points = 0;         // a larger neighbourhood is thinned to about this many (every
+                                // k-th point); 0 = all
     double min_spread = 0;      // per side: sqrt of the smaller covariance eigenvalue; 0 =
                                 // radius / 8
+    double noise = 0;           // z noise of the data (the header's precision), input units:
+                                // points a quadric fits to within 1.5 x this show no crease
     double min_gain = 0.5;      // two planes must leave at most this share of a quadric's
                                 // squared residual (a crease, not a smooth bend); 0 = no test
     bool relocate = true;       // false: directions only
+    unsigned threads = 1;       // fits on this many threads (same result for any number)
     double trace_step = 0;      // > 0: trace each fitted crease in steps of this (x–y)
     int trace_max = 200;        // steps per direction of one trace
 };

@@ -4,7 +4,9 @@
 
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
 #include <cmath>
+#include <thread>
 
 namespace scanpath {
 
@@ -25,7 +27,11 @@ MeshData run_feature_graph(const MeshData& in, const FeatureGraphStageOptions& o
         features::CreaseRefineOptions ro = opt.refine_opt;
         ro.radius = opt.refine_radius * gopt.path_spacing;
         ro.trace_step = opt.trace_step * gopt.path_spacing;
+        ro.threads = opt.threads > 0 ? opt.threads
+                                     : std::max(1u, std::thread::hardware_concurrency());
         ro.radius_max = opt.refine_radius_max * gopt.path_spacing;
+        if (auto pr = in.header.stat_number("precision"); pr && *pr > 0 && std::isfinite(*pr))
+            ro.noise = *pr;
         fit = features::refine_creases(tri, ro);
         gopt.crease_dir = &fit.dir;
         if (log)
