@@ -34,10 +34,12 @@ int main(int argc, char** argv) {
         "is filled with the triangle u-w-v when u-w is at most --fill-factor (2) path spacings\n"
         "long and no vertex at all (surface or ∞) lies in it: no ∞ evidence, so the notch is\n"
         "taken as object. Repeated until nothing changes.\n"
-        "Gap spanning (beyond Alberts, with the ∞ rule): where ∞-paths were replaced by single\n"
-        "∞-edges, points of a steep rim can form slivers across the ∞ region touching neither an\n"
-        "∞-point nor an ∞-edge; a face whose free edge is longer than 2 x its longest path edge\n"
-        "+ --span-factor path spacings can be removed too (off by default).\n"
+        "Bridge peeling (beyond Alberts, with the ∞ rule, on by default): an ∞-path reaches the\n"
+        "triangulation as one ∞-edge between its end points, so on noisy data surface points at\n"
+        "both ends of an ∞-run (the walls of a hole) can form a sliver across the whole ∞ region\n"
+        "that touches neither an ∞-point nor an ∞-edge. A kept face is removed when a free edge\n"
+        "of it borders a removed face and is longer than 2 x its longest path edge\n"
+        "+ --span-factor (4) path spacings; repeated until none is left. --span-factor 0 = off.\n"
         "Output: the kept triangles; vertices no kept triangle uses are dropped (the others\n"
         "keep their order); boundary edges are tagged 'boundary' (kind 4) in the PLY edge\n"
         "element unless they are feature edges. --format off|obj|stl writes geometry only:\n"
@@ -65,8 +67,9 @@ int main(int argc, char** argv) {
                            "Notch filling: longest new edge in path spacings (default 2)")
                 ->check(CLI::PositiveNumber);
             app.add_option("--span-factor", opt.span_factor,
-                           "Remove faces spanning a gap: a free edge longer than 2 x the face's "
-                           "longest path edge + F path spacings (default 0 = off; 2 cleans slivers over ∞ holes but also cuts reduced flat regions)")
+                           "Peel faces bridging an ∞ region: a free edge next to a removed face "
+                           "longer than 2 x the face's longest path edge + F path spacings "
+                           "(default 4; 0 = off)")
                 ->check(CLI::NonNegativeNumber);
             app.add_flag("--no-inf", no_inf,
                          "Ignore ∞-points and ∞-edges (use with --max-edge to compare)");

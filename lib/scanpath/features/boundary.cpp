@@ -38,18 +38,13 @@ struct HalfEdges {
 
 } // namespace
 
-std::vector<std::uint8_t> classify_faces(const MeshData& m, bool use_inf, double max_edge_len,
-                                         double span_slack) {
-    std::vector<Key> inf_edges, tagged;
+std::vector<std::uint8_t> classify_faces(const MeshData& m, bool use_inf, double max_edge_len) {
+    std::vector<Key> inf_edges;
     if (use_inf) {
-        for (const auto& e : m.edges) {
+        for (const auto& e : m.edges)
             if (e.kind == EdgeKind::Inf)
                 inf_edges.push_back(ukey(e.a, e.b));
-            if (e.kind != EdgeKind::Other)
-                tagged.push_back(ukey(e.a, e.b));
-        }
         std::sort(inf_edges.begin(), inf_edges.end());
-        std::sort(tagged.begin(), tagged.end());
     }
     // A surface point whose path edges are all ∞-edges (a one-point surface run inside an
     // ∞-path: plate noise above z_plate) counts as an ∞-point.
@@ -71,7 +66,6 @@ std::vector<std::uint8_t> classify_faces(const MeshData& m, bool use_inf, double
     for (std::size_t f = 0; f < m.faces.size(); ++f) {
         const auto& t = m.faces[f];
         std::uint8_t r = kKeep;
-        double free_max = 0, tag_max = 0;
         for (int i = 0; i < 3; ++i) {
             const std::uint32_t a = t[i], b = t[(i + 1) % 3];
             if (use_inf) {
@@ -84,19 +78,68 @@ std::vector<std::uint8_t> classify_faces(const MeshData& m, bool use_inf, double
             const double dy = m.vertices[a].y - m.vertices[b].y;
             if (max_edge_len > 0 && dx * dx + dy * dy > l2max)
                 r |= kLongEdge;
-            if (use_inf && span_slack > 0) {
-                const double l = std::sqrt(dx * dx + dy * dy);
-                if (std::binary_search(tagged.begin(), tagged.end(), ukey(a, b)))
-                    tag_max = std::max(tag_max, l);
-                else
-                    free_max = std::max(free_max, l);
-            }
         }
-        if (use_inf && span_slack > 0 && free_max > 2 * tag_max + span_slack)
-            r |= kSpan;
         out[f] = r;
     }
     return out;
+}
+
+std::uint64_t peel_bridges(const MeshData& m, std::vector<std::uint8_t>& cls, double slack) {
+    SCANPATH_ASSERT(cls.size() == m.faces.size(), "peel_bridges: one flag per face");
+    if (!(slack > 0))
+        return 0;
+    std::vector<Key> tagged;
+    tagged.reserve(m.edges.size());
+    for (const auto& e : m.edges)
+        if (e.kind != EdgeKind::Other)
+            tagged.push_back(ukey(e.a, e.b));
+    std::sort(tagged.begin(), tagged.end());
+    const HalfEdges he(m);
+    auto len = [&](std::uint32_t a, std::uint32_t b) {
+        return std::hypot(m.vertices[a].x - m.vertices[b].x, m.vertices[a].y - m.vertices[b].y);
+    };
+    auto is_tagged = [&](std::uint32_t a, std::uint32_t b) {
+        return std::binary_search(tagged.begin(), tagged.end(), ukey(a, b));
+    };
+    auto qualifies = [&](std::uint32_t f) {
+        const auto& t = m.faces[f];
+        double tag_max = 0;
+        for (int i = 0; i < 3; ++i)
+            if (is_tagged(t[i], t[(i + 1) % 3]))
+                tag_max = std::max(tag_max, len(t[i], t[(i + 1) % 3]));
+        for (int i = 0; i < 3; ++i) {
+            const std::uint32_t a = t[i], b = t[(i + 1) % 3];
+            if (is_tagged(a, b))
+                continue;
+            const std::uint32_t g = he.face(b, a);
+            if (g == UINT32_MAX || cls[g] == kKeep)
+                continue;
+            if (len(a, b) > 2 * tag_max + slack)
+                return true;
+        }
+        return false;
+    };
+    // Worklist of kept faces next to removed ones; a peeled face queues its kept neighbours.
+    std::vector<std::uint32_t> work;
+    for (std::uint32_t f = 0; f < m.faces.size(); ++f)
+        if (cls[f] == kKeep)
+            work.push_back(f);
+    std::uint64_t peeled = 0;
+    while (!work.empty()) {
+        const std::uint32_t f = work.back();
+        work.pop_back();
+        if (cls[f] != kKeep || !qualifies(f))
+            continue;
+        cls[f] = kSpan;
+        ++peeled;
+        const auto& t = m.faces[f];
+        for (int i = 0; i < 3; ++i) {
+            const std::uint32_t g = he.face(t[(i + 1) % 3], t[i]);
+            if (g != UINT32_MAX && cls[g] == kKeep)
+                work.push_back(g);
+        }
+    }
+    return peeled;
 }
 
 MeshData keep_faces(const MeshData& m, const std::vector<std::uint8_t>& keep) {

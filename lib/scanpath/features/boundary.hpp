@@ -21,14 +21,23 @@ enum TrimReason : std::uint8_t {
 //                 inside an ∞-path, e.g. plate noise just above z_plate) counts as ∞-point
 //   max_edge_len  > 0: remove faces with an edge longer than this (x–y length, input units)
 // Cost: O(F + E log E).
-//   span_slack    > 0 (with use_inf): also remove faces spanning a gap — a free (untagged) edge
-//                 longer than 2 × the face's longest tagged edge + span_slack (x–y). Over an
-//                 ∞ region whose ∞-paths were replaced by single ∞-edges, surface points of a
-//                 steep rim can form slivers that touch neither an ∞-point nor an ∞-edge; a
-//                 surface triangle between reduced paths has free edges of at most its path
-//                 edge plus one path spacing, so slack = 2 path spacings keeps those.
-std::vector<std::uint8_t> classify_faces(const MeshData& m, bool use_inf, double max_edge_len,
-                                         double span_slack = 0);
+std::vector<std::uint8_t> classify_faces(const MeshData& m, bool use_inf, double max_edge_len);
+
+// Bridge peeling (beyond [A]; run after classify_faces with the ∞ rule). Where an ∞-path is
+// replaced by one ∞-edge between its end points (SPEC §5.2, TDS∞), noisy surface points at
+// both ends of the ∞-run — typically on the steep walls of a hole — can see each other past
+// the ∞-edge: a sliver whose vertices are all surface points and whose edges are no ∞-edges
+// bridges the whole ∞ region, with removed ∞ faces on both long sides. A kept face is
+// removed (TrimReason kSpan) when one of its free (untagged) edges borders a removed face and
+// is longer (x–y) than 2 × the face's longest tagged edge + slack; repeated until no face
+// qualifies (the result is the unique fixpoint, independent of the order). A surface face
+// at the boundary joins neighbouring paths (free edges about one path spacing) or fans out
+// from a long reduced path edge (free edges at most that edge plus a path spacing), so a
+// slack of a few path spacings keeps every such face.
+// Input:   m, cls from classify_faces (updated in place), slack > 0 (input units)
+// Output:  the number of faces peeled
+// Cost:    O(F log F).
+std::uint64_t peel_bridges(const MeshData& m, std::vector<std::uint8_t>& cls, double slack);
 
 // The mesh of the kept faces (keep[f] == 0): vertices no kept face uses are dropped (the
 // others keep their order), tagged edges that are no longer edges of a kept face are dropped,

@@ -43,8 +43,9 @@ TrimResult run_trim_boundary(const MeshData& in, const TrimOptions& opt, io::Jso
             S = *h;
     if (!(S > 0) && opt.use_inf && has_inf && (opt.fill || opt.span_factor > 0))
         S = features::estimate_path_spacing(features::EditableTriangulation(in));
-    const auto cls = features::classify_faces(in, opt.use_inf && has_inf, max_len,
-                                              opt.span_factor > 0 ? opt.span_factor * S : 0);
+    auto cls = features::classify_faces(in, opt.use_inf && has_inf, max_len);
+    if (opt.use_inf && has_inf && opt.span_factor > 0)
+        features::peel_bridges(in, cls, opt.span_factor * S);
     std::uint64_t by_inf_point = 0, by_inf_edge = 0, by_length = 0, by_span = 0, removed = 0;
     for (auto c : cls) {
         removed += c != features::kKeep;
@@ -95,9 +96,9 @@ TrimResult run_trim_boundary(const MeshData& in, const TrimOptions& opt, io::Jso
         res.boundary.push_back(std::move(p));
     }
     if (log)
-        log->info("removed {} of {} triangles ({} at ∞-points, {} at ∞-edges, {} long edges), "
-                  "filled {} notch triangles; {} boundary loops",
-                  removed, in.faces.size(), by_inf_point, by_inf_edge, by_length, filled,
+        log->info("removed {} of {} triangles ({} at ∞-points, {} at ∞-edges, {} long edges, "
+                  "{} bridges), filled {} notch triangles; {} boundary loops",
+                  removed, in.faces.size(), by_inf_point, by_inf_edge, by_length, by_span, filled,
                   loops.size());
     auto& R = report;
     R["faces_in"] = static_cast<unsigned long long>(in.faces.size());

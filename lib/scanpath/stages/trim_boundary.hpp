@@ -5,7 +5,8 @@
 // Rule:    remove every triangle with an ∞-point or an ∞-edge; with max_edge > 0 also every
 //          triangle with an edge longer than max_edge × φ (x–y length, φ from the header; the
 //          heuristic [A] compares against). use_inf = false applies the length rule alone.
-//          Then (beyond [A], with the ∞ rule) notches of the boundary that hold no vertex
+//          Then (beyond [A], with the ∞ rule) faces bridging an ∞ region past its single
+//          ∞-edge are peeled (features::peel_bridges), and notches of the boundary that hold no vertex
 //          at all — no ∞ evidence — are filled (features::fill_notches).
 // Output:  the kept triangles (unused vertices dropped, order kept; boundary edges tagged
 //          EdgeKind::Boundary unless they are feature edges), and the boundary loops as paths
@@ -34,8 +35,8 @@ struct TrimOptions {
     bool fill = true;        // fill boundary notches free of ∞ evidence (features::fill_notches)
     double fill_factor = 2;  // ... whose new edge is at most this × the path spacing
     double path_spacing = 0; // 0 = header stat path_spacing, else estimated
-    double span_factor = 0;  // > 0: remove gap-spanning faces (classify_faces span_slack = this × S);
-                             // off by default: it also cuts legitimate faces of reduced data
+    double span_factor = 4;  // > 0: peel faces bridging an ∞ region (features::peel_bridges,
+                             // slack = this × S); 0 = off ([A]'s rule exactly)
 };
 
 struct TrimResult {
