@@ -10,7 +10,7 @@ int main(int argc, char** argv) {
     using namespace scanpath;
     TrimOptions opt;
     std::string format = "ply", boundary;
-    bool no_inf = false, no_fill = false;
+    bool no_inf = false, no_fill = false, no_half_way = false;
     cli::ToolInfo info;
     info.name = "trim-boundary";
     info.purpose = "Remove the triangles outside the object (at ∞-points and ∞-edges) and "
@@ -40,6 +40,12 @@ int main(int argc, char** argv) {
         "that touches neither an ∞-point nor an ∞-edge. A kept face is removed when a free edge\n"
         "of it borders a removed face and is longer than 2 x its longest path edge\n"
         "+ --span-factor (4) path spacings; repeated until none is left. --span-factor 0 = off.\n"
+        "Half-way boundary (beyond Alberts, with the ∞ rule, on by default, --no-half-way): the\n"
+        "true outline lies between a surface point and its ∞ neighbours, so a removed face with\n"
+        "both kinds of vertices (surface-∞ edges at most --half-way-factor (2) path spacings)\n"
+        "is split at the midpoints of those edges and its surface side kept; the midpoints are\n"
+        "new vertices (steiner flag, z halfway). Without it the boundary runs through the last\n"
+        "surface points, always inside the outline.\n"
         "Output: the kept triangles; vertices no kept triangle uses are dropped (the others\n"
         "keep their order); boundary edges are tagged 'boundary' (kind 4) in the PLY edge\n"
         "element unless they are feature edges. --format off|obj|stl writes geometry only:\n"
@@ -61,6 +67,12 @@ int main(int argc, char** argv) {
                            "Mean point spacing for --max-edge, input units (default: header "
                            "stat phi)")
                 ->check(CLI::PositiveNumber);
+            app.add_flag("--no-half-way", no_half_way,
+                         "Keep boundary faces whole: the boundary runs through the last surface "
+                         "points");
+            app.add_option("--half-way-factor", opt.half_way_factor,
+                           "Half-way split: longest surface-∞ edge in path spacings (default 2)")
+                ->check(CLI::PositiveNumber);
             app.add_flag("--no-fill", no_fill,
                          "Do not fill boundary notches (Alberts' rule exactly)");
             app.add_option("--fill-factor", opt.fill_factor,
@@ -77,6 +89,7 @@ int main(int argc, char** argv) {
         [&](cli::Context& ctx) {
             opt.use_inf = !no_inf;
             opt.fill = !no_fill;
+            opt.half_way = !no_half_way;
             if (no_inf && !(opt.max_edge > 0))
                 throw UsageError("--no-inf without --max-edge would trim nothing");
             const MeshFormat f = parse_mesh_format(format);

@@ -36,6 +36,23 @@ struct HalfEdges {
     }
 };
 
+// A surface point whose path edges are all ∞-edges (a one-point surface run inside an
+// ∞-path: plate noise above z_plate) counts as an ∞-point.
+std::vector<std::uint8_t> lone_points(const MeshData& m) {
+    std::vector<std::uint8_t> lone(m.vertices.size(), 0);
+    std::vector<std::uint8_t> has_path(m.vertices.size(), 0), has_inf(m.vertices.size(), 0);
+    for (const auto& e : m.edges) {
+        if (e.kind == EdgeKind::Inf) {
+            has_inf[e.a] = has_inf[e.b] = 1;
+        } else if (e.kind == EdgeKind::Path || e.kind == EdgeKind::Feature) {
+            has_path[e.a] = has_path[e.b] = 1;
+        }
+    }
+    for (std::size_t v = 0; v < lone.size(); ++v)
+        lone[v] = has_inf[v] && !has_path[v] && !m.vertices[v].inf;
+    return lone;
+}
+
 } // namespace
 
 std::vector<std::uint8_t> classify_faces(const MeshData& m, bool use_inf, double max_edge_len) {
@@ -46,21 +63,8 @@ std::vector<std::uint8_t> classify_faces(const MeshData& m, bool use_inf, double
                 inf_edges.push_back(ukey(e.a, e.b));
         std::sort(inf_edges.begin(), inf_edges.end());
     }
-    // A surface point whose path edges are all ∞-edges (a one-point surface run inside an
-    // ∞-path: plate noise above z_plate) counts as an ∞-point.
-    std::vector<std::uint8_t> lone(m.vertices.size(), 0);
-    if (use_inf) {
-        std::vector<std::uint8_t> has_path(m.vertices.size(), 0), has_inf(m.vertices.size(), 0);
-        for (const auto& e : m.edges) {
-            if (e.kind == EdgeKind::Inf) {
-                has_inf[e.a] = has_inf[e.b] = 1;
-            } else if (e.kind == EdgeKind::Path || e.kind == EdgeKind::Feature) {
-                has_path[e.a] = has_path[e.b] = 1;
-            }
-        }
-        for (std::size_t v = 0; v < lone.size(); ++v)
-            lone[v] = has_inf[v] && !has_path[v] && !m.vertices[v].inf;
-    }
+    const std::vector<std::uint8_t> lone = use_inf ? lone_points(m)
+                                                   : std::vector<std::uint8_t>(m.vertices.size(), 0);
     const double l2max = max_edge_len * max_edge_len;
     std::vector<std::uint8_t> out(m.faces.size(), kKeep);
     for (std::size_t f = 0; f < m.faces.size(); ++f) {
@@ -93,6 +97,8 @@ std::uint64_t peel_bridges(const MeshData& m, std::vector<std::uint8_t>& cls, do
     for (const auto& e : m.edges)
         if (e.kind != EdgeKind::Other)
             tagged.push_back(ukey(e.a, e.b));
+    if (tagged.empty())
+        return 0;  // no path edges (MLREG's one-point paths): free edges are all there is
     std::sort(tagged.begin(), tagged.end());
     const HalfEdges he(m);
     auto len = [&](std::uint32_t a, std::uint32_t b) {
@@ -208,6 +214,121 @@ MeshData keep_faces(const MeshData& m, const std::vector<std::uint8_t>& keep) {
         }
     }
     return out;
+}
+
+MeshData split_half_way(const MeshData& m, std::vector<std::uint8_t>& cls, double max_len,
+                        std::uint64_t* split) {
+    SCANPATH_ASSERT(cls.size() == m.faces.size(), "split_half_way: one flag per face");
+    const std::vector<std::uint8_t> lone = lone_points(m);
+    auto out_v = [&](std::uint32_t v) { return m.vertices[v].inf || lone[v]; };
+    std::map<Key, EdgeKind> kind;
+    for (const auto& e : m.edges)
+        kind.emplace(ukey(e.a, e.b), e.kind);
+    auto len = [&](std::uint32_t a, std::uint32_t b) {
+        return std::hypot(m.vertices[a].x - m.vertices[b].x, m.vertices[a].y - m.vertices[b].y);
+    };
+    MeshData r;
+    r.header = m.header;
+    r.vertices = m.vertices;
+    std::vector<std::uint8_t> rcls;
+    std::map<Key, std::uint32_t> mid;  // surface–∞ edge → its midpoint vertex
+    auto midpoint = [&](std::uint32_t sv, std::uint32_t iv) {
+        const Key k = ukey(sv, iv);
+        auto it = mid.find(k);
+        if (it != mid.end())
+            return it->second;
+        const auto &p = m.vertices[sv], &q = m.vertices[iv];
+        PathPoint c;
+        c.x = 0.5 * (p.x + q.x);  // the same expressions as in the orientation test
+        c.y = 0.5 * (p.y + q.y);
+        c.z = 0.5 * (p.z + q.z);
+        c.steiner = true;
+        const auto id = static_cast<std::uint32_t>(r.vertices.size());
+        r.vertices.push_back(c);
+        mid.emplace(k, id);
+        return id;
+    };
+    auto face = [&](std::uint32_t a, std::uint32_t b, std::uint32_t c, std::uint8_t k) {
+        r.faces.push_back({a, b, c});
+        rcls.push_back(k);
+    };
+    std::uint64_t nsplit = 0;
+    for (std::size_t f = 0; f < m.faces.size(); ++f) {
+        const auto& t = m.faces[f];
+        const std::uint8_t c = cls[f];
+        int nout = 0;
+        for (auto v : t)
+            nout += out_v(v);
+        bool ok = (c & kInfPoint) && (c & ~(kInfPoint | kInfEdge)) == 0 && nout > 0 && nout < 3;
+        for (int i = 0; i < 3 && ok; ++i) {
+            const std::uint32_t a = t[i], b = t[(i + 1) % 3];
+            if (out_v(a) != out_v(b)) {
+                ok = len(a, b) <= max_len;
+            } else if (!out_v(a)) {
+                auto it = kind.find(ukey(a, b));
+                ok = it == kind.end() || it->second != EdgeKind::Inf;
+            }
+        }
+        if (!ok) {
+            face(t[0], t[1], t[2], c);
+            continue;
+        }
+        // the vertex whose class differs from the other two; the face is ccw (a, b, o)
+        int odd = 0;
+        for (int i = 0; i < 3; ++i)
+            if (out_v(t[i]) != out_v(t[(i + 1) % 3]) && out_v(t[i]) != out_v(t[(i + 2) % 3]))
+                odd = i;
+        const std::uint32_t a = t[(odd + 1) % 3], b = t[(odd + 2) % 3], o = t[odd];
+        // the kept pieces must stay ccw after rounding the midpoints (exact test)
+        auto half = [&](std::uint32_t u, std::uint32_t v) {
+            return std::make_pair(0.5 * (m.vertices[u].x + m.vertices[v].x),
+                                  0.5 * (m.vertices[u].y + m.vertices[v].y));
+        };
+        const auto [bx, by] = half(b, o);
+        const auto [ax, ay] = half(o, a);
+        const auto& A = m.vertices[a];
+        const auto& B = m.vertices[b];
+        const auto& O = m.vertices[o];
+        const bool ccw = out_v(o) ? geom::orient2d(A.x, A.y, B.x, B.y, bx, by) > 0 &&
+                                        geom::orient2d(A.x, A.y, bx, by, ax, ay) > 0
+                                  : geom::orient2d(O.x, O.y, ax, ay, bx, by) > 0;
+        if (!ccw) {
+            face(t[0], t[1], t[2], c);
+            continue;
+        }
+        ++nsplit;
+        const std::uint32_t mb = midpoint(out_v(o) ? b : o, out_v(o) ? o : b);
+        const std::uint32_t ma = midpoint(out_v(o) ? a : o, out_v(o) ? o : a);
+        // midpoints mb on b–o, ma on o–a
+        if (out_v(o)) {  // a, b surface: keep the trapezoid a, b, mb, ma
+            face(a, b, mb, kKeep);
+            face(a, mb, ma, kKeep);
+            face(ma, mb, o, c);
+        } else {  // o surface: keep the triangle o, ma, mb
+            face(o, ma, mb, kKeep);
+            face(ma, a, b, c);
+            face(ma, b, mb, c);
+        }
+    }
+    // Edges: a tagged surface–∞ edge that was split becomes two.
+    for (const auto& e : m.edges) {
+        auto it = mid.find(ukey(e.a, e.b));
+        if (it == mid.end()) {
+            r.edges.push_back(e);
+            continue;
+        }
+        const std::uint32_t sv = out_v(e.a) ? e.b : e.a, iv = out_v(e.a) ? e.a : e.b;
+        r.edges.push_back({std::min(sv, it->second), std::max(sv, it->second),
+                           e.kind == EdgeKind::Inf ? EdgeKind::Path : e.kind});
+        r.edges.push_back({std::min(iv, it->second), std::max(iv, it->second), e.kind});
+    }
+    std::sort(r.edges.begin(), r.edges.end(), [](const MeshEdge& x, const MeshEdge& y) {
+        return std::tie(x.a, x.b) < std::tie(y.a, y.b);
+    });
+    cls = std::move(rcls);
+    if (split)
+        *split = nsplit;
+    return r;
 }
 
 std::vector<std::vector<std::uint32_t>> boundary_loops(const MeshData& m) {

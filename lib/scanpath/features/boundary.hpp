@@ -33,11 +33,30 @@ std::vector<std::uint8_t> classify_faces(const MeshData& m, bool use_inf, double
 // qualifies (the result is the unique fixpoint, independent of the order). A surface face
 // at the boundary joins neighbouring paths (free edges about one path spacing) or fans out
 // from a long reduced path edge (free edges at most that edge plus a path spacing), so a
-// slack of a few path spacings keeps every such face.
+// slack of a few path spacings keeps every such face. A mesh without tagged edges (MLREG's
+// one-point paths) is left alone.
 // Input:   m, cls from classify_faces (updated in place), slack > 0 (input units)
 // Output:  the number of faces peeled
 // Cost:    O(F log F).
 std::uint64_t peel_bridges(const MeshData& m, std::vector<std::uint8_t>& cls, double slack);
+
+// Half-way boundary (beyond [A]; after classify_faces and peel_bridges). The true outline
+// lies somewhere between a path's last surface point and its first ∞-point (and between a
+// surface point and an ∞-point of the neighbouring path); removing every face at an ∞-point
+// puts the boundary on the surface points, always inside. Each face removed only for its
+// ∞-points / ∞-edges that has both surface and ∞ vertices (∞ as in classify_faces: ∞-points
+// and lone points), no ∞-edge between two surface vertices, and every surface–∞ edge at most
+// max_len long (x–y) is split at the midpoints of its surface–∞ edges: the part on the surface
+// side is kept (one triangle, or a trapezoid as two), the rest stays removed. The midpoints
+// are new vertices (x, y, z halfway, steiner flag; one per edge, shared by both faces, so the
+// result is again a triangulation), appended after m's vertices in the order first needed;
+// a tagged edge split there keeps its kind on the ∞ half, and its surface half becomes a path
+// edge (an ∞-edge) or keeps its kind (path, feature). The kept pieces lie in the removed
+// faces' planes. cls is rewritten for the new face list (split faces are replaced).
+// Output:  the refined mesh (faces not canonical; keep_faces sorts them), *split = faces split
+// Cost:    O(F log F).
+MeshData split_half_way(const MeshData& m, std::vector<std::uint8_t>& cls, double max_len,
+                        std::uint64_t* split = nullptr);
 
 // The mesh of the kept faces (keep[f] == 0): vertices no kept face uses are dropped (the
 // others keep their order), tagged edges that are no longer edges of a kept face are dropped,

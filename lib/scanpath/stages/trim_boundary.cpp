@@ -41,7 +41,7 @@ TrimResult run_trim_boundary(const MeshData& in, const TrimOptions& opt, io::Jso
     if (!(S > 0))
         if (auto h = in.header.stat_number("path_spacing"); h && *h > 0)
             S = *h;
-    if (!(S > 0) && opt.use_inf && has_inf && (opt.fill || opt.span_factor > 0))
+    if (!(S > 0) && opt.use_inf && has_inf && (opt.fill || opt.span_factor > 0 || opt.half_way))
         S = features::estimate_path_spacing(features::EditableTriangulation(in));
     auto cls = features::classify_faces(in, opt.use_inf && has_inf, max_len);
     if (opt.use_inf && has_inf && opt.span_factor > 0)
@@ -54,15 +54,24 @@ TrimResult run_trim_boundary(const MeshData& in, const TrimOptions& opt, io::Jso
         by_length += (c & features::kLongEdge) != 0;
         by_span += (c & features::kSpan) != 0;
     }
+    // Half-way boundary: a refined copy of the mesh whose faces at the boundary are split
+    // between their surface and ∞ vertices.
+    std::uint64_t split = 0;
+    MeshData refined;
+    const MeshData* base = &in;
+    if (opt.half_way && opt.use_inf && has_inf && removed) {
+        refined = features::split_half_way(in, cls, opt.half_way_factor * S, &split);
+        base = &refined;
+    }
     TrimResult res;
     std::uint64_t filled = 0;
     double fill_len = 0;
     if (opt.fill && opt.use_inf && has_inf && removed) {
         fill_len = opt.fill_factor * S;
-        auto extra = features::fill_notches(in, cls, fill_len);
+        auto extra = features::fill_notches(*base, cls, fill_len);
         filled = extra.size();
         if (!extra.empty()) {
-            MeshData aug = in;
+            MeshData aug = *base;
             auto keep = cls;
             for (const auto& f : extra) {
                 aug.faces.push_back(f);
@@ -72,7 +81,7 @@ TrimResult run_trim_boundary(const MeshData& in, const TrimOptions& opt, io::Jso
         }
     }
     if (!filled)
-        res.mesh = features::keep_faces(in, cls);
+        res.mesh = features::keep_faces(*base, cls);
     if (max_len > 0)
         res.mesh.header.set_stat("trim_max_edge", max_len);
     const auto loops = features::boundary_loops(res.mesh);
@@ -97,8 +106,9 @@ TrimResult run_trim_boundary(const MeshData& in, const TrimOptions& opt, io::Jso
     }
     if (log)
         log->info("removed {} of {} triangles ({} at ∞-points, {} at ∞-edges, {} long edges, "
-                  "{} bridges), filled {} notch triangles; {} boundary loops",
-                  removed, in.faces.size(), by_inf_point, by_inf_edge, by_length, by_span, filled,
+                  "{} bridges), split {} half-way, filled {} notch triangles; {} boundary loops",
+                  removed, in.faces.size(), by_inf_point, by_inf_edge, by_length, by_span, split,
+                  filled,
                   loops.size());
     auto& R = report;
     R["faces_in"] = static_cast<unsigned long long>(in.faces.size());
@@ -109,6 +119,8 @@ TrimResult run_trim_boundary(const MeshData& in, const TrimOptions& opt, io::Jso
     R["removed"]["long_edge"] = by_length;
     R["removed"]["span"] = by_span;
     R["max_edge_length"] = max_len;
+    R["half_way"]["faces_split"] = split;
+    R["half_way"]["max_edge"] = split ? opt.half_way_factor * S : 0.0;
     R["filled"]["triangles"] = filled;
     R["filled"]["max_edge"] = fill_len;
     R["vertices_out"] = static_cast<unsigned long long>(res.mesh.vertices.size());

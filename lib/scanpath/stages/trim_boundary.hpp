@@ -6,7 +6,8 @@
 //          triangle with an edge longer than max_edge × φ (x–y length, φ from the header; the
 //          heuristic [A] compares against). use_inf = false applies the length rule alone.
 //          Then (beyond [A], with the ∞ rule) faces bridging an ∞ region past its single
-//          ∞-edge are peeled (features::peel_bridges), and notches of the boundary that hold no vertex
+//          ∞-edge are peeled (features::peel_bridges), the faces at the boundary are split
+//          half-way between their surface and ∞ vertices (features::split_half_way), and notches of the boundary that hold no vertex
 //          at all — no ∞ evidence — are filled (features::fill_notches).
 // Output:  the kept triangles (unused vertices dropped, order kept; boundary edges tagged
 //          EdgeKind::Boundary unless they are feature edges), and the boundary loops as paths
@@ -34,6 +35,8 @@ struct TrimOptions {
     double phi = 0;          // φ override (input units); 0 = header stat phi
     bool fill = true;        // fill boundary notches free of ∞ evidence (features::fill_notches)
     double fill_factor = 2;  // ... whose new edge is at most this × the path spacing
+    bool half_way = true;    // split boundary faces half-way between surface and ∞ vertices
+    double half_way_factor = 2;  // ... whose surface–∞ edges are at most this × the path spacing
     double path_spacing = 0; // 0 = header stat path_spacing, else estimated
     double span_factor = 4;  // > 0: peel faces bridging an ∞ region (features::peel_bridges,
                              // slack = this × S); 0 = off ([A]'s rule exactly)

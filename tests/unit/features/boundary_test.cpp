@@ -10,9 +10,11 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <random>
 #include <sstream>
 
 using namespace scanpath;
@@ -193,4 +195,105 @@ TEST_CASE("fill_notches: the staircase around a disk is filled, nothing crosses 
     INFO("mean distance with fill " << ea.mean_distance << ", without " << eb.mean_distance);
     REQUIRE(ea.mean_distance < eb.mean_distance);
     REQUIRE(ea.outside_max <= 0.6);
+}
+
+namespace {
+
+// Raster rows (spacing 0.64, points 0.22 apart, noise 0.025 in x and y) over a ring with
+// vertical walls: outer radius 8, inner 4 (the hole), height 2 on the ring. Each wall crossing
+// gets a stack of points down the wall (x-y almost equal, z from 2 to 0.1), as a touch probe
+// sampling by arc length records them. Points off the ring are ∞-points on the plate, and
+// each ∞-run keeps only its first and last point (what path-triangulate does, SPEC §5.2).
+MeshData noisy_ring(std::uint64_t seed) {
+    std::mt19937_64 rng(seed);
+    auto u01 = [&] { return static_cast<double>(rng() >> 11) * 0x1.0p-53; };
+    auto noise = [&] { return 0.025 * (u01() + u01() + u01() - 1.5) * 2; };
+    const double R = 8, r = 4;
+    std::vector<std::vector<PathPoint>> paths;
+    for (int row = 0; row < 30; ++row) {
+        const double y = -9.3 + 0.64 * row;
+        std::vector<std::pair<double, double>> xz;  // true x, z
+        for (double x = -10; x <= 10; x += 0.22) {
+            const double d = std::hypot(x, y);
+            xz.emplace_back(x, d >= r && d <= R ? 2.0 : 0.0);
+        }
+        for (double rad : {r, R}) {
+            if (std::fabs(y) >= rad)
+                continue;
+            const double xw = std::sqrt(rad * rad - y * y);
+            for (double s : {-xw, xw})
+                for (int k = 0; k < 6; ++k)
+                    xz.emplace_back(s, 0.1 + 0.3 * k);
+        }
+        // along the row: by x, then down/up the wall so the path climbs the wall in order
+        std::sort(xz.begin(), xz.end(), [&](const auto& a, const auto& b) {
+            if (a.first != b.first)
+                return a.first < b.first;
+            // entering the ring (coming from the plate on the left): climbing, z ascending
+            const double d = std::hypot(a.first - 0.1, y);
+            const bool climbing = d < r || d > R;
+            return climbing ? a.second < b.second : a.second > b.second;
+        });
+        std::vector<PathPoint> p;
+        for (const auto& [x, z] : xz) {
+            PathPoint q;
+            q.x = x + noise();
+            q.y = y + noise();
+            q.z = z + noise();
+            q.inf = z == 0.0;
+            p.push_back(q);
+        }
+        std::vector<PathPoint> kept;
+        for (std::size_t i = 0; i < p.size(); ++i)
+            if (!(p[i].inf && i > 0 && i + 1 < p.size() && p[i - 1].inf && p[i + 1].inf))
+                kept.push_back(p[i]);
+        paths.push_back(std::move(kept));
+    }
+    return testing::cdt_mesh(paths);
+}
+
+// Largest distance into the hole (radius 4) of a kept face's sample points.
+double into_hole(const MeshData& m, const std::vector<std::uint8_t>& cls) {
+    double worst = 0;
+    for (std::size_t f = 0; f < m.faces.size(); ++f) {
+        if (cls[f] != kKeep)
+            continue;
+        const auto &a = m.vertices[m.faces[f][0]], &b = m.vertices[m.faces[f][1]],
+                   &c = m.vertices[m.faces[f][2]];
+        for (int i = 0; i <= 10; ++i)
+            for (int j = 0; i + j <= 10; ++j) {
+                const double s = i / 10.0, t = j / 10.0;
+                const double x = a.x + s * (b.x - a.x) + t * (c.x - a.x);
+                const double y = a.y + s * (b.y - a.y) + t * (c.y - a.y);
+                worst = std::max(worst, 4 - std::hypot(x, y));
+            }
+    }
+    return worst;
+}
+
+} // namespace
+
+TEST_CASE("peel_bridges: slivers across a hole's single ∞-edges go, the ring stays",
+          "[features]") {
+    const double S = 0.64;
+    int bridged = 0;
+    for (std::uint64_t seed = 1; seed <= 6; ++seed) {
+        const MeshData m = noisy_ring(seed);
+        auto cls = classify_faces(m, true, 0);
+        const double before = into_hole(m, cls);
+        bridged += before > S;
+        std::size_t kept_before = 0;
+        for (auto c : cls)
+            kept_before += c == kKeep;
+        const auto peeled = peel_bridges(m, cls, 4 * S);
+        const double after = into_hole(m, cls);
+        INFO("seed " << seed << ": into the hole " << before << " -> " << after << ", peeled "
+                     << peeled << " of " << kept_before);
+        REQUIRE(after < S);
+        REQUIRE(peeled * 100 < kept_before);  // slivers only, not the ring
+        // the fixpoint: peeling again removes nothing
+        REQUIRE(peel_bridges(m, cls, 4 * S) == 0);
+    }
+    INFO("seeds whose ∞ rule alone leaves a face across the hole: " << bridged);
+    REQUIRE(bridged > 0);  // the failure the rule is for occurs here
 }
