@@ -5,6 +5,7 @@
 #include "scanpath/features/editable_triangulation.hpp"
 #include "scanpath/features/mesh_metrics.hpp"
 #include "scanpath/io/line_reader.hpp"
+#include "scanpath/stages/path_triangulate.hpp"
 #include "scanpath/stages/trim_boundary.hpp"
 #include "support/temp_file.hpp"
 
@@ -68,7 +69,9 @@ TEST_CASE("classify_faces: triangles at ∞-points and ∞-edges go", "[features
 TEST_CASE("trim: a hole gives an outer ccw loop and an inner cw loop", "[features]") {
     const MeshData m = holed();
     io::Json rep;
-    const auto res = run_trim_boundary(m, TrimOptions{}, rep);
+    TrimOptions plain;
+    plain.half_way = false;
+    const auto res = run_trim_boundary(m, plain, rep);
     const MeshData& t = res.mesh;
     for (const auto& v : t.vertices)
         REQUIRE_FALSE(v.inf);
@@ -180,6 +183,7 @@ TEST_CASE("fill_notches: the staircase around a disk is filled, nothing crosses 
     }
     io::Json rep;
     TrimOptions with, without;
+    with.half_way = without.half_way = false;
     without.fill = false;
     const auto a = run_trim_boundary(m, with, rep), b = run_trim_boundary(m, without, rep);
     REQUIRE(a.mesh.faces.size() == b.mesh.faces.size() + extra.size());
@@ -202,14 +206,14 @@ namespace {
 // Raster rows (spacing 0.64, points 0.22 apart, noise 0.025 in x and y) over a ring with
 // vertical walls: outer radius 8, inner 4 (the hole), height 2 on the ring. Each wall crossing
 // gets a stack of points down the wall (x-y almost equal, z from 2 to 0.1), as a touch probe
-// sampling by arc length records them. Points off the ring are ∞-points on the plate, and
-// each ∞-run keeps only its first and last point (what path-triangulate does, SPEC §5.2).
+// sampling by arc length records them (noise makes such a path cross itself). Points off the
+// ring are ∞-points on the plate; path-triangulate keeps only the end points of each ∞-run.
 MeshData noisy_ring(std::uint64_t seed) {
     std::mt19937_64 rng(seed);
     auto u01 = [&] { return static_cast<double>(rng() >> 11) * 0x1.0p-53; };
     auto noise = [&] { return 0.025 * (u01() + u01() + u01() - 1.5) * 2; };
     const double R = 8, r = 4;
-    std::vector<std::vector<PathPoint>> paths;
+    std::vector<Path> paths;
     for (int row = 0; row < 30; ++row) {
         const double y = -9.3 + 0.64 * row;
         std::vector<std::pair<double, double>> xz;  // true x, z
@@ -243,13 +247,12 @@ MeshData noisy_ring(std::uint64_t seed) {
             q.inf = z == 0.0;
             p.push_back(q);
         }
-        std::vector<PathPoint> kept;
-        for (std::size_t i = 0; i < p.size(); ++i)
-            if (!(p[i].inf && i > 0 && i + 1 < p.size() && p[i - 1].inf && p[i + 1].inf))
-                kept.push_back(p[i]);
-        paths.push_back(std::move(kept));
+        Path path;
+        path.points = std::move(p);
+        paths.push_back(std::move(path));
     }
-    return testing::cdt_mesh(paths);
+    // path-triangulate itself: crossings get Steiner points, ∞-runs keep their end points
+    return path_triangulate_mesh(paths, StreamHeader{}, PathTriangulateOptions{}, nullptr);
 }
 
 // Largest distance into the hole (radius 4) of a kept face's sample points.
