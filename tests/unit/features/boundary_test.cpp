@@ -300,3 +300,47 @@ TEST_CASE("peel_bridges: slivers across a hole's single ∞-edges go, the ring s
     INFO("seeds whose ∞ rule alone leaves a face across the hole: " << bridged);
     REQUIRE(bridged > 0);  // the failure the rule is for occurs here
 }
+
+TEST_CASE("split_half_way: the boundary moves half-way to the ∞-points, still a triangulation",
+          "[features]") {
+    // Rows across a disk of radius 4 (paths along x, 0.6 apart), ∞-points outside it.
+    const double R = 4;
+    auto paths = testing::raster_paths(17, -4.8, 0.6, -6, 6, 0.25, [&](double x, double y) {
+        return std::hypot(x, y) <= R ? 2.0 : 0.0;
+    });
+    for (auto& p : paths)
+        for (auto& q : p)
+            q.inf = std::hypot(q.x, q.y) > R;
+    const MeshData m = testing::cdt_mesh(paths);
+    auto cls = classify_faces(m, true, 0);
+    std::uint64_t split = 0;
+    const MeshData r = split_half_way(m, cls, 2 * 0.6, &split);
+    REQUIRE(split > 0);
+    REQUIRE(cls.size() == r.faces.size());
+    REQUIRE(r.vertices.size() > m.vertices.size());
+    for (std::size_t v = m.vertices.size(); v < r.vertices.size(); ++v) {
+        REQUIRE(r.vertices[v].steiner);
+        REQUIRE_FALSE(r.vertices[v].inf);
+        REQUIRE(r.vertices[v].z == 1.0);  // half-way between the disk (2) and the plate (0)
+    }
+    for (const auto& f : r.faces) {
+        const auto &a = r.vertices[f[0]], &b = r.vertices[f[1]], &c = r.vertices[f[2]];
+        REQUIRE((b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x) > 0);  // ccw
+    }
+    io::Json rep;
+    TrimOptions with, without;
+    with.fill = without.fill = false;
+    without.half_way = false;
+    const auto a = run_trim_boundary(m, with, rep), b = run_trim_boundary(m, without, rep);
+    REQUIRE_NOTHROW(EditableTriangulation(a.mesh));
+    TruthCurve circle;
+    circle.closed = true;
+    for (int k = 0; k < 720; ++k)
+        circle.pts.push_back({R * std::cos(k * M_PI / 360), R * std::sin(k * M_PI / 360), 0});
+    auto inside = [&](double x, double y) { return std::hypot(x, y) <= R; };
+    const auto ea = boundary_error(a.mesh, {circle}, inside, 0.6, 0.02);
+    const auto eb = boundary_error(b.mesh, {circle}, inside, 0.6, 0.02);
+    INFO("mean distance half-way " << ea.mean_distance << ", plain " << eb.mean_distance);
+    REQUIRE(ea.mean_distance < 0.8 * eb.mean_distance);
+    REQUIRE(ea.outside_max <= 0.6);
+}
