@@ -209,7 +209,13 @@ BoundaryError boundary_error(const MeshData& m, const std::vector<TruthCurve>& o
     BoundaryError res;
     const auto segs = curve_segments(outline);
     double cell = step > 0 ? 4 * step : 1;
-    SegGrid grid(segs, cell);
+    // Samples can lie far from the outline (an untrimmed hull): a cell of 1/32 of the
+    // outline's extent keeps the ring search short (the search is exact for any cell).
+    double ext = 0;
+    for (const auto& sg : segs)
+        for (const auto& q : sg)
+            ext = std::max({ext, std::fabs(q[0] - segs[0][0][0]), std::fabs(q[1] - segs[0][0][1])});
+    SegGrid grid(segs, std::max(cell, ext / 32));
     const auto loops = boundary_loops(m);
     res.loops = loops.size();
     double wsum = 0, dsum = 0;
@@ -230,6 +236,7 @@ BoundaryError boundary_error(const MeshData& m, const std::vector<TruthCurve>& o
         }
     res.mean_distance = wsum > 0 ? dsum / wsum : 0;
     // Area off the footprint: 10 samples per face.
+
     static const double kBary[10][2] = {{1. / 3, 1. / 3}, {0.1, 0.1},  {0.8, 0.1}, {0.1, 0.8},
                                         {0.45, 0.1},      {0.1, 0.45}, {0.45, 0.45}, {0.25, 0.6},
                                         {0.6, 0.25},      {0.15, 0.25}};
