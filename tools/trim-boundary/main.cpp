@@ -44,7 +44,9 @@ int main(int argc, char** argv) {
         "true outline lies between a surface point and its ∞ neighbours, so a removed face with\n"
         "both kinds of vertices (surface-∞ edges at most --half-way-factor (2) path spacings)\n"
         "is split at the midpoints of those edges and its surface side kept; the midpoints are\n"
-        "new vertices (steiner flag, z halfway). Without it the boundary runs through the last\n"
+        "new vertices (steiner flag, z halfway). Faces with a surface-∞ edge steeper than\n"
+        "--half-way-slope (3) are not split: on a steep wall the halfway z is a guess off by up\n"
+        "to half the wall. Without it the boundary runs through the last\n"
         "surface points, always inside the outline.\n"
         "Output: the kept triangles; vertices no kept triangle uses are dropped (the others\n"
         "keep their order); boundary edges are tagged 'boundary' (kind 4) in the PLY edge\n"
@@ -70,6 +72,10 @@ int main(int argc, char** argv) {
             app.add_flag("--no-half-way", no_half_way,
                          "Keep boundary faces whole: the boundary runs through the last surface "
                          "points");
+            app.add_option("--half-way-slope", opt.half_way_slope,
+                           "Half-way split: only where the surface-∞ edges are at most this "
+                           "steep (|dz| / x-y length; default 3; 0 = any slope)")
+                ->check(CLI::NonNegativeNumber);
             app.add_option("--half-way-factor", opt.half_way_factor,
                            "Half-way split: longest surface-∞ edge in path spacings (default 2)")
                 ->check(CLI::PositiveNumber);

@@ -217,7 +217,7 @@ MeshData keep_faces(const MeshData& m, const std::vector<std::uint8_t>& keep) {
 }
 
 MeshData split_half_way(const MeshData& m, std::vector<std::uint8_t>& cls, double max_len,
-                        std::uint64_t* split) {
+                        std::uint64_t* split, double max_slope) {
     SCANPATH_ASSERT(cls.size() == m.faces.size(), "split_half_way: one flag per face");
     const std::vector<std::uint8_t> lone = lone_points(m);
     auto out_v = [&](std::uint32_t v) { return m.vertices[v].inf || lone[v]; };
@@ -279,6 +279,16 @@ MeshData split_half_way(const MeshData& m, std::vector<std::uint8_t>& cls, doubl
             if (out_v(t[i]) != out_v(t[(i + 1) % 3]) && out_v(t[i]) != out_v(t[(i + 2) % 3]))
                 odd = i;
         const std::uint32_t a = t[(odd + 1) % 3], b = t[(odd + 2) % 3], o = t[odd];
+        if (max_slope > 0) {  // steep surface–∞ edges: the halfway z would be a guess
+            auto steep = [&](std::uint32_t u, std::uint32_t v) {
+                const auto &P = m.vertices[u], &Q = m.vertices[v];
+                return std::fabs(P.z - Q.z) > max_slope * std::hypot(P.x - Q.x, P.y - Q.y);
+            };
+            if (steep(a, o) || steep(b, o)) {
+                face(t[0], t[1], t[2], c);
+                continue;
+            }
+        }
         // the kept pieces must stay ccw after rounding the midpoints (exact test)
         auto half = [&](std::uint32_t u, std::uint32_t v) {
             return std::make_pair(0.5 * (m.vertices[u].x + m.vertices[v].x),

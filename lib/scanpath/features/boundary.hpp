@@ -46,7 +46,9 @@ std::uint64_t peel_bridges(const MeshData& m, std::vector<std::uint8_t>& cls, do
 // puts the boundary on the surface points, always inside. Each face removed only for its
 // ∞-points / ∞-edges that has both surface and ∞ vertices (∞ as in classify_faces: ∞-points
 // and lone points), no ∞-edge between two surface vertices, and every surface–∞ edge at most
-// max_len long (x–y) is split at the midpoints of its surface–∞ edges: the part on the surface
+// max_len long (x–y), and no surface–∞ edge steeper than max_slope (|Δz| / x–y length; 0 = any:
+// on a steep wall the midpoint's halfway z is a guess off by up to half the wall's height, so
+// such faces keep Alberts' boundary) is split at the midpoints of its surface–∞ edges: the part on the surface
 // side is kept (one triangle, or a trapezoid as two), the rest stays removed. The midpoints
 // are new vertices (x, y, z halfway, steiner flag; one per edge, shared by both faces, so the
 // result is again a triangulation), appended after m's vertices in the order first needed;
@@ -56,7 +58,7 @@ std::uint64_t peel_bridges(const MeshData& m, std::vector<std::uint8_t>& cls, do
 // Output:  the refined mesh (faces not canonical; keep_faces sorts them), *split = faces split
 // Cost:    O(F log F).
 MeshData split_half_way(const MeshData& m, std::vector<std::uint8_t>& cls, double max_len,
-                        std::uint64_t* split = nullptr);
+                        std::uint64_t* split = nullptr, double max_slope = 0);
 
 // The mesh of the kept faces (keep[f] == 0): vertices no kept face uses are dropped (the
 // others keep their order), tagged edges that are no longer edges of a kept face are dropped,

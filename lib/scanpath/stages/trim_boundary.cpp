@@ -60,7 +60,8 @@ TrimResult run_trim_boundary(const MeshData& in, const TrimOptions& opt, io::Jso
     MeshData refined;
     const MeshData* base = &in;
     if (opt.half_way && opt.use_inf && has_inf && removed) {
-        refined = features::split_half_way(in, cls, opt.half_way_factor * S, &split);
+        refined = features::split_half_way(in, cls, opt.half_way_factor * S, &split,
+                                            opt.half_way_slope);
         base = &refined;
     }
     TrimResult res;

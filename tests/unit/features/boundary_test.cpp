@@ -328,10 +328,15 @@ TEST_CASE("split_half_way: the boundary moves half-way to the ∞-points, still 
         REQUIRE((b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x) > 0);  // ccw
     }
     io::Json rep;
-    TrimOptions with, without;
-    with.fill = without.fill = false;
+    TrimOptions with, without, steep;
+    with.fill = without.fill = steep.fill = false;
+    with.half_way_slope = 0;  // split at any slope (this disk is a vertical step)
     without.half_way = false;
     const auto a = run_trim_boundary(m, with, rep), b = run_trim_boundary(m, without, rep);
+    // the default slope limit (3) leaves the faces of a steep wall whole: Alberts' boundary
+    const auto c = run_trim_boundary(m, steep, rep);
+    REQUIRE(c.mesh.vertices.size() == b.mesh.vertices.size());
+    REQUIRE(c.mesh.faces == b.mesh.faces);
     REQUIRE_NOTHROW(EditableTriangulation(a.mesh));
     TruthCurve circle;
     circle.closed = true;
@@ -343,4 +348,23 @@ TEST_CASE("split_half_way: the boundary moves half-way to the ∞-points, still 
     INFO("mean distance half-way " << ea.mean_distance << ", plain " << eb.mean_distance);
     REQUIRE(ea.mean_distance < 0.8 * eb.mean_distance);
     REQUIRE(ea.outside_max <= 0.6);
+}
+
+TEST_CASE("split_half_way: gentle surface-to-plate steps are split by default, steep ones not",
+          "[features]") {
+    for (double h : {0.2, 2.0}) {
+        auto paths = testing::raster_paths(17, -4.8, 0.6, -6, 6, 0.25, [&](double x, double y) {
+            return std::hypot(x, y) <= 4 ? h : 0.0;
+        });
+        for (auto& p : paths)
+            for (auto& q : p)
+                q.inf = std::hypot(q.x, q.y) > 4;
+        const MeshData m = testing::cdt_mesh(paths);
+        auto cls = classify_faces(m, true, 0);
+        std::uint64_t split = 0;
+        split_half_way(m, cls, 2 * 0.6, &split, 3.0);
+        INFO("height " << h << ": " << split << " faces split");
+        // steps of 0.2 over >= 0.25 (slope <= 0.8) are split; steps of 2 (slope >= 3.3) are not
+        CHECK((h < 1 ? split > 0 : split == 0));
+    }
 }
