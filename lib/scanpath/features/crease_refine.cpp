@@ -227,36 +227,43 @@ Crease find_crease_scales(const std::vector<std::array<double, 3>>& pts,
                           const std::vector<double>& dist, FeatureKind kind,
                           const CreaseRefineOptions& opt, double cos_bend,
                           std::vector<std::array<double, 3>>& sub) {
-    const double radii[2] = {opt.radius, opt.radius_max};
-    for (double r : radii) {
-        if (!(r > 0) || (r != opt.radius && r <= opt.radius))
-            continue;
+    auto scaled = [&](double r) {
         CreaseRefineOptions o = opt;
         o.radius = r;
-        if (opt.radius_max > opt.radius) {  // options derived from the radius scale with it
-            if (opt.max_offset > 0)
-                o.max_offset = opt.max_offset * r / opt.radius;
-            if (opt.min_spread > 0)
-                o.min_spread = opt.min_spread * r / opt.radius;
-        }
+        if (opt.max_offset > 0)
+            o.max_offset = opt.max_offset * r / opt.radius;
+        if (opt.min_spread > 0)
+            o.min_spread = opt.min_spread * r / opt.radius;
+        return o;
+    };
+    auto attempt = [&](double r) {
+        const CreaseRefineOptions o = scaled(r);
         sub.clear();
-        std::size_t inside = 0;
         for (std::size_t i = 0; i < pts.size(); ++i)
-            inside += dist[i] <= r;
-        // at most max_points: every k-th (the list runs outwards ring by ring, so a stride
-        // keeps the subset spread over the disc)
-        const std::size_t cap = static_cast<std::size_t>(std::max(2 * opt.min_side, opt.max_points));
-        const std::size_t stride = opt.max_points > 0 ? (inside + cap - 1) / cap : 1;
-        std::size_t seen = 0;
-        for (std::size_t i = 0; i < pts.size(); ++i)
-            if (dist[i] <= r && seen++ % std::max<std::size_t>(stride, 1) == 0)
+            if (dist[i] <= r)
                 sub.push_back(pts[i]);
-        const double max_offset = o.max_offset > 0 ? o.max_offset : r / 2;
-        Crease cr = find_crease(sub, kind, o, max_offset, cos_bend, r);
-        if (cr.ok)
-            return cr;
+        return find_crease(sub, kind, o, o.max_offset > 0 ? o.max_offset : r / 2, cos_bend, r);
+    };
+    const double r1 = opt.radius, r2 = opt.radius_max;
+    if (Crease c1 = attempt(r1); c1.ok || !(r2 > r1))
+        return c1;
+    Crease c2 = attempt(r2);
+    if (!c2.ok)
+        return c2;
+    // The large disc found a crease. Refit in a strip along it (half-width r1 / 2, half-length
+    // r2): as many points along the crease, none of a parallel crease farther than r1 / 2 —
+    // a disc of radius r2 across two close creases gives a compromise.
+    const CreaseRefineOptions o = scaled(r1);
+    sub.clear();
+    for (const auto& p : pts) {
+        const double along = p[0] * c2.dir[0] + p[1] * c2.dir[1];
+        const double across = -p[0] * c2.dir[1] + p[1] * c2.dir[0];
+        if (std::fabs(across) <= r1 / 2 && std::fabs(along) <= r2)
+            sub.push_back(p);
     }
-    return Crease{};
+    const Crease cs =
+        find_crease(sub, kind, o, o.max_offset > 0 ? o.max_offset : r1 / 2, cos_bend, r1);
+    return cs.ok ? cs : c2;
 }
 
 

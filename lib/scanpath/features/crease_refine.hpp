@@ -53,8 +53,6 @@ struct CreaseRefineOptions {
     double min_bend_deg = 10;   // planes must bend by this
     double angle_step_deg = 15;
     int min_side = 5;           // points per side
-    int max_points = 0;         // a larger neighbourhood is thinned to about this many (every
-                                // k-th point); 0 = all
     double min_spread = 0;      // per side: sqrt of the smaller covariance eigenvalue; 0 =
                                 // radius / 8
     double noise = 0;           // z noise of the data (the header's precision), input units:
