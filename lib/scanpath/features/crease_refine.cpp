@@ -126,8 +126,9 @@ double dist_xy(const std::array<double, 2>& a, const std::array<double, 2>& b) {
 }
 
 // Squared residual of the least-squares quadric z = c0 + c1 x + c2 y + c3 x² + c4 xy + c5 y²
-// (a smooth surface); +inf when the points do not determine it.
-double quadric_sse(const std::vector<std::array<double, 3>>& pts) {
+// (a smooth surface); +inf when the points do not determine it. *slope2: its squared gradient
+// at the centre.
+double quadric_sse(const std::vector<std::array<double, 3>>& pts, double* slope2 = nullptr) {
     double M[6][7] = {};
     for (const auto& p : pts) {
         const double b[6] = {1, p[0], p[1], p[0] * p[0], p[0] * p[1], p[1] * p[1]};
@@ -161,6 +162,8 @@ double quadric_sse(const std::vector<std::array<double, 3>>& pts) {
     double c[6];
     for (int i = 0; i < 6; ++i)
         c[i] = M[i][6] / M[i][i];
+    if (slope2)
+        *slope2 = c[1] * c[1] + c[2] * c[2];
     double sse = 0;
     for (const auto& p : pts) {
         const double z = c[0] + c[1] * p[0] + c[2] * p[1] + c[3] * p[0] * p[0] +
@@ -183,9 +186,13 @@ Crease find_crease(const std::vector<std::array<double, 3>>& pts, FeatureKind ki
     Crease cr;
     // a smooth quadric that explains the points to within the noise leaves no crease to find
     // (cheap: one 6 x 6 solve; most feature points on noisy data stop here)
-    const double quad = quadric_sse(pts);
+    // The noise in z that a point shows is the z noise plus the x–y noise times the slope (on
+    // a steep wall x–y noise dominates).
+    double slope2 = 0;
+    const double quad = quadric_sse(pts, &slope2);
     const double dof = static_cast<double>(pts.size()) - 6;
-    if (opt.noise > 0 && dof > 0 && quad <= 1.5 * dof * opt.noise * opt.noise)
+    const double noise2 = opt.noise * opt.noise + slope2 * opt.noise_xy * opt.noise_xy;
+    if (noise2 > 0 && dof > 0 && quad <= 1.5 * dof * noise2)
         return cr;
     const TwoPlaneFit fit = fit_two_planes(pts, opt);
     if (!fit.ok)

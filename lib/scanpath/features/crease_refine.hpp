@@ -55,8 +55,9 @@ struct CreaseRefineOptions {
     int min_side = 5;           // points per side
     double min_spread = 0;      // per side: sqrt of the smaller covariance eigenvalue; 0 =
                                 // radius / 8
-    double noise = 0;           // z noise of the data (the header's precision), input units:
-                                // points a quadric fits to within 1.5 x this show no crease
+    double noise = 0;           // z noise of the data (the header's precision), input units
+    double noise_xy = 0;        // x–y noise (the header's sigma_xy): points a quadric fits to
+                                // within 1.5 x (noise² + slope² noise_xy²)^½ show no crease
     double min_gain = 0.5;      // two planes must leave at most this share of a quadric's
                                 // squared residual (a crease, not a smooth bend); 0 = no test
     bool relocate = true;       // false: directions only

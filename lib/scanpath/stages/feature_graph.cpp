@@ -32,6 +32,8 @@ MeshData run_feature_graph(const MeshData& in, const FeatureGraphStageOptions& o
         ro.radius_max = opt.refine_radius_max * gopt.path_spacing;
         if (auto pr = in.header.stat_number("precision"); pr && *pr > 0 && std::isfinite(*pr))
             ro.noise = *pr;
+        if (auto sx = in.header.stat_number("sigma_xy"); sx && *sx > 0 && std::isfinite(*sx))
+            ro.noise_xy = *sx;
         fit = features::refine_creases(tri, ro);
         gopt.crease_dir = &fit.dir;
         if (log)
