@@ -17,21 +17,34 @@ using Key = std::pair<std::uint32_t, std::uint32_t>;
 
 Key ukey(std::uint32_t a, std::uint32_t b) { return {std::min(a, b), std::max(a, b)}; }
 
-// Sorted directed half-edges (a, b) → face.
+// Sorted directed half-edges (a, b) → face. Built by a counting sort on a (each vertex's
+// few half-edges then sorted): the order of a full sort, in linear time; face() scans a's
+// bucket.
 struct HalfEdges {
     std::vector<std::tuple<std::uint32_t, std::uint32_t, std::uint32_t>> h;
-    explicit HalfEdges(const MeshData& m) {
-        h.reserve(m.faces.size() * 3);
+    std::vector<std::uint32_t> first;  // h[first[a] .. first[a+1]) leave a
+    explicit HalfEdges(const MeshData& m) : first(m.vertices.size() + 1, 0) {
+        for (const auto& f : m.faces)
+            for (int i = 0; i < 3; ++i)
+                ++first[f[i] + 1];
+        for (std::size_t v = 0; v + 1 < first.size(); ++v)
+            first[v + 1] += first[v];
+        h.resize(m.faces.size() * 3);
+        std::vector<std::uint32_t> fill(first.begin(), first.end() - 1);
         for (std::uint32_t f = 0; f < m.faces.size(); ++f)
             for (int i = 0; i < 3; ++i)
-                h.emplace_back(m.faces[f][i], m.faces[f][(i + 1) % 3], f);
-        std::sort(h.begin(), h.end());
+                h[fill[m.faces[f][i]]++] = {m.faces[f][i], m.faces[f][(i + 1) % 3], f};
+        for (std::size_t v = 0; v + 1 < first.size(); ++v)
+            if (first[v + 1] - first[v] > 1)
+                std::sort(h.begin() + first[v], h.begin() + first[v + 1]);
     }
     // Face holding the directed edge a → b, or UINT32_MAX.
     std::uint32_t face(std::uint32_t a, std::uint32_t b) const {
-        auto it = std::lower_bound(h.begin(), h.end(), std::make_tuple(a, b, 0u));
-        if (it != h.end() && std::get<0>(*it) == a && std::get<1>(*it) == b)
-            return std::get<2>(*it);
+        if (a + 1 >= first.size())
+            return UINT32_MAX;
+        for (std::uint32_t k = first[a]; k < first[a + 1]; ++k)
+            if (std::get<1>(h[k]) == b)
+                return std::get<2>(h[k]);  // the smallest face, as lower_bound found
         return UINT32_MAX;
     }
 };

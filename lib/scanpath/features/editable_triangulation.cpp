@@ -72,16 +72,29 @@ EditableTriangulation::EditableTriangulation(const MeshData& m)
         int i;
         bool fwd;  // a → b with a = lo
     };
-    std::vector<HE> hes;
-    hes.reserve(nt * 3);
+    // Bucket by lo (counting sort), then sort each small bucket by (hi, t, i): the order of a
+    // full sort by (lo, hi, t, i), in O(n) plus tiny sorts.
+    std::vector<std::uint32_t> first(nv + 1, 0);
     for (std::uint32_t t = 0; t < nt; ++t)
-        for (int i = 0; i < 3; ++i) {
-            const std::uint32_t a = tv_[t][nxt(i)], b = tv_[t][prv(i)];
-            hes.push_back({std::min(a, b), std::max(a, b), t, i, a < b});
-        }
-    std::sort(hes.begin(), hes.end(), [](const HE& x, const HE& y) {
-        return std::tie(x.lo, x.hi, x.t, x.i) < std::tie(y.lo, y.hi, y.t, y.i);
-    });
+        for (int i = 0; i < 3; ++i)
+            ++first[std::min(tv_[t][nxt(i)], tv_[t][prv(i)]) + 1];
+    for (std::size_t v = 0; v < nv; ++v)
+        first[v + 1] += first[v];
+    std::vector<HE> hes(nt * 3);
+    {
+        std::vector<std::uint32_t> fill(first.begin(), first.end() - 1);
+        for (std::uint32_t t = 0; t < nt; ++t)
+            for (int i = 0; i < 3; ++i) {
+                const std::uint32_t a = tv_[t][nxt(i)], b = tv_[t][prv(i)];
+                const std::uint32_t lo = std::min(a, b);
+                hes[fill[lo]++] = {lo, std::max(a, b), t, i, a < b};
+            }
+    }
+    for (std::size_t v = 0; v < nv; ++v)
+        std::sort(hes.begin() + first[v], hes.begin() + first[v + 1],
+                  [](const HE& x, const HE& y) {
+                      return std::tie(x.hi, x.t, x.i) < std::tie(y.hi, y.t, y.i);
+                  });
     for (std::size_t k = 0; k < hes.size();) {
         std::size_t e = k + 1;
         while (e < hes.size() && hes[e].lo == hes[k].lo && hes[e].hi == hes[k].hi)
@@ -105,7 +118,7 @@ EditableTriangulation::EditableTriangulation(const MeshData& m)
     }
     // One fan per vertex.
     for (std::uint32_t v = 0; v < nv; ++v)
-        if (vt_[v] != kNone && star(v).size() != deg[v])
+        if (vt_[v] != kNone && fan_size(v) != deg[v])
             throw InputError("", 0,
                              "vertex " + std::to_string(v) +
                                  " is non-manifold (its triangles form more than one fan)");
@@ -121,25 +134,64 @@ MeshData EditableTriangulation::to_mesh() const {
     MeshData m;
     m.header = header_;
     m.vertices = pts_;
-    m.faces.reserve(tv_.size());
-    for (const auto& f : tv_) {
+    // Canonical faces sorted: bucket by the first (smallest) vertex, then sort each bucket.
+    const std::size_t nv = pts_.size();
+    std::vector<std::uint32_t> first(nv + 1, 0);
+    auto rotated = [](const std::array<std::uint32_t, 3>& f) {
         int k = 0;
         if (f[1] < f[k]) k = 1;
         if (f[2] < f[k]) k = 2;
-        m.faces.push_back({f[k], f[nxt(k)], f[prv(k)]});
-    }
-    std::sort(m.faces.begin(), m.faces.end());
-    std::vector<std::tuple<std::uint32_t, std::uint32_t, std::uint8_t>> es;
-    for (std::uint32_t t = 0; t < tv_.size(); ++t)
-        for (int i = 0; i < 3; ++i) {
-            if (tk_[t][i] == EdgeKind::Other)
-                continue;
-            const std::uint32_t a = tv_[t][nxt(i)], b = tv_[t][prv(i)];
-            es.emplace_back(std::min(a, b), std::max(a, b), static_cast<std::uint8_t>(tk_[t][i]));
+        return std::array<std::uint32_t, 3>{f[k], f[nxt(k)], f[prv(k)]};
+    };
+    for (const auto& f : tv_)
+        ++first[std::min({f[0], f[1], f[2]}) + 1];
+    for (std::size_t v = 0; v < nv; ++v)
+        first[v + 1] += first[v];
+    m.faces.resize(tv_.size());
+    {
+        std::vector<std::uint32_t> fill(first.begin(), first.end() - 1);
+        for (const auto& f : tv_) {
+            const auto r = rotated(f);
+            m.faces[fill[r[0]]++] = r;
         }
+    }
+    for (std::size_t v = 0; v < nv; ++v)
+        if (first[v + 1] - first[v] > 1)
+            std::sort(m.faces.begin() + first[v], m.faces.begin() + first[v + 1]);
+    // Tagged edges (a < b, kind), sorted the same way.
+    using ETuple = std::tuple<std::uint32_t, std::uint32_t, std::uint8_t>;
+    std::fill(first.begin(), first.end(), 0u);
+    std::size_t ne = loose_.size();
+    for (std::uint32_t t = 0; t < tv_.size(); ++t)
+        for (int i = 0; i < 3; ++i)
+            if (tk_[t][i] != EdgeKind::Other) {
+                ++first[std::min(tv_[t][nxt(i)], tv_[t][prv(i)]) + 1];
+                ++ne;
+            }
     for (const auto& e : loose_)
-        es.emplace_back(std::min(e.a, e.b), std::max(e.a, e.b), static_cast<std::uint8_t>(e.kind));
-    std::sort(es.begin(), es.end());
+        ++first[std::min(e.a, e.b) + 1];
+    for (std::size_t v = 0; v < nv; ++v)
+        first[v + 1] += first[v];
+    std::vector<ETuple> es(ne);
+    {
+        std::vector<std::uint32_t> fill(first.begin(), first.end() - 1);
+        for (std::uint32_t t = 0; t < tv_.size(); ++t)
+            for (int i = 0; i < 3; ++i) {
+                if (tk_[t][i] == EdgeKind::Other)
+                    continue;
+                const std::uint32_t a = tv_[t][nxt(i)], b = tv_[t][prv(i)];
+                const std::uint32_t lo = std::min(a, b);
+                es[fill[lo]++] = ETuple(lo, std::max(a, b), static_cast<std::uint8_t>(tk_[t][i]));
+            }
+        for (const auto& e : loose_) {
+            const std::uint32_t lo = std::min(e.a, e.b);
+            es[fill[lo]++] = ETuple(lo, std::max(e.a, e.b), static_cast<std::uint8_t>(e.kind));
+        }
+    }
+    for (std::size_t v = 0; v < nv; ++v)
+        if (first[v + 1] - first[v] > 1)
+            std::sort(es.begin() + first[v], es.begin() + first[v + 1]);
+    m.edges.reserve(es.size());
     for (std::size_t k = 0; k < es.size(); ++k) {
         if (k && std::get<0>(es[k]) == std::get<0>(es[k - 1]) &&
             std::get<1>(es[k]) == std::get<1>(es[k - 1]))
@@ -159,43 +211,16 @@ int EditableTriangulation::orient_pt(std::uint32_t a, std::uint32_t b,
     return orient_xy(xy_[a], xy_[b], q);
 }
 
-int EditableTriangulation::corner(std::uint32_t t, std::uint32_t v) const {
-    for (int i = 0; i < 3; ++i)
-        if (tv_[t][i] == v)
-            return i;
-    return -1;
-}
-
 std::vector<std::uint32_t> EditableTriangulation::star(std::uint32_t v) const {
     std::vector<std::uint32_t> out;
-    const std::uint32_t t0 = vt_[v];
-    if (t0 == kNone)
-        return out;
-    // Rotate cw to the first triangle after a hull gap (or full circle).
-    std::uint32_t t = t0;
-    std::size_t guard = 0;
-    for (;;) {
-        const int j = corner(t, v);
-        const std::uint32_t cw = tn_[t][prv(j)];  // across edge v → tv[j+1]
-        if (cw == kNone || cw == t0)
-            break;
-        t = cw;
-        if (++guard > tv_.size())
-            break;
-    }
-    const std::uint32_t first = t;
-    guard = 0;
-    for (;;) {
-        out.push_back(t);
-        const int j = corner(t, v);
-        const std::uint32_t ccw = tn_[t][nxt(j)];  // across edge tv[j+2] → v
-        if (ccw == kNone || ccw == first)
-            break;
-        t = ccw;
-        if (++guard > tv_.size())
-            break;
-    }
+    for_each_star(v, [&](std::uint32_t t) { out.push_back(t); });
     return out;
+}
+
+std::size_t EditableTriangulation::fan_size(std::uint32_t v) const {
+    std::size_t n = 0;
+    for_each_star(v, [&](std::uint32_t) { ++n; });
+    return n;
 }
 
 HalfEdge EditableTriangulation::find_halfedge(std::uint32_t a, std::uint32_t b) const {

@@ -91,6 +91,37 @@ public:
 
     // Triangles around v in ccw order (starting after a hull gap when v is on the hull).
     std::vector<std::uint32_t> star(std::uint32_t v) const;
+    // The same triangles in the same order, f(t) called for each; no allocation.
+    template <class F>
+    void for_each_star(std::uint32_t v, F&& f) const {
+        const std::uint32_t t0 = vt_[v];
+        if (t0 == kNone)
+            return;
+        // Rotate cw to the first triangle after a hull gap (or full circle).
+        std::uint32_t t = t0;
+        std::size_t guard = 0;
+        for (;;) {
+            const int j = corner(t, v);
+            const std::uint32_t cw = tn_[t][j == 0 ? 2 : j - 1];  // across edge v → tv[j+1]
+            if (cw == kNone || cw == t0)
+                break;
+            t = cw;
+            if (++guard > tv_.size())
+                break;
+        }
+        const std::uint32_t first = t;
+        guard = 0;
+        for (;;) {
+            f(t);
+            const int j = corner(t, v);
+            const std::uint32_t ccw = tn_[t][j == 2 ? 0 : j + 1];  // across edge tv[j+2] → v
+            if (ccw == kNone || ccw == first)
+                break;
+            t = ccw;
+            if (++guard > tv_.size())
+                break;
+        }
+    }
 
     // Flip the edge of half-edge h when it is interior and its quadrilateral strictly convex;
     // ignores the edge kind (callers check). Returns false (nothing changed) otherwise.
@@ -175,8 +206,12 @@ private:
     }
     void set_tri(std::uint32_t t, std::array<std::uint32_t, 3> v, std::array<std::uint32_t, 3> n,
                  std::array<EdgeKind, 3> k);
+    std::size_t fan_size(std::uint32_t v) const;  // star(v).size() without allocating
     void relink(std::uint32_t t, int i);  // make the neighbour across edge i point back at t
-    int corner(std::uint32_t t, std::uint32_t v) const;
+    int corner(std::uint32_t t, std::uint32_t v) const {
+        const auto& f = tv_[t];
+        return f[0] == v ? 0 : f[1] == v ? 1 : f[2] == v ? 2 : -1;
+    }
     bool crosses(std::uint32_t a, std::uint32_t b, std::uint32_t u, std::uint32_t v) const;
     int orient(std::uint32_t a, std::uint32_t b, std::uint32_t c) const;
     int orient_pt(std::uint32_t a, std::uint32_t b, const std::array<double, 2>& q) const;

@@ -8,6 +8,8 @@
 #include <numeric>
 #include <queue>
 #include <tuple>
+#include <unordered_map>
+#include <unordered_set>
 
 namespace scanpath::features {
 
@@ -56,6 +58,46 @@ struct UnionFind {
     }
 };
 
+// Points by uniform grid cell: the cells sorted, each cell's points in insertion order. A
+// lookup structure only (never iterated for output).
+class CellIndex {
+public:
+    using Cell = std::pair<long long, long long>;
+    void add(Cell c, std::uint32_t v) { items_.emplace_back(c, v); }
+    void build() {
+        std::stable_sort(items_.begin(), items_.end(),
+                         [](const auto& x, const auto& y) { return x.first < y.first; });
+        pts_.resize(items_.size());
+        for (std::size_t k = 0; k < items_.size(); ++k) {
+            if (k == 0 || items_[k].first != items_[k - 1].first) {
+                cells_.push_back(items_[k].first);
+                begin_.push_back(static_cast<std::uint32_t>(k));
+            }
+            pts_[k] = items_[k].second;
+        }
+        begin_.push_back(static_cast<std::uint32_t>(items_.size()));
+        items_.clear();
+        items_.shrink_to_fit();
+    }
+    // The points of cell c as [first, last).
+    std::pair<const std::uint32_t*, const std::uint32_t*> find(Cell c) const {
+        auto it = std::lower_bound(cells_.begin(), cells_.end(), c);
+        if (it == cells_.end() || *it != c)
+            return {nullptr, nullptr};
+        const std::size_t k = static_cast<std::size_t>(it - cells_.begin());
+        return {pts_.data() + begin_[k], pts_.data() + begin_[k + 1]};
+    }
+
+private:
+    std::vector<std::pair<Cell, std::uint32_t>> items_;
+    std::vector<Cell> cells_;
+    std::vector<std::uint32_t> begin_, pts_;
+};
+
+std::uint64_t pair_key(std::uint32_t a, std::uint32_t b) {
+    return (static_cast<std::uint64_t>(std::min(a, b)) << 32) | std::max(a, b);
+}
+
 } // namespace
 
 double estimate_path_spacing(const EditableTriangulation& tri) {
@@ -67,7 +109,7 @@ double estimate_path_spacing(const EditableTriangulation& tri) {
         if (tri.point(v).inf || tri.vertex_triangle(v) == kNone)
             continue;
         double best = -1;
-        for (std::uint32_t t : tri.star(v)) {
+        tri.for_each_star(v, [&](std::uint32_t t) {
             const auto& f = tri.tri(t);
             int j = 0;
             while (f[j] != v)
@@ -84,14 +126,14 @@ double estimate_path_spacing(const EditableTriangulation& tri) {
                 all.push_back(std::hypot(A[0] - B[0], A[1] - B[1]));
             }
             if (kpq != EdgeKind::Path && kpq != EdgeKind::Inf)
-                continue;
+                return;
             if (kqv == EdgeKind::Path || kvp == EdgeKind::Path || kqv == EdgeKind::Inf ||
                 kvp == EdgeKind::Inf)
-                continue;
+                return;
             const double dd = seg_dist(tri.xy(v), tri.xy(p), tri.xy(q));
             if (best < 0 || dd < best)
                 best = dd;
-        }
+        });
         if (best > 0)
             d.push_back(best);
     }
@@ -207,10 +249,10 @@ FeatureGraphs build_feature_graphs(const EditableTriangulation& tri,
         return G;
 
     // Candidate test with a cache (pairs are tested once).
-    std::map<std::pair<std::uint32_t, std::uint32_t>, bool> cache;
+    std::unordered_map<std::uint64_t, bool> cache;  // lookups only
     auto allowed = [&](std::uint32_t i, std::uint32_t j, FeatureKind k) {
         const auto key = std::make_pair(std::min(i, j), std::max(i, j));
-        auto it = cache.find(key);
+        auto it = cache.find(pair_key(i, j));
         if (it != cache.end())
             return it->second;
         bool ok = connection_allowed(tri, key.first, key.second);
@@ -226,7 +268,7 @@ FeatureGraphs build_feature_graphs(const EditableTriangulation& tri,
                 ++G.crease_undecided;
             }
         }
-        cache.emplace(key, ok);
+        cache.emplace(pair_key(i, j), ok);
         return ok;
     };
 
@@ -238,23 +280,23 @@ FeatureGraphs build_feature_graphs(const EditableTriangulation& tri,
         if (P.empty())
             continue;
         // Uniform grid of cell size d_max over the x–y positions.
-        std::map<std::pair<long long, long long>, std::vector<std::uint32_t>> grid;
+        CellIndex grid;
         auto cell = [&](std::uint32_t v) {
             const auto& q = tri.xy(v);
             return std::make_pair(static_cast<long long>(std::floor(q[0] / dmax)),
                                   static_cast<long long>(std::floor(q[1] / dmax)));
         };
         for (std::uint32_t v : P)
-            grid[cell(v)].push_back(v);
+            grid.add(cell(v), v);
+        grid.build();
         auto candidates = [&](std::uint32_t v) {
             std::vector<std::pair<double, std::uint32_t>> out;
             const auto c = cell(v);
             for (long long dx = -1; dx <= 1; ++dx)
                 for (long long dy = -1; dy <= 1; ++dy) {
-                    auto it = grid.find({c.first + dx, c.second + dy});
-                    if (it == grid.end())
-                        continue;
-                    for (std::uint32_t w : it->second) {
+                    const auto [first, last] = grid.find({c.first + dx, c.second + dy});
+                    for (const std::uint32_t* it = first; it != last; ++it) {
+                        const std::uint32_t w = *it;
                         if (w == v)
                             continue;
                         const double d = dist3(tri.point(v), tri.point(w));
@@ -313,11 +355,11 @@ FeatureGraphs build_feature_graphs(const EditableTriangulation& tri,
                         pairs.emplace_back(d, v, w);
             }
             std::sort(pairs.begin(), pairs.end());
-            std::map<std::pair<std::uint32_t, std::uint32_t>, bool> existing;
+            std::unordered_set<std::uint64_t> existing;  // lookups only
             for (const auto& e : tree_edges)
-                existing[{e.a, e.b}] = true;
+                existing.insert(pair_key(e.a, e.b));
             for (const auto& [d, i, j] : pairs) {
-                if (used[i] || used[j] || existing.count({i, j}))
+                if (used[i] || used[j] || existing.count(pair_key(i, j)))
                     continue;
                 if (!allowed(i, j, kind))
                     continue;

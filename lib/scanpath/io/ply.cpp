@@ -4,6 +4,7 @@
 #include "scanpath/io/format_number.hpp"
 #include "scanpath/io/path_stream.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace scanpath::io {
@@ -145,7 +146,21 @@ MeshData read_ply(LineReader& in) {
     if (!ascii || !ended)
         throw InputError(in.name(), in.line_number(), "incomplete PLY header");
     std::vector<std::string_view> f;
+    std::vector<double> vals;
+    std::vector<long long> list;
+    // Reserve what the header announces, bounded by what the input can hold (a row takes at
+    // least two bytes), so a lying header cannot make us allocate without limit.
+    auto reserve_for = [&](std::uint64_t count) {
+        const std::uint64_t cap = in.size() ? in.size() / 2 + 1 : (1u << 23);
+        return static_cast<std::size_t>(std::min(count, cap));
+    };
     for (const auto& e : els) {
+        if (e.name == "vertex")
+            m.vertices.reserve(m.vertices.size() + reserve_for(e.count));
+        else if (e.name == "face")
+            m.faces.reserve(m.faces.size() + reserve_for(e.count));
+        else if (e.name == "edge")
+            m.edges.reserve(m.edges.size() + reserve_for(e.count));
         int ix = -1, iy = -1, iz = -1, iinf = -1, ifeat = -1, ival = -1, istei = -1;
         int iv1 = -1, iv2 = -1, ikind = -1, ilist = -1;
         for (std::size_t k = 0; k < e.props.size(); ++k) {
@@ -177,8 +192,8 @@ MeshData read_ply(LineReader& in) {
             split_fields(line, f);
             // Walk properties, expanding lists.
             std::size_t pos = 0;
-            std::vector<double> vals(e.props.size(), 0.0);
-            std::vector<long long> list;
+            vals.assign(e.props.size(), 0.0);
+            list.clear();
             for (std::size_t k = 0; k < e.props.size(); ++k) {
                 if (e.props[k].list) {
                     long long cnt = 0;
