@@ -10,15 +10,11 @@
 
 namespace scanpath::features {
 
+using detail::nxt;
+using detail::orient_xy;
+using detail::prv;
+
 namespace {
-
-inline int nxt(int i) { return i == 2 ? 0 : i + 1; }
-inline int prv(int i) { return i == 0 ? 2 : i - 1; }
-
-int orient_xy(const std::array<double, 2>& a, const std::array<double, 2>& b,
-              const std::array<double, 2>& c) {
-    return geom::orient2d(a[0], a[1], b[0], b[1], c[0], c[1]);
-}
 
 std::string edge_name(EdgeKind k) {
     switch (k) {
@@ -32,9 +28,18 @@ std::string edge_name(EdgeKind k) {
 
 } // namespace
 
-EditableTriangulation::EditableTriangulation(const MeshData& m)
-    : header_(m.header), pts_(m.vertices) {
-    const std::size_t nv = pts_.size();
+EditableTriangulation::EditableTriangulation(const MeshData& m) : header_(m.header) {
+    // Headroom for the vertices and triangles that edge splits add, so that the first Steiner
+    // points do not copy every array (capacity only: untouched pages cost nothing).
+    const std::size_t nv = m.vertices.size();
+    const std::size_t nt = m.faces.size();
+    pts_.reserve(nv + nv / 8 + 16);
+    xy_.reserve(nv + nv / 8 + 16);
+    vt_.reserve(nv + nv / 8 + 16);
+    tv_.reserve(nt + nt / 8 + 32);
+    tn_.reserve(nt + nt / 8 + 32);
+    tk_.reserve(nt + nt / 8 + 32);
+    pts_.assign(m.vertices.begin(), m.vertices.end());
     if (nv) {
         ox_ = pts_[0].x;
         oy_ = pts_[0].y;
@@ -42,7 +47,6 @@ EditableTriangulation::EditableTriangulation(const MeshData& m)
     xy_.resize(nv);
     for (std::size_t v = 0; v < nv; ++v)
         xy_[v] = {pts_[v].x - ox_, pts_[v].y - oy_};
-    const std::size_t nt = m.faces.size();
     tv_.resize(nt);
     tn_.assign(nt, {kNone, kNone, kNone});
     tk_.assign(nt, {EdgeKind::Other, EdgeKind::Other, EdgeKind::Other});
@@ -204,11 +208,6 @@ MeshData EditableTriangulation::to_mesh() const {
 
 int EditableTriangulation::orient(std::uint32_t a, std::uint32_t b, std::uint32_t c) const {
     return orient_xy(xy_[a], xy_[b], xy_[c]);
-}
-
-int EditableTriangulation::orient_pt(std::uint32_t a, std::uint32_t b,
-                                     const std::array<double, 2>& q) const {
-    return orient_xy(xy_[a], xy_[b], q);
 }
 
 std::vector<std::uint32_t> EditableTriangulation::star(std::uint32_t v) const {
@@ -394,174 +393,6 @@ std::uint32_t EditableTriangulation::split_edge(std::uint32_t a, std::uint32_t b
         relink(u2, q);
     }
     return sv;
-}
-
-void EditableTriangulation::walk(std::uint32_t a, std::uint32_t b, std::array<double, 2> q,
-                                 const std::function<bool(const WalkEvent&)>& visit) const {
-    const bool to_vertex = b != kNone;
-    const std::array<double, 2> P = to_vertex ? xy_[b] : q;
-    std::uint32_t cur = a;
-    std::size_t guard = 0;
-    const std::size_t cap = 4 * tv_.size() + 16;
-    auto inside = [&](std::uint32_t t) {
-        const auto& f = tv_[t];
-        return orient_xy(xy_[f[0]], xy_[f[1]], P) >= 0 && orient_xy(xy_[f[1]], xy_[f[2]], P) >= 0 &&
-               orient_xy(xy_[f[2]], xy_[f[0]], P) >= 0;
-    };
-    for (;;) {
-        WalkEvent ev;
-        if (vt_[cur] == kNone) {
-            ev.type = WalkEvent::LeftHull;
-            visit(ev);
-            return;
-        }
-        const auto& C = xy_[cur];
-        const double dx = P[0] - C[0], dy = P[1] - C[1];
-        if (!to_vertex && dx == 0 && dy == 0) {
-            ev.type = WalkEvent::EndInside;
-            ev.t = vt_[cur];
-            visit(ev);
-            return;
-        }
-        // Find the wedge at cur that holds the direction to P.
-        std::uint32_t t = kNone;
-        int j = -1;
-        std::uint32_t along = kNone;  // a vertex on the ray cur → P
-        std::uint32_t along_t = kNone;
-        around(cur, [&](std::uint32_t s) {
-            const int jj = corner(s, cur);
-            const std::uint32_t p = tv_[s][nxt(jj)], r = tv_[s][prv(jj)];
-            const int o1 = orient_pt(cur, p, P), o2 = orient_pt(cur, r, P);
-            auto on_ray = [&](std::uint32_t w) {
-                return (xy_[w][0] - C[0]) * dx + (xy_[w][1] - C[1]) * dy > 0;
-            };
-            if (o1 == 0 && on_ray(p)) {
-                along = p;
-                along_t = s;
-                return true;
-            }
-            if (o2 == 0 && on_ray(r)) {
-                along = r;
-                along_t = s;
-                return true;
-            }
-            if (o1 > 0 && o2 < 0) {
-                t = s;
-                j = jj;
-                return true;
-            }
-            return false;
-        });
-        if (along != kNone) {
-            if (!to_vertex) {
-                // Is P between cur and the vertex on the ray?
-                const auto& W = xy_[along];
-                const double lw = (W[0] - C[0]) * (W[0] - C[0]) + (W[1] - C[1]) * (W[1] - C[1]);
-                if (dx * dx + dy * dy <= lw) {
-                    ev.type = WalkEvent::EndInside;
-                    ev.t = along_t;
-                    visit(ev);
-                    return;
-                }
-            }
-            ev.type = WalkEvent::AlongEdge;
-            ev.t = along_t;
-            ev.u = cur;
-            ev.v = along;
-            {
-                const int jj = corner(along_t, cur);
-                // the edge cur → along is opposite the third corner
-                const int ka = corner(along_t, along);
-                ev.kind = tk_[along_t][3 - jj - ka];
-            }
-            if (!visit(ev))
-                return;
-            ev = WalkEvent{};
-            ev.type = WalkEvent::HitVertex;
-            ev.c = along;
-            if (!visit(ev) || along == b)
-                return;
-            cur = along;
-            if (++guard > cap)
-                return;
-            continue;
-        }
-        if (t == kNone) {
-            ev.type = WalkEvent::LeftHull;
-            visit(ev);
-            return;
-        }
-        ev.type = WalkEvent::Triangle;
-        ev.t = t;
-        if (!visit(ev))
-            return;
-        if (!to_vertex && inside(t)) {
-            ev.type = WalkEvent::EndInside;
-            visit(ev);
-            return;
-        }
-        // Cross the edge opposite cur: right vertex R = tv[j+1], left L = tv[j+2].
-        std::uint32_t R = tv_[t][nxt(j)], L = tv_[t][prv(j)];
-        int ej = j;
-        bool restart = false;
-        while (!restart) {
-            ev = WalkEvent{};
-            ev.type = WalkEvent::CrossEdge;
-            ev.u = L;
-            ev.v = R;
-            ev.kind = tk_[t][ej];
-            ev.t = t;
-            if (!visit(ev))
-                return;
-            const std::uint32_t nt = tn_[t][ej];
-            if (nt == kNone) {
-                ev = WalkEvent{};
-                ev.type = WalkEvent::LeftHull;
-                visit(ev);
-                return;
-            }
-            t = nt;
-            ev = WalkEvent{};
-            ev.type = WalkEvent::Triangle;
-            ev.t = t;
-            if (!visit(ev))
-                return;
-            if (++guard > cap)
-                return;
-            int k = 0;
-            while (tv_[t][k] == L || tv_[t][k] == R)
-                ++k;
-            const std::uint32_t s = tv_[t][k];
-            if (s == b) {
-                ev = WalkEvent{};
-                ev.type = WalkEvent::HitVertex;
-                ev.c = b;
-                visit(ev);
-                return;
-            }
-            if (!to_vertex && inside(t)) {
-                ev.type = WalkEvent::EndInside;
-                visit(ev);
-                return;
-            }
-            const int o = orient_xy(C, P, xy_[s]);
-            if (o == 0) {
-                ev = WalkEvent{};
-                ev.type = WalkEvent::HitVertex;
-                ev.c = s;
-                if (!visit(ev))
-                    return;
-                cur = s;
-                restart = true;
-            } else if (o > 0) {
-                ej = corner(t, L);  // exit through (s, R), opposite L
-                L = s;
-            } else {
-                ej = corner(t, R);  // exit through (L, s), opposite R
-                R = s;
-            }
-        }
-    }
 }
 
 std::uint32_t EditableTriangulation::locate(std::uint32_t a, std::array<double, 2> q) const {

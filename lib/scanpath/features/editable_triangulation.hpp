@@ -14,6 +14,7 @@
 #pragma once
 
 #include "scanpath/core/mesh_data.hpp"
+#include "scanpath/geom/predicates.hpp"
 
 #include <array>
 #include <cstdint>
@@ -24,6 +25,15 @@
 namespace scanpath::features {
 
 inline constexpr std::uint32_t kNone = 0xffffffffu;
+
+namespace detail {
+inline int nxt(int i) { return i == 2 ? 0 : i + 1; }
+inline int prv(int i) { return i == 0 ? 2 : i - 1; }
+inline int orient_xy(const std::array<double, 2>& a, const std::array<double, 2>& b,
+                     const std::array<double, 2>& c) {
+    return geom::orient2d(a[0], a[1], b[0], b[1], c[0], c[1]);
+}
+} // namespace detail
 
 // A constrained edge blocks flips.
 inline bool is_constrained(EdgeKind k) { return k != EdgeKind::Other; }
@@ -138,8 +148,9 @@ public:
     // kNone). visit is called for each event in order; returning false stops the walk.
     // Passing through a vertex continues from it. Ends at b (HitVertex b), at the point
     // (EndInside), or LeftHull.
-    void walk(std::uint32_t a, std::uint32_t b, std::array<double, 2> q,
-              const std::function<bool(const WalkEvent&)>& visit) const;
+    // visit: any callable bool(const WalkEvent&) (a template: the visitor is inlined).
+    template <class Visit>
+    void walk(std::uint32_t a, std::uint32_t b, std::array<double, 2> q, Visit&& visit) const;
 
     // Triangle containing local point q, found by a walk from vertex a; kNone when outside.
     std::uint32_t locate(std::uint32_t a, std::array<double, 2> q) const;
@@ -214,7 +225,9 @@ private:
     }
     bool crosses(std::uint32_t a, std::uint32_t b, std::uint32_t u, std::uint32_t v) const;
     int orient(std::uint32_t a, std::uint32_t b, std::uint32_t c) const;
-    int orient_pt(std::uint32_t a, std::uint32_t b, const std::array<double, 2>& q) const;
+    int orient_pt(std::uint32_t a, std::uint32_t b, const std::array<double, 2>& q) const {
+        return detail::orient_xy(xy_[a], xy_[b], q);
+    }
     bool flip_in(std::uint32_t a, std::uint32_t b,
                  std::vector<std::array<std::uint32_t, 2>> crossed, InsertResult& res,
                  std::vector<std::array<std::uint32_t, 2>>& fresh);
@@ -231,5 +244,178 @@ private:
     std::vector<std::uint32_t> vt_;
     std::vector<MeshEdge> loose_;
 };
+
+// The walk, defined here so that the visitor inlines.
+template <class Visit>
+void EditableTriangulation::walk(std::uint32_t a, std::uint32_t b, std::array<double, 2> q,
+                                 Visit&& visit) const {
+    using detail::nxt;
+    using detail::prv;
+    using detail::orient_xy;
+    const bool to_vertex = b != kNone;
+    const std::array<double, 2> P = to_vertex ? xy_[b] : q;
+    std::uint32_t cur = a;
+    std::size_t guard = 0;
+    const std::size_t cap = 4 * tv_.size() + 16;
+    auto inside = [&](std::uint32_t t) {
+        const auto& f = tv_[t];
+        return orient_xy(xy_[f[0]], xy_[f[1]], P) >= 0 && orient_xy(xy_[f[1]], xy_[f[2]], P) >= 0 &&
+               orient_xy(xy_[f[2]], xy_[f[0]], P) >= 0;
+    };
+    for (;;) {
+        WalkEvent ev;
+        if (vt_[cur] == kNone) {
+            ev.type = WalkEvent::LeftHull;
+            visit(ev);
+            return;
+        }
+        const auto& C = xy_[cur];
+        const double dx = P[0] - C[0], dy = P[1] - C[1];
+        if (!to_vertex && dx == 0 && dy == 0) {
+            ev.type = WalkEvent::EndInside;
+            ev.t = vt_[cur];
+            visit(ev);
+            return;
+        }
+        // Find the wedge at cur that holds the direction to P.
+        std::uint32_t t = kNone;
+        int j = -1;
+        std::uint32_t along = kNone;  // a vertex on the ray cur → P
+        std::uint32_t along_t = kNone;
+        around(cur, [&](std::uint32_t s) {
+            const int jj = corner(s, cur);
+            const std::uint32_t p = tv_[s][nxt(jj)], r = tv_[s][prv(jj)];
+            const int o1 = orient_pt(cur, p, P), o2 = orient_pt(cur, r, P);
+            auto on_ray = [&](std::uint32_t w) {
+                return (xy_[w][0] - C[0]) * dx + (xy_[w][1] - C[1]) * dy > 0;
+            };
+            if (o1 == 0 && on_ray(p)) {
+                along = p;
+                along_t = s;
+                return true;
+            }
+            if (o2 == 0 && on_ray(r)) {
+                along = r;
+                along_t = s;
+                return true;
+            }
+            if (o1 > 0 && o2 < 0) {
+                t = s;
+                j = jj;
+                return true;
+            }
+            return false;
+        });
+        if (along != kNone) {
+            if (!to_vertex) {
+                // Is P between cur and the vertex on the ray?
+                const auto& W = xy_[along];
+                const double lw = (W[0] - C[0]) * (W[0] - C[0]) + (W[1] - C[1]) * (W[1] - C[1]);
+                if (dx * dx + dy * dy <= lw) {
+                    ev.type = WalkEvent::EndInside;
+                    ev.t = along_t;
+                    visit(ev);
+                    return;
+                }
+            }
+            ev.type = WalkEvent::AlongEdge;
+            ev.t = along_t;
+            ev.u = cur;
+            ev.v = along;
+            {
+                const int jj = corner(along_t, cur);
+                // the edge cur → along is opposite the third corner
+                const int ka = corner(along_t, along);
+                ev.kind = tk_[along_t][3 - jj - ka];
+            }
+            if (!visit(ev))
+                return;
+            ev = WalkEvent{};
+            ev.type = WalkEvent::HitVertex;
+            ev.c = along;
+            if (!visit(ev) || along == b)
+                return;
+            cur = along;
+            if (++guard > cap)
+                return;
+            continue;
+        }
+        if (t == kNone) {
+            ev.type = WalkEvent::LeftHull;
+            visit(ev);
+            return;
+        }
+        ev.type = WalkEvent::Triangle;
+        ev.t = t;
+        if (!visit(ev))
+            return;
+        if (!to_vertex && inside(t)) {
+            ev.type = WalkEvent::EndInside;
+            visit(ev);
+            return;
+        }
+        // Cross the edge opposite cur: right vertex R = tv[j+1], left L = tv[j+2].
+        std::uint32_t R = tv_[t][nxt(j)], L = tv_[t][prv(j)];
+        int ej = j;
+        bool restart = false;
+        while (!restart) {
+            ev = WalkEvent{};
+            ev.type = WalkEvent::CrossEdge;
+            ev.u = L;
+            ev.v = R;
+            ev.kind = tk_[t][ej];
+            ev.t = t;
+            if (!visit(ev))
+                return;
+            const std::uint32_t nt = tn_[t][ej];
+            if (nt == kNone) {
+                ev = WalkEvent{};
+                ev.type = WalkEvent::LeftHull;
+                visit(ev);
+                return;
+            }
+            t = nt;
+            ev = WalkEvent{};
+            ev.type = WalkEvent::Triangle;
+            ev.t = t;
+            if (!visit(ev))
+                return;
+            if (++guard > cap)
+                return;
+            int k = 0;
+            while (tv_[t][k] == L || tv_[t][k] == R)
+                ++k;
+            const std::uint32_t s = tv_[t][k];
+            if (s == b) {
+                ev = WalkEvent{};
+                ev.type = WalkEvent::HitVertex;
+                ev.c = b;
+                visit(ev);
+                return;
+            }
+            if (!to_vertex && inside(t)) {
+                ev.type = WalkEvent::EndInside;
+                visit(ev);
+                return;
+            }
+            const int o = orient_xy(C, P, xy_[s]);
+            if (o == 0) {
+                ev = WalkEvent{};
+                ev.type = WalkEvent::HitVertex;
+                ev.c = s;
+                if (!visit(ev))
+                    return;
+                cur = s;
+                restart = true;
+            } else if (o > 0) {
+                ej = corner(t, L);  // exit through (s, R), opposite L
+                L = s;
+            } else {
+                ej = corner(t, R);  // exit through (L, s), opposite R
+                R = s;
+            }
+        }
+    }
+}
 
 } // namespace scanpath::features

@@ -121,10 +121,6 @@ double estimate_path_spacing(const EditableTriangulation& tri) {
             const EdgeKind kvp = tri.edge_kind(t, jp);  // v → p
             if (kpq == EdgeKind::Path || kpq == EdgeKind::Inf)
                 any_path = true;
-            {
-                const auto &A = tri.xy(v), &B = tri.xy(p);
-                all.push_back(std::hypot(A[0] - B[0], A[1] - B[1]));
-            }
             if (kpq != EdgeKind::Path && kpq != EdgeKind::Inf)
                 return;
             if (kqv == EdgeKind::Path || kvp == EdgeKind::Path || kqv == EdgeKind::Inf ||
@@ -139,6 +135,19 @@ double estimate_path_spacing(const EditableTriangulation& tri) {
     }
     if (any_path && !d.empty())
         return median(std::move(d));
+    // Fallback: every edge of every star, in the same order (only needed here).
+    for (std::uint32_t v = 0; v < nv; ++v) {
+        if (tri.point(v).inf || tri.vertex_triangle(v) == kNone)
+            continue;
+        tri.for_each_star(v, [&](std::uint32_t t) {
+            const auto& f = tri.tri(t);
+            int j = 0;
+            while (f[j] != v)
+                ++j;
+            const auto &A = tri.xy(v), &B = tri.xy(f[(j + 1) % 3]);
+            all.push_back(std::hypot(A[0] - B[0], A[1] - B[1]));
+        });
+    }
     return median(std::move(all));
 }
 
