@@ -20,8 +20,12 @@ Key ukey(std::uint32_t a, std::uint32_t b) { return {std::min(a, b), std::max(a,
 // Sorted directed half-edges (a, b) → face. Built by a counting sort on a (each vertex's
 // few half-edges then sorted): the order of a full sort, in linear time; face() scans a's
 // bucket.
+struct HalfEdge3 {
+    std::uint32_t a, b, f;  // a → b in face f
+    bool operator<(const HalfEdge3& o) const { return std::tie(a, b, f) < std::tie(o.a, o.b, o.f); }
+};
 struct HalfEdges {
-    std::vector<std::tuple<std::uint32_t, std::uint32_t, std::uint32_t>> h;
+    std::vector<HalfEdge3> h;
     std::vector<std::uint32_t> first;  // h[first[a] .. first[a+1]) leave a
     explicit HalfEdges(const MeshData& m) : first(m.vertices.size() + 1, 0) {
         for (const auto& f : m.faces)
@@ -43,8 +47,8 @@ struct HalfEdges {
         if (a + 1 >= first.size())
             return UINT32_MAX;
         for (std::uint32_t k = first[a]; k < first[a + 1]; ++k)
-            if (std::get<1>(h[k]) == b)
-                return std::get<2>(h[k]);  // the smallest face, as lower_bound found
+            if (h[k].b == b)
+                return h[k].f;  // the smallest face, as lower_bound found
         return UINT32_MAX;
     }
 };
@@ -118,6 +122,8 @@ MeshData keep_faces(const MeshData& m, const std::vector<std::uint8_t>& keep) {
     out.header = m.header;
     std::vector<std::uint32_t> remap(m.vertices.size(), UINT32_MAX);
     std::vector<std::array<std::uint32_t, 3>> faces;
+    faces.reserve(m.faces.size());
+    out.vertices.reserve(m.vertices.size());
     for (std::size_t f = 0; f < m.faces.size(); ++f)
         if (keep[f] == kKeep) {
             faces.push_back(m.faces[f]);
