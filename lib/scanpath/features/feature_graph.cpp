@@ -8,7 +8,6 @@
 #include <numeric>
 #include <queue>
 #include <tuple>
-#include <unordered_map>
 #include <unordered_set>
 
 namespace scanpath::features {
@@ -92,6 +91,50 @@ private:
     std::vector<std::pair<Cell, std::uint32_t>> items_;
     std::vector<Cell> cells_;
     std::vector<std::uint32_t> begin_, pts_;
+};
+
+// Vertex pair → verdict, open addressing with linear probing (one cache line per lookup, no
+// node allocation). Lookups only; never iterated. Key 0 (the pair 0–0) is never stored.
+class PairCache {
+public:
+    PairCache() : keys_(1u << 12, 0), vals_(1u << 12, 0) {}
+    // The stored verdict of key, or nullptr.
+    const std::uint8_t* find(std::uint64_t key) const {
+        for (std::size_t k = slot(key);; k = (k + 1) & (keys_.size() - 1)) {
+            if (keys_[k] == key)
+                return &vals_[k];
+            if (keys_[k] == 0)
+                return nullptr;
+        }
+    }
+    void insert(std::uint64_t key, bool v) {
+        if (2 * (n_ + 1) > keys_.size())
+            grow();
+        std::size_t k = slot(key);
+        while (keys_[k] != 0 && keys_[k] != key)
+            k = (k + 1) & (keys_.size() - 1);
+        n_ += keys_[k] == 0;
+        keys_[k] = key;
+        vals_[k] = v;
+    }
+
+private:
+    std::size_t slot(std::uint64_t key) const {
+        return static_cast<std::size_t>((key * 0x9E3779B97F4A7C15ull) >> 32) & (keys_.size() - 1);
+    }
+    void grow() {
+        std::vector<std::uint64_t> ok(keys_.size() * 2, 0);
+        std::vector<std::uint8_t> ov(keys_.size() * 2, 0);
+        ok.swap(keys_);
+        ov.swap(vals_);
+        n_ = 0;
+        for (std::size_t k = 0; k < ok.size(); ++k)
+            if (ok[k] != 0)
+                insert(ok[k], ov[k] != 0);
+    }
+    std::vector<std::uint64_t> keys_;
+    std::vector<std::uint8_t> vals_;
+    std::size_t n_ = 0;
 };
 
 std::uint64_t pair_key(std::uint32_t a, std::uint32_t b) {
@@ -258,12 +301,11 @@ FeatureGraphs build_feature_graphs(const EditableTriangulation& tri,
         return G;
 
     // Candidate test with a cache (pairs are tested once).
-    std::unordered_map<std::uint64_t, bool> cache;  // lookups only
+    PairCache cache;
     auto allowed = [&](std::uint32_t i, std::uint32_t j, FeatureKind k) {
         const auto key = std::make_pair(std::min(i, j), std::max(i, j));
-        auto it = cache.find(pair_key(i, j));
-        if (it != cache.end())
-            return it->second;
+        if (const std::uint8_t* hit = cache.find(pair_key(i, j)))
+            return *hit != 0;
         bool ok = connection_allowed(tri, key.first, key.second);
         if (!ok) {
             ++G.rejected_connection;
@@ -277,7 +319,7 @@ FeatureGraphs build_feature_graphs(const EditableTriangulation& tri,
                 ++G.crease_undecided;
             }
         }
-        cache.emplace(pair_key(i, j), ok);
+        cache.insert(pair_key(i, j), ok);
         return ok;
     };
 
