@@ -70,55 +70,56 @@ EditableTriangulation::EditableTriangulation(const MeshData& m) : header_(m.head
             ++deg[f[q]];
         }
     }
-    // Match half-edges: key (min, max), then direction.
-    struct HE {
-        std::uint32_t lo, hi, t;
-        int i;
-        bool fwd;  // a → b with a = lo
-    };
-    // Bucket by lo (counting sort), then sort each small bucket by (hi, t, i): the order of a
-    // full sort by (lo, hi, t, i), in O(n) plus tiny sorts.
+    // Match half-edges: key (min, max), then direction. Bucket by lo = min (counting sort),
+    // each entry (hi << 32 | 3t + i), each small bucket sorted: the order of a full sort by
+    // (lo, hi, t, i), in O(n) plus tiny sorts, 8 bytes per half-edge.
+    SCANPATH_ASSERT(nt < 0x55555555u, "too many triangles");
     std::vector<std::uint32_t> first(nv + 1, 0);
     for (std::uint32_t t = 0; t < nt; ++t)
         for (int i = 0; i < 3; ++i)
             ++first[std::min(tv_[t][nxt(i)], tv_[t][prv(i)]) + 1];
     for (std::size_t v = 0; v < nv; ++v)
         first[v + 1] += first[v];
-    std::vector<HE> hes(nt * 3);
+    std::vector<std::uint64_t> hes(nt * 3);
     {
         std::vector<std::uint32_t> fill(first.begin(), first.end() - 1);
         for (std::uint32_t t = 0; t < nt; ++t)
             for (int i = 0; i < 3; ++i) {
                 const std::uint32_t a = tv_[t][nxt(i)], b = tv_[t][prv(i)];
-                const std::uint32_t lo = std::min(a, b);
-                hes[fill[lo]++] = {lo, std::max(a, b), t, i, a < b};
+                hes[fill[std::min(a, b)]++] =
+                    (static_cast<std::uint64_t>(std::max(a, b)) << 32) | (3u * t + i);
             }
     }
-    for (std::size_t v = 0; v < nv; ++v)
-        std::sort(hes.begin() + first[v], hes.begin() + first[v + 1],
-                  [](const HE& x, const HE& y) {
-                      return std::tie(x.hi, x.t, x.i) < std::tie(y.hi, y.t, y.i);
-                  });
-    for (std::size_t k = 0; k < hes.size();) {
-        std::size_t e = k + 1;
-        while (e < hes.size() && hes[e].lo == hes[k].lo && hes[e].hi == hes[k].hi)
-            ++e;
-        if (e - k > 2)
-            throw InputError("", 0,
-                             "edge " + std::to_string(hes[k].lo) + "-" + std::to_string(hes[k].hi) +
-                                 " has more than two faces (not a manifold triangulation)");
-        if (e - k == 2) {
-            if (hes[k].fwd == hes[k + 1].fwd)
+    for (std::uint32_t lo = 0; lo < nv; ++lo) {
+        const std::size_t e0 = first[lo], e1 = first[lo + 1];
+        if (e1 - e0 > 1)
+            std::sort(hes.begin() + e0, hes.begin() + e1);
+        auto hi_of = [&](std::size_t k) { return static_cast<std::uint32_t>(hes[k] >> 32); };
+        auto t_of = [&](std::size_t k) { return static_cast<std::uint32_t>(hes[k]) / 3; };
+        auto i_of = [&](std::size_t k) { return static_cast<int>(static_cast<std::uint32_t>(hes[k]) % 3); };
+        // a → b with a = lo
+        auto fwd = [&](std::size_t k) { return tv_[t_of(k)][nxt(i_of(k))] == lo; };
+        for (std::size_t k = e0; k < e1;) {
+            std::size_t e = k + 1;
+            while (e < e1 && hi_of(e) == hi_of(k))
+                ++e;
+            if (e - k > 2)
                 throw InputError("", 0,
-                                 "faces " + std::to_string(hes[k].t) + " and " +
-                                     std::to_string(hes[k + 1].t) +
-                                     " are inconsistently oriented (edge " +
-                                     std::to_string(hes[k].lo) + "-" + std::to_string(hes[k].hi) +
-                                     ")");
-            tn_[hes[k].t][hes[k].i] = hes[k + 1].t;
-            tn_[hes[k + 1].t][hes[k + 1].i] = hes[k].t;
+                                 "edge " + std::to_string(lo) + "-" + std::to_string(hi_of(k)) +
+                                     " has more than two faces (not a manifold triangulation)");
+            if (e - k == 2) {
+                if (fwd(k) == fwd(k + 1))
+                    throw InputError("", 0,
+                                     "faces " + std::to_string(t_of(k)) + " and " +
+                                         std::to_string(t_of(k + 1)) +
+                                         " are inconsistently oriented (edge " +
+                                         std::to_string(lo) + "-" + std::to_string(hi_of(k)) +
+                                         ")");
+                tn_[t_of(k)][i_of(k)] = t_of(k + 1);
+                tn_[t_of(k + 1)][i_of(k + 1)] = t_of(k);
+            }
+            k = e;
         }
-        k = e;
     }
     // One fan per vertex.
     for (std::uint32_t v = 0; v < nv; ++v)

@@ -393,7 +393,11 @@ void EditableTriangulation::walk(std::uint32_t a, std::uint32_t b, std::array<do
                 visit(ev);
                 return;
             }
-            if (!to_vertex && inside(t)) {
+            // P inside t = (L, R, s)? It lies strictly beyond L → R (the walk only crosses an
+            // edge when P is not in the closed triangle before it), so the other two edges
+            // decide: the same answer as inside(t).
+            if (!to_vertex && orient_xy(xy_[R], xy_[s], P) >= 0 &&
+                orient_xy(xy_[s], xy_[L], P) >= 0) {
                 ev.type = WalkEvent::EndInside;
                 visit(ev);
                 return;

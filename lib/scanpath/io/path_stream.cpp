@@ -3,6 +3,7 @@
 #include "scanpath/core/errors.hpp"
 #include "scanpath/io/format_number.hpp"
 
+#include <charconv>
 #include <cmath>
 
 namespace scanpath::io {
@@ -294,6 +295,50 @@ void PathWriter::write(const Path& path) {
     }
     b += '\n';
     const std::size_t n_extra = path.points.empty() ? 0 : path.extra.size() / path.points.size();
+    // Usual case: each row formatted into a local buffer and appended once (the same text as
+    // the general loop below).
+    constexpr std::size_t kRow = 1024;
+    if (slot_.size() * 34 + 2 <= kRow) {
+        char row[kRow];
+        auto num = [](char* q, double v) {
+            if (v == 0.0)
+                v = 0.0;
+            if (std::isnan(v)) {
+                *q++ = 'n';
+                *q++ = 'a';
+                *q++ = 'n';
+                return q;
+            }
+            return std::to_chars(q, q + 32, v).ptr;
+        };
+        for (std::size_t i = 0; i < path.points.size(); ++i) {
+            const PathPoint& p = path.points[i];
+            char* q = row;
+            for (std::size_t c = 0; c < slot_.size(); ++c) {
+                if (c)
+                    *q++ = ' ';
+                switch (slot_[c]) {
+                case kX: q = num(q, p.x); break;
+                case kY: q = num(q, p.y); break;
+                case kZ: q = num(q, p.z); break;
+                case kInf: *q++ = p.inf ? '1' : '0'; break;
+                case kFeature: q = std::to_chars(q, q + 8, static_cast<int>(p.feature)).ptr; break;
+                case kValue: q = num(q, p.value); break;
+                case kSteiner: *q++ = p.steiner ? '1' : '0'; break;
+                default: {
+                    const std::size_t k = static_cast<std::size_t>(slot_[c] - kExtra);
+                    q = num(q, k < n_extra ? path.extra[i * n_extra + k] : 0.0);
+                }
+                }
+            }
+            *q++ = '\n';
+            b.append(row, q);
+            if (b.size() >= (1u << 20))
+                out_.flush();
+        }
+        out_.maybe_flush();
+        return;
+    }
     for (std::size_t i = 0; i < path.points.size(); ++i) {
         const PathPoint& p = path.points[i];
         for (std::size_t c = 0; c < slot_.size(); ++c) {

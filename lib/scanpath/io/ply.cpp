@@ -5,9 +5,27 @@
 #include "scanpath/io/path_stream.hpp"
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 
 namespace scanpath::io {
+
+namespace {
+
+// append_number's text written at p (at most 32 bytes); returns the end.
+inline char* put_number(char* p, double v) {
+    if (v == 0.0)
+        v = 0.0;
+    if (std::isnan(v)) {
+        *p++ = 'n';
+        *p++ = 'a';
+        *p++ = 'n';
+        return p;
+    }
+    return std::to_chars(p, p + 32, v).ptr;
+}
+
+} // namespace
 
 void write_ply(Output& out, const MeshData& m) {
     StreamHeader h = m.header;
@@ -25,36 +43,48 @@ void write_ply(Output& out, const MeshData& m) {
     b += "element edge " + std::to_string(m.edges.size()) + "\n";
     b += "property int vertex1\nproperty int vertex2\nproperty uchar kind\n";
     b += "end_header\n";
+    // Each row is formatted into a small local buffer and appended once (the same text as
+    // append_number / append_int, fewer string operations).
+    char row[256];
     for (const auto& v : m.vertices) {
-        append_number(b, v.x);
-        b += ' ';
-        append_number(b, v.y);
-        b += ' ';
-        append_number(b, v.z);
-        b += v.inf ? " 1 " : " 0 ";
-        append_int(b, static_cast<int>(v.feature));
-        b += ' ';
-        append_number(b, v.value);
-        b += v.steiner ? " 1\n" : " 0\n";
+        char* p = row;
+        p = put_number(p, v.x);
+        *p++ = ' ';
+        p = put_number(p, v.y);
+        *p++ = ' ';
+        p = put_number(p, v.z);
+        *p++ = ' ';
+        *p++ = v.inf ? '1' : '0';
+        *p++ = ' ';
+        p = std::to_chars(p, p + 24, static_cast<int>(v.feature)).ptr;
+        *p++ = ' ';
+        p = put_number(p, v.value);
+        *p++ = ' ';
+        *p++ = v.steiner ? '1' : '0';
+        *p++ = '\n';
+        b.append(row, p);
         out.maybe_flush();
     }
     for (const auto& f : m.faces) {
-        b += "3 ";
-        append_int(b, f[0]);
-        b += ' ';
-        append_int(b, f[1]);
-        b += ' ';
-        append_int(b, f[2]);
-        b += '\n';
+        char* p = row;
+        *p++ = '3';
+        for (int k = 0; k < 3; ++k) {
+            *p++ = ' ';
+            p = std::to_chars(p, p + 24, f[static_cast<std::size_t>(k)]).ptr;
+        }
+        *p++ = '\n';
+        b.append(row, p);
         out.maybe_flush();
     }
     for (const auto& e : m.edges) {
-        append_int(b, e.a);
-        b += ' ';
-        append_int(b, e.b);
-        b += ' ';
-        append_int(b, static_cast<int>(e.kind));
-        b += '\n';
+        char* p = row;
+        p = std::to_chars(p, p + 24, e.a).ptr;
+        *p++ = ' ';
+        p = std::to_chars(p, p + 24, e.b).ptr;
+        *p++ = ' ';
+        p = std::to_chars(p, p + 24, static_cast<int>(e.kind)).ptr;
+        *p++ = '\n';
+        b.append(row, p);
         out.maybe_flush();
     }
     out.flush();
