@@ -6,6 +6,8 @@
 // Memory: one 1 MiB buffer plus the longest line.
 #pragma once
 
+#include "scanpath/io/format_number.hpp"
+
 #include <atomic>
 #include <cstdint>
 #include <cstdio>
@@ -57,6 +59,29 @@ private:
 // Split a line into fields on space, tab, comma or semicolon (runs of blanks are one separator;
 // each ',' or ';' is one separator, surrounding blanks ignored). Returns the number of fields.
 std::size_t split_fields(std::string_view line, std::vector<std::string_view>& fields);
+
+// parse_double (format_number.hpp) with a shortcut for short plain integers, the flags and
+// indices that make up many fields: "-?[0-9]{1,15}" converts exactly, so the value (and the
+// sign of "-0") is the one from_chars gives.
+inline bool parse_number_field(std::string_view s, double& v) {
+    const std::size_t neg = !s.empty() && s[0] == '-';
+    const std::size_t n = s.size() - neg;
+    if (n >= 1 && n <= 15) {
+        std::uint64_t x = 0;
+        std::size_t k = neg;
+        for (; k < s.size(); ++k) {
+            const unsigned d = static_cast<unsigned>(static_cast<unsigned char>(s[k])) - '0';
+            if (d > 9)
+                break;
+            x = x * 10 + d;
+        }
+        if (k == s.size()) {
+            v = neg ? -static_cast<double>(x) : static_cast<double>(x);
+            return true;
+        }
+    }
+    return parse_double(s, v);
+}
 
 // Remove a trailing "#..." or "%..." comment and surrounding blanks.
 std::string_view strip_comment(std::string_view line);

@@ -205,7 +205,7 @@ bool PathReader::next(Path& path) {
         path.extra.resize(base + n_extra_);
         for (std::size_t c = 0; c < need_; ++c) {
             double v = 0;
-            if (!parse_double(f_[c], v) || !std::isfinite(v))
+            if (!parse_number_field(f_[c], v) || !std::isfinite(v))
                 throw InputError(in_.name(), in_.line_number(),
                                  "column " + std::to_string(c + 1) + " (" + header_.columns[c] +
                                      "): not a " + (parse_double(f_[c], v) ? "finite " : "") +

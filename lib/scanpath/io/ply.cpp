@@ -102,28 +102,6 @@ struct Element {
     std::vector<Prop> props;
 };
 
-// parse_double, with a shortcut for short plain integers (the flags and indices that make up
-// most fields): "-?[0-9]{1,15}" converts exactly, so the value is the one from_chars gives.
-inline bool parse_value(std::string_view s, double& v) {
-    const std::size_t neg = !s.empty() && s[0] == '-';
-    const std::size_t n = s.size() - neg;
-    if (n >= 1 && n <= 15) {
-        std::uint64_t x = 0;
-        std::size_t k = neg;
-        for (; k < s.size(); ++k) {
-            const unsigned d = static_cast<unsigned char>(s[k]) - '0';
-            if (d > 9)
-                break;
-            x = x * 10 + d;
-        }
-        if (k == s.size()) {
-            v = neg ? -static_cast<double>(x) : static_cast<double>(x);
-            return true;
-        }
-    }
-    return parse_double(s, v);
-}
-
 std::vector<std::string_view> ws(std::string_view s) {
     std::vector<std::string_view> out;
     split_fields(s, out);
@@ -263,7 +241,7 @@ MeshData read_ply(LineReader& in) {
                     }
                 } else {
                     double v = 0;
-                    if (pos >= f.size() || !parse_value(f[pos], v) || !std::isfinite(v))
+                    if (pos >= f.size() || !parse_number_field(f[pos], v) || !std::isfinite(v))
                         throw InputError(in.name(), in.line_number(),
                                          "bad value for property '" + e.props[k].name + "'");
                     vals[k] = v;
