@@ -34,16 +34,22 @@ for n in ${BENCH_SIZES:-1000000}; do
     measure "scan2mesh-$tag" env SCANPATH_BIN="$bin" "$s2m" "$scan" -o "$work/mesh.ply" \
         --report-dir "$work"
     [ -z "$cgal" ] || ratio "scan2mesh-$tag" "cgal-delaunay-$tag" "scan2mesh / CGAL Delaunay" "<= 2x time"
-    # Stage by stage (sequential, files in between).
-    measure "stage-split-plate-$tag" "$bin/scanpath-split" "$scan" --plate auto -o "$work/1.paths"
-    measure "stage-tds-reduce-$tag" "$bin/tds-reduce" "$work/1.paths" -o "$work/2.paths"
-    measure "stage-path-filter-$tag" "$bin/path-filter" "$work/2.paths" -o "$work/3.paths"
-    measure "stage-bend-detect-$tag" "$bin/bend-detect" "$work/3.paths" -o "$work/4.paths"
-    measure "stage-path-triangulate-$tag" "$bin/path-triangulate" "$work/4.paths" -o "$work/5.ply"
-    measure "stage-feature-graph-$tag" "$bin/feature-graph" "$work/5.ply" -o "$work/6.ply"
-    measure "stage-trim-boundary-$tag" "$bin/trim-boundary" "$work/6.ply" -o "$work/7.ply"
+    # Without feature-graph's crease refinement (step 0), to show its share.
+    measure "scan2mesh-norefine-$tag" env SCANPATH_BIN="$bin" "$s2m" "$scan" -o "$work/mesh-norefine.ply" \
+        --feature-opt --no-refine
+    [ -z "$cgal" ] || ratio "scan2mesh-norefine-$tag" "cgal-delaunay-$tag" "scan2mesh --no-refine / CGAL Delaunay" "<= 2x time"
+    # Stage by stage (sequential, files in between), with the malloc settings scan2mesh uses.
+    tun="glibc.malloc.hugetlb=1:glibc.malloc.mmap_max=0:glibc.malloc.trim_threshold=68719476736"
+    measure "stage-split-plate-$tag" env GLIBC_TUNABLES="$tun" "$bin/scanpath-split" "$scan" --plate auto -o "$work/1.paths"
+    measure "stage-tds-reduce-$tag" env GLIBC_TUNABLES="$tun" "$bin/tds-reduce" "$work/1.paths" -o "$work/2.paths"
+    measure "stage-path-filter-$tag" env GLIBC_TUNABLES="$tun" "$bin/path-filter" "$work/2.paths" -o "$work/3.paths"
+    measure "stage-bend-detect-$tag" env GLIBC_TUNABLES="$tun" "$bin/bend-detect" "$work/3.paths" -o "$work/4.paths"
+    measure "stage-path-triangulate-$tag" env GLIBC_TUNABLES="$tun" "$bin/path-triangulate" "$work/4.paths" -o "$work/5.ply"
+    measure "stage-feature-graph-$tag" env GLIBC_TUNABLES="$tun" "$bin/feature-graph" "$work/5.ply" -o "$work/6.ply"
+    measure "stage-trim-boundary-$tag" env GLIBC_TUNABLES="$tun" "$bin/trim-boundary" "$work/6.ply" -o "$work/7.ply"
+    measure "stage-feature-graph-norefine-$tag" env GLIBC_TUNABLES="$tun" "$bin/feature-graph" "$work/5.ply" --no-refine -o "$work/6n.ply"
     [ -z "$cgal" ] || ratio "stage-feature-graph-$tag" "cgal-delaunay-$tag" "feature-graph / CGAL Delaunay" "(share of the budget)"
     [ -z "$cgal" ] || ratio "stage-trim-boundary-$tag" "cgal-delaunay-$tag" "trim-boundary / CGAL Delaunay" "(share of the budget)"
     awk '/^element vertex/{v=$3} /^element face/{f=$3} END{printf "  final mesh: %d vertices, %d faces\n", v, f}' "$work/mesh.ply"
-    rm -f "$work"/[1-7].paths "$work"/[1-7].ply
+    rm -f "$work"/[1-7].paths "$work"/[1-7].ply "$work/6n.ply" "$work/mesh-norefine.ply"
 done
