@@ -5,14 +5,17 @@
 #include "scanpath/features/editable_triangulation.hpp"
 #include "scanpath/features/mesh_metrics.hpp"
 #include "scanpath/io/line_reader.hpp"
+#include "scanpath/stages/path_triangulate.hpp"
 #include "scanpath/stages/trim_boundary.hpp"
 #include "support/temp_file.hpp"
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <random>
 #include <sstream>
 
 using namespace scanpath;
@@ -66,7 +69,9 @@ TEST_CASE("classify_faces: triangles at ∞-points and ∞-edges go", "[features
 TEST_CASE("trim: a hole gives an outer ccw loop and an inner cw loop", "[features]") {
     const MeshData m = holed();
     io::Json rep;
-    const auto res = run_trim_boundary(m, TrimOptions{}, rep);
+    TrimOptions plain;
+    plain.half_way = false;
+    const auto res = run_trim_boundary(m, plain, rep);
     const MeshData& t = res.mesh;
     for (const auto& v : t.vertices)
         REQUIRE_FALSE(v.inf);
@@ -178,6 +183,7 @@ TEST_CASE("fill_notches: the staircase around a disk is filled, nothing crosses 
     }
     io::Json rep;
     TrimOptions with, without;
+    with.half_way = without.half_way = false;
     without.fill = false;
     const auto a = run_trim_boundary(m, with, rep), b = run_trim_boundary(m, without, rep);
     REQUIRE(a.mesh.faces.size() == b.mesh.faces.size() + extra.size());
@@ -193,4 +199,172 @@ TEST_CASE("fill_notches: the staircase around a disk is filled, nothing crosses 
     INFO("mean distance with fill " << ea.mean_distance << ", without " << eb.mean_distance);
     REQUIRE(ea.mean_distance < eb.mean_distance);
     REQUIRE(ea.outside_max <= 0.6);
+}
+
+namespace {
+
+// Raster rows (spacing 0.64, points 0.22 apart, noise 0.025 in x and y) over a ring with
+// vertical walls: outer radius 8, inner 4 (the hole), height 2 on the ring. Each wall crossing
+// gets a stack of points down the wall (x-y almost equal, z from 2 to 0.1), as a touch probe
+// sampling by arc length records them (noise makes such a path cross itself). Points off the
+// ring are ∞-points on the plate; path-triangulate keeps only the end points of each ∞-run.
+MeshData noisy_ring(std::uint64_t seed) {
+    std::mt19937_64 rng(seed);
+    auto u01 = [&] { return static_cast<double>(rng() >> 11) * 0x1.0p-53; };
+    auto noise = [&] { return 0.025 * (u01() + u01() + u01() - 1.5) * 2; };
+    const double R = 8, r = 4;
+    std::vector<Path> paths;
+    for (int row = 0; row < 30; ++row) {
+        const double y = -9.3 + 0.64 * row;
+        std::vector<std::pair<double, double>> xz;  // true x, z
+        for (double x = -10; x <= 10; x += 0.22) {
+            const double d = std::hypot(x, y);
+            xz.emplace_back(x, d >= r && d <= R ? 2.0 : 0.0);
+        }
+        for (double rad : {r, R}) {
+            if (std::fabs(y) >= rad)
+                continue;
+            const double xw = std::sqrt(rad * rad - y * y);
+            for (double s : {-xw, xw})
+                for (int k = 0; k < 6; ++k)
+                    xz.emplace_back(s, 0.1 + 0.3 * k);
+        }
+        // along the row: by x, then down/up the wall so the path climbs the wall in order
+        std::sort(xz.begin(), xz.end(), [&](const auto& a, const auto& b) {
+            if (a.first != b.first)
+                return a.first < b.first;
+            // entering the ring (coming from the plate on the left): climbing, z ascending
+            const double d = std::hypot(a.first - 0.1, y);
+            const bool climbing = d < r || d > R;
+            return climbing ? a.second < b.second : a.second > b.second;
+        });
+        std::vector<PathPoint> p;
+        for (const auto& [x, z] : xz) {
+            PathPoint q;
+            q.x = x + noise();
+            q.y = y + noise();
+            q.z = z + noise();
+            q.inf = z == 0.0;
+            p.push_back(q);
+        }
+        Path path;
+        path.points = std::move(p);
+        paths.push_back(std::move(path));
+    }
+    // path-triangulate itself: crossings get Steiner points, ∞-runs keep their end points
+    return path_triangulate_mesh(paths, StreamHeader{}, PathTriangulateOptions{}, nullptr);
+}
+
+// Largest distance into the hole (radius 4) of a kept face's sample points.
+double into_hole(const MeshData& m, const std::vector<std::uint8_t>& cls) {
+    double worst = 0;
+    for (std::size_t f = 0; f < m.faces.size(); ++f) {
+        if (cls[f] != kKeep)
+            continue;
+        const auto &a = m.vertices[m.faces[f][0]], &b = m.vertices[m.faces[f][1]],
+                   &c = m.vertices[m.faces[f][2]];
+        for (int i = 0; i <= 10; ++i)
+            for (int j = 0; i + j <= 10; ++j) {
+                const double s = i / 10.0, t = j / 10.0;
+                const double x = a.x + s * (b.x - a.x) + t * (c.x - a.x);
+                const double y = a.y + s * (b.y - a.y) + t * (c.y - a.y);
+                worst = std::max(worst, 4 - std::hypot(x, y));
+            }
+    }
+    return worst;
+}
+
+} // namespace
+
+TEST_CASE("peel_bridges: slivers across a hole's single ∞-edges go, the ring stays",
+          "[features]") {
+    const double S = 0.64;
+    int bridged = 0;
+    for (std::uint64_t seed = 1; seed <= 6; ++seed) {
+        const MeshData m = noisy_ring(seed);
+        auto cls = classify_faces(m, true, 0);
+        const double before = into_hole(m, cls);
+        bridged += before > S;
+        std::size_t kept_before = 0;
+        for (auto c : cls)
+            kept_before += c == kKeep;
+        const auto peeled = peel_bridges(m, cls, 4 * S);
+        const double after = into_hole(m, cls);
+        INFO("seed " << seed << ": into the hole " << before << " -> " << after << ", peeled "
+                     << peeled << " of " << kept_before);
+        REQUIRE(after < S);
+        REQUIRE(peeled * 100 < kept_before);  // slivers only, not the ring
+        // the fixpoint: peeling again removes nothing
+        REQUIRE(peel_bridges(m, cls, 4 * S) == 0);
+    }
+    INFO("seeds whose ∞ rule alone leaves a face across the hole: " << bridged);
+    REQUIRE(bridged > 0);  // the failure the rule is for occurs here
+}
+
+TEST_CASE("split_half_way: the boundary moves half-way to the ∞-points, still a triangulation",
+          "[features]") {
+    // Rows across a disk of radius 4 (paths along x, 0.6 apart), ∞-points outside it.
+    const double R = 4;
+    auto paths = testing::raster_paths(17, -4.8, 0.6, -6, 6, 0.25, [&](double x, double y) {
+        return std::hypot(x, y) <= R ? 2.0 : 0.0;
+    });
+    for (auto& p : paths)
+        for (auto& q : p)
+            q.inf = std::hypot(q.x, q.y) > R;
+    const MeshData m = testing::cdt_mesh(paths);
+    auto cls = classify_faces(m, true, 0);
+    std::uint64_t split = 0;
+    const MeshData r = split_half_way(m, cls, 2 * 0.6, &split);
+    REQUIRE(split > 0);
+    REQUIRE(cls.size() == r.faces.size());
+    REQUIRE(r.vertices.size() > m.vertices.size());
+    for (std::size_t v = m.vertices.size(); v < r.vertices.size(); ++v) {
+        REQUIRE(r.vertices[v].steiner);
+        REQUIRE_FALSE(r.vertices[v].inf);
+        REQUIRE(r.vertices[v].z == 1.0);  // half-way between the disk (2) and the plate (0)
+    }
+    for (const auto& f : r.faces) {
+        const auto &a = r.vertices[f[0]], &b = r.vertices[f[1]], &c = r.vertices[f[2]];
+        REQUIRE((b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x) > 0);  // ccw
+    }
+    io::Json rep;
+    TrimOptions with, without, steep;
+    with.fill = without.fill = steep.fill = false;
+    with.half_way_slope = 0;  // split at any slope (this disk is a vertical step)
+    without.half_way = false;
+    const auto a = run_trim_boundary(m, with, rep), b = run_trim_boundary(m, without, rep);
+    // the default slope limit (3) leaves the faces of a steep wall whole: Alberts' boundary
+    const auto c = run_trim_boundary(m, steep, rep);
+    REQUIRE(c.mesh.vertices.size() == b.mesh.vertices.size());
+    REQUIRE(c.mesh.faces == b.mesh.faces);
+    REQUIRE_NOTHROW(EditableTriangulation(a.mesh));
+    TruthCurve circle;
+    circle.closed = true;
+    for (int k = 0; k < 720; ++k)
+        circle.pts.push_back({R * std::cos(k * M_PI / 360), R * std::sin(k * M_PI / 360), 0});
+    auto inside = [&](double x, double y) { return std::hypot(x, y) <= R; };
+    const auto ea = boundary_error(a.mesh, {circle}, inside, 0.6, 0.02);
+    const auto eb = boundary_error(b.mesh, {circle}, inside, 0.6, 0.02);
+    INFO("mean distance half-way " << ea.mean_distance << ", plain " << eb.mean_distance);
+    REQUIRE(ea.mean_distance < 0.8 * eb.mean_distance);
+    REQUIRE(ea.outside_max <= 0.6);
+}
+
+TEST_CASE("split_half_way: gentle surface-to-plate steps are split by default, steep ones not",
+          "[features]") {
+    for (double h : {0.2, 2.0}) {
+        auto paths = testing::raster_paths(17, -4.8, 0.6, -6, 6, 0.25, [&](double x, double y) {
+            return std::hypot(x, y) <= 4 ? h : 0.0;
+        });
+        for (auto& p : paths)
+            for (auto& q : p)
+                q.inf = std::hypot(q.x, q.y) > 4;
+        const MeshData m = testing::cdt_mesh(paths);
+        auto cls = classify_faces(m, true, 0);
+        std::uint64_t split = 0;
+        split_half_way(m, cls, 2 * 0.6, &split, 3.0);
+        INFO("height " << h << ": " << split << " faces split");
+        // steps of 0.2 over >= 0.25 (slope <= 0.8) are split; steps of 2 (slope >= 3.3) are not
+        CHECK((h < 1 ? split > 0 : split == 0));
+    }
 }
