@@ -17,21 +17,38 @@ using Key = std::pair<std::uint32_t, std::uint32_t>;
 
 Key ukey(std::uint32_t a, std::uint32_t b) { return {std::min(a, b), std::max(a, b)}; }
 
-// Sorted directed half-edges (a, b) → face.
+// Sorted directed half-edges (a, b) → face. Built by a counting sort on a (each vertex's
+// few half-edges then sorted): the order of a full sort, in linear time; face() scans a's
+// bucket.
+struct HalfEdge3 {
+    std::uint32_t a, b, f;  // a → b in face f
+    bool operator<(const HalfEdge3& o) const { return std::tie(a, b, f) < std::tie(o.a, o.b, o.f); }
+};
 struct HalfEdges {
-    std::vector<std::tuple<std::uint32_t, std::uint32_t, std::uint32_t>> h;
-    explicit HalfEdges(const MeshData& m) {
-        h.reserve(m.faces.size() * 3);
+    std::vector<HalfEdge3> h;
+    std::vector<std::uint32_t> first;  // h[first[a] .. first[a+1]) leave a
+    explicit HalfEdges(const MeshData& m) : first(m.vertices.size() + 1, 0) {
+        for (const auto& f : m.faces)
+            for (int i = 0; i < 3; ++i)
+                ++first[f[i] + 1];
+        for (std::size_t v = 0; v + 1 < first.size(); ++v)
+            first[v + 1] += first[v];
+        h.resize(m.faces.size() * 3);
+        std::vector<std::uint32_t> fill(first.begin(), first.end() - 1);
         for (std::uint32_t f = 0; f < m.faces.size(); ++f)
             for (int i = 0; i < 3; ++i)
-                h.emplace_back(m.faces[f][i], m.faces[f][(i + 1) % 3], f);
-        std::sort(h.begin(), h.end());
+                h[fill[m.faces[f][i]]++] = {m.faces[f][i], m.faces[f][(i + 1) % 3], f};
+        for (std::size_t v = 0; v + 1 < first.size(); ++v)
+            if (first[v + 1] - first[v] > 1)
+                std::sort(h.begin() + first[v], h.begin() + first[v + 1]);
     }
     // Face holding the directed edge a → b, or UINT32_MAX.
     std::uint32_t face(std::uint32_t a, std::uint32_t b) const {
-        auto it = std::lower_bound(h.begin(), h.end(), std::make_tuple(a, b, 0u));
-        if (it != h.end() && std::get<0>(*it) == a && std::get<1>(*it) == b)
-            return std::get<2>(*it);
+        if (a + 1 >= first.size())
+            return UINT32_MAX;
+        for (std::uint32_t k = first[a]; k < first[a + 1]; ++k)
+            if (h[k].b == b)
+                return h[k].f;  // the smallest face, as lower_bound found
         return UINT32_MAX;
     }
 };
@@ -154,6 +171,8 @@ MeshData keep_faces(const MeshData& m, const std::vector<std::uint8_t>& keep) {
     out.header = m.header;
     std::vector<std::uint32_t> remap(m.vertices.size(), UINT32_MAX);
     std::vector<std::array<std::uint32_t, 3>> faces;
+    faces.reserve(m.faces.size());
+    out.vertices.reserve(m.vertices.size());
     for (std::size_t f = 0; f < m.faces.size(); ++f)
         if (keep[f] == kKeep) {
             faces.push_back(m.faces[f]);

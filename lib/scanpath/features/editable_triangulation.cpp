@@ -10,15 +10,11 @@
 
 namespace scanpath::features {
 
+using detail::nxt;
+using detail::orient_xy;
+using detail::prv;
+
 namespace {
-
-inline int nxt(int i) { return i == 2 ? 0 : i + 1; }
-inline int prv(int i) { return i == 0 ? 2 : i - 1; }
-
-int orient_xy(const std::array<double, 2>& a, const std::array<double, 2>& b,
-              const std::array<double, 2>& c) {
-    return geom::orient2d(a[0], a[1], b[0], b[1], c[0], c[1]);
-}
 
 std::string edge_name(EdgeKind k) {
     switch (k) {
@@ -32,9 +28,18 @@ std::string edge_name(EdgeKind k) {
 
 } // namespace
 
-EditableTriangulation::EditableTriangulation(const MeshData& m)
-    : header_(m.header), pts_(m.vertices) {
-    const std::size_t nv = pts_.size();
+EditableTriangulation::EditableTriangulation(const MeshData& m) : header_(m.header) {
+    // Headroom for the vertices and triangles that edge splits add, so that the first Steiner
+    // points do not copy every array (capacity only: untouched pages cost nothing).
+    const std::size_t nv = m.vertices.size();
+    const std::size_t nt = m.faces.size();
+    pts_.reserve(nv + nv / 8 + 16);
+    xy_.reserve(nv + nv / 8 + 16);
+    vt_.reserve(nv + nv / 8 + 16);
+    tv_.reserve(nt + nt / 8 + 32);
+    tn_.reserve(nt + nt / 8 + 32);
+    tk_.reserve(nt + nt / 8 + 32);
+    pts_.assign(m.vertices.begin(), m.vertices.end());
     if (nv) {
         ox_ = pts_[0].x;
         oy_ = pts_[0].y;
@@ -42,7 +47,6 @@ EditableTriangulation::EditableTriangulation(const MeshData& m)
     xy_.resize(nv);
     for (std::size_t v = 0; v < nv; ++v)
         xy_[v] = {pts_[v].x - ox_, pts_[v].y - oy_};
-    const std::size_t nt = m.faces.size();
     tv_.resize(nt);
     tn_.assign(nt, {kNone, kNone, kNone});
     tk_.assign(nt, {EdgeKind::Other, EdgeKind::Other, EdgeKind::Other});
@@ -66,46 +70,60 @@ EditableTriangulation::EditableTriangulation(const MeshData& m)
             ++deg[f[q]];
         }
     }
-    // Match half-edges: key (min, max), then direction.
-    struct HE {
-        std::uint32_t lo, hi, t;
-        int i;
-        bool fwd;  // a → b with a = lo
-    };
-    std::vector<HE> hes;
-    hes.reserve(nt * 3);
+    // Match half-edges: key (min, max), then direction. Bucket by lo = min (counting sort),
+    // each entry (hi << 32 | 3t + i), each small bucket sorted: the order of a full sort by
+    // (lo, hi, t, i), in O(n) plus tiny sorts, 8 bytes per half-edge.
+    SCANPATH_ASSERT(nt < 0x55555555u, "too many triangles");
+    std::vector<std::uint32_t> first(nv + 1, 0);
     for (std::uint32_t t = 0; t < nt; ++t)
-        for (int i = 0; i < 3; ++i) {
-            const std::uint32_t a = tv_[t][nxt(i)], b = tv_[t][prv(i)];
-            hes.push_back({std::min(a, b), std::max(a, b), t, i, a < b});
-        }
-    std::sort(hes.begin(), hes.end(), [](const HE& x, const HE& y) {
-        return std::tie(x.lo, x.hi, x.t, x.i) < std::tie(y.lo, y.hi, y.t, y.i);
-    });
-    for (std::size_t k = 0; k < hes.size();) {
-        std::size_t e = k + 1;
-        while (e < hes.size() && hes[e].lo == hes[k].lo && hes[e].hi == hes[k].hi)
-            ++e;
-        if (e - k > 2)
-            throw InputError("", 0,
-                             "edge " + std::to_string(hes[k].lo) + "-" + std::to_string(hes[k].hi) +
-                                 " has more than two faces (not a manifold triangulation)");
-        if (e - k == 2) {
-            if (hes[k].fwd == hes[k + 1].fwd)
+        for (int i = 0; i < 3; ++i)
+            ++first[std::min(tv_[t][nxt(i)], tv_[t][prv(i)]) + 1];
+    for (std::size_t v = 0; v < nv; ++v)
+        first[v + 1] += first[v];
+    std::vector<std::uint64_t> hes(nt * 3);
+    {
+        std::vector<std::uint32_t> fill(first.begin(), first.end() - 1);
+        for (std::uint32_t t = 0; t < nt; ++t)
+            for (int i = 0; i < 3; ++i) {
+                const std::uint32_t a = tv_[t][nxt(i)], b = tv_[t][prv(i)];
+                hes[fill[std::min(a, b)]++] =
+                    (static_cast<std::uint64_t>(std::max(a, b)) << 32) | (3u * t + i);
+            }
+    }
+    for (std::uint32_t lo = 0; lo < nv; ++lo) {
+        const std::size_t e0 = first[lo], e1 = first[lo + 1];
+        if (e1 - e0 > 1)
+            std::sort(hes.begin() + e0, hes.begin() + e1);
+        auto hi_of = [&](std::size_t k) { return static_cast<std::uint32_t>(hes[k] >> 32); };
+        auto t_of = [&](std::size_t k) { return static_cast<std::uint32_t>(hes[k]) / 3; };
+        auto i_of = [&](std::size_t k) { return static_cast<int>(static_cast<std::uint32_t>(hes[k]) % 3); };
+        // a → b with a = lo
+        auto fwd = [&](std::size_t k) { return tv_[t_of(k)][nxt(i_of(k))] == lo; };
+        for (std::size_t k = e0; k < e1;) {
+            std::size_t e = k + 1;
+            while (e < e1 && hi_of(e) == hi_of(k))
+                ++e;
+            if (e - k > 2)
                 throw InputError("", 0,
-                                 "faces " + std::to_string(hes[k].t) + " and " +
-                                     std::to_string(hes[k + 1].t) +
-                                     " are inconsistently oriented (edge " +
-                                     std::to_string(hes[k].lo) + "-" + std::to_string(hes[k].hi) +
-                                     ")");
-            tn_[hes[k].t][hes[k].i] = hes[k + 1].t;
-            tn_[hes[k + 1].t][hes[k + 1].i] = hes[k].t;
+                                 "edge " + std::to_string(lo) + "-" + std::to_string(hi_of(k)) +
+                                     " has more than two faces (not a manifold triangulation)");
+            if (e - k == 2) {
+                if (fwd(k) == fwd(k + 1))
+                    throw InputError("", 0,
+                                     "faces " + std::to_string(t_of(k)) + " and " +
+                                         std::to_string(t_of(k + 1)) +
+                                         " are inconsistently oriented (edge " +
+                                         std::to_string(lo) + "-" + std::to_string(hi_of(k)) +
+                                         ")");
+                tn_[t_of(k)][i_of(k)] = t_of(k + 1);
+                tn_[t_of(k + 1)][i_of(k + 1)] = t_of(k);
+            }
+            k = e;
         }
-        k = e;
     }
     // One fan per vertex.
     for (std::uint32_t v = 0; v < nv; ++v)
-        if (vt_[v] != kNone && star(v).size() != deg[v])
+        if (vt_[v] != kNone && fan_size(v) != deg[v])
             throw InputError("", 0,
                              "vertex " + std::to_string(v) +
                                  " is non-manifold (its triangles form more than one fan)");
@@ -121,25 +139,64 @@ MeshData EditableTriangulation::to_mesh() const {
     MeshData m;
     m.header = header_;
     m.vertices = pts_;
-    m.faces.reserve(tv_.size());
-    for (const auto& f : tv_) {
+    // Canonical faces sorted: bucket by the first (smallest) vertex, then sort each bucket.
+    const std::size_t nv = pts_.size();
+    std::vector<std::uint32_t> first(nv + 1, 0);
+    auto rotated = [](const std::array<std::uint32_t, 3>& f) {
         int k = 0;
         if (f[1] < f[k]) k = 1;
         if (f[2] < f[k]) k = 2;
-        m.faces.push_back({f[k], f[nxt(k)], f[prv(k)]});
-    }
-    std::sort(m.faces.begin(), m.faces.end());
-    std::vector<std::tuple<std::uint32_t, std::uint32_t, std::uint8_t>> es;
-    for (std::uint32_t t = 0; t < tv_.size(); ++t)
-        for (int i = 0; i < 3; ++i) {
-            if (tk_[t][i] == EdgeKind::Other)
-                continue;
-            const std::uint32_t a = tv_[t][nxt(i)], b = tv_[t][prv(i)];
-            es.emplace_back(std::min(a, b), std::max(a, b), static_cast<std::uint8_t>(tk_[t][i]));
+        return std::array<std::uint32_t, 3>{f[k], f[nxt(k)], f[prv(k)]};
+    };
+    for (const auto& f : tv_)
+        ++first[std::min({f[0], f[1], f[2]}) + 1];
+    for (std::size_t v = 0; v < nv; ++v)
+        first[v + 1] += first[v];
+    m.faces.resize(tv_.size());
+    {
+        std::vector<std::uint32_t> fill(first.begin(), first.end() - 1);
+        for (const auto& f : tv_) {
+            const auto r = rotated(f);
+            m.faces[fill[r[0]]++] = r;
         }
+    }
+    for (std::size_t v = 0; v < nv; ++v)
+        if (first[v + 1] - first[v] > 1)
+            std::sort(m.faces.begin() + first[v], m.faces.begin() + first[v + 1]);
+    // Tagged edges (a < b, kind), sorted the same way.
+    using ETuple = std::tuple<std::uint32_t, std::uint32_t, std::uint8_t>;
+    std::fill(first.begin(), first.end(), 0u);
+    std::size_t ne = loose_.size();
+    for (std::uint32_t t = 0; t < tv_.size(); ++t)
+        for (int i = 0; i < 3; ++i)
+            if (tk_[t][i] != EdgeKind::Other) {
+                ++first[std::min(tv_[t][nxt(i)], tv_[t][prv(i)]) + 1];
+                ++ne;
+            }
     for (const auto& e : loose_)
-        es.emplace_back(std::min(e.a, e.b), std::max(e.a, e.b), static_cast<std::uint8_t>(e.kind));
-    std::sort(es.begin(), es.end());
+        ++first[std::min(e.a, e.b) + 1];
+    for (std::size_t v = 0; v < nv; ++v)
+        first[v + 1] += first[v];
+    std::vector<ETuple> es(ne);
+    {
+        std::vector<std::uint32_t> fill(first.begin(), first.end() - 1);
+        for (std::uint32_t t = 0; t < tv_.size(); ++t)
+            for (int i = 0; i < 3; ++i) {
+                if (tk_[t][i] == EdgeKind::Other)
+                    continue;
+                const std::uint32_t a = tv_[t][nxt(i)], b = tv_[t][prv(i)];
+                const std::uint32_t lo = std::min(a, b);
+                es[fill[lo]++] = ETuple(lo, std::max(a, b), static_cast<std::uint8_t>(tk_[t][i]));
+            }
+        for (const auto& e : loose_) {
+            const std::uint32_t lo = std::min(e.a, e.b);
+            es[fill[lo]++] = ETuple(lo, std::max(e.a, e.b), static_cast<std::uint8_t>(e.kind));
+        }
+    }
+    for (std::size_t v = 0; v < nv; ++v)
+        if (first[v + 1] - first[v] > 1)
+            std::sort(es.begin() + first[v], es.begin() + first[v + 1]);
+    m.edges.reserve(es.size());
     for (std::size_t k = 0; k < es.size(); ++k) {
         if (k && std::get<0>(es[k]) == std::get<0>(es[k - 1]) &&
             std::get<1>(es[k]) == std::get<1>(es[k - 1]))
@@ -154,48 +211,16 @@ int EditableTriangulation::orient(std::uint32_t a, std::uint32_t b, std::uint32_
     return orient_xy(xy_[a], xy_[b], xy_[c]);
 }
 
-int EditableTriangulation::orient_pt(std::uint32_t a, std::uint32_t b,
-                                     const std::array<double, 2>& q) const {
-    return orient_xy(xy_[a], xy_[b], q);
-}
-
-int EditableTriangulation::corner(std::uint32_t t, std::uint32_t v) const {
-    for (int i = 0; i < 3; ++i)
-        if (tv_[t][i] == v)
-            return i;
-    return -1;
-}
-
 std::vector<std::uint32_t> EditableTriangulation::star(std::uint32_t v) const {
     std::vector<std::uint32_t> out;
-    const std::uint32_t t0 = vt_[v];
-    if (t0 == kNone)
-        return out;
-    // Rotate cw to the first triangle after a hull gap (or full circle).
-    std::uint32_t t = t0;
-    std::size_t guard = 0;
-    for (;;) {
-        const int j = corner(t, v);
-        const std::uint32_t cw = tn_[t][prv(j)];  // across edge v → tv[j+1]
-        if (cw == kNone || cw == t0)
-            break;
-        t = cw;
-        if (++guard > tv_.size())
-            break;
-    }
-    const std::uint32_t first = t;
-    guard = 0;
-    for (;;) {
-        out.push_back(t);
-        const int j = corner(t, v);
-        const std::uint32_t ccw = tn_[t][nxt(j)];  // across edge tv[j+2] → v
-        if (ccw == kNone || ccw == first)
-            break;
-        t = ccw;
-        if (++guard > tv_.size())
-            break;
-    }
+    for_each_star(v, [&](std::uint32_t t) { out.push_back(t); });
     return out;
+}
+
+std::size_t EditableTriangulation::fan_size(std::uint32_t v) const {
+    std::size_t n = 0;
+    for_each_star(v, [&](std::uint32_t) { ++n; });
+    return n;
 }
 
 HalfEdge EditableTriangulation::find_halfedge(std::uint32_t a, std::uint32_t b) const {
@@ -369,174 +394,6 @@ std::uint32_t EditableTriangulation::split_edge(std::uint32_t a, std::uint32_t b
         relink(u2, q);
     }
     return sv;
-}
-
-void EditableTriangulation::walk(std::uint32_t a, std::uint32_t b, std::array<double, 2> q,
-                                 const std::function<bool(const WalkEvent&)>& visit) const {
-    const bool to_vertex = b != kNone;
-    const std::array<double, 2> P = to_vertex ? xy_[b] : q;
-    std::uint32_t cur = a;
-    std::size_t guard = 0;
-    const std::size_t cap = 4 * tv_.size() + 16;
-    auto inside = [&](std::uint32_t t) {
-        const auto& f = tv_[t];
-        return orient_xy(xy_[f[0]], xy_[f[1]], P) >= 0 && orient_xy(xy_[f[1]], xy_[f[2]], P) >= 0 &&
-               orient_xy(xy_[f[2]], xy_[f[0]], P) >= 0;
-    };
-    for (;;) {
-        WalkEvent ev;
-        if (vt_[cur] == kNone) {
-            ev.type = WalkEvent::LeftHull;
-            visit(ev);
-            return;
-        }
-        const auto& C = xy_[cur];
-        const double dx = P[0] - C[0], dy = P[1] - C[1];
-        if (!to_vertex && dx == 0 && dy == 0) {
-            ev.type = WalkEvent::EndInside;
-            ev.t = vt_[cur];
-            visit(ev);
-            return;
-        }
-        // Find the wedge at cur that holds the direction to P.
-        std::uint32_t t = kNone;
-        int j = -1;
-        std::uint32_t along = kNone;  // a vertex on the ray cur → P
-        std::uint32_t along_t = kNone;
-        around(cur, [&](std::uint32_t s) {
-            const int jj = corner(s, cur);
-            const std::uint32_t p = tv_[s][nxt(jj)], r = tv_[s][prv(jj)];
-            const int o1 = orient_pt(cur, p, P), o2 = orient_pt(cur, r, P);
-            auto on_ray = [&](std::uint32_t w) {
-                return (xy_[w][0] - C[0]) * dx + (xy_[w][1] - C[1]) * dy > 0;
-            };
-            if (o1 == 0 && on_ray(p)) {
-                along = p;
-                along_t = s;
-                return true;
-            }
-            if (o2 == 0 && on_ray(r)) {
-                along = r;
-                along_t = s;
-                return true;
-            }
-            if (o1 > 0 && o2 < 0) {
-                t = s;
-                j = jj;
-                return true;
-            }
-            return false;
-        });
-        if (along != kNone) {
-            if (!to_vertex) {
-                // Is P between cur and the vertex on the ray?
-                const auto& W = xy_[along];
-                const double lw = (W[0] - C[0]) * (W[0] - C[0]) + (W[1] - C[1]) * (W[1] - C[1]);
-                if (dx * dx + dy * dy <= lw) {
-                    ev.type = WalkEvent::EndInside;
-                    ev.t = along_t;
-                    visit(ev);
-                    return;
-                }
-            }
-            ev.type = WalkEvent::AlongEdge;
-            ev.t = along_t;
-            ev.u = cur;
-            ev.v = along;
-            {
-                const int jj = corner(along_t, cur);
-                // the edge cur → along is opposite the third corner
-                const int ka = corner(along_t, along);
-                ev.kind = tk_[along_t][3 - jj - ka];
-            }
-            if (!visit(ev))
-                return;
-            ev = WalkEvent{};
-            ev.type = WalkEvent::HitVertex;
-            ev.c = along;
-            if (!visit(ev) || along == b)
-                return;
-            cur = along;
-            if (++guard > cap)
-                return;
-            continue;
-        }
-        if (t == kNone) {
-            ev.type = WalkEvent::LeftHull;
-            visit(ev);
-            return;
-        }
-        ev.type = WalkEvent::Triangle;
-        ev.t = t;
-        if (!visit(ev))
-            return;
-        if (!to_vertex && inside(t)) {
-            ev.type = WalkEvent::EndInside;
-            visit(ev);
-            return;
-        }
-        // Cross the edge opposite cur: right vertex R = tv[j+1], left L = tv[j+2].
-        std::uint32_t R = tv_[t][nxt(j)], L = tv_[t][prv(j)];
-        int ej = j;
-        bool restart = false;
-        while (!restart) {
-            ev = WalkEvent{};
-            ev.type = WalkEvent::CrossEdge;
-            ev.u = L;
-            ev.v = R;
-            ev.kind = tk_[t][ej];
-            ev.t = t;
-            if (!visit(ev))
-                return;
-            const std::uint32_t nt = tn_[t][ej];
-            if (nt == kNone) {
-                ev = WalkEvent{};
-                ev.type = WalkEvent::LeftHull;
-                visit(ev);
-                return;
-            }
-            t = nt;
-            ev = WalkEvent{};
-            ev.type = WalkEvent::Triangle;
-            ev.t = t;
-            if (!visit(ev))
-                return;
-            if (++guard > cap)
-                return;
-            int k = 0;
-            while (tv_[t][k] == L || tv_[t][k] == R)
-                ++k;
-            const std::uint32_t s = tv_[t][k];
-            if (s == b) {
-                ev = WalkEvent{};
-                ev.type = WalkEvent::HitVertex;
-                ev.c = b;
-                visit(ev);
-                return;
-            }
-            if (!to_vertex && inside(t)) {
-                ev.type = WalkEvent::EndInside;
-                visit(ev);
-                return;
-            }
-            const int o = orient_xy(C, P, xy_[s]);
-            if (o == 0) {
-                ev = WalkEvent{};
-                ev.type = WalkEvent::HitVertex;
-                ev.c = s;
-                if (!visit(ev))
-                    return;
-                cur = s;
-                restart = true;
-            } else if (o > 0) {
-                ej = corner(t, L);  // exit through (s, R), opposite L
-                L = s;
-            } else {
-                ej = corner(t, R);  // exit through (L, s), opposite R
-                R = s;
-            }
-        }
-    }
 }
 
 std::uint32_t EditableTriangulation::locate(std::uint32_t a, std::array<double, 2> q) const {

@@ -4,9 +4,28 @@
 #include "scanpath/io/format_number.hpp"
 #include "scanpath/io/path_stream.hpp"
 
+#include <algorithm>
+#include <charconv>
 #include <cmath>
 
 namespace scanpath::io {
+
+namespace {
+
+// append_number's text written at p (at most 32 bytes); returns the end.
+inline char* put_number(char* p, double v) {
+    if (v == 0.0)
+        v = 0.0;
+    if (std::isnan(v)) {
+        *p++ = 'n';
+        *p++ = 'a';
+        *p++ = 'n';
+        return p;
+    }
+    return std::to_chars(p, p + 32, v).ptr;
+}
+
+} // namespace
 
 void write_ply(Output& out, const MeshData& m) {
     StreamHeader h = m.header;
@@ -24,36 +43,48 @@ void write_ply(Output& out, const MeshData& m) {
     b += "element edge " + std::to_string(m.edges.size()) + "\n";
     b += "property int vertex1\nproperty int vertex2\nproperty uchar kind\n";
     b += "end_header\n";
+    // Each row is formatted into a small local buffer and appended once (the same text as
+    // append_number / append_int, fewer string operations).
+    char row[256];
     for (const auto& v : m.vertices) {
-        append_number(b, v.x);
-        b += ' ';
-        append_number(b, v.y);
-        b += ' ';
-        append_number(b, v.z);
-        b += v.inf ? " 1 " : " 0 ";
-        append_int(b, static_cast<int>(v.feature));
-        b += ' ';
-        append_number(b, v.value);
-        b += v.steiner ? " 1\n" : " 0\n";
+        char* p = row;
+        p = put_number(p, v.x);
+        *p++ = ' ';
+        p = put_number(p, v.y);
+        *p++ = ' ';
+        p = put_number(p, v.z);
+        *p++ = ' ';
+        *p++ = v.inf ? '1' : '0';
+        *p++ = ' ';
+        p = std::to_chars(p, p + 24, static_cast<int>(v.feature)).ptr;
+        *p++ = ' ';
+        p = put_number(p, v.value);
+        *p++ = ' ';
+        *p++ = v.steiner ? '1' : '0';
+        *p++ = '\n';
+        b.append(row, p);
         out.maybe_flush();
     }
     for (const auto& f : m.faces) {
-        b += "3 ";
-        append_int(b, f[0]);
-        b += ' ';
-        append_int(b, f[1]);
-        b += ' ';
-        append_int(b, f[2]);
-        b += '\n';
+        char* p = row;
+        *p++ = '3';
+        for (int k = 0; k < 3; ++k) {
+            *p++ = ' ';
+            p = std::to_chars(p, p + 24, f[static_cast<std::size_t>(k)]).ptr;
+        }
+        *p++ = '\n';
+        b.append(row, p);
         out.maybe_flush();
     }
     for (const auto& e : m.edges) {
-        append_int(b, e.a);
-        b += ' ';
-        append_int(b, e.b);
-        b += ' ';
-        append_int(b, static_cast<int>(e.kind));
-        b += '\n';
+        char* p = row;
+        p = std::to_chars(p, p + 24, e.a).ptr;
+        *p++ = ' ';
+        p = std::to_chars(p, p + 24, e.b).ptr;
+        *p++ = ' ';
+        p = std::to_chars(p, p + 24, static_cast<int>(e.kind)).ptr;
+        *p++ = '\n';
+        b.append(row, p);
         out.maybe_flush();
     }
     out.flush();
@@ -145,7 +176,21 @@ MeshData read_ply(LineReader& in) {
     if (!ascii || !ended)
         throw InputError(in.name(), in.line_number(), "incomplete PLY header");
     std::vector<std::string_view> f;
+    std::vector<double> vals;
+    std::vector<long long> list;
+    // Reserve what the header announces, bounded by what the input can hold (a row takes at
+    // least two bytes), so a lying header cannot make us allocate without limit.
+    auto reserve_for = [&](std::uint64_t count) {
+        const std::uint64_t cap = in.size() ? in.size() / 2 + 1 : (1u << 23);
+        return static_cast<std::size_t>(std::min(count, cap));
+    };
     for (const auto& e : els) {
+        if (e.name == "vertex")
+            m.vertices.reserve(m.vertices.size() + reserve_for(e.count));
+        else if (e.name == "face")
+            m.faces.reserve(m.faces.size() + reserve_for(e.count));
+        else if (e.name == "edge")
+            m.edges.reserve(m.edges.size() + reserve_for(e.count));
         int ix = -1, iy = -1, iz = -1, iinf = -1, ifeat = -1, ival = -1, istei = -1;
         int iv1 = -1, iv2 = -1, ikind = -1, ilist = -1;
         for (std::size_t k = 0; k < e.props.size(); ++k) {
@@ -177,8 +222,8 @@ MeshData read_ply(LineReader& in) {
             split_fields(line, f);
             // Walk properties, expanding lists.
             std::size_t pos = 0;
-            std::vector<double> vals(e.props.size(), 0.0);
-            std::vector<long long> list;
+            vals.assign(e.props.size(), 0.0);
+            list.clear();
             for (std::size_t k = 0; k < e.props.size(); ++k) {
                 if (e.props[k].list) {
                     long long cnt = 0;
@@ -196,7 +241,7 @@ MeshData read_ply(LineReader& in) {
                     }
                 } else {
                     double v = 0;
-                    if (pos >= f.size() || !parse_double(f[pos], v) || !std::isfinite(v))
+                    if (pos >= f.size() || !parse_number_field(f[pos], v) || !std::isfinite(v))
                         throw InputError(in.name(), in.line_number(),
                                          "bad value for property '" + e.props[k].name + "'");
                     vals[k] = v;
