@@ -83,8 +83,11 @@ std::optional<double> estimate_plate(const std::vector<P3>& pts, double precisio
             s += hist[k];
         return s;
     };
-    std::uint64_t below = 0;
+    std::uint64_t below = 0;  // points below the mode's window (bins < b - 2): the plate's own
+                              // spread over the neighbouring bins is not "below" it
     for (std::size_t b = 0; b < nb; ++b) {
+        if (b >= 3)
+            below += hist[b - 3];
         const std::uint64_t m = mass(b);
         const bool local_max = (b == 0 || hist[b] >= hist[b - 1]) &&
                                (b + 1 == nb || hist[b] >= hist[b + 1]);
@@ -101,7 +104,6 @@ std::optional<double> estimate_plate(const std::vector<P3>& pts, double precisio
                 return std::nullopt;
             return level;
         }
-        below += hist[b];
     }
     return std::nullopt;
 }

@@ -200,3 +200,19 @@ TEST_CASE("estimate_plate: finds the plate under generated objects", "[stages][s
     const auto plane = synth::generate_scan(spec);
     CHECK_FALSE(estimate_plate(plane.points, 0.025));
 }
+
+TEST_CASE("estimate_plate: a plate spread over two histogram bins is found", "[stages][split]") {
+    // 60% plate points: z uniform in [-0.05, 0.05] (about two bins of 4 x precision), 40% on
+    // an object at z 10. The lowest bin holds ~ half the plate: the plate's own spread is not
+    // "points below the plate" (a 1M-point scan with 10 um noise failed this way).
+    std::vector<std::array<double, 3>> pts;
+    for (int i = 0; i < 100000; ++i) {
+        const double u = static_cast<double>((i * 7919) % 100000) / 100000.0;
+        pts.push_back({static_cast<double>(i % 300), static_cast<double>(i / 300),
+                       i % 5 < 3 ? -0.05 + 0.1 * u : 10.0});
+    }
+    const auto zp = estimate_plate(pts, 0.012);
+    REQUIRE(zp);
+    CHECK(*zp > 0.0);  // above the plate's middle
+    CHECK(*zp < 0.3);
+}
