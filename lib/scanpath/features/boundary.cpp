@@ -240,9 +240,18 @@ MeshData split_half_way(const MeshData& m, std::vector<std::uint8_t>& cls, doubl
     SCANPATH_ASSERT(cls.size() == m.faces.size(), "split_half_way: one flag per face");
     const std::vector<std::uint8_t> lone = lone_points(m);
     auto out_v = [&](std::uint32_t v) { return m.vertices[v].inf || lone[v]; };
-    std::map<Key, EdgeKind> kind;
+    // ∞-edges (by the first tag of each edge, as the edge list gives them), sorted for lookups
+    std::vector<std::pair<Key, EdgeKind>> tags;
+    tags.reserve(m.edges.size());
     for (const auto& e : m.edges)
-        kind.emplace(ukey(e.a, e.b), e.kind);
+        tags.emplace_back(ukey(e.a, e.b), e.kind);
+    std::stable_sort(tags.begin(), tags.end(),
+                     [](const auto& x, const auto& y) { return x.first < y.first; });
+    std::vector<Key> inf_keys;
+    for (std::size_t i = 0; i < tags.size(); ++i)
+        if ((i == 0 || tags[i].first != tags[i - 1].first) && tags[i].second == EdgeKind::Inf)
+            inf_keys.push_back(tags[i].first);
+    tags = {};
     auto len = [&](std::uint32_t a, std::uint32_t b) {
         return std::hypot(m.vertices[a].x - m.vertices[b].x, m.vertices[a].y - m.vertices[b].y);
     };
@@ -284,8 +293,7 @@ MeshData split_half_way(const MeshData& m, std::vector<std::uint8_t>& cls, doubl
             if (out_v(a) != out_v(b)) {
                 ok = len(a, b) <= max_len;
             } else if (!out_v(a)) {
-                auto it = kind.find(ukey(a, b));
-                ok = it == kind.end() || it->second != EdgeKind::Inf;
+                ok = !std::binary_search(inf_keys.begin(), inf_keys.end(), ukey(a, b));
             }
         }
         if (!ok) {
@@ -419,21 +427,32 @@ std::vector<std::array<std::uint32_t, 3>> fill_notches(const MeshData& m,
     for (std::size_t f = 0; f < m.faces.size(); ++f)
         if (keep[f] == kKeep)
             sub.faces.push_back(m.faces[f]);
-    std::set<std::pair<std::uint32_t, std::uint32_t>> used;  // directed half-edges
+    // directed half-edges: those of the kept faces (sorted) and those of added triangles
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> used_base;
+    used_base.reserve(3 * sub.faces.size());
     for (const auto& f : sub.faces)
         for (int i = 0; i < 3; ++i)
-            used.insert({f[i], f[(i + 1) % 3]});
+            used_base.emplace_back(f[i], f[(i + 1) % 3]);
+    std::sort(used_base.begin(), used_base.end());
+    std::set<std::pair<std::uint32_t, std::uint32_t>> used_new;
+    auto used = [&](std::uint32_t a, std::uint32_t b) {
+        return std::binary_search(used_base.begin(), used_base.end(), std::make_pair(a, b)) ||
+               used_new.count({a, b}) > 0;
+    };
     // Local coordinates and a vertex grid (cell = max_edge).
     const double ox = m.vertices[0].x, oy = m.vertices[0].y;
     auto X = [&](std::uint32_t v) { return m.vertices[v].x - ox; };
     auto Y = [&](std::uint32_t v) { return m.vertices[v].y - oy; };
-    std::map<std::pair<long long, long long>, std::vector<std::uint32_t>> grid;
+    using Cell = std::pair<long long, long long>;
     auto cell = [&](double x, double y) {
         return std::make_pair(static_cast<long long>(std::floor(x / max_edge)),
                               static_cast<long long>(std::floor(y / max_edge)));
     };
+    std::vector<std::pair<Cell, std::uint32_t>> grid;  // sorted by cell, then vertex
+    grid.reserve(m.vertices.size());
     for (std::uint32_t v = 0; v < m.vertices.size(); ++v)
-        grid[cell(X(v), Y(v))].push_back(v);
+        grid.emplace_back(cell(X(v), Y(v)), v);
+    std::sort(grid.begin(), grid.end());
     auto orient = [&](std::uint32_t a, std::uint32_t b, std::uint32_t c) {
         return geom::orient2d(X(a), Y(a), X(b), Y(b), X(c), Y(c));
     };
@@ -444,10 +463,11 @@ std::vector<std::array<std::uint32_t, 3>> fill_notches(const MeshData& m,
         const auto c0 = cell(x0, y0), c1 = cell(x1, y1);
         for (long long i = c0.first; i <= c1.first; ++i)
             for (long long j = c0.second; j <= c1.second; ++j) {
-                auto it = grid.find({i, j});
-                if (it == grid.end())
-                    continue;
-                for (std::uint32_t p : it->second) {
+                const Cell key{i, j};
+                auto lo = std::lower_bound(grid.begin(), grid.end(), key,
+                                           [](const auto& e, const Cell& k) { return e.first < k; });
+                for (auto it = lo; it != grid.end() && it->first == key; ++it) {
+                    const std::uint32_t p = it->second;
                     if (p == a || p == b || p == c)
                         continue;
                     const double px = X(p), py = Y(p);
@@ -474,14 +494,14 @@ std::vector<std::array<std::uint32_t, 3>> fill_notches(const MeshData& m,
                 const double dx = X(u) - X(w), dy = Y(u) - Y(w);
                 if (dx * dx + dy * dy > l2max)
                     continue;
-                if (used.count({u, w}) || used.count({w, v}) || used.count({v, u}))
+                if (used(u, w) || used(w, v) || used(v, u))
                     continue;
                 if (!empty_triangle(u, w, v))
                     continue;
                 added.push_back({u, w, v});
-                used.insert({u, w});
-                used.insert({w, v});
-                used.insert({v, u});
+                used_new.insert({u, w});
+                used_new.insert({w, v});
+                used_new.insert({v, u});
                 loop.erase(loop.begin() + static_cast<std::ptrdiff_t>(k));
                 changed = true;
                 if (k > 0)
