@@ -41,6 +41,9 @@ int main(int argc, char** argv) {
     return cli::tool_main(
         argc, argv, info,
         [&](CLI::App& app, cli::CommonOptions&) {
+            app.add_flag("--filter-z", opt.filter_z,
+                         "Detect on a z-filtered copy of each path (path-filter's adaptive "
+                         "low-pass/median, default options) and write the input's z unchanged");
             app.add_flag("--all-valuations", opt.all_valuations,
                          "Add the columns av cv uv nv (signed) for plots and tuning");
             app.add_option("--angle-low", P.angle_low_deg,

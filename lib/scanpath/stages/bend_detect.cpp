@@ -1,5 +1,6 @@
 #include "scanpath/stages/bend_detect.hpp"
 
+#include "scanpath/stages/path_filter.hpp"
 #include "scanpath/stages/profile_input.hpp"
 
 #include "scanpath/core/errors.hpp"
@@ -75,8 +76,26 @@ BendDetectSummary run_bend_detect(io::PathReader& in, io::Output& out,
     BendDetectSummary sum;
     geom::BendValuations vals;
     std::vector<double> extra;
+    // --filter-z: the valuations see path-filter's z filter, the output keeps the input's z
+    PathFilterOptions fopt;
+    fopt.xy = false;
+    fopt.mm_per_unit = opt.mm_per_unit;
+    const PathFilterParams fprm =
+        make_path_filter_params(fopt, st, h.stat_number("precision").value_or(0.0));
+    PathFilterScratch fscratch;
+    Path filtered;
     auto process = [&](Path& p) {
-        geom::detect_bends(p.points, prm, vals);
+        if (opt.filter_z) {
+            filtered.points = p.points;
+            filter_path(filtered, fprm, fscratch);
+            geom::detect_bends(filtered.points, prm, vals);
+            for (std::size_t i = 0; i < p.points.size(); ++i) {
+                p.points[i].feature = filtered.points[i].feature;
+                p.points[i].value = filtered.points[i].value;
+            }
+        } else {
+            geom::detect_bends(p.points, prm, vals);
+        }
         const std::size_t n = p.points.size();
         for (const auto& q : p.points) {
             if (q.feature == FeatureKind::Upper)

@@ -37,6 +37,8 @@ struct BendDetectOptions {
     std::optional<double> max_dz;       // default φ_z + σ_z (input units)
     bool all_valuations = false;
     bool recompute_stats = false;
+    bool filter_z = false;              // detect on a z-filtered copy (path-filter's z filter,
+                                        // default options), write the unfiltered z
     double mm_per_unit = 1.0;
     std::string units;                  // written to the header's units stat when not empty
 };
