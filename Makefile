@@ -38,7 +38,7 @@ asan: deps
 	cmake --preset asan && cmake --build --preset asan -j $(JOBS) && ctest --preset asan
 
 format:
-	find lib tools tests -name '*.[ch]pp' | xargs clang-format -i
+	find lib tools tests bench -name '*.[ch]pp' | xargs clang-format -i
 
 clean:
 	rm -rf build demo-out

@@ -19,7 +19,9 @@
 
 namespace {
 
-double unit(std::mt19937_64& r) { return static_cast<double>(r() >> 11) * 0x1.0p-53; }
+double unit(std::mt19937_64& r) {
+    return static_cast<double>(r() >> 11) * 0x1.0p-53;
+}
 
 double height(double x, double y, double S) {
     double z = 0;
@@ -32,7 +34,9 @@ double height(double x, double y, double S) {
     return z;
 }
 
-double round4(double v) { return std::round(v * 1e4) / 1e4; }
+double round4(double v) {
+    return std::round(v * 1e4) / 1e4;
+}
 
 } // namespace
 
@@ -61,7 +65,7 @@ int main(int argc, char** argv) {
     if (factor <= 0)
         factor = cross ? 7.0 : 2.5;
     const double per = cross ? n / 2 : n;
-    const double S = 100.0;  // mm square
+    const double S = 100.0; // mm square
     // per = (S/h) * (S/(factor h)) → h = S / sqrt(per * factor)
     const double h = S / std::sqrt(per * factor);
     const int lines = static_cast<int>(S / (factor * h)) + 1;

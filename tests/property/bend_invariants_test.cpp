@@ -6,8 +6,6 @@
 #include "scanpath/io/path_stream.hpp"
 #include "scanpath/stages/bend_detect.hpp"
 
-#include "support/temp_file.hpp"
-
 #include <catch2/catch.hpp>
 #include <spdlog/sinks/null_sink.h>
 #include <spdlog/spdlog.h>
@@ -16,6 +14,8 @@
 #include <cstdio>
 #include <fstream>
 #include <sstream>
+
+#include "support/temp_file.hpp"
 
 using namespace scanpath;
 using namespace scanpath::geom;
@@ -83,11 +83,10 @@ TEST_CASE("bend_detect: reversing a path mirrors its feature points", "[property
             same += std::binary_search(fr.begin(), fr.end(), f);
     }
     INFO(same << " of " << total << " feature points mirrored exactly");
-    CHECK(same >= 0.97 * total);  // ties in fv and rounding of the arc length may differ
+    CHECK(same >= 0.97 * total); // ties in fv and rounding of the arc length may differ
 }
 
-TEST_CASE("bend_detect: a z offset and a change of units keep the feature points",
-          "[property]") {
+TEST_CASE("bend_detect: a z offset and a change of units keep the feature points", "[property]") {
     const auto seed = GENERATE(range(1u, 21u));
     Path a = random_path(seed), b = random_path(seed, 0.001, 0), c = random_path(seed, 1, 100);
     BendValuations v;
@@ -102,7 +101,7 @@ TEST_CASE("bend_detect: stream run = per-path detection, deterministic, columns 
           "[property]") {
     const auto seed = GENERATE(range(1u, 6u));
     StreamHeader h;
-    h.columns = {"x", "y", "z", "t"};  // an extra column to carry through
+    h.columns = {"x", "y", "z", "t"}; // an extra column to carry through
     std::vector<Path> paths;
     ProfileStatsAccumulator acc;
     for (int k = 0; k < 4; ++k) {
@@ -144,9 +143,8 @@ TEST_CASE("bend_detect: stream run = per-path detection, deterministic, columns 
     const auto out_name = scanpath::testing::temp_file(a, "bdr");
     io::LineReader lr(out_name);
     io::PathReader r(lr);
-    REQUIRE(r.header().columns ==
-            std::vector<std::string>{"x", "y", "z", "t", "feature", "value", "av", "cv", "uv",
-                                     "nv"});
+    REQUIRE(r.header().columns == std::vector<std::string>{"x", "y", "z", "t", "feature", "value",
+                                                           "av", "cv", "uv", "nv"});
     REQUIRE(r.header().history.back() == "bend-detect test");
     const auto got = r.read_all();
     REQUIRE(got.size() == paths.size());

@@ -28,8 +28,8 @@ std::vector<Expected> expected(double spacing) {
         if (c.angle_deg >= 30)
             e.push_back({c.x, c.kind});
     const double sx = test_profile_truth().step_x;
-    e.push_back({sx - spacing / 2, FeatureKind::Lower});  // foot of the step
-    e.push_back({sx + spacing / 2, FeatureKind::Upper});  // its top edge
+    e.push_back({sx - spacing / 2, FeatureKind::Lower}); // foot of the step
+    e.push_back({sx + spacing / 2, FeatureKind::Upper}); // its top edge
     return e;
 }
 
@@ -66,8 +66,8 @@ Outcome detect(double spacing, double noise, std::uint64_t seed, bool filter) {
             ok = ok || (q.feature == e.kind && std::fabs(q.x - e.x) <= 2 * spacing + 1e-9);
         o.found += ok;
         if (!ok)
-            log << "missed " << (e.kind == FeatureKind::Upper ? "upper" : "lower") << " at "
-                << e.x << "; ";
+            log << "missed " << (e.kind == FeatureKind::Upper ? "upper" : "lower") << " at " << e.x
+                << "; ";
     }
     for (const auto& q : p.points) {
         bool near = false;

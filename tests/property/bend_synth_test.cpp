@@ -46,8 +46,10 @@ public:
                 Seg s{cv.pts[i], cv.pts[(i + 1) % n], cv.kind, static_cast<int>(c)};
                 const std::size_t id = segs_.size();
                 segs_.push_back(s);
-                for (long gx = key(std::min(s.a[0], s.b[0])); gx <= key(std::max(s.a[0], s.b[0])); ++gx)
-                    for (long gy = key(std::min(s.a[1], s.b[1])); gy <= key(std::max(s.a[1], s.b[1])); ++gy)
+                for (long gx = key(std::min(s.a[0], s.b[0])); gx <= key(std::max(s.a[0], s.b[0]));
+                     ++gx)
+                    for (long gy = key(std::min(s.a[1], s.b[1]));
+                         gy <= key(std::max(s.a[1], s.b[1])); ++gy)
                         cells_[{gx, gy}].push_back(id);
             }
         }
@@ -93,7 +95,7 @@ struct Eval {
     int crossings = 0, counted = 0, detected = 0, wrong_kind = 0;
     int grazing = 0, near_end = 0, crowded = 0;
     int smooth = 0, smooth_marked = 0;       // the object's named smooth part
-    int elsewhere = 0, elsewhere_marked = 0;  // all surface points ≥ margin from creases
+    int elsewhere = 0, elsewhere_marked = 0; // all surface points ≥ margin from creases
     std::string missed;
 };
 
@@ -145,7 +147,7 @@ Eval evaluate(sy::Object obj, sy::Strategy strat, double noise, std::uint64_t se
         // crossings along this path: (point index of the segment start, t, segment)
         struct X {
             std::size_t i;
-            double w;  // arc position (3D) along the path
+            double w; // arc position (3D) along the path
             std::array<double, 3> at;
             int kind;
             double plan_angle_deg;
@@ -172,13 +174,15 @@ Eval evaluate(sy::Object obj, sy::Strategy strat, double noise, std::uint64_t se
                 if (t < 0 || t >= 1 || u < 0 || u >= 1)
                     continue;
                 const double ang =
-                    std::fabs(std::asin(std::clamp(std::fabs(den) / (std::hypot(rx, ry) *
-                                                                   std::hypot(sx, sy2)),
-                                                   0.0, 1.0))) *
+                    std::fabs(std::asin(std::clamp(
+                        std::fabs(den) / (std::hypot(rx, ry) * std::hypot(sx, sy2)), 0.0, 1.0))) *
                     57.29577951308232;
-                X x{i, w3 + t * seg3,
+                X x{i,
+                    w3 + t * seg3,
                     {s.a[0] + u * sx, s.a[1] + u * sy2, s.a[2] + u * (s.b[2] - s.a[2])},
-                    s.kind, ang, s.curve};
+                    s.kind,
+                    ang,
+                    s.curve};
                 xs.push_back(x);
             }
             w3 += seg3;
@@ -247,9 +251,9 @@ Eval evaluate(sy::Object obj, sy::Strategy strat, double noise, std::uint64_t se
             ev.elsewhere_marked += marked;
             bool smooth_part = false;
             if (obj == sy::Object::Piston)
-                smooth_part = std::hypot(q.x - 50, q.y - 40) < 20;  // the bowl
+                smooth_part = std::hypot(q.x - 50, q.y - 40) < 20; // the bowl
             if (obj == sy::Object::TorusCut)
-                smooth_part = true;  // the torus surface (cut face excluded by the margin)
+                smooth_part = true; // the torus surface (cut face excluded by the margin)
             if (smooth_part) {
                 ++ev.smooth;
                 ev.smooth_marked += marked;
@@ -260,28 +264,29 @@ Eval evaluate(sy::Object obj, sy::Strategy strat, double noise, std::uint64_t se
     return ev;
 }
 
-const char* name(sy::Object o) { return std::string_view(sy::to_string(o)).data(); }
+const char* name(sy::Object o) {
+    return std::string_view(sy::to_string(o)).data();
+}
 
 } // namespace
 
 TEST_CASE("bend_detect: generated scans, crease crossings found with the right kind",
           "[property]") {
-    const auto obj = GENERATE(sy::Object::Cylinders, sy::Object::Roof, sy::Object::Piston,
-                              sy::Object::TorusCut);
+    const auto obj =
+        GENERATE(sy::Object::Cylinders, sy::Object::Roof, sy::Object::Piston, sy::Object::TorusCut);
     const auto strat = GENERATE(sy::Strategy::Raster, sy::Strategy::Oblique);
     const double noise = GENERATE(0.0, 0.01);
     const Eval e = evaluate(obj, strat, noise);
-    INFO(name(obj) << " " << sy::to_string(strat) << " noise " << noise << ": " << e.detected
-                   << "/" << e.counted << " crossings found ("
+    INFO(name(obj) << " " << sy::to_string(strat) << " noise " << noise << ": " << e.detected << "/"
+                   << e.counted << " crossings found ("
                    << 100.0 * e.detected / std::max(1, e.counted) << "%), wrong kind "
                    << e.wrong_kind << "; not counted: grazing " << e.grazing << ", path end "
                    << e.near_end << ", crowded " << e.crowded << " of " << e.crossings
                    << "; marked away from creases " << e.elsewhere_marked << "/" << e.elsewhere
-                   << ", smooth part " << e.smooth_marked << "/" << e.smooth << "\nmissed: "
-                   << e.missed);
+                   << ", smooth part " << e.smooth_marked << "/" << e.smooth
+                   << "\nmissed: " << e.missed);
     CHECK(e.counted > 20);
     CHECK(e.detected >= 0.95 * e.counted);
     if (e.smooth > 0)
         CHECK(e.smooth_marked <= 0.02 * e.smooth);
 }
-

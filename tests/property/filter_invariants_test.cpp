@@ -5,8 +5,6 @@
 #include "scanpath/io/path_stream.hpp"
 #include "scanpath/stages/path_filter.hpp"
 
-#include "support/temp_file.hpp"
-
 #include <catch2/catch.hpp>
 #include <spdlog/sinks/null_sink.h>
 #include <spdlog/spdlog.h>
@@ -14,6 +12,8 @@
 #include <cstdio>
 #include <fstream>
 #include <sstream>
+
+#include "support/temp_file.hpp"
 
 using namespace scanpath;
 using namespace scanpath::geom;
@@ -34,7 +34,7 @@ std::vector<Path> random_paths(std::uint64_t seed, int n_paths, double scale = 1
         Path p = make_test_profile(s);
         p.attrs = {{"path", std::to_string(k)}, {"keep", "me"}};
         for (auto& q : p.points) {
-            q.inf = q.z < 0.01 && (static_cast<int>(q.x) % 3 == 0);  // a few ∞-runs
+            q.inf = q.z < 0.01 && (static_cast<int>(q.x) % 3 == 0); // a few ∞-runs
             q.x *= scale;
             q.y *= scale;
             q.z *= scale;
@@ -64,7 +64,8 @@ std::string to_text(const StreamHeader& h, const std::vector<Path>& paths) {
 std::string run_tool(const std::string& text, const PathFilterOptions& opt) {
     const auto in_name = scanpath::testing::temp_file(text, "pfi");
     const auto out_name = scanpath::testing::temp_name("pfo");
-    auto log = std::make_shared<spdlog::logger>("t", std::make_shared<spdlog::sinks::null_sink_mt>());
+    auto log =
+        std::make_shared<spdlog::logger>("t", std::make_shared<spdlog::sinks::null_sink_mt>());
     {
         io::LineReader lr(in_name);
         io::PathReader r(lr);
@@ -119,7 +120,7 @@ TEST_CASE("path_filter: inf-points and run ends never move; x-y and z filters in
     const StreamHeader h = header_with_stats(paths);
     const auto st = *profile_stats_from_header(h);
     PathFilterOptions both, xy, z;
-    both.d_a_mm = xy.d_a_mm = 0.1;  // make the x–y filter active on these spacings
+    both.d_a_mm = xy.d_a_mm = 0.1; // make the x–y filter active on these spacings
     both.d_b_mm = xy.d_b_mm = 0.3;
     xy.z = false;
     z.xy = false;
@@ -172,8 +173,7 @@ TEST_CASE("path_filter: a scan in metres behaves like the same scan in mm", "[pr
     }
 }
 
-TEST_CASE("path_filter: zero iterations are the identity (history line added)",
-          "[property]") {
+TEST_CASE("path_filter: zero iterations are the identity (history line added)", "[property]") {
     const auto paths = random_paths(3, 3);
     const StreamHeader h = header_with_stats(paths);
     PathFilterOptions opt;
@@ -200,9 +200,9 @@ TEST_CASE("path_filter: z moves by at most max_shift x precision; noise-free dat
     std::size_t limited = 0;
     for (const auto& p : paths) {
         Path free = p, lim = p, none = p;
-        filter_path(free, make_path_filter_params(z, st), s);  // no precision: [A]'s filter
+        filter_path(free, make_path_filter_params(z, st), s); // no precision: [A]'s filter
         filter_path(lim, make_path_filter_params(z, st, precision), s);
-        filter_path(none, make_path_filter_params(z, st, 1e-300), s);  // "no noise" estimate
+        filter_path(none, make_path_filter_params(z, st, 1e-300), s); // "no noise" estimate
         for (std::size_t i = 0; i < p.points.size(); ++i) {
             const double d0 = free.points[i].z - p.points[i].z;
             const double d1 = lim.points[i].z - p.points[i].z;
@@ -215,5 +215,5 @@ TEST_CASE("path_filter: z moves by at most max_shift x precision; noise-free dat
             REQUIRE(std::fabs(none.points[i].z - p.points[i].z) <= 1e-290);
         }
     }
-    CHECK(limited > 0);  // the random noise (up to 0.02) exceeds 3 x 0.002 somewhere
+    CHECK(limited > 0); // the random noise (up to 0.02) exceeds 3 x 0.002 somewhere
 }

@@ -26,7 +26,7 @@ Run run_profile(std::uint64_t seed, double spacing, double noise_z, double noise
     spec.spacing = spacing;
     spec.noise_z = noise_z;
     spec.noise_xy = noise_xy;
-    spec.x0 = spacing / 2;  // the step at x = 20 falls between two samples
+    spec.x0 = spacing / 2; // the step at x = 20 falls between two samples
     spec.seed = seed;
     r.raw = make_test_profile(spec, &r.truth_z, &r.truth_x);
     ProfileStatsAccumulator acc;
@@ -140,8 +140,7 @@ TEST_CASE("path_filter: flat-run noise drops by at least 40% (sigma 0.025 mm)", 
     CHECK(filt <= 0.6 * raw);
 }
 
-TEST_CASE("path_filter: a step keeps its rise width, the plain low-pass smears it",
-          "[property]") {
+TEST_CASE("path_filter: a step keeps its rise width, the plain low-pass smears it", "[property]") {
     const double spacing = GENERATE(0.05, 0.1, 0.2);
     double raw = 0, filt = 0, plain = 0;
     for (std::uint64_t seed = 1; seed <= 20; ++seed) {
@@ -184,8 +183,7 @@ TEST_CASE("path_filter: creases move by less than one sample spacing", "[propert
     CHECK(worst_truth <= worst_truth_raw + spacing);
 }
 
-TEST_CASE("path_filter: noise-free creases and slopes are kept exactly or nearly",
-          "[property]") {
+TEST_CASE("path_filter: noise-free creases and slopes are kept exactly or nearly", "[property]") {
     const double spacing = GENERATE(0.05, 0.1, 0.2);
     const Run r = run_profile(1, spacing, 0, 0);
     double worst = 0;

@@ -22,7 +22,9 @@ struct Rng {
     explicit Rng(std::uint64_t seed) : g(seed) {}
     double u() { return static_cast<double>(g() >> 11) * (1.0 / 9007199254740992.0); }
     double sym() { return 2 * u() - 1; }
-    std::size_t below(std::size_t n) { return static_cast<std::size_t>(u() * static_cast<double>(n)); }
+    std::size_t below(std::size_t n) {
+        return static_cast<std::size_t>(u() * static_cast<double>(n));
+    }
 };
 
 PathPoint P(double x, double y, double z) {
@@ -64,11 +66,11 @@ std::vector<PathPoint> make_path(std::uint64_t seed, int kind, std::size_t n) {
             double h = 0;
             const double c = std::fmod(w, 4.0);
             if (c > 1 && c < 1.05)
-                h = (c - 1) / 0.05 * 3;  // steep wall
+                h = (c - 1) / 0.05 * 3; // steep wall
             else if (c >= 1.05 && c < 2.5)
                 h = 3;
             else if (c >= 2.5 && c < 3.5)
-                h = 3 - (c - 2.5) * 2;  // slope
+                h = 3 - (c - 2.5) * 2; // slope
             else if (c >= 3.5)
                 h = 1;
             v.push_back(P(w + noise * r.sym(), 2 + noise * r.sym(), h + noise * r.sym()));
@@ -79,7 +81,7 @@ std::vector<PathPoint> make_path(std::uint64_t seed, int kind, std::size_t n) {
             if (c < 0.2) {
                 // repeat
             } else if (c < 0.35) {
-                z += r.sym();  // vertical move
+                z += r.sym(); // vertical move
             } else {
                 x += 0.2 + r.u() * 0.3;
                 y += 0.1 * r.sym();
@@ -164,7 +166,7 @@ TEST_CASE("reduce_tds: removed points within eps of the run axis, 2 eps of an ad
             check_subset(keep, pts.size());
             for (std::size_t k = 0; k + 1 < keep.size(); ++k) {
                 const std::size_t a = keep[k], b = keep[k + 1];
-                std::size_t ax = a + 1;  // the run's axis point
+                std::size_t ax = a + 1; // the run's axis point
                 while (ax < pts.size() && same_xyz(pts[ax], pts[a]))
                     ++ax;
                 if (b == pts.size() - 1 && ax > b)
@@ -188,7 +190,8 @@ TEST_CASE("reduce_tds: removed points within eps of the run axis, 2 eps of an ad
                         b != pts.size() - 1 || line_distance(pts[b], pts[a], pts[ax]) <= eps;
                     if (tj >= 0 && tj <= tb && last_inside) {
                         ++advancing;
-                        REQUIRE(segment_distance(pts[j], pts[a], pts[b]) <= 2 * eps * (1 + 1e-9) + 1e-12);
+                        REQUIRE(segment_distance(pts[j], pts[a], pts[b]) <=
+                                2 * eps * (1 + 1e-9) + 1e-12);
                     }
                 }
             }
@@ -208,7 +211,7 @@ TEST_CASE("reduce_ulreg: subset in order with first and last point", "[property]
                 reduce_ulreg(pts, 0, pts.size(), gamma, nf, keep);
                 check_subset(keep, pts.size());
                 if (gamma >= 1.0)
-                    REQUIRE(keep.size() == 2);  // 1 - |r| <= 1 always
+                    REQUIRE(keep.size() == 2); // 1 - |r| <= 1 always
             }
     }
 }
@@ -286,8 +289,8 @@ TEST_CASE("reduce_indices: inf-runs collapse to their ends, surface neighbours k
           "[property][reduce]") {
     const auto seed = GENERATE(range(1u, 31u));
     using scanpath::ReduceMethod;
-    for (auto m : {ReduceMethod::Tds, ReduceMethod::Atdso, ReduceMethod::Atdsz,
-                   ReduceMethod::Ulreg}) {
+    for (auto m :
+         {ReduceMethod::Tds, ReduceMethod::Atdso, ReduceMethod::Atdsz, ReduceMethod::Ulreg}) {
         auto pts = make_path(seed, 1, 300);
         Rng r(seed);
         // random ∞-runs
@@ -312,9 +315,9 @@ TEST_CASE("reduce_indices: inf-runs collapse to their ends, surface neighbours k
             const bool start = k == 0 || pts[k - 1].inf != pts[k].inf;
             const bool stop = k + 1 == pts.size() || pts[k + 1].inf != pts[k].inf;
             if (start || stop)
-                REQUIRE(kept[k]);  // every run's ends: ∞-run ends and their surface neighbours
+                REQUIRE(kept[k]); // every run's ends: ∞-run ends and their surface neighbours
             else if (pts[k].inf)
-                REQUIRE(!kept[k]);  // ∞-run interiors are dropped
+                REQUIRE(!kept[k]); // ∞-run interiors are dropped
         }
     }
 }

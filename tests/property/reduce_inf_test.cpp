@@ -16,7 +16,9 @@ using namespace scanpath;
 
 namespace {
 
-double u01(std::mt19937_64& g) { return static_cast<double>(g() >> 11) * (1.0 / 9007199254740992.0); }
+double u01(std::mt19937_64& g) {
+    return static_cast<double>(g() >> 11) * (1.0 / 9007199254740992.0);
+}
 
 // A raster scan of a dome and a cylinder standing on a plate at z = 0 (serpentine order, so the
 // splitter has real work), with Gaussian-ish noise (sum of uniforms).
@@ -55,8 +57,8 @@ TEST_CASE("tds-reduce: TDS-inf keeps every inf-run's bounding surface points on 
     REQUIRE(split.path_start.size() > 10);
 
     std::size_t runs = 0, paths_with_inf = 0;
-    for (auto m : {ReduceMethod::Tds, ReduceMethod::Atdso, ReduceMethod::Atdsz,
-                   ReduceMethod::Ulreg}) {
+    for (auto m :
+         {ReduceMethod::Tds, ReduceMethod::Atdso, ReduceMethod::Atdsz, ReduceMethod::Ulreg}) {
         ReduceOptions opt;
         opt.method = m;
         opt.epsilon = 0.05;
@@ -105,19 +107,19 @@ TEST_CASE("tds-reduce: TDS-inf keeps every inf-run's bounding surface points on 
                     ++runs;
                     REQUIRE(kept[i]);
                     if (i > 0)
-                        REQUIRE(kept[i - 1]);  // the last surface point before the ∞-run
+                        REQUIRE(kept[i - 1]); // the last surface point before the ∞-run
                 }
                 if (run_end) {
                     REQUIRE(kept[i]);
                     if (i + 1 < P.size())
-                        REQUIRE(kept[i + 1]);  // the first surface point after it
+                        REQUIRE(kept[i + 1]); // the first surface point after it
                 }
                 if (!run_start && !run_end)
-                    REQUIRE(!kept[i]);  // ∞-paths collapse to their start and end point
+                    REQUIRE(!kept[i]); // ∞-paths collapse to their start and end point
             }
             paths_with_inf += any_inf;
         }
-        CHECK(total_out < total_in / 2);  // a real reduction happened
+        CHECK(total_out < total_in / 2); // a real reduction happened
     }
     CHECK(runs > 40);
     CHECK(paths_with_inf > 10);

@@ -27,7 +27,7 @@ namespace {
 
 struct PistonPaths {
     std::vector<std::vector<PathPoint>> paths;
-    std::vector<std::vector<bool>> wall;  // local slope |dz|/|dxy| > 3 (the 84° walls)
+    std::vector<std::vector<bool>> wall; // local slope |dz|/|dxy| > 3 (the 84° walls)
     std::size_t points = 0;
 };
 

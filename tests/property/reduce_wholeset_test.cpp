@@ -57,10 +57,13 @@ const std::vector<Case>& cases() {
         using synth::Object;
         using synth::Strategy;
         std::vector<Case> c;
-        c.push_back({"cylinders raster, inf", scan_paths(Object::Cylinders, Strategy::Raster, 2500, 1, true)});
+        c.push_back({"cylinders raster, inf",
+                     scan_paths(Object::Cylinders, Strategy::Raster, 2500, 1, true)});
         c.push_back({"roof oblique", scan_paths(Object::Roof, Strategy::Oblique, 2000, 2, false)});
-        c.push_back({"piston zigzag, inf", scan_paths(Object::Piston, Strategy::ZigZag, 3000, 3, true)});
-        c.push_back({"steps cross-raster", scan_paths(Object::Steps, Strategy::CrossRaster, 2000, 4, false)});
+        c.push_back(
+            {"piston zigzag, inf", scan_paths(Object::Piston, Strategy::ZigZag, 3000, 3, true)});
+        c.push_back({"steps cross-raster",
+                     scan_paths(Object::Steps, Strategy::CrossRaster, 2000, 4, false)});
         return c;
     }();
     return C;
@@ -82,7 +85,8 @@ void pool(const std::vector<Path>& paths, std::vector<PathPoint>& pts,
     }
 }
 
-void check_structure(const std::vector<Path>& paths, const std::vector<std::vector<std::size_t>>& keep) {
+void check_structure(const std::vector<Path>& paths,
+                     const std::vector<std::vector<std::size_t>>& keep) {
     REQUIRE(keep.size() == paths.size());
     for (std::size_t p = 0; p < paths.size(); ++p) {
         const auto& v = paths[p].points;
@@ -96,13 +100,14 @@ void check_structure(const std::vector<Path>& paths, const std::vector<std::vect
         for (auto i : k)
             kept[i] = 1;
         for (std::size_t i = 0; i < v.size(); ++i) {
-            const bool prev_inf = i > 0 && v[i - 1].inf, next_inf = i + 1 < v.size() && v[i + 1].inf;
+            const bool prev_inf = i > 0 && v[i - 1].inf,
+                       next_inf = i + 1 < v.size() && v[i + 1].inf;
             if (v[i].inf && (i == 0 || !prev_inf || i + 1 == v.size() || !next_inf))
-                CHECK(kept[i]);  // ∞-run ends
+                CHECK(kept[i]); // ∞-run ends
             if (v[i].inf && prev_inf && next_inf)
-                CHECK(!kept[i]);  // ∞-run interior
+                CHECK(!kept[i]); // ∞-run interior
             if (!v[i].inf && (prev_inf || next_inf))
-                CHECK(kept[i]);  // the surface points next to every ∞-run
+                CHECK(kept[i]); // the surface points next to every ∞-run
         }
     }
 }

@@ -3,12 +3,13 @@
 // inverted triangle, Euler characteristic, convex hull, constrained Delaunay; determinism;
 // translation invariance.
 #include "scanpath/tri/path_triangulation.hpp"
-#include "unit/tri/tri_check.hpp"
-#include "unit/tri/tri_gen.hpp"
 
 #include <catch2/catch.hpp>
 
 #include <random>
+
+#include "unit/tri/tri_check.hpp"
+#include "unit/tri/tri_gen.hpp"
 
 using namespace scanpath;
 using namespace scanpath::tri;
@@ -99,15 +100,15 @@ TEST_CASE("tri property: grid with co-circular points and columns through vertic
     const auto n = GENERATE(5, 9, 16);
     const auto r = run_checked(testgen::grid(n, n + 3, true));
     REQUIRE(r.faces.size() == static_cast<std::size_t>(2 * (n - 1) * (n + 2)));
-    REQUIRE(r.steiner == 0);  // the columns pass through existing vertices
+    REQUIRE(r.steiner == 0); // the columns pass through existing vertices
 }
 
 TEST_CASE("tri property: duplicates and repeated paths merge", "[property][tri]") {
     const auto seed = GENERATE(range(1u, 11u));
     auto paths = testgen::random_walks(5, 20, seed);
-    auto again = paths;  // every path twice
+    auto again = paths; // every path twice
     paths.insert(paths.end(), again.begin(), again.end());
-    for (auto& p : paths)  // and repeated consecutive points
+    for (auto& p : paths) // and repeated consecutive points
         p.points.insert(p.points.begin() + 3, p.points[3]);
     const auto r = run_checked(paths);
     REQUIRE(r.merged >= 5 * 20 + 10);
@@ -121,7 +122,7 @@ TEST_CASE("tri property: collinear points and overlapping collinear paths", "[pr
         q.x = i;
         q.y = 2 * i;
         a.points.push_back(q);
-        q.x = i + 0.5;  // interleaved on the same line
+        q.x = i + 0.5; // interleaved on the same line
         q.y = 2 * i + 1;
         b.points.push_back(q);
     }

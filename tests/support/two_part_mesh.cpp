@@ -12,7 +12,7 @@ namespace {
 
 constexpr double kTwoPi = 6.283185307179586476925286766559;
 
-double unit01(std::mt19937_64& rng) {  // own mapping to [0,1)
+double unit01(std::mt19937_64& rng) { // own mapping to [0,1)
     return static_cast<double>(rng() >> 11) * (1.0 / 9007199254740992.0);
 }
 
@@ -33,7 +33,9 @@ double fade(const TwoPartSpec& s, double theta) {
     return 0;
 }
 
-double wave(const TwoPartSpec& s, double theta) { return s.amplitude * std::sin(s.lobes * theta); }
+double wave(const TwoPartSpec& s, double theta) {
+    return s.amplitude * std::sin(s.lobes * theta);
+}
 
 double wall_radius(const TwoPartSpec& s, double theta, double z) {
     const double t = z - wave(s, theta);
@@ -87,7 +89,7 @@ TwoPartMesh make_two_part_mesh(const TwoPartSpec& s) {
             m.vertices.push_back(pp(wall_point(s, theta, z)));
             out.vertex_t.push_back(z - wave(s, theta));
         }
-    auto theta_of = [&](int i, int j) {  // unwrapped
+    auto theta_of = [&](int i, int j) { // unwrapped
         return th[vid(i, j)] + (i >= nt ? kTwoPi : 0.0);
     };
     auto add_wall = [&](int i0, int j0, int i1, int j1, int i2, int j2) {
@@ -105,7 +107,8 @@ TwoPartMesh make_two_part_mesh(const TwoPartSpec& s) {
         for (int top = 0; top < 2; ++top) {
             const double z = top ? s.height / 2 : -s.height / 2;
             const int row = top ? nz : 0;
-            const int rings = std::max(1, static_cast<int>(std::lround(s.radius / (dth * s.radius))));
+            const int rings =
+                std::max(1, static_cast<int>(std::lround(s.radius / (dth * s.radius))));
             std::vector<std::uint32_t> outer;
             std::vector<double> oang;
             for (int i = 0; i < nt; ++i) {
@@ -138,7 +141,8 @@ TwoPartMesh make_two_part_mesh(const TwoPartSpec& s) {
                     const double a = a0 + kTwoPi * k / n;
                     inner.push_back(static_cast<std::uint32_t>(m.vertices.size()));
                     iang.push_back(a);
-                    m.vertices.push_back(pp({s.radius * rf * std::cos(a), s.radius * rf * std::sin(a), z}));
+                    m.vertices.push_back(
+                        pp({s.radius * rf * std::cos(a), s.radius * rf * std::sin(a), z}));
                     out.vertex_t.push_back(std::nan(""));
                 }
                 const std::size_t na = outer.size(), nb = inner.size();
@@ -206,8 +210,8 @@ double mean_distance_to(const std::vector<P3>& path, const std::vector<P3>& curv
         const int n = std::max(1, static_cast<int>(std::ceil(l / step)));
         for (int k = 0; k < n; ++k) {
             const double t = (k + 0.5) / n;
-            samples.push_back({a[0] + (b[0] - a[0]) * t, a[1] + (b[1] - a[1]) * t,
-                               a[2] + (b[2] - a[2]) * t});
+            samples.push_back(
+                {a[0] + (b[0] - a[0]) * t, a[1] + (b[1] - a[1]) * t, a[2] + (b[2] - a[2]) * t});
         }
     }
     if (samples.empty())
@@ -250,13 +254,15 @@ TwoPartSpec spec_for_faces(std::size_t faces, TwoPartSpec s) {
     // (concentric rings, counts shrinking linearly): total ≈ nt²·(H/(πR) + 2/(2π)·... ) —
     // solve numerically on the real generator's count formula.
     auto count = [&](int nt) {
-        const int nz = std::max(2, static_cast<int>(std::lround(nt * s.height / (kTwoPi * s.radius))));
+        const int nz =
+            std::max(2, static_cast<int>(std::lround(nt * s.height / (kTwoPi * s.radius))));
         double caps = 0;
         if (s.caps) {
             const int rings = std::max(1, static_cast<int>(std::lround(nt / kTwoPi)));
             double prev = nt;
             for (int q = 1; q < rings; ++q) {
-                const double n = std::max(3.0, std::round(nt * static_cast<double>(rings - q) / rings));
+                const double n =
+                    std::max(3.0, std::round(nt * static_cast<double>(rings - q) / rings));
                 caps += prev + n;
                 prev = n;
             }

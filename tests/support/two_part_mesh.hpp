@@ -27,15 +27,15 @@ using P3 = std::array<double, 3>;
 struct TwoPartSpec {
     double radius = 10, height = 12;
     int n_theta = 160, n_z = 30;
-    double amplitude = 1.5;   // A
-    int lobes = 5;            // k
-    double depth = 1.0;       // D
-    double width = 0.8;       // s
-    double crown = 0.4;       // C
-    double crown_offset = 1.6;  // t0
-    double crown_width = 0.6;   // c
-    double closed_from = 0, closed_to = 0;  // θ range in radians; empty = crevice open all round
-    double jitter = 0.2;      // of a cell
+    double amplitude = 1.5;                // A
+    int lobes = 5;                         // k
+    double depth = 1.0;                    // D
+    double width = 0.8;                    // s
+    double crown = 0.4;                    // C
+    double crown_offset = 1.6;             // t0
+    double crown_width = 0.6;              // c
+    double closed_from = 0, closed_to = 0; // θ range in radians; empty = crevice open all round
+    double jitter = 0.2;                   // of a cell
     bool caps = true;
     std::uint64_t seed = 1;
 };
@@ -43,10 +43,10 @@ struct TwoPartSpec {
 struct TwoPartMesh {
     TwoPartSpec spec;
     MeshData mesh;
-    std::vector<std::uint8_t> truth;   // per face: 1 upper, 2 lower
-    std::vector<double> vertex_t;      // per vertex: t = z − w(θ) (wall), NaN on caps
-    std::vector<P3> interface;         // the true interface, closed polyline (last = first)
-    double wall_cell = 0;              // mean wall cell size (for tests)
+    std::vector<std::uint8_t> truth; // per face: 1 upper, 2 lower
+    std::vector<double> vertex_t;    // per vertex: t = z − w(θ) (wall), NaN on caps
+    std::vector<P3> interface;       // the true interface, closed polyline (last = first)
+    double wall_cell = 0;            // mean wall cell size (for tests)
 };
 
 TwoPartMesh make_two_part_mesh(const TwoPartSpec& spec);

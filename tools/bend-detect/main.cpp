@@ -114,8 +114,8 @@ int main(int argc, char** argv) {
                          "steps instead of the header's (whole input in memory)");
         },
         [&](cli::Context& ctx) {
-            P.curvature = curvature == "slope" ? geom::CurvatureMode::Slope
-                                               : geom::CurvatureMode::Angle;
+            P.curvature =
+                curvature == "slope" ? geom::CurvatureMode::Slope : geom::CurvatureMode::Angle;
             P.nbhd_distance = nbhd_distance == "projected" ? geom::NbhdDistance::Projected
                                                            : geom::NbhdDistance::Arc;
             if (max_gap >= 0)

@@ -80,7 +80,7 @@ int main(int argc, char** argv) {
             io::parse_double(hv("line_spacing"), line_spacing);
             synth::ScanSpec spec;
             spec.object = synth::parse_object(hv("object"));
-            spec.target_points = 2000;  // geometry only: the object does not depend on it
+            spec.target_points = 2000; // geometry only: the object does not depend on it
             const synth::Scan geo = synth::generate_scan(spec);
             // Regenerated curves are in mm; curve files in the scan's units already.
             auto to_curves = [&](const std::vector<synth::Curve>& cs, bool creases, double scale) {
@@ -101,11 +101,11 @@ int main(int argc, char** argv) {
                 }
                 return out;
             };
-            const auto creases =
-                creases_file.empty() ? to_curves(geo.creases, true, mpu)
+            const auto creases = creases_file.empty()
+                                     ? to_curves(geo.creases, true, mpu)
                                      : to_curves(synth::read_curves(creases_file), true, 1.0);
-            const auto outline =
-                outline_file.empty() ? to_curves(geo.outline, false, mpu)
+            const auto outline = outline_file.empty()
+                                     ? to_curves(geo.outline, false, mpu)
                                      : to_curves(synth::read_curves(outline_file), false, 1.0);
             auto height = [&](double x, double y) { return geo.height(x * mpu, y * mpu) / mpu; };
             auto on_object = [&](double x, double y) { return geo.on_object(x * mpu, y * mpu); };
@@ -137,7 +137,8 @@ int main(int argc, char** argv) {
                     p = *s;
                 }
                 m = features::keep_faces(
-                    m, features::classify_faces(m, trim_inf, trim_max_edge > 0 ? trim_max_edge * p : 0));
+                    m, features::classify_faces(m, trim_inf,
+                                                trim_max_edge > 0 ? trim_max_edge * p : 0));
             }
             if (!write_mesh.empty()) {
                 io::Output o(write_mesh);
@@ -184,9 +185,11 @@ int main(int argc, char** argv) {
             put("vertical_rms_all", va.rms);
             if (per_curve)
                 for (std::size_t k = 0; k < creases.size(); ++k) {
-                    out += "curve " + (creases[k].label.empty() ? std::to_string(k) : creases[k].label) +
+                    out += "curve " +
+                           (creases[k].label.empty() ? std::to_string(k) : creases[k].label) +
                            (creases[k].kind > 0 ? " upper " : " lower ");
-                    io::append_number(out, cc.curve_length[k] > 0 ? cc.curve_covered[k] / cc.curve_length[k] : 0);
+                    io::append_number(
+                        out, cc.curve_length[k] > 0 ? cc.curve_covered[k] / cc.curve_length[k] : 0);
                     out += " of ";
                     io::append_number(out, cc.curve_length[k]);
                     out += "\n";

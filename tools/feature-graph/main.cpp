@@ -6,7 +6,8 @@
 int main(int argc, char** argv) {
     using namespace scanpath;
     FeatureGraphStageOptions opt;
-    bool no_crease = false, no_leaves = false, no_insert = false, no_restore = false, no_refine = false;
+    bool no_crease = false, no_leaves = false, no_insert = false, no_restore = false,
+         no_refine = false;
     cli::ToolInfo info;
     info.name = "feature-graph";
     info.purpose = "Connect sharp feature points into feature graphs and force their edges into "
@@ -95,7 +96,7 @@ int main(int argc, char** argv) {
             opt.refine = !no_refine;
             opt.insert = !no_insert;
             opt.restore_delaunay = !no_restore;
-            opt.delaunay_fraction = !ctx.common.report.empty();  // only the report needs it
+            opt.delaunay_fraction = !ctx.common.report.empty(); // only the report needs it
             MeshData in = io::read_ply(ctx.input());
             MeshData out = run_feature_graph(in, opt, ctx.report["feature_graph"], &ctx.log);
             out.header.history.push_back(ctx.history);

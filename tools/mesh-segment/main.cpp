@@ -67,7 +67,8 @@ int main(int argc, char** argv) {
                            "Control points, one 'x y z' row each, in path order (required)")
                 ->required()
                 ->type_name("FILE");
-            app.add_flag("--closed", opt.closed, "The path returns from the last point to the first");
+            app.add_flag("--closed", opt.closed,
+                         "The path returns from the last point to the first");
             app.add_option("--up", up, "Up vector X,Y,Z (default 0,0,1)")->type_name("X,Y,Z");
             app.add_option("--min-interval", opt.min_interval,
                            "Even edge partition: shortest interval d_min, input units "

@@ -74,7 +74,7 @@ int main(int argc, char** argv) {
             opt.units = ctx.units(in.header().stat("units"));
             opt.mm_per_unit = cli::mm_per_unit(opt.units);
             if (!in.header().stat("units") && !ctx.common.units_given)
-                opt.units.clear();  // do not invent a units stat for a plain file
+                opt.units.clear(); // do not invent a units stat for a plain file
             run_path_filter(in, ctx.output(), opt, ctx.history, ctx.log, &ctx.report);
         });
 }

@@ -63,16 +63,15 @@ int main(int argc, char** argv) {
                            "z of a Steiner point: weighted (reciprocal-length mean of both "
                            "edges, default) | first (the earlier path's edge)")
                 ->check(CLI::IsMember({"weighted", "first"}));
-            app.add_flag("--check", check,
-                         "Validate the triangulation (slow; for debugging)");
+            app.add_flag("--check", check, "Validate the triangulation (slow; for debugging)");
         },
         [&](cli::Context& ctx) {
             opt.criterion = criterion == "abn"   ? tri::Criterion::Abn
                             : criterion == "tac" ? tri::Criterion::Tac
                                                  : tri::Criterion::Delaunay;
             opt.optimize_ea = optimize == "ea";
-            opt.tri.steiner_z = steiner_z == "first" ? tri::SteinerZ::FirstPath
-                                                     : tri::SteinerZ::Weighted;
+            opt.tri.steiner_z =
+                steiner_z == "first" ? tri::SteinerZ::FirstPath : tri::SteinerZ::Weighted;
             opt.tri.check = check;
             if (!ctx.common.report.empty())
                 opt.energies = true;

@@ -52,8 +52,9 @@ int main(int argc, char** argv) {
     return cli::tool_main(
         argc, argv, info,
         [&](CLI::App& app, cli::CommonOptions&) {
-            app.add_option("--view", view, "top | profile | shaded (default: top for paths, "
-                                            "shaded for a mesh)")
+            app.add_option("--view", view,
+                           "top | profile | shaded (default: top for paths, "
+                           "shaded for a mesh)")
                 ->check(CLI::IsMember({"top", "profile", "shaded"}));
             app.add_option("--mesh", mesh_path, "Top view: draw this mesh under the paths")
                 ->type_name("FILE");
@@ -118,7 +119,7 @@ int main(int argc, char** argv) {
                 std::unique_ptr<MeshData> overlay;
                 if (!mesh_path.empty())
                     overlay = std::make_unique<MeshData>(mesh::read_mesh_any(mesh_path));
-                if (is_mesh) {  // a mesh alone: its edges
+                if (is_mesh) { // a mesh alone: its edges
                     svg = plot_top({}, header, &mesh, opt);
                 } else {
                     svg = plot_top(paths, header, overlay.get(), opt);

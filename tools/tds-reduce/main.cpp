@@ -61,7 +61,8 @@ int main(int argc, char** argv) {
         "algorithm (tested; --literal-atds runs it), typically O(k log k).\n"
         "Distances: atdso/atdsz measure to the chord segment (clamped), so the bound holds on\n"
         "paths that fold back. Header: stats epsilon= (or gamma=, noise_floor=; dtpss:\n"
-        "tac_epsilon=) and reduction_method= are set; all other stats, history and per-point columns of kept\n"
+        "tac_epsilon=) and reduction_method= are set; all other stats, history and per-point "
+        "columns of kept\n"
         "points are copied. --report: points in/out per path and in total, ratio (out/in),\n"
         "max and mean deviation of removed surface points from the reduced polyline (3D for\n"
         "tds/atdso/2dtds/dtpss, vertical for atdsz/ulreg; mlreg: vertical residual from the\n"
@@ -107,10 +108,10 @@ int main(int argc, char** argv) {
             io::PathReader in(ctx.input());
             const std::string units = ctx.units(in.header().stat("units"));
             const double mm = cli::mm_per_unit(units);
-            opt.epsilon = eps_opt->count() ? epsilon
-                                           : (opt.method == ReduceMethod::Dtpss ? 0.01 : 0.01 / mm);
-            opt.gamma = gamma_opt->count() ? gamma
-                                           : (opt.method == ReduceMethod::Mlreg ? 0.03 : 0.001);
+            opt.epsilon =
+                eps_opt->count() ? epsilon : (opt.method == ReduceMethod::Dtpss ? 0.01 : 0.01 / mm);
+            opt.gamma =
+                gamma_opt->count() ? gamma : (opt.method == ReduceMethod::Mlreg ? 0.03 : 0.001);
             if (nf_opt->count()) {
                 opt.noise_floor = noise_floor;
             } else if (auto p = in.header().stat_number("precision"); p && *p >= 0) {
@@ -123,8 +124,8 @@ int main(int argc, char** argv) {
             opt.inf_aware = !ignore_inf;
             opt.reference = literal;
             if (regression)
-                ctx.log.info("{}: gamma {} noise floor {} ({})", method, opt.gamma,
-                             opt.noise_floor, units);
+                ctx.log.info("{}: gamma {} noise floor {} ({})", method, opt.gamma, opt.noise_floor,
+                             units);
             else
                 ctx.log.info("{}: epsilon {} {}", method, opt.epsilon,
                              opt.method == ReduceMethod::Dtpss ? std::string("rad (TAC)") : units);

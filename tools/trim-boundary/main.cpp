@@ -2,8 +2,8 @@
 #include "scanpath/cli/tool_main.hpp"
 #include "scanpath/core/errors.hpp"
 #include "scanpath/io/path_stream.hpp"
-#include "scanpath/mesh/openmesh_io.hpp"
 #include "scanpath/io/ply.hpp"
+#include "scanpath/mesh/openmesh_io.hpp"
 #include "scanpath/stages/trim_boundary.hpp"
 
 int main(int argc, char** argv) {
@@ -24,7 +24,8 @@ int main(int argc, char** argv) {
         "object, z <= z_plate) or an ∞-edge is removed; the edges of the remaining mesh that\n"
         "bordered a removed triangle, plus the convex-hull edges that remain, are the boundary.\n"
         "Since ∞-paths are edges of the path-adaptive triangulation, kept triangles stay inside\n"
-        "the object except across ∞-runs shortened to one ∞-edge (bridge peeling). Without ∞-points nothing is removed unless --max-edge K asks for\n"
+        "the object except across ∞-runs shortened to one ∞-edge (bridge peeling). Without "
+        "∞-points nothing is removed unless --max-edge K asks for\n"
         "the heuristic Alberts compares against: remove triangles with an edge longer than\n"
         "K x phi (x-y length; phi, the mean point spacing, from the header). --no-inf applies\n"
         "that heuristic alone, to compare both on the same mesh.\n"
@@ -121,7 +122,7 @@ int main(int argc, char** argv) {
                 bout.commit();
             }
             if (f != MeshFormat::Ply && ctx.common.output != "-" && !ctx.common.output.empty())
-                mesh::write_mesh_as(res.mesh, ctx.common.output, format);  // OpenMesh writers
+                mesh::write_mesh_as(res.mesh, ctx.common.output, format); // OpenMesh writers
             else
                 write_mesh_format(ctx.output(), res.mesh, f);
         });

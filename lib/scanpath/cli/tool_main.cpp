@@ -6,13 +6,13 @@
 #include <spdlog/sinks/stdout_color_sinks.h>
 
 #include <atomic>
-#include <condition_variable>
-#include <thread>
 #include <chrono>
+#include <condition_variable>
 #include <csignal>
 #include <cstdio>
 #include <mutex>
 #include <set>
+#include <thread>
 #include <unistd.h>
 
 #ifndef SCANPATH_VERSION
@@ -118,7 +118,9 @@ Progress Context::progress(const std::string& phase, std::uint64_t total) const 
     return Progress(progress_enabled(), info_.name, phase, total);
 }
 
-std::uint64_t Context::warnings() const { return g_counter ? g_counter->warnings.load() : 0; }
+std::uint64_t Context::warnings() const {
+    return g_counter ? g_counter->warnings.load() : 0;
+}
 
 void Context::commit() {
     if (out_)
@@ -126,9 +128,9 @@ void Context::commit() {
 }
 
 std::string history_line(const CLI::App& app, const std::string& name) {
-    static const std::set<std::string> skip = {
-        "--output", "--report", "--verbose", "--quiet", "--log-level", "--progress", "--help",
-        "--version", "--help-all"};
+    static const std::set<std::string> skip = {"--output", "--report",    "--verbose",
+                                               "--quiet",  "--log-level", "--progress",
+                                               "--help",   "--version",   "--help-all"};
     std::string s = name + " " + SCANPATH_VERSION;
     for (const CLI::Option* o : app.get_options()) {
         if (o->get_positional() && o->get_lnames().empty())
@@ -142,7 +144,7 @@ std::string history_line(const CLI::App& app, const std::string& name) {
         const std::string tn = o->get_type_name();
         if (tn == "FILE" || tn == "INPUT")
             continue;
-        if (o->get_expected_max() == 0) {  // a flag
+        if (o->get_expected_max() == 0) { // a flag
             s += " " + lname;
             continue;
         }
@@ -202,7 +204,8 @@ int tool_main(int argc, char** argv, const ToolInfo& info,
 
     auto sink = std::make_shared<spdlog::sinks::stderr_color_sink_mt>();
     g_counter = std::make_shared<CountingSink>();
-    auto log = std::make_shared<spdlog::logger>(info.name, spdlog::sinks_init_list{sink, g_counter});
+    auto log =
+        std::make_shared<spdlog::logger>(info.name, spdlog::sinks_init_list{sink, g_counter});
     log->set_pattern("%n: %l: %v");
     spdlog::level::level_enum lvl = spdlog::level::warn;
     if (common.verbose == 1)

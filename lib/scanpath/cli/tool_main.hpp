@@ -32,12 +32,12 @@ inline constexpr int kExitUsage = 2;
 enum class Memory { PerPath, WholeInput };
 
 struct ToolInfo {
-    std::string name;     // executable name
-    std::string purpose;  // one line
-    std::string example;  // a working example pipeline for --help
+    std::string name;    // executable name
+    std::string purpose; // one line
+    std::string example; // a working example pipeline for --help
     Memory memory = Memory::PerPath;
-    std::string notes;    // extra paragraphs for --help (method, defaults, formats)
-    bool default_input = true;  // declare the positional [INPUT]
+    std::string notes;         // extra paragraphs for --help (method, defaults, formats)
+    bool default_input = true; // declare the positional [INPUT]
 };
 
 struct CommonOptions {
@@ -82,11 +82,11 @@ public:
             std::string history);
     const CommonOptions& common;
     spdlog::logger& log;
-    io::Json report;                 // written to --report FILE on success (and on data error)
-    const std::string history;       // "tool version options" for the stream header
+    io::Json report;           // written to --report FILE on success (and on data error)
+    const std::string history; // "tool version options" for the stream header
 
-    io::LineReader& input();         // common.input, opened on first use
-    io::Output& output();            // common.output, opened on first use
+    io::LineReader& input(); // common.input, opened on first use
+    io::Output& output();    // common.output, opened on first use
     // Units: --units when given, else the stream's (when known), else mm.
     std::string units(const std::optional<std::string>& from_stream) const;
     Progress progress(const std::string& phase, std::uint64_t total) const;

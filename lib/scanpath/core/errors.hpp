@@ -20,9 +20,7 @@ public:
     const std::string& file() const { return file_; }
     std::uint64_t line() const { return line_; }
     // "file:line" (or "file" when line is 0)
-    std::string where() const {
-        return line_ ? file_ + ":" + std::to_string(line_) : file_;
-    }
+    std::string where() const { return line_ ? file_ + ":" + std::to_string(line_) : file_; }
 
 private:
     std::string file_;

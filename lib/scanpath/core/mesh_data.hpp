@@ -18,9 +18,9 @@ struct MeshEdge {
 };
 
 struct MeshData {
-    StreamHeader header;  // kind "mesh"
+    StreamHeader header; // kind "mesh"
     std::vector<PathPoint> vertices;
-    std::vector<std::array<std::uint32_t, 3>> faces;  // counter-clockwise seen from +z
+    std::vector<std::array<std::uint32_t, 3>> faces; // counter-clockwise seen from +z
     std::vector<MeshEdge> edges;
 };
 

@@ -17,10 +17,10 @@ enum class FeatureKind : std::int8_t { None = 0, Upper = 1, Lower = -1 };
 // One sample of a scan path. Coordinates in input units.
 struct PathPoint {
     double x = 0, y = 0, z = 0;
-    bool inf = false;                         // ∞-point: off the object (z ≤ z_plate)
-    FeatureKind feature = FeatureKind::None;  // sharp-bend kind
-    double value = 0;                         // feature valuation fv in [0,1] (0 when no feature)
-    bool steiner = false;                     // inserted at a crossing, not measured
+    bool inf = false;                        // ∞-point: off the object (z ≤ z_plate)
+    FeatureKind feature = FeatureKind::None; // sharp-bend kind
+    double value = 0;                        // feature valuation fv in [0,1] (0 when no feature)
+    bool steiner = false;                    // inserted at a crossing, not measured
 };
 
 // key=value attributes of a path's '>' line, in order. A token without '=' is kept with an
@@ -37,24 +37,24 @@ struct Path {
     // Extra numeric columns (StreamHeader::extra_columns()), row-major,
     // points.size() * extra_columns().size() values; empty when there are none.
     std::vector<double> extra;
-    std::uint64_t line = 0;  // input line of the '>' (or first point) — for error messages
+    std::uint64_t line = 0; // input line of the '>' (or first point) — for error messages
 };
 
 // Statistics and provenance carried in a stream's header.
 struct StreamHeader {
-    std::string kind;                          // "paths", "mesh", "points"
+    std::string kind; // "paths", "mesh", "points"
     int version = 1;
-    bool ours = false;                         // a scanpath header was present on input
+    bool ours = false; // a scanpath header was present on input
     // Point columns in order. Known names: x y z inf feature value steiner; any other name is an
     // extra numeric column stored in Path::extra. Default x y z.
     std::vector<std::string> columns{"x", "y", "z"};
-    std::vector<std::pair<std::string, std::string>> stats;  // ordered key=value
-    std::vector<std::string> history;          // one line per tool: "tool version options"
+    std::vector<std::pair<std::string, std::string>> stats; // ordered key=value
+    std::vector<std::string> history; // one line per tool: "tool version options"
 
     static bool is_known_column(std::string_view name);
     std::vector<std::string> extra_columns() const;
     bool has_column(std::string_view name) const;
-    void add_column(std::string_view name);  // no-op when present
+    void add_column(std::string_view name); // no-op when present
 
     std::optional<std::string> stat(std::string_view key) const;
     std::optional<double> stat_number(std::string_view key) const;

@@ -15,18 +15,20 @@ namespace {
 
 using Key = std::pair<std::uint32_t, std::uint32_t>;
 
-Key ukey(std::uint32_t a, std::uint32_t b) { return {std::min(a, b), std::max(a, b)}; }
+Key ukey(std::uint32_t a, std::uint32_t b) {
+    return {std::min(a, b), std::max(a, b)};
+}
 
 // Sorted directed half-edges (a, b) → face. Built by a counting sort on a (each vertex's
 // few half-edges then sorted): the order of a full sort, in linear time; face() scans a's
 // bucket.
 struct HalfEdge3 {
-    std::uint32_t a, b, f;  // a → b in face f
+    std::uint32_t a, b, f; // a → b in face f
     bool operator<(const HalfEdge3& o) const { return std::tie(a, b, f) < std::tie(o.a, o.b, o.f); }
 };
 struct HalfEdges {
     std::vector<HalfEdge3> h;
-    std::vector<std::uint32_t> first;  // h[first[a] .. first[a+1]) leave a
+    std::vector<std::uint32_t> first; // h[first[a] .. first[a+1]) leave a
     explicit HalfEdges(const MeshData& m) : first(m.vertices.size() + 1, 0) {
         for (const auto& f : m.faces)
             for (int i = 0; i < 3; ++i)
@@ -48,7 +50,7 @@ struct HalfEdges {
             return UINT32_MAX;
         for (std::uint32_t k = first[a]; k < first[a + 1]; ++k)
             if (h[k].b == b)
-                return h[k].f;  // the smallest face, as lower_bound found
+                return h[k].f; // the smallest face, as lower_bound found
         return UINT32_MAX;
     }
 };
@@ -80,8 +82,8 @@ std::vector<std::uint8_t> classify_faces(const MeshData& m, bool use_inf, double
                 inf_edges.push_back(ukey(e.a, e.b));
         std::sort(inf_edges.begin(), inf_edges.end());
     }
-    const std::vector<std::uint8_t> lone = use_inf ? lone_points(m)
-                                                   : std::vector<std::uint8_t>(m.vertices.size(), 0);
+    const std::vector<std::uint8_t> lone =
+        use_inf ? lone_points(m) : std::vector<std::uint8_t>(m.vertices.size(), 0);
     const double l2max = max_edge_len * max_edge_len;
     std::vector<std::uint8_t> out(m.faces.size(), kKeep);
     for (std::size_t f = 0; f < m.faces.size(); ++f) {
@@ -115,7 +117,7 @@ std::uint64_t peel_bridges(const MeshData& m, std::vector<std::uint8_t>& cls, do
         if (e.kind != EdgeKind::Other)
             tagged.push_back(ukey(e.a, e.b));
     if (tagged.empty())
-        return 0;  // no path edges (MLREG's one-point paths): free edges are all there is
+        return 0; // no path edges (MLREG's one-point paths): free edges are all there is
     std::sort(tagged.begin(), tagged.end());
     const HalfEdges he(m);
     auto len = [&](std::uint32_t a, std::uint32_t b) {
@@ -189,8 +191,10 @@ MeshData keep_faces(const MeshData& m, const std::vector<std::uint8_t>& keep) {
             v = remap[v];
         // canonical: smallest index first (order preserved), then sorted
         int k = 0;
-        if (t[1] < t[k]) k = 1;
-        if (t[2] < t[k]) k = 2;
+        if (t[1] < t[k])
+            k = 1;
+        if (t[2] < t[k])
+            k = 2;
         t = {t[k], t[(k + 1) % 3], t[(k + 2) % 3]};
     }
     std::sort(faces.begin(), faces.end());
@@ -216,8 +220,10 @@ MeshData keep_faces(const MeshData& m, const std::vector<std::uint8_t>& keep) {
     std::size_t i = 0, j = 0;
     while (i < tagged.size() || j < bnd.size()) {
         if (j == bnd.size() || (i < tagged.size() && tagged[i].first < bnd[j].first)) {
-            if (out.edges.empty() || ukey(out.edges.back().a, out.edges.back().b) != tagged[i].first)
-                out.edges.push_back({tagged[i].first.first, tagged[i].first.second, tagged[i].second});
+            if (out.edges.empty() ||
+                ukey(out.edges.back().a, out.edges.back().b) != tagged[i].first)
+                out.edges.push_back(
+                    {tagged[i].first.first, tagged[i].first.second, tagged[i].second});
             ++i;
         } else if (i == tagged.size() || bnd[j].first < tagged[i].first) {
             out.edges.push_back({bnd[j].first.first, bnd[j].first.second, EdgeKind::Boundary});
@@ -259,7 +265,7 @@ MeshData split_half_way(const MeshData& m, std::vector<std::uint8_t>& cls, doubl
     r.header = m.header;
     r.vertices = m.vertices;
     std::vector<std::uint8_t> rcls;
-    std::map<Key, std::uint32_t> mid;  // surface–∞ edge → its midpoint vertex
+    std::map<Key, std::uint32_t> mid; // surface–∞ edge → its midpoint vertex
     auto midpoint = [&](std::uint32_t sv, std::uint32_t iv) {
         const Key k = ukey(sv, iv);
         auto it = mid.find(k);
@@ -267,7 +273,7 @@ MeshData split_half_way(const MeshData& m, std::vector<std::uint8_t>& cls, doubl
             return it->second;
         const auto &p = m.vertices[sv], &q = m.vertices[iv];
         PathPoint c;
-        c.x = 0.5 * (p.x + q.x);  // the same expressions as in the orientation test
+        c.x = 0.5 * (p.x + q.x); // the same expressions as in the orientation test
         c.y = 0.5 * (p.y + q.y);
         c.z = 0.5 * (p.z + q.z);
         c.steiner = true;
@@ -306,7 +312,7 @@ MeshData split_half_way(const MeshData& m, std::vector<std::uint8_t>& cls, doubl
             if (out_v(t[i]) != out_v(t[(i + 1) % 3]) && out_v(t[i]) != out_v(t[(i + 2) % 3]))
                 odd = i;
         const std::uint32_t a = t[(odd + 1) % 3], b = t[(odd + 2) % 3], o = t[odd];
-        if (max_slope > 0) {  // steep surface–∞ edges: the halfway z would be a guess
+        if (max_slope > 0) { // steep surface–∞ edges: the halfway z would be a guess
             auto steep = [&](std::uint32_t u, std::uint32_t v) {
                 const auto &P = m.vertices[u], &Q = m.vertices[v];
                 return std::fabs(P.z - Q.z) > max_slope * std::hypot(P.x - Q.x, P.y - Q.y);
@@ -337,11 +343,11 @@ MeshData split_half_way(const MeshData& m, std::vector<std::uint8_t>& cls, doubl
         const std::uint32_t mb = midpoint(out_v(o) ? b : o, out_v(o) ? o : b);
         const std::uint32_t ma = midpoint(out_v(o) ? a : o, out_v(o) ? o : a);
         // midpoints mb on b–o, ma on o–a
-        if (out_v(o)) {  // a, b surface: keep the trapezoid a, b, mb, ma
+        if (out_v(o)) { // a, b surface: keep the trapezoid a, b, mb, ma
             face(a, b, mb, kKeep);
             face(a, mb, ma, kKeep);
             face(ma, mb, o, c);
-        } else {  // o surface: keep the triangle o, ma, mb
+        } else { // o surface: keep the triangle o, ma, mb
             face(o, ma, mb, kKeep);
             face(ma, a, b, c);
             face(ma, b, mb, c);
@@ -402,7 +408,7 @@ std::vector<std::vector<std::uint32_t>> boundary_loops(const MeshData& m) {
             // From u → v (face on the left), rotate around v through the faces to the next
             // boundary half-edge leaving v.
             std::uint32_t f = he.face(u, v);
-            std::uint32_t w = third(f, u, v);  // face (u, v, w): next half-edge v → w
+            std::uint32_t w = third(f, u, v); // face (u, v, w): next half-edge v → w
             std::size_t g2 = 0;
             while (he.face(w, v) != UINT32_MAX) {
                 SCANPATH_ASSERT(++g2 <= m.faces.size(), "boundary_loops: rotation runaway");
@@ -416,9 +422,8 @@ std::vector<std::vector<std::uint32_t>> boundary_loops(const MeshData& m) {
     return loops;
 }
 
-std::vector<std::array<std::uint32_t, 3>> fill_notches(const MeshData& m,
-                                                       const std::vector<std::uint8_t>& keep,
-                                                       double max_edge) {
+std::vector<std::array<std::uint32_t, 3>>
+fill_notches(const MeshData& m, const std::vector<std::uint8_t>& keep, double max_edge) {
     std::vector<std::array<std::uint32_t, 3>> added;
     if (!(max_edge > 0) || m.vertices.empty())
         return added;
@@ -448,7 +453,7 @@ std::vector<std::array<std::uint32_t, 3>> fill_notches(const MeshData& m,
         return std::make_pair(static_cast<long long>(std::floor(x / max_edge)),
                               static_cast<long long>(std::floor(y / max_edge)));
     };
-    std::vector<std::pair<Cell, std::uint32_t>> grid;  // sorted by cell, then vertex
+    std::vector<std::pair<Cell, std::uint32_t>> grid; // sorted by cell, then vertex
     grid.reserve(m.vertices.size());
     for (std::uint32_t v = 0; v < m.vertices.size(); ++v)
         grid.emplace_back(cell(X(v), Y(v)), v);
@@ -464,8 +469,9 @@ std::vector<std::array<std::uint32_t, 3>> fill_notches(const MeshData& m,
         for (long long i = c0.first; i <= c1.first; ++i)
             for (long long j = c0.second; j <= c1.second; ++j) {
                 const Cell key{i, j};
-                auto lo = std::lower_bound(grid.begin(), grid.end(), key,
-                                           [](const auto& e, const Cell& k) { return e.first < k; });
+                auto lo =
+                    std::lower_bound(grid.begin(), grid.end(), key,
+                                     [](const auto& e, const Cell& k) { return e.first < k; });
                 for (auto it = lo; it != grid.end() && it->first == key; ++it) {
                     const std::uint32_t p = it->second;
                     if (p == a || p == b || p == c)
@@ -505,7 +511,7 @@ std::vector<std::array<std::uint32_t, 3>> fill_notches(const MeshData& m,
                 loop.erase(loop.begin() + static_cast<std::ptrdiff_t>(k));
                 changed = true;
                 if (k > 0)
-                    --k;  // look at u again (its next changed)
+                    --k; // look at u again (its next changed)
             }
         }
     }

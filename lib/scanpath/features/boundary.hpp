@@ -11,9 +11,7 @@
 namespace scanpath::features {
 
 // Why a face is removed (bit flags).
-enum TrimReason : std::uint8_t {
-    kKeep = 0, kInfPoint = 1, kInfEdge = 2, kLongEdge = 4, kSpan = 8
-};
+enum TrimReason : std::uint8_t { kKeep = 0, kInfPoint = 1, kInfEdge = 2, kLongEdge = 4, kSpan = 8 };
 
 // Per face: 0 to keep, else the TrimReason bits.
 //   use_inf       remove faces with an ∞-point or an ∞-edge (EdgeKind::Inf in m.edges); a
@@ -48,15 +46,14 @@ std::uint64_t peel_bridges(const MeshData& m, std::vector<std::uint8_t>& cls, do
 // and lone points), no ∞-edge between two surface vertices, and every surface–∞ edge at most
 // max_len long (x–y), and no surface–∞ edge steeper than max_slope (|Δz| / x–y length; 0 = any:
 // on a steep wall the midpoint's halfway z is a guess off by up to half the wall's height, so
-// such faces keep Alberts' boundary) is split at the midpoints of its surface–∞ edges: the part on the surface
-// side is kept (one triangle, or a trapezoid as two), the rest stays removed. The midpoints
-// are new vertices (x, y, z halfway, steiner flag; one per edge, shared by both faces, so the
-// result is again a triangulation), appended after m's vertices in the order first needed;
-// a tagged edge split there keeps its kind on the ∞ half, and its surface half becomes a path
-// edge (an ∞-edge) or keeps its kind (path, feature). The kept pieces lie in the removed
-// faces' planes. cls is rewritten for the new face list (split faces are replaced).
-// Output:  the refined mesh (faces not canonical; keep_faces sorts them), *split = faces split
-// Cost:    O(F log F).
+// such faces keep Alberts' boundary) is split at the midpoints of its surface–∞ edges: the part on
+// the surface side is kept (one triangle, or a trapezoid as two), the rest stays removed. The
+// midpoints are new vertices (x, y, z halfway, steiner flag; one per edge, shared by both faces, so
+// the result is again a triangulation), appended after m's vertices in the order first needed; a
+// tagged edge split there keeps its kind on the ∞ half, and its surface half becomes a path edge
+// (an ∞-edge) or keeps its kind (path, feature). The kept pieces lie in the removed faces' planes.
+// cls is rewritten for the new face list (split faces are replaced). Output:  the refined mesh
+// (faces not canonical; keep_faces sorts them), *split = faces split Cost:    O(F log F).
 MeshData split_half_way(const MeshData& m, std::vector<std::uint8_t>& cls, double max_len,
                         std::uint64_t* split = nullptr, double max_slope = 0);
 
@@ -77,9 +74,8 @@ MeshData keep_faces(const MeshData& m, const std::vector<std::uint8_t>& keep);
 // Input:   m the full mesh (all vertices, e.g. path-triangulate's), keep from classify_faces
 // Output:  the new faces (ccw), in the order they were added
 // Cost:    O(B · k) for B boundary vertices and k vertices per grid cell.
-std::vector<std::array<std::uint32_t, 3>> fill_notches(const MeshData& m,
-                                                       const std::vector<std::uint8_t>& keep,
-                                                       double max_edge);
+std::vector<std::array<std::uint32_t, 3>>
+fill_notches(const MeshData& m, const std::vector<std::uint8_t>& keep, double max_edge);
 
 // Closed boundary loops of a triangle mesh: each loop lists its vertices in order, the faces
 // on the left (outer boundaries ccw, holes cw seen from +z), without repeating the first. At a

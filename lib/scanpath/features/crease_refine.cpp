@@ -2,12 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <exception>
+#include <limits>
 #include <map>
 #include <numeric>
-#include <limits>
 #include <thread>
 #include <tuple>
-#include <exception>
 
 namespace scanpath::features {
 
@@ -30,8 +30,8 @@ struct Moments {
         szz += p[2] * p[2];
     }
     Moments minus(const Moments& o) const {
-        return {sxx - o.sxx, sxy - o.sxy, sx - o.sx, syy - o.syy, sy - o.sy,
-                n - o.n,     sxz - o.sxz, syz - o.syz, sz - o.sz, szz - o.szz};
+        return {sxx - o.sxx, sxy - o.sxy, sx - o.sx,   syy - o.syy, sy - o.sy,
+                n - o.n,     sxz - o.sxz, syz - o.syz, sz - o.sz,   szz - o.szz};
     }
 };
 
@@ -59,7 +59,7 @@ PlaneFit fit_plane(const Moments& m, int min_side, double min_spread2, double& s
 }
 
 struct Scan {
-    std::vector<std::pair<double, std::uint32_t>> band;  // (s, index) of the points near the line
+    std::vector<std::pair<double, std::uint32_t>> band; // (s, index) of the points near the line
     Moments total;                                      // of all points (any direction)
 };
 
@@ -67,11 +67,11 @@ struct Scan {
 // farther than max_offset from the centre along the normal are on the same side for every
 // split tried, so only the band |s| <= max_offset is sorted.
 void scan_direction(const std::vector<std::array<double, 3>>& pts, double phi,
-                    const CreaseRefineOptions& opt, double max_offset, double min_spread2,
-                    Scan& w, TwoPlaneFit& best) {
+                    const CreaseRefineOptions& opt, double max_offset, double min_spread2, Scan& w,
+                    TwoPlaneFit& best) {
     const std::size_t m = pts.size();
     const double nx = std::cos(phi), ny = std::sin(phi);
-    Moments A;  // side 0: s < split
+    Moments A; // side 0: s < split
     double max_low = -1e300, min_high = 1e300;
     w.band.clear();
     for (std::uint32_t i = 0; i < m; ++i) {
@@ -176,13 +176,12 @@ double quadric_sse(const std::vector<std::array<double, 3>>& pts, double* slope2
 // A crease of the given kind in points relative to a centre, or !ok.
 struct Crease {
     bool ok = false;
-    double ga = 0, gb = 0, gc = 0;  // crease line: ga x + gb y + gc = 0 (zA − zB)
+    double ga = 0, gb = 0, gc = 0; // crease line: ga x + gb y + gc = 0 (zA − zB)
     std::array<double, 2> dir{0, 0};
     PlaneFit A;
 };
 Crease find_crease(const std::vector<std::array<double, 3>>& pts, FeatureKind kind,
-                   const CreaseRefineOptions& opt, double max_offset, double cos_bend,
-                   double R) {
+                   const CreaseRefineOptions& opt, double max_offset, double cos_bend, double R) {
     Crease cr;
     // a smooth quadric that explains the points to within the noise leaves no crease to find
     // (cheap: one 6 x 6 solve; most feature points on noisy data stop here)
@@ -203,7 +202,7 @@ Crease find_crease(const std::vector<std::array<double, 3>>& pts, FeatureKind ki
     const double cosang = (A.a * B.a + A.b * B.b + 1) / (na * nb);
     if (!(cosang <= cos_bend))
         return cr;
-    const double ga = A.a - B.a, gb = A.b - B.b, gc = A.c - B.c;  // f = zA − zB
+    const double ga = A.a - B.a, gb = A.b - B.b, gc = A.c - B.c; // f = zA − zB
     const double gl = std::hypot(ga, gb);
     if (!(gl > 0) || std::fabs(gc) / gl > max_offset)
         return cr;
@@ -273,14 +272,13 @@ Crease find_crease_scales(const std::vector<std::array<double, 3>>& pts,
     return cs.ok ? cs : c2;
 }
 
-
 // Step 6: trace every fitted crease from its feature points, both ways, in steps of
 // opt.trace_step: predict the next point along the direction, fit the crease around it, and
 // put a feature point on the fitted line (a new vertex, or an existing one within `snap`).
 // A trace stops at a feature point of its kind within 0.6 steps, where the fit fails or turns
 // by more than 30 degrees, or at the outside.
-void trace(EditableTriangulation& tri, const CreaseRefineOptions& opt, double R,
-           double cos_bend, double snap, CreaseRefineResult& res) {
+void trace(EditableTriangulation& tri, const CreaseRefineOptions& opt, double R, double cos_bend,
+           double snap, CreaseRefineResult& res) {
     const double h = opt.trace_step;
     const double cos_turn = std::cos(30 * kPi / 180);
     auto surface = [&](std::uint32_t u) {
@@ -435,8 +433,7 @@ void trace(EditableTriangulation& tri, const CreaseRefineOptions& opt, double R,
 TwoPlaneFit fit_two_planes(const std::vector<std::array<double, 3>>& pts,
                            const CreaseRefineOptions& opt) {
     TwoPlaneFit best;
-    if (pts.size() < 2 * static_cast<std::size_t>(std::max(1, opt.min_side)) ||
-        !(opt.radius > 0))
+    if (pts.size() < 2 * static_cast<std::size_t>(std::max(1, opt.min_side)) || !(opt.radius > 0))
         return best;
     const double max_offset = opt.max_offset > 0 ? opt.max_offset : opt.radius / 2;
     const double spread = opt.min_spread > 0 ? opt.min_spread : opt.radius / 8;
@@ -449,7 +446,7 @@ TwoPlaneFit fit_two_planes(const std::vector<std::array<double, 3>>& pts,
         scan_direction(pts, i * step, opt, max_offset, spread * spread, w, best);
     if (!best.ok)
         return best;
-    {  // no refinement when the coarse best bends by less than half the minimum
+    { // no refinement when the coarse best bends by less than half the minimum
         const PlaneFit &A = best.side[0], &B = best.side[1];
         const double c = (A.a * B.a + A.b * B.b + 1) /
                          std::sqrt((A.a * A.a + A.b * A.b + 1) * (B.a * B.a + B.b * B.b + 1));
@@ -491,8 +488,8 @@ CreaseRefineResult refine_creases(EditableTriangulation& tri, const CreaseRefine
 
     struct Target {
         std::uint32_t src = 0;
-        std::uint32_t a = 0, b = 0;  // path edge a < b; a == b: onto vertex a
-        double lam = 0;              // position from a to b
+        std::uint32_t a = 0, b = 0; // path edge a < b; a == b: onto vertex a
+        double lam = 0;             // position from a to b
         double z = 0;
         std::array<double, 2> dir{0, 0};
         FeatureKind kind = FeatureKind::None;
@@ -556,14 +553,13 @@ CreaseRefineResult refine_creases(EditableTriangulation& tri, const CreaseRefine
         };
         const double fv = f_at(v);
         if (fv == 0)
-            return;  // on the line already
+            return; // on the line already
         bool found = false;
         double best_arc = 0;
         Target tg;
         std::uint32_t starts[2] = {kNone, kNone};
         for_neighbours(v, [&](std::uint32_t w) {
-            if (w == starts[0] || w == starts[1] || tri.kind(v, w) != EdgeKind::Path ||
-                !surface(w))
+            if (w == starts[0] || w == starts[1] || tri.kind(v, w) != EdgeKind::Path || !surface(w))
                 return;
             (starts[0] == kNone ? starts[0] : starts[1]) = w;
         });
@@ -626,7 +622,7 @@ CreaseRefineResult refine_creases(EditableTriangulation& tri, const CreaseRefine
             O.capped = tg.z != z_apex;
         }
         if (tg.a == tg.b && tg.a == v)
-            return;  // snapped back onto itself
+            return; // snapped back onto itself
         tg.src = v;
         tg.dir = dir;
         tg.kind = pv.feature;
@@ -640,8 +636,7 @@ CreaseRefineResult refine_creases(EditableTriangulation& tri, const CreaseRefine
             feats.push_back(v);
     res.features = feats.size();
     std::vector<Outcome> outcome(feats.size());
-    const unsigned nthreads =
-        static_cast<unsigned>(std::clamp<std::size_t>(opt.threads, 1, 64));
+    const unsigned nthreads = static_cast<unsigned>(std::clamp<std::size_t>(opt.threads, 1, 64));
     auto run = [&](unsigned id) {
         Local L;
         L.stamp.assign(nv0, 0);
@@ -700,7 +695,7 @@ CreaseRefineResult refine_creases(EditableTriangulation& tri, const CreaseRefine
             p.value = std::max(p.value, t.value);
             return;
         }
-        if (p.feature != FeatureKind::None) {  // the other kind is there: leave it
+        if (p.feature != FeatureKind::None) { // the other kind is there: leave it
             restore(t);
             return;
         }

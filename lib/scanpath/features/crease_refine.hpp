@@ -43,51 +43,51 @@
 namespace scanpath::features {
 
 struct CreaseRefineOptions {
-    double radius = 0;          // neighbourhood radius (x–y), input units; > 0
-    double radius_max = 0;      // > radius: a second, larger neighbourhood tried where the
-                                // first shows no crease (noisy data)
-    double max_offset = 0;      // crease line within this of v (x–y); 0 = radius / 2
-    double max_shift = 0;       // relocation at most this along the path; 0 = radius / 2
-    double snap = 0;            // onto a path vertex within this; 0 = radius / 50
-    double max_dz = 0;          // apex z within this of the path edge's z; 0 = radius / 2
-    double min_bend_deg = 10;   // planes must bend by this
+    double radius = 0;        // neighbourhood radius (x–y), input units; > 0
+    double radius_max = 0;    // > radius: a second, larger neighbourhood tried where the
+                              // first shows no crease (noisy data)
+    double max_offset = 0;    // crease line within this of v (x–y); 0 = radius / 2
+    double max_shift = 0;     // relocation at most this along the path; 0 = radius / 2
+    double snap = 0;          // onto a path vertex within this; 0 = radius / 50
+    double max_dz = 0;        // apex z within this of the path edge's z; 0 = radius / 2
+    double min_bend_deg = 10; // planes must bend by this
     double angle_step_deg = 15;
-    int min_side = 5;           // points per side
-    double min_spread = 0;      // per side: sqrt of the smaller covariance eigenvalue; 0 =
-                                // radius / 8
-    double noise = 0;           // z noise of the data (the header's precision), input units
-    double noise_xy = 0;        // x–y noise (the header's sigma_xy): points a quadric fits to
-                                // within 1.5 x (noise² + slope² noise_xy²)^½ show no crease
-    double min_gain = 0.5;      // two planes must leave at most this share of a quadric's
-                                // squared residual (a crease, not a smooth bend); 0 = no test
-    bool relocate = true;       // false: directions only
-    unsigned threads = 1;       // fits on this many threads (same result for any number)
-    double trace_step = 0;      // > 0: trace each fitted crease in steps of this (x–y)
-    int trace_max = 200;        // steps per direction of one trace
+    int min_side = 5;      // points per side
+    double min_spread = 0; // per side: sqrt of the smaller covariance eigenvalue; 0 =
+                           // radius / 8
+    double noise = 0;      // z noise of the data (the header's precision), input units
+    double noise_xy = 0;   // x–y noise (the header's sigma_xy): points a quadric fits to
+                           // within 1.5 x (noise² + slope² noise_xy²)^½ show no crease
+    double min_gain = 0.5; // two planes must leave at most this share of a quadric's
+                           // squared residual (a crease, not a smooth bend); 0 = no test
+    bool relocate = true;  // false: directions only
+    unsigned threads = 1;  // fits on this many threads (same result for any number)
+    double trace_step = 0; // > 0: trace each fitted crease in steps of this (x–y)
+    int trace_max = 200;   // steps per direction of one trace
 };
 
 struct CreaseRefineResult {
-    std::vector<std::array<double, 2>> dir;  // per vertex (after insertion); {0, 0}: none
-    std::uint64_t features = 0;   // feature points looked at
-    std::uint64_t fitted = 0;     // with a crease of their kind (have a direction)
-    std::uint64_t moved = 0;      // relocated onto another path vertex
-    std::uint64_t inserted = 0;   // relocated onto a new Steiner vertex
-    std::uint64_t merged = 0;     // landed where a feature of the same kind already was
-    std::uint64_t capped = 0;     // apex z capped by max_dz
-    std::uint64_t traced = 0;     // feature points added by tracing (new vertices)
-    std::uint64_t traced_onto = 0;  // tracing steps that marked an existing vertex
+    std::vector<std::array<double, 2>> dir; // per vertex (after insertion); {0, 0}: none
+    std::uint64_t features = 0;             // feature points looked at
+    std::uint64_t fitted = 0;               // with a crease of their kind (have a direction)
+    std::uint64_t moved = 0;                // relocated onto another path vertex
+    std::uint64_t inserted = 0;             // relocated onto a new Steiner vertex
+    std::uint64_t merged = 0;               // landed where a feature of the same kind already was
+    std::uint64_t capped = 0;               // apex z capped by max_dz
+    std::uint64_t traced = 0;               // feature points added by tracing (new vertices)
+    std::uint64_t traced_onto = 0;          // tracing steps that marked an existing vertex
 };
 
 struct PlaneFit {
     bool ok = false;
-    double a = 0, b = 0, c = 0;  // z = a x + b y + c (coordinates relative to the centre)
+    double a = 0, b = 0, c = 0; // z = a x + b y + c (coordinates relative to the centre)
 };
 struct TwoPlaneFit {
     bool ok = false;
-    PlaneFit side[2];            // side 0: (p − centre) · n < offset; side 1: the rest
-    double nx = 0, ny = 0;       // unit normal of the split line (x–y)
-    double offset = 0;           // split line: (p − centre) · n = offset
-    double sse = 0;              // total squared residual
+    PlaneFit side[2];      // side 0: (p − centre) · n < offset; side 1: the rest
+    double nx = 0, ny = 0; // unit normal of the split line (x–y)
+    double offset = 0;     // split line: (p − centre) · n = offset
+    double sse = 0;        // total squared residual
     std::size_t count[2] = {0, 0};
 };
 

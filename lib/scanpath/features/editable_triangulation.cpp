@@ -18,11 +18,16 @@ namespace {
 
 std::string edge_name(EdgeKind k) {
     switch (k) {
-    case EdgeKind::Path: return "path";
-    case EdgeKind::Inf: return "∞";
-    case EdgeKind::Feature: return "feature";
-    case EdgeKind::Boundary: return "boundary";
-    default: return "free";
+    case EdgeKind::Path:
+        return "path";
+    case EdgeKind::Inf:
+        return "∞";
+    case EdgeKind::Feature:
+        return "feature";
+    case EdgeKind::Boundary:
+        return "boundary";
+    default:
+        return "free";
     }
 }
 
@@ -96,7 +101,9 @@ EditableTriangulation::EditableTriangulation(const MeshData& m) : header_(m.head
             std::sort(hes.begin() + e0, hes.begin() + e1);
         auto hi_of = [&](std::size_t k) { return static_cast<std::uint32_t>(hes[k] >> 32); };
         auto t_of = [&](std::size_t k) { return static_cast<std::uint32_t>(hes[k]) / 3; };
-        auto i_of = [&](std::size_t k) { return static_cast<int>(static_cast<std::uint32_t>(hes[k]) % 3); };
+        auto i_of = [&](std::size_t k) {
+            return static_cast<int>(static_cast<std::uint32_t>(hes[k]) % 3);
+        };
         // a → b with a = lo
         auto fwd = [&](std::size_t k) { return tv_[t_of(k)][nxt(i_of(k))] == lo; };
         for (std::size_t k = e0; k < e1;) {
@@ -113,8 +120,7 @@ EditableTriangulation::EditableTriangulation(const MeshData& m) : header_(m.head
                                      "faces " + std::to_string(t_of(k)) + " and " +
                                          std::to_string(t_of(k + 1)) +
                                          " are inconsistently oriented (edge " +
-                                         std::to_string(lo) + "-" + std::to_string(hi_of(k)) +
-                                         ")");
+                                         std::to_string(lo) + "-" + std::to_string(hi_of(k)) + ")");
                 tn_[t_of(k)][i_of(k)] = t_of(k + 1);
                 tn_[t_of(k + 1)][i_of(k + 1)] = t_of(k);
             }
@@ -144,8 +150,10 @@ MeshData EditableTriangulation::to_mesh() const {
     std::vector<std::uint32_t> first(nv + 1, 0);
     auto rotated = [](const std::array<std::uint32_t, 3>& f) {
         int k = 0;
-        if (f[1] < f[k]) k = 1;
-        if (f[2] < f[k]) k = 2;
+        if (f[1] < f[k])
+            k = 1;
+        if (f[2] < f[k])
+            k = 2;
         return std::array<std::uint32_t, 3>{f[k], f[nxt(k)], f[prv(k)]};
     };
     for (const auto& f : tv_)
@@ -201,8 +209,8 @@ MeshData EditableTriangulation::to_mesh() const {
         if (k && std::get<0>(es[k]) == std::get<0>(es[k - 1]) &&
             std::get<1>(es[k]) == std::get<1>(es[k - 1]))
             continue;
-        m.edges.push_back({std::get<0>(es[k]), std::get<1>(es[k]),
-                           static_cast<EdgeKind>(std::get<2>(es[k]))});
+        m.edges.push_back(
+            {std::get<0>(es[k]), std::get<1>(es[k]), static_cast<EdgeKind>(std::get<2>(es[k]))});
     }
     return m;
 }
@@ -308,7 +316,7 @@ bool EditableTriangulation::flippable(HalfEdge h) const {
         return false;
     const std::uint32_t a = edge_from(h), b = edge_to(h), c = tv_[h.t][h.i];
     const int k = corner(u, a);
-    const std::uint32_t d = tv_[u][nxt(k)];  // u = (d, b, a) rotated: apex after a
+    const std::uint32_t d = tv_[u][nxt(k)]; // u = (d, b, a) rotated: apex after a
     const int s1 = orient(c, d, a), s2 = orient(c, d, b);
     return s1 != 0 && s2 != 0 && s1 != s2;
 }
@@ -497,8 +505,9 @@ bool EditableTriangulation::flip_in(std::uint32_t a, std::uint32_t b,
     return true;
 }
 
-EditableTriangulation::InsertResult EditableTriangulation::insert_constraint(
-    std::uint32_t a, std::uint32_t b, EdgeKind kind, bool restore_delaunay) {
+EditableTriangulation::InsertResult
+EditableTriangulation::insert_constraint(std::uint32_t a, std::uint32_t b, EdgeKind kind,
+                                         bool restore_delaunay) {
     InsertResult res;
     if (a == b || a >= pts_.size() || b >= pts_.size()) {
         res.why = "bad end points";
@@ -546,9 +555,14 @@ EditableTriangulation::InsertResult EditableTriangulation::insert_constraint(
                 }
                 crossed.push_back({e.u, e.v});
                 return true;
-            case WalkEvent::HitVertex: hitv = e.c; return false;
-            case WalkEvent::LeftHull: left = true; return false;
-            default: return true;
+            case WalkEvent::HitVertex:
+                hitv = e.c;
+                return false;
+            case WalkEvent::LeftHull:
+                left = true;
+                return false;
+            default:
+                return true;
             }
         });
         if (left) {
@@ -646,7 +660,7 @@ std::uint32_t EditableTriangulation::insert_point(std::uint32_t near, const Path
         return kNone;
     const auto f = tv_[t];
     int on_edge = -1, zeros = 0;
-    for (int i = 0; i < 3; ++i) {  // edge i runs f[i+1] -> f[i+2]
+    for (int i = 0; i < 3; ++i) { // edge i runs f[i+1] -> f[i+2]
         const int o = orient_xy(xy_[f[nxt(i)]], xy_[f[prv(i)]], s);
         if (o < 0)
             return kNone;
@@ -656,7 +670,7 @@ std::uint32_t EditableTriangulation::insert_point(std::uint32_t near, const Path
         }
     }
     if (zeros >= 2)
-        return kNone;  // on a vertex
+        return kNone; // on a vertex
     std::uint32_t sv = kNone;
     if (zeros == 1) {
         sv = split_edge(f[nxt(on_edge)], f[prv(on_edge)], p);

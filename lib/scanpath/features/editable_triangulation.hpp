@@ -27,8 +27,12 @@ namespace scanpath::features {
 inline constexpr std::uint32_t kNone = 0xffffffffu;
 
 namespace detail {
-inline int nxt(int i) { return i == 2 ? 0 : i + 1; }
-inline int prv(int i) { return i == 0 ? 2 : i - 1; }
+inline int nxt(int i) {
+    return i == 2 ? 0 : i + 1;
+}
+inline int prv(int i) {
+    return i == 0 ? 2 : i - 1;
+}
 inline int orient_xy(const std::array<double, 2>& a, const std::array<double, 2>& b,
                      const std::array<double, 2>& c) {
     return geom::orient2d(a[0], a[1], b[0], b[1], c[0], c[1]);
@@ -36,28 +40,30 @@ inline int orient_xy(const std::array<double, 2>& a, const std::array<double, 2>
 } // namespace detail
 
 // A constrained edge blocks flips.
-inline bool is_constrained(EdgeKind k) { return k != EdgeKind::Other; }
+inline bool is_constrained(EdgeKind k) {
+    return k != EdgeKind::Other;
+}
 
 struct HalfEdge {
-    std::uint32_t t = kNone;  // triangle
-    int i = 0;                // edge opposite corner i: tv[t][i+1] → tv[t][i+2]
+    std::uint32_t t = kNone; // triangle
+    int i = 0;               // edge opposite corner i: tv[t][i+1] → tv[t][i+2]
     bool valid() const { return t != kNone; }
 };
 
 // What a straight walk from a vertex met.
 struct WalkEvent {
     enum Type {
-        Triangle,     // entered triangle t (the first one too)
-        CrossEdge,    // crossed the interior of edge (u, v) (u left, v right of the walk)
-        AlongEdge,    // ran along edge (u, v) from u to v (v is then a HitVertex)
-        HitVertex,    // passed exactly through vertex c (not the start; the target counts too)
-        LeftHull,     // the segment leaves the triangulated region
-        EndInside,    // the target point lies in triangle t (point walks only)
+        Triangle,  // entered triangle t (the first one too)
+        CrossEdge, // crossed the interior of edge (u, v) (u left, v right of the walk)
+        AlongEdge, // ran along edge (u, v) from u to v (v is then a HitVertex)
+        HitVertex, // passed exactly through vertex c (not the start; the target counts too)
+        LeftHull,  // the segment leaves the triangulated region
+        EndInside, // the target point lies in triangle t (point walks only)
     } type = Triangle;
     std::uint32_t t = kNone;
-    std::uint32_t u = kNone, v = kNone;  // CrossEdge, AlongEdge
-    EdgeKind kind = EdgeKind::Other;     // CrossEdge, AlongEdge
-    std::uint32_t c = kNone;             // HitVertex
+    std::uint32_t u = kNone, v = kNone; // CrossEdge, AlongEdge
+    EdgeKind kind = EdgeKind::Other;    // CrossEdge, AlongEdge
+    std::uint32_t c = kNone;            // HitVertex
 };
 
 class EditableTriangulation {
@@ -102,8 +108,7 @@ public:
     // Triangles around v in ccw order (starting after a hull gap when v is on the hull).
     std::vector<std::uint32_t> star(std::uint32_t v) const;
     // The same triangles in the same order, f(t) called for each; no allocation.
-    template <class F>
-    void for_each_star(std::uint32_t v, F&& f) const {
+    template <class F> void for_each_star(std::uint32_t v, F&& f) const {
         const std::uint32_t t0 = vt_[v];
         if (t0 == kNone)
             return;
@@ -112,7 +117,7 @@ public:
         std::size_t guard = 0;
         for (;;) {
             const int j = corner(t, v);
-            const std::uint32_t cw = tn_[t][j == 0 ? 2 : j - 1];  // across edge v → tv[j+1]
+            const std::uint32_t cw = tn_[t][j == 0 ? 2 : j - 1]; // across edge v → tv[j+1]
             if (cw == kNone || cw == t0)
                 break;
             t = cw;
@@ -124,7 +129,7 @@ public:
         for (;;) {
             f(t);
             const int j = corner(t, v);
-            const std::uint32_t ccw = tn_[t][j == 2 ? 0 : j + 1];  // across edge tv[j+2] → v
+            const std::uint32_t ccw = tn_[t][j == 2 ? 0 : j + 1]; // across edge tv[j+2] → v
             if (ccw == kNone || ccw == first)
                 break;
             t = ccw;
@@ -166,10 +171,10 @@ public:
 
     struct InsertResult {
         bool ok = false;
-        std::vector<std::array<std::uint32_t, 2>> pieces;  // sub-edges now tagged
-        std::uint32_t steiner = 0;                         // vertices inserted on path edges
+        std::vector<std::array<std::uint32_t, 2>> pieces; // sub-edges now tagged
+        std::uint32_t steiner = 0;                        // vertices inserted on path edges
         std::uint32_t flips = 0;
-        std::string why;                                   // when !ok
+        std::string why; // when !ok
     };
     // Force segment a–b into the triangulation and tag it `kind`: walk from a to b; where it
     // crosses a Path edge insert a Steiner point on that edge (z interpolated along the path
@@ -193,8 +198,7 @@ public:
 private:
     // Calls f(t) for the triangles around v (ccw from vt_[v], then cw after a hull gap) until
     // f returns true; returns whether it did. No allocation.
-    template <class F>
-    bool around(std::uint32_t v, F&& f) const {
+    template <class F> bool around(std::uint32_t v, F&& f) const {
         const std::uint32_t t0 = vt_[v];
         if (t0 == kNone)
             return false;
@@ -222,8 +226,8 @@ private:
     }
     void set_tri(std::uint32_t t, std::array<std::uint32_t, 3> v, std::array<std::uint32_t, 3> n,
                  std::array<EdgeKind, 3> k);
-    std::size_t fan_size(std::uint32_t v) const;  // star(v).size() without allocating
-    void relink(std::uint32_t t, int i);  // make the neighbour across edge i point back at t
+    std::size_t fan_size(std::uint32_t v) const; // star(v).size() without allocating
+    void relink(std::uint32_t t, int i);         // make the neighbour across edge i point back at t
     int corner(std::uint32_t t, std::uint32_t v) const {
         const auto& f = tv_[t];
         return f[0] == v ? 0 : f[1] == v ? 1 : f[2] == v ? 2 : -1;
@@ -255,8 +259,8 @@ template <class Visit>
 void EditableTriangulation::walk(std::uint32_t a, std::uint32_t b, std::array<double, 2> q,
                                  Visit&& visit) const {
     using detail::nxt;
-    using detail::prv;
     using detail::orient_xy;
+    using detail::prv;
     const bool to_vertex = b != kNone;
     const std::array<double, 2> P = to_vertex ? xy_[b] : q;
     std::uint32_t cur = a;
@@ -285,7 +289,7 @@ void EditableTriangulation::walk(std::uint32_t a, std::uint32_t b, std::array<do
         // Find the wedge at cur that holds the direction to P.
         std::uint32_t t = kNone;
         int j = -1;
-        std::uint32_t along = kNone;  // a vertex on the ray cur → P
+        std::uint32_t along = kNone; // a vertex on the ray cur → P
         std::uint32_t along_t = kNone;
         around(cur, [&](std::uint32_t s) {
             const int jj = corner(s, cur);
@@ -417,10 +421,10 @@ void EditableTriangulation::walk(std::uint32_t a, std::uint32_t b, std::array<do
                 cur = s;
                 restart = true;
             } else if (o > 0) {
-                ej = corner(t, L);  // exit through (s, R), opposite L
+                ej = corner(t, L); // exit through (s, R), opposite L
                 L = s;
             } else {
-                ej = corner(t, R);  // exit through (L, s), opposite R
+                ej = corner(t, R); // exit through (L, s), opposite R
                 R = s;
             }
         }

@@ -39,7 +39,9 @@ double dist3(const PathPoint& p, const PathPoint& q) {
     return std::sqrt(dx * dx + dy * dy + dz * dz);
 }
 
-int kind_index(FeatureKind k) { return k == FeatureKind::Upper ? 0 : 1; }
+int kind_index(FeatureKind k) {
+    return k == FeatureKind::Upper ? 0 : 1;
+}
 
 struct UnionFind {
     std::vector<std::uint32_t> p;
@@ -159,9 +161,9 @@ double estimate_path_spacing(const EditableTriangulation& tri) {
                 ++j;
             const int jn = (j + 1) % 3, jp = (j + 2) % 3;
             const std::uint32_t p = f[jn], q = f[jp];
-            const EdgeKind kpq = tri.edge_kind(t, j);   // p → q
-            const EdgeKind kqv = tri.edge_kind(t, jn);  // q → v
-            const EdgeKind kvp = tri.edge_kind(t, jp);  // v → p
+            const EdgeKind kpq = tri.edge_kind(t, j);  // p → q
+            const EdgeKind kqv = tri.edge_kind(t, jn); // q → v
+            const EdgeKind kvp = tri.edge_kind(t, jp); // v → p
             if (kpq == EdgeKind::Path || kpq == EdgeKind::Inf)
                 any_path = true;
             if (kpq != EdgeKind::Path && kpq != EdgeKind::Inf)
@@ -211,7 +213,7 @@ bool connection_allowed(const EditableTriangulation& tri, std::uint32_t a, std::
                 ok = false;
             break;
         case WalkEvent::CrossEdge:
-        case WalkEvent::AlongEdge:  // along an edge: fine between inside and outside
+        case WalkEvent::AlongEdge: // along an edge: fine between inside and outside
             if (e.kind == EdgeKind::Inf || e.kind == EdgeKind::Boundary)
                 ok = false;
             break;
@@ -220,7 +222,9 @@ bool connection_allowed(const EditableTriangulation& tri, std::uint32_t a, std::
                 ok = false;
             break;
         case WalkEvent::LeftHull:
-        case WalkEvent::EndInside: ok = false; break;
+        case WalkEvent::EndInside:
+            ok = false;
+            break;
         }
         return ok;
     });
@@ -235,7 +239,7 @@ CreaseVerdict crease_test(const EditableTriangulation& tri, std::uint32_t a, std
     const double len = std::hypot(ux, uy);
     if (!(len > 0) || !(spacing > 0))
         return CreaseVerdict::Undecided;
-    const double nx = -uy / len, ny = ux / len;  // left normal
+    const double nx = -uy / len, ny = ux / len; // left normal
     const double sign = kind == FeatureKind::Upper ? 1.0 : -1.0;
     const double min_bend = min_bend_deg * kPi / 180.0;
     // Per position: -1 no profile, 0 no bend, 1 bend. Offsets 1, 0.5, 2 spacings; the first
@@ -282,8 +286,8 @@ FeatureGraphs build_feature_graphs(const EditableTriangulation& tri,
                                    const FeatureGraphOptions& opt) {
     FeatureGraphs G;
     G.path_spacing = opt.path_spacing > 0 ? opt.path_spacing : estimate_path_spacing(tri);
-    G.max_distance = opt.max_distance > 0 ? opt.max_distance
-                                          : opt.max_distance_factor * G.path_spacing;
+    G.max_distance =
+        opt.max_distance > 0 ? opt.max_distance : opt.max_distance_factor * G.path_spacing;
     const double dmax = G.max_distance;
     const std::size_t nv = tri.vertex_count();
 
@@ -334,8 +338,8 @@ FeatureGraphs build_feature_graphs(const EditableTriangulation& tri,
         if (!ok) {
             ++G.rejected_connection;
         } else if (opt.crease_test) {
-            const auto verdict = crease_test(tri, key.first, key.second, k, G.path_spacing,
-                                             opt.crease_angle_deg);
+            const auto verdict =
+                crease_test(tri, key.first, key.second, k, G.path_spacing, opt.crease_angle_deg);
             if (verdict == CreaseVerdict::NoCrease) {
                 ok = false;
                 ++G.rejected_crease;
@@ -430,7 +434,7 @@ FeatureGraphs build_feature_graphs(const EditableTriangulation& tri,
                         pairs.emplace_back(d, v, w);
             }
             std::sort(pairs.begin(), pairs.end());
-            std::unordered_set<std::uint64_t> existing;  // lookups only
+            std::unordered_set<std::uint64_t> existing; // lookups only
             for (const auto& e : tree_edges)
                 existing.insert(pair_key(e.a, e.b));
             for (const auto& [d, i, j] : pairs) {
@@ -471,8 +475,7 @@ FeatureGraphs build_feature_graphs(const EditableTriangulation& tri,
     for (const auto& [i, j] : pairs) {
         if (all[i].kind != all[j].kind || removed[i] || removed[j])
             continue;
-        const std::uint32_t drop =
-            std::tie(all[i].length, i) > std::tie(all[j].length, j) ? i : j;
+        const std::uint32_t drop = std::tie(all[i].length, i) > std::tie(all[j].length, j) ? i : j;
         removed[drop] = 1;
         ++G.removed_crossing_same;
     }

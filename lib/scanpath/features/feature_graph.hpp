@@ -62,34 +62,35 @@ struct FeatureGraphOptions {
 };
 
 struct FeatureEdge {
-    std::uint32_t a = 0, b = 0;  // vertex indices, a < b
+    std::uint32_t a = 0, b = 0; // vertex indices, a < b
     FeatureKind kind = FeatureKind::Upper;
-    double length = 0;           // 3D
-    bool from_leaves = false;    // added by the leaf connection (step 2)
+    double length = 0;        // 3D
+    bool from_leaves = false; // added by the leaf connection (step 2)
 };
 
 struct FeatureGraphs {
     double path_spacing = 0, max_distance = 0;
-    std::vector<FeatureEdge> edges;  // after the crossing removal; tree edges in Prim order
-                                     // per kind (upper first), then leaf connections
+    std::vector<FeatureEdge> edges; // after the crossing removal; tree edges in Prim order
+                                    // per kind (upper first), then leaf connections
     // Counts per kind, index 0 = upper, 1 = lower.
     std::uint64_t points[2] = {0, 0};
-    std::uint64_t trees[2] = {0, 0};       // trees with at least one edge
-    std::uint64_t singletons[2] = {0, 0};  // feature points left alone
+    std::uint64_t trees[2] = {0, 0};      // trees with at least one edge
+    std::uint64_t singletons[2] = {0, 0}; // feature points left alone
     std::uint64_t leaf_edges[2] = {0, 0};
     std::uint64_t graphs[2] = {0, 0};      // connected components (≥ 1 edge) of the final edges
     std::uint64_t rejected_connection = 0; // candidates blocked by boundary / ∞ / outside
     std::uint64_t rejected_crease = 0;     // candidates that failed the crease test
     std::uint64_t rejected_direction = 0;  // candidates across a fitted crease direction
     std::uint64_t crease_undecided = 0;
-    std::uint64_t removed_crossing_kinds = 0;  // upper/lower edges removed where they crossed
-    std::uint64_t removed_crossing_same = 0;   // longer of two crossing same-kind edges
+    std::uint64_t removed_crossing_kinds = 0; // upper/lower edges removed where they crossed
+    std::uint64_t removed_crossing_same = 0;  // longer of two crossing same-kind edges
 };
 
 // Steps 1–3 of SPEC §6: trees, graphs, crossing removal. Does not change the triangulation.
 // Determinism: ties broken by vertex index; Prim starts at the lowest unused index.
 // Cost: O(F k log F) for F feature points with k candidates within d_max each, plus a walk
 // per tested candidate.
-FeatureGraphs build_feature_graphs(const EditableTriangulation& tri, const FeatureGraphOptions& opt);
+FeatureGraphs build_feature_graphs(const EditableTriangulation& tri,
+                                   const FeatureGraphOptions& opt);
 
 } // namespace scanpath::features

@@ -14,13 +14,21 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 using V3 = std::array<double, 3>;
 
-V3 sub(const V3& a, const V3& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
-double dot(const V3& a, const V3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+V3 sub(const V3& a, const V3& b) {
+    return {a[0] - b[0], a[1] - b[1], a[2] - b[2]};
+}
+double dot(const V3& a, const V3& b) {
+    return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
 V3 cross(const V3& a, const V3& b) {
     return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
 }
-double norm(const V3& a) { return std::sqrt(dot(a, a)); }
-V3 pos(const PathPoint& p) { return {p.x, p.y, p.z}; }
+double norm(const V3& a) {
+    return std::sqrt(dot(a, a));
+}
+V3 pos(const PathPoint& p) {
+    return {p.x, p.y, p.z};
+}
 
 double seg_dist3(const V3& p, const V3& a, const V3& b) {
     const V3 u = sub(b, a), w = sub(p, a);
@@ -55,8 +63,7 @@ public:
                 static_cast<long long>(std::floor(y / cell_))};
     }
     // Segments in the cells within `r` cells of (x, y).
-    template <class F>
-    void near(double x, double y, int r, F&& f) const {
+    template <class F> void near(double x, double y, int r, F&& f) const {
         const auto [i, j] = key(x, y);
         for (long long a = i - r; a <= i + r; ++a)
             for (long long b = j - r; b <= j + r; ++b) {
@@ -81,7 +88,7 @@ public:
             });
             if (best >= 0 && best <= r * cell_)
                 return best;
-            if (r > 4096) {  // far away from everything: brute force
+            if (r > 4096) { // far away from everything: brute force
                 for (const auto& s : segs_) {
                     const double d = seg_dist2(x, y, s[0][0], s[0][1], s[1][0], s[1][1]);
                     if (best < 0 || d < best)
@@ -155,57 +162,58 @@ CreaseCoverage crease_coverage(const MeshData& m, const std::vector<TruthCurve>&
     res.curve_length.assign(creases.size(), 0);
     res.curve_covered.assign(creases.size(), 0);
     for (std::size_t ci = 0; ci < creases.size(); ++ci)
-    for (const auto& s : curve_segments({creases[ci]})) {
-        const V3 d = sub(s[1], s[0]);
-        const double len = norm(d);
-        if (!(len > 0))
-            continue;
-        const V3 t{d[0] / len, d[1] / len, d[2] / len};
-        const int n = std::max(1, static_cast<int>(std::ceil(len / step)));
-        for (int i = 0; i < n; ++i) {
-            const double u = (i + 0.5) / n;
-            const V3 p{s[0][0] + u * d[0], s[0][1] + u * d[1], s[0][2] + u * d[2]};
-            bool hit = false;
-            grid.near(p[0], p[1], 1, [&](std::uint32_t k) {
-                if (hit)
-                    return;
-                const auto& e = sharp[k];
-                const V3 ed = sub(e[1], e[0]);
-                const double el = norm(ed);
-                if (!(el > 0) || std::fabs(dot(ed, t)) / el < cos_ang)
-                    return;
-                if (seg_dist3(p, e[0], e[1]) <= opt.radius)
-                    hit = true;
-            });
-            res.length += len / n;
-            res.curve_length[ci] += len / n;
-            if (hit) {
-                res.covered += len / n;
-                res.curve_covered[ci] += len / n;
+        for (const auto& s : curve_segments({creases[ci]})) {
+            const V3 d = sub(s[1], s[0]);
+            const double len = norm(d);
+            if (!(len > 0))
                 continue;
+            const V3 t{d[0] / len, d[1] / len, d[2] / len};
+            const int n = std::max(1, static_cast<int>(std::ceil(len / step)));
+            for (int i = 0; i < n; ++i) {
+                const double u = (i + 0.5) / n;
+                const V3 p{s[0][0] + u * d[0], s[0][1] + u * d[1], s[0][2] + u * d[2]};
+                bool hit = false;
+                grid.near(p[0], p[1], 1, [&](std::uint32_t k) {
+                    if (hit)
+                        return;
+                    const auto& e = sharp[k];
+                    const V3 ed = sub(e[1], e[0]);
+                    const double el = norm(ed);
+                    if (!(el > 0) || std::fabs(dot(ed, t)) / el < cos_ang)
+                        return;
+                    if (seg_dist3(p, e[0], e[1]) <= opt.radius)
+                        hit = true;
+                });
+                res.length += len / n;
+                res.curve_length[ci] += len / n;
+                if (hit) {
+                    res.covered += len / n;
+                    res.curve_covered[ci] += len / n;
+                    continue;
+                }
+                bool sharp_near = false, along = false;
+                grid.near(p[0], p[1], 1, [&](std::uint32_t k) {
+                    sharp_near = sharp_near || seg_dist3(p, sharp[k][0], sharp[k][1]) <= opt.radius;
+                });
+                blunt_grid.near(p[0], p[1], 1, [&](std::uint32_t k) {
+                    const auto& e = blunt[k];
+                    const V3 ed = sub(e[1], e[0]);
+                    const double el = norm(ed);
+                    along = along || (el > 0 && std::fabs(dot(ed, t)) / el >= cos_ang &&
+                                      seg_dist3(p, e[0], e[1]) <= opt.radius);
+                });
+                (along        ? res.along_not_sharp
+                 : sharp_near ? res.sharp_not_along
+                              : res.neither) += len / n;
             }
-            bool sharp_near = false, along = false;
-            grid.near(p[0], p[1], 1, [&](std::uint32_t k) {
-                sharp_near = sharp_near || seg_dist3(p, sharp[k][0], sharp[k][1]) <= opt.radius;
-            });
-            blunt_grid.near(p[0], p[1], 1, [&](std::uint32_t k) {
-                const auto& e = blunt[k];
-                const V3 ed = sub(e[1], e[0]);
-                const double el = norm(ed);
-                along = along || (el > 0 && std::fabs(dot(ed, t)) / el >= cos_ang &&
-                                  seg_dist3(p, e[0], e[1]) <= opt.radius);
-            });
-            (along ? res.along_not_sharp : sharp_near ? res.sharp_not_along : res.neither) +=
-                len / n;
         }
-    }
     res.fraction = res.length > 0 ? res.covered / res.length : 0;
     return res;
 }
 
 BoundaryError boundary_error(const MeshData& m, const std::vector<TruthCurve>& outline,
-                             const std::function<bool(double, double)>& on_object,
-                             double tolerance, double step) {
+                             const std::function<bool(double, double)>& on_object, double tolerance,
+                             double step) {
     BoundaryError res;
     const auto segs = curve_segments(outline);
     double cell = step > 0 ? 4 * step : 1;
@@ -237,13 +245,12 @@ BoundaryError boundary_error(const MeshData& m, const std::vector<TruthCurve>& o
     res.mean_distance = wsum > 0 ? dsum / wsum : 0;
     // Area off the footprint: 10 samples per face.
 
-    static const double kBary[10][2] = {{1. / 3, 1. / 3}, {0.1, 0.1},  {0.8, 0.1}, {0.1, 0.8},
+    static const double kBary[10][2] = {{1. / 3, 1. / 3}, {0.1, 0.1},  {0.8, 0.1},   {0.1, 0.8},
                                         {0.45, 0.1},      {0.1, 0.45}, {0.45, 0.45}, {0.25, 0.6},
                                         {0.6, 0.25},      {0.15, 0.25}};
     for (const auto& f : m.faces) {
         const auto &A = m.vertices[f[0]], &B = m.vertices[f[1]], &C = m.vertices[f[2]];
-        const double area =
-            std::fabs((B.x - A.x) * (C.y - A.y) - (B.y - A.y) * (C.x - A.x)) / 2;
+        const double area = std::fabs((B.x - A.x) * (C.y - A.y) - (B.y - A.y) * (C.x - A.x)) / 2;
         res.area += area;
         for (const auto& bc : kBary) {
             const double x = A.x + bc[0] * (B.x - A.x) + bc[1] * (C.x - A.x);
@@ -266,12 +273,12 @@ VerticalError vertical_error(const MeshData& m, const std::function<double(doubl
     double s2 = 0, sa2 = 0, sa = 0;
     for (const auto& f : m.faces) {
         const auto &A = m.vertices[f[0]], &B = m.vertices[f[1]], &C = m.vertices[f[2]];
-        const double x = (A.x + B.x + C.x) / 3, y = (A.y + B.y + C.y) / 3, z = (A.z + B.z + C.z) / 3;
+        const double x = (A.x + B.x + C.x) / 3, y = (A.y + B.y + C.y) / 3,
+                     z = (A.z + B.z + C.z) / 3;
         if (only && !only(x, y))
             continue;
         const double e = z - height(x, y);
-        const double area =
-            std::fabs((B.x - A.x) * (C.y - A.y) - (B.y - A.y) * (C.x - A.x)) / 2;
+        const double area = std::fabs((B.x - A.x) * (C.y - A.y) - (B.y - A.y) * (C.x - A.x)) / 2;
         ++res.faces;
         s2 += e * e;
         sa2 += area * e * e;

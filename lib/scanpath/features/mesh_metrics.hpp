@@ -16,10 +16,10 @@
 namespace scanpath::features {
 
 struct TruthCurve {
-    int kind = 0;          // +1 upper, −1 lower, 0 boundary
-    bool closed = false;   // the last point joins the first
+    int kind = 0;        // +1 upper, −1 lower, 0 boundary
+    bool closed = false; // the last point joins the first
     std::vector<std::array<double, 3>> pts;
-    std::string label;     // informational
+    std::string label; // informational
 };
 
 struct CreaseCoverageOptions {
@@ -31,11 +31,11 @@ struct CreaseCoverageOptions {
 };
 
 struct CreaseCoverage {
-    double length = 0;          // total crease length sampled
-    double covered = 0;         // length within reach of a sharp, aligned mesh edge
-    double fraction = 0;        // covered / length (0 when there is no crease)
+    double length = 0;   // total crease length sampled
+    double covered = 0;  // length within reach of a sharp, aligned mesh edge
+    double fraction = 0; // covered / length (0 when there is no crease)
     std::size_t sharp_edges = 0;
-    std::vector<double> curve_length, curve_covered;  // per input curve
+    std::vector<double> curve_length, curve_covered; // per input curve
     // Why the rest is not covered (length; they add up to length - covered): an interior edge
     // within reach runs along the crease but is not sharp; a sharp edge is within reach but
     // none along the crease; no edge within reach is either.
@@ -51,25 +51,25 @@ CreaseCoverage crease_coverage(const MeshData& m, const std::vector<TruthCurve>&
 struct BoundaryError {
     std::size_t loops = 0;
     double boundary_length = 0;
-    double mean_distance = 0;    // mean x–y distance from the mesh boundary to the true outline
+    double mean_distance = 0; // mean x–y distance from the mesh boundary to the true outline
     double max_distance = 0;
-    double area = 0;             // projected mesh area
-    double outside_area = 0;     // projected mesh area off the footprint
-    double outside_beyond = 0;   // ... farther than `tolerance` from the outline
-    double outside_max = 0;      // largest distance of mesh area off the footprint
+    double area = 0;           // projected mesh area
+    double outside_area = 0;   // projected mesh area off the footprint
+    double outside_beyond = 0; // ... farther than `tolerance` from the outline
+    double outside_max = 0;    // largest distance of mesh area off the footprint
 };
 
 // Boundary figures: the mesh boundary (boundary_loops) sampled every `step` against the
 // outline polylines (x–y), and the mesh area off the footprint, from 10 sample points per face
 // (centroid and a barycentric grid), each standing for a tenth of the face's area.
 BoundaryError boundary_error(const MeshData& m, const std::vector<TruthCurve>& outline,
-                             const std::function<bool(double, double)>& on_object,
-                             double tolerance, double step);
+                             const std::function<bool(double, double)>& on_object, double tolerance,
+                             double step);
 
 struct VerticalError {
     std::size_t faces = 0;
-    double rms = 0;        // RMS over faces of z(centroid) − height(centroid)
-    double rms_area = 0;   // the same, area weighted (projected area)
+    double rms = 0;      // RMS over faces of z(centroid) − height(centroid)
+    double rms_area = 0; // the same, area weighted (projected area)
     double max_abs = 0;
 };
 

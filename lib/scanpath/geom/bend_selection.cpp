@@ -20,8 +20,7 @@ std::vector<BendFeature> select_bends(const std::vector<PathPoint>& pts, const B
     };
     const double zr = P.z_rate * P.mm_per_unit * P.mm_per_unit;
     // one feature for the piece [b, e) of kind k: the point of largest fv
-    auto select = [&](std::size_t b, std::size_t e, FeatureKind k, std::size_t ib,
-                      std::size_t ie) {
+    auto select = [&](std::size_t b, std::size_t e, FeatureKind k, std::size_t ib, std::size_t ie) {
         double zu = pts[b].z;
         for (std::size_t j = b; j < e; ++j)
             zu = k == FeatureKind::Upper ? std::max(zu, pts[j].z) : std::min(zu, pts[j].z);
@@ -56,14 +55,14 @@ std::vector<BendFeature> select_bends(const std::vector<PathPoint>& pts, const B
         for (std::size_t j = i; j < e && own.size() == n; ++j)
             strong = strong || own[j] >= P.split_level;
         if (P.split_gap <= 0 || !strong || own.size() != n) {
-            select(i, e, k, i, e);  // [A]: one feature per interval
+            select(i, e, k, i, e); // [A]: one feature per interval
         } else {
             // pieces: maximal runs not containing split_gap consecutive weak points; pieces
             // without a strong point are flanks and give no feature
             std::size_t b = i;
             while (b < e) {
                 while (b < e && own[b] < P.split_level)
-                    ++b;  // skip leading weak points (flank)
+                    ++b; // skip leading weak points (flank)
                 if (b >= e)
                     break;
                 std::size_t j = b, last_strong = b;

@@ -27,7 +27,7 @@ struct BendFeature {
     std::size_t index = 0;
     FeatureKind kind = FeatureKind::None;
     double fv = 0;
-    std::size_t begin = 0, end = 0;  // the selection interval [begin, end)
+    std::size_t begin = 0, end = 0; // the selection interval [begin, end)
 };
 
 // select_bends: step 6.

@@ -15,9 +15,15 @@ struct V2 {
     double w = 0, z = 0;
 };
 
-double cross(const V2& a, const V2& b) { return a.w * b.z - a.z * b.w; }
-double dot(const V2& a, const V2& b) { return a.w * b.w + a.z * b.z; }
-bool is_zero(const V2& a) { return a.w == 0 && a.z == 0; }
+double cross(const V2& a, const V2& b) {
+    return a.w * b.z - a.z * b.w;
+}
+double dot(const V2& a, const V2& b) {
+    return a.w * b.w + a.z * b.z;
+}
+bool is_zero(const V2& a) {
+    return a.w == 0 && a.z == 0;
+}
 
 // Signed angle from a to b in degrees; 0 when either is the zero vector.
 double signed_angle_deg(const V2& a, const V2& b) {
@@ -29,9 +35,9 @@ double signed_angle_deg(const V2& a, const V2& b) {
 // Total-least-squares line through profile points idx[0..n), in order along the path.
 // Returns false when it is degenerate (fewer than 2 distinct points).
 struct Line {
-    V2 dir;         // unit, oriented forward along the path
-    double dw = 0;  // extent along w of the points' projections onto the line (≥ 0)
-    double dz = 0;  // extent along z (signed, forward)
+    V2 dir;        // unit, oriented forward along the path
+    double dw = 0; // extent along w of the points' projections onto the line (≥ 0)
+    double dz = 0; // extent along z (signed, forward)
 };
 
 bool fit_line(const std::vector<double>& w, const std::vector<PathPoint>& pts, std::size_t first,
@@ -196,9 +202,8 @@ void bend_valuations(const std::vector<PathPoint>& pts, const BendParams& P, Ben
             o.cv[i] = 0;
         const double len = std::hypot(l1.dw + l2.dw, l1.dz + l2.dz) * P.mm_per_unit;
         if (len > 0) {
-            const double c = P.curvature == CurvatureMode::Slope
-                                 ? (slope(l1) - slope(l2)) / len
-                                 : -delta / kRadToDeg / len;
+            const double c = P.curvature == CurvatureMode::Slope ? (slope(l1) - slope(l2)) / len
+                                                                 : -delta / kRadToDeg / len;
             o.uv[i] = (c > 0 ? 1.0 : -1.0) *
                       std::min(P.curv_limit, f_bigcurv(c, P.curv_low, P.curv_high));
             if (c == 0)
@@ -226,8 +231,8 @@ void bend_valuations(const std::vector<PathPoint>& pts, const BendParams& P, Ben
     const double gain = P.nbhd_gain;
     const double cut_mm2 =
         gain > P.nbhd_cutoff && P.nbhd_rate > 0 ? std::log(gain / P.nbhd_cutoff) / P.nbhd_rate : 0;
-    const double cut = std::sqrt(cut_mm2) / P.mm_per_unit;  // input units
-    const double rate = P.nbhd_rate * P.mm_per_unit * P.mm_per_unit;  // per input unit²
+    const double cut = std::sqrt(cut_mm2) / P.mm_per_unit;           // input units
+    const double rate = P.nbhd_rate * P.mm_per_unit * P.mm_per_unit; // per input unit²
     // reinforcement distance: profile arc length or w
     std::vector<double> arc;
     if (P.nbhd_distance == NbhdDistance::Arc) {
@@ -248,7 +253,7 @@ void bend_valuations(const std::vector<PathPoint>& pts, const BendParams& P, Ben
         for (std::size_t i = 0; i < n; ++i) {
             while (lo < nz.size() && sd[nz[lo]] < sd[i] - cut)
                 ++lo;
-            double keep = 1.0;  // Π (1 − x_j) over the neighbours
+            double keep = 1.0; // Π (1 − x_j) over the neighbours
             for (std::size_t k = lo; k < nz.size() && sd[nz[k]] <= sd[i] + cut; ++k) {
                 const std::size_t j = nz[k];
                 if (j == i)

@@ -53,49 +53,49 @@ enum class CurvatureMode { Angle, Slope };
 enum class NbhdDistance { Arc, Projected };
 
 struct BendParams {
-    double mm_per_unit = 1.0;       // converts input units to mm for the mm constants
+    double mm_per_unit = 1.0; // converts input units to mm for the mm constants
     // 1. angle valuation
-    double angle_low_deg = 10.0;    // F_bigangle = 0 up to here
-    double angle_high_deg = 65.0;   // F_bigangle = 1 from here
-    double angle_limit = 0.9;       // cap of r_angle and r_2nd
-    double second_max_step_mm = 0.1;  // r_2nd = 0 when |p_i p_{i+1}| exceeds this (mm)
+    double angle_low_deg = 10.0;     // F_bigangle = 0 up to here
+    double angle_high_deg = 65.0;    // F_bigangle = 1 from here
+    double angle_limit = 0.9;        // cap of r_angle and r_2nd
+    double second_max_step_mm = 0.1; // r_2nd = 0 when |p_i p_{i+1}| exceeds this (mm)
     // 2./3. regression lines
-    double max_gap = 0;             // φ + σ, input units
-    double max_dz = 0;              // φ_z + σ_z, input units
-    int max_points = 5;             // per side, p_i included
-    double comp_limit = 0.8;        // cap of cv
-    double curv_low = 0.1;          // F_bigcurv = 0 up to here (1/mm)
-    double curv_high = 1.0;         // F_bigcurv = 1 from here (1/mm)
-    double curv_limit = 0.8;        // cap of uv
+    double max_gap = 0;      // φ + σ, input units
+    double max_dz = 0;       // φ_z + σ_z, input units
+    int max_points = 5;      // per side, p_i included
+    double comp_limit = 0.8; // cap of cv
+    double curv_low = 0.1;   // F_bigcurv = 0 up to here (1/mm)
+    double curv_high = 1.0;  // F_bigcurv = 1 from here (1/mm)
+    double curv_limit = 0.8; // cap of uv
     CurvatureMode curvature = CurvatureMode::Angle;
     // 5. neighbourhood reinforcement
     double nbhd_gain = 0.63;
-    double nbhd_rate = 0.231;       // 1/mm²
-    double nbhd_cutoff = 0.01;      // neighbours with a weight below this are ignored
+    double nbhd_rate = 0.231;  // 1/mm²
+    double nbhd_cutoff = 0.01; // neighbours with a weight below this are ignored
     NbhdDistance nbhd_distance = NbhdDistance::Arc;
     // 6. selection (bend_selection.hpp)
-    double threshold = 0.5;         // t: nv ≥ t opens a selection interval
-    double xi = 0.9;                // ξ
-    double z_rate = 0.693;          // 1/mm²
-    int split_gap = 2;              // weak points that split an interval (0 = [A]: never)
-    double split_level = 0.25;      // own valuation v of a strong point
+    double threshold = 0.5;    // t: nv ≥ t opens a selection interval
+    double xi = 0.9;           // ξ
+    double z_rate = 0.693;     // 1/mm²
+    int split_gap = 2;         // weak points that split an interval (0 = [A]: never)
+    double split_level = 0.25; // own valuation v of a strong point
 };
 
 // Fuzzy sets of SPEC §4 (angles in degrees).
 double f_bigangle(double alpha_deg, double low_deg = 10.0, double high_deg = 65.0);
 double f_bigcurv(double c, double low = 0.1, double high = 1.0);
-inline double fuzzy_or(double r, double s) { return r + s - r * s; }
+inline double fuzzy_or(double r, double s) {
+    return r + s - r * s;
+}
 
 // Per-point valuations of one path. Signed columns: > 0 upper, < 0 lower (0 none).
 struct BendValuations {
-    std::vector<double> w;           // profile abscissa (input units)
-    std::vector<double> av, cv, uv;  // signed (av: the stronger of its upper/lower parts)
-    std::vector<double> v_up, v_low;    // step 4, per channel
-    std::vector<double> nv_up, nv_low;  // step 5, per channel
+    std::vector<double> w;             // profile abscissa (input units)
+    std::vector<double> av, cv, uv;    // signed (av: the stronger of its upper/lower parts)
+    std::vector<double> v_up, v_low;   // step 4, per channel
+    std::vector<double> nv_up, nv_low; // step 5, per channel
     // signed nv of the stronger channel (the point's kind and value)
-    double nv(std::size_t i) const {
-        return nv_up[i] >= nv_low[i] ? nv_up[i] : -nv_low[i];
-    }
+    double nv(std::size_t i) const { return nv_up[i] >= nv_low[i] ? nv_up[i] : -nv_low[i]; }
 };
 
 // bend_valuations: steps 1–5 for the points of one path.

@@ -11,12 +11,18 @@ namespace {
 
 using V3 = std::array<double, 3>;
 
-V3 sub(const PathPoint& a, const PathPoint& b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
+V3 sub(const PathPoint& a, const PathPoint& b) {
+    return {a.x - b.x, a.y - b.y, a.z - b.z};
+}
 V3 cross(const V3& a, const V3& b) {
     return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
 }
-double dot(const V3& a, const V3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
-double norm(const V3& a) { return std::sqrt(dot(a, a)); }
+double dot(const V3& a, const V3& b) {
+    return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
+double norm(const V3& a) {
+    return std::sqrt(dot(a, a));
+}
 double angle_to(const V3& unit, const V3& u) {
     return std::acos(std::clamp(dot(unit, u), -1.0, 1.0));
 }

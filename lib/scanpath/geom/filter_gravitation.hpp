@@ -19,10 +19,10 @@
 namespace scanpath::geom {
 
 struct GravitationParams {
-    double d_a = 0.025;  // full adaption below this step, input units (SPEC: 0.025 mm)
-    double d_b = 0.075;  // no adaption above this step, input units (SPEC: 0.075 mm)
-    double phi = 0;      // mean step φ of the raw data, input units (> 0 for attraction)
-    bool plain = false;  // plain Laplacian instead
+    double d_a = 0.025; // full adaption below this step, input units (SPEC: 0.025 mm)
+    double d_b = 0.075; // no adaption above this step, input units (SPEC: 0.075 mm)
+    double phi = 0;     // mean step φ of the raw data, input units (> 0 for attraction)
+    bool plain = false; // plain Laplacian instead
 };
 
 // ϕ_dist of SPEC §3. d_b ≤ d_a degenerates to a step at d_a.

@@ -26,12 +26,12 @@
 namespace scanpath::geom {
 
 struct LpMedianParams {
-    double half_window = 0;  // h, input units (1.5 φ by default)
-    double phi_z = 0;        // mean |Δz| of the raw data, input units
-    double zeta_low = 0.1;   // a: pure low-pass for |lp − med| ≤ a φ_z
-    double zeta_high = 1.0;  // b: pure median for |lp − med| ≥ b φ_z
-    bool plain = false;      // plain low-pass instead
-    double max_shift = 0;    // > 0: the result moves z by at most this (clamped); 0 = no limit
+    double half_window = 0; // h, input units (1.5 φ by default)
+    double phi_z = 0;       // mean |Δz| of the raw data, input units
+    double zeta_low = 0.1;  // a: pure low-pass for |lp − med| ≤ a φ_z
+    double zeta_high = 1.0; // b: pure median for |lp − med| ≥ b φ_z
+    bool plain = false;     // plain low-pass instead
+    double max_shift = 0;   // > 0: the result moves z by at most this (clamped); 0 = no limit
 };
 
 // ϕ_Δz of SPEC §3 with breakpoints lo = a φ_z, hi = b φ_z.

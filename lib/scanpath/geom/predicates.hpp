@@ -20,7 +20,7 @@ inline int orient2d(double ax, double ay, double bx, double by, double cx, doubl
     const double detleft = (ax - cx) * (by - cy);
     const double detright = (ay - cy) * (bx - cx);
     const double det = detleft - detright;
-    constexpr double kEps = 1.1102230246251565e-16;  // 2^-53
+    constexpr double kEps = 1.1102230246251565e-16; // 2^-53
     constexpr double kBound = (3.0 + 16.0 * kEps) * kEps;
     const double errbound = kBound * (std::fabs(detleft) + std::fabs(detright));
     if (det > errbound)
@@ -40,8 +40,8 @@ inline int incircle(double ax, double ay, double bx, double by, double cx, doubl
     const double blift = bdx * bdx + bdy * bdy;
     const double adxbdy = adx * bdy, bdxady = bdx * ady;
     const double clift = cdx * cdx + cdy * cdy;
-    const double det = alift * (bdxcdy - cdxbdy) + blift * (cdxady - adxcdy) +
-                       clift * (adxbdy - bdxady);
+    const double det =
+        alift * (bdxcdy - cdxbdy) + blift * (cdxady - adxcdy) + clift * (adxbdy - bdxady);
     const double permanent = (std::fabs(bdxcdy) + std::fabs(cdxbdy)) * alift +
                              (std::fabs(cdxady) + std::fabs(adxcdy)) * blift +
                              (std::fabs(adxbdy) + std::fabs(bdxady)) * clift;

@@ -18,10 +18,10 @@
 namespace scanpath::geom {
 
 struct ProfileStats {
-    double phi = 0;      // mean projected step, input units
-    double sigma = 0;    // its standard deviation
-    double phi_z = 0;    // mean |Δz| of consecutive points
-    double sigma_z = 0;  // its standard deviation
+    double phi = 0;     // mean projected step, input units
+    double sigma = 0;   // its standard deviation
+    double phi_z = 0;   // mean |Δz| of consecutive points
+    double sigma_z = 0; // its standard deviation
 };
 
 // profile_arclength: w_i for the points [begin, end) of `pts`, w_begin = 0.

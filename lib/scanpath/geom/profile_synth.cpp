@@ -13,7 +13,7 @@ double ProfileRng::normal() {
         have_spare_ = false;
         return spare_;
     }
-    const double u = 1.0 - uniform01();  // (0, 1]
+    const double u = 1.0 - uniform01(); // (0, 1]
     const double v = uniform01();
     const double r = std::sqrt(-2.0 * std::log(u));
     const double t = 6.283185307179586 * v;
@@ -37,7 +37,7 @@ const TestProfileTruth& test_profile_truth() {
 
 double test_profile_height(double x) {
     const double s1 = std::tan(30 * kDeg), s2 = std::tan(20 * kDeg);
-    const double top = 4 * s1;  // level after the first slope
+    const double top = 4 * s1; // level after the first slope
     if (x < 8)
         return 0;
     if (x < 12)

@@ -20,13 +20,13 @@ namespace scanpath::geom {
 struct ProfileCrease {
     double x = 0;
     FeatureKind kind = FeatureKind::None;
-    double angle_deg = 0;  // turning angle of the profile there
+    double angle_deg = 0; // turning angle of the profile there
 };
 
 struct TestProfileTruth {
-    std::vector<ProfileCrease> creases;            // in x order
-    double step_x = 20, step_height = 1;           // the vertical step
-    std::vector<std::pair<double, double>> flats;  // flat runs [a, b]
+    std::vector<ProfileCrease> creases;           // in x order
+    double step_x = 20, step_height = 1;          // the vertical step
+    std::vector<std::pair<double, double>> flats; // flat runs [a, b]
     double length = 40;
 };
 
@@ -34,12 +34,12 @@ const TestProfileTruth& test_profile_truth();
 double test_profile_height(double x);
 
 struct TestProfileSpec {
-    double spacing = 0.1;     // mm along x
-    double noise_z = 0;       // Gaussian σ in z, mm
-    double noise_xy = 0;      // Gaussian σ in x and in y, mm
-    double jitter = 0;        // relative uniform jitter of the sample positions (0..0.45)
+    double spacing = 0.1; // mm along x
+    double noise_z = 0;   // Gaussian σ in z, mm
+    double noise_xy = 0;  // Gaussian σ in x and in y, mm
+    double jitter = 0;    // relative uniform jitter of the sample positions (0..0.45)
     double y = 0;
-    double x0 = 0;            // offset of the first sample (the step falls between samples)
+    double x0 = 0; // offset of the first sample (the step falls between samples)
     std::uint64_t seed = 1;
 };
 

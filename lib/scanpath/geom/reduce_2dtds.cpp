@@ -55,11 +55,11 @@ std::vector<std::uint8_t> select_2dtds(const std::vector<PathPoint>& pts,
             seeds.push({g.x[v], g.y[v], v});
         }
 
-    std::vector<std::uint32_t> stamp(n, kNoSlab);  // slab id that reached the vertex
+    std::vector<std::uint32_t> stamp(n, kNoSlab); // slab id that reached the vertex
     std::vector<std::uint32_t> plane_id(n, kNoSlab);
     std::vector<double> dist(n, 0.0);
     std::vector<std::uint32_t> members, frontier;
-    std::vector<std::array<double, 6>> plane_local;  // origin (local), unit normal
+    std::vector<std::array<double, 6>> plane_local; // origin (local), unit normal
 
     auto has_unmarked = [&](std::uint32_t v) {
         const std::uint32_t* r = g.neighbours(v);
@@ -93,15 +93,14 @@ std::vector<std::uint8_t> select_2dtds(const std::vector<PathPoint>& pts,
                 continue;
             const double ax = g.x[a] - g.x[s], ay = g.y[a] - g.y[s], az = g.z[a] - g.z[s];
             const double bx = g.x[b] - g.x[s], by = g.y[b] - g.y[s], bz = g.z[b] - g.z[s];
-            const std::array<double, 3> nn{ay * bz - az * by, az * bx - ax * bz,
-                                           ax * by - ay * bx};
+            const std::array<double, 3> nn{ay * bz - az * by, az * bx - ax * bz, ax * by - ay * bx};
             const double len = std::sqrt(nn[0] * nn[0] + nn[1] * nn[1] + nn[2] * nn[2]);
             const double cx = bx - ax, cy = by - ay, cz = bz - az;
-            const double e2 = ax * ax + ay * ay + az * az + bx * bx + by * by + bz * bz +
-                              cx * cx + cy * cy + cz * cz;
+            const double e2 = ax * ax + ay * ay + az * az + bx * bx + by * by + bz * bz + cx * cx +
+                              cy * cy + cz * cz;
             if (!(e2 > 0))
                 continue;
-            const double q = 2 * std::sqrt(3.0) * len / e2;  // 1 for an equilateral triangle
+            const double q = 2 * std::sqrt(3.0) * len / e2; // 1 for an equilateral triangle
             if (q > 1e-9 && q > best_q) {
                 best_q = q;
                 ba = a;

@@ -43,16 +43,16 @@ namespace scanpath::geom {
 inline constexpr std::uint32_t kNoSlab = 0xffffffffu;
 
 struct SlabPlane {
-    std::array<double, 3> origin{};  // a point of the plane (the seed), original coordinates
-    std::array<double, 3> normal{};  // unit normal
+    std::array<double, 3> origin{}; // a point of the plane (the seed), original coordinates
+    std::array<double, 3> normal{}; // unit normal
 };
 
 struct Tds2Stats {
-    std::size_t slabs = 0;           // flood fills run
-    std::size_t singular = 0;        // points made relevant without a plane
+    std::size_t slabs = 0;    // flood fills run
+    std::size_t singular = 0; // points made relevant without a plane
     std::size_t removed = 0;
-    std::size_t pinned = 0;          // relevant from the start (hull, pinned, groups)
-    double max_plane_distance = 0;   // largest distance of a removed point to its plane
+    std::size_t pinned = 0;        // relevant from the start (hull, pinned, groups)
+    double max_plane_distance = 0; // largest distance of a removed point to its plane
     double sum_plane_distance = 0;
 };
 

@@ -30,7 +30,7 @@ DelaunayGraph delaunay_graph(const std::vector<PathPoint>& pts) {
         one[0].x = p.x;
         one[0].y = p.y;
         one[0].z = p.z;
-        b.add_path(one);  // one-point paths: nothing is forced, the plain Delaunay graph
+        b.add_path(one); // one-point paths: nothing is forced, the plain Delaunay graph
     }
     tri::TriangulationWork w;
     const tri::TriangulationResult r = b.finish(&w);

@@ -25,13 +25,13 @@
 namespace scanpath::geom {
 
 struct DelaunayGraph {
-    std::vector<std::uint32_t> rep;         // per point: its vertex (the group's first point)
-    std::vector<std::uint32_t> group_size;  // per representative: points in its group (else 0)
-    std::vector<double> x, y, z;            // per point: local x-y, z (group mean for reps)
-    double x0 = 0, y0 = 0;                  // local frame origin (original = local + origin)
-    std::vector<std::uint32_t> ring_start;  // size n + 1; ring of rep v: [ring_start[v], [v+1])
-    std::vector<std::uint32_t> ring;        // neighbour ids (representatives), ccw
-    std::vector<std::uint8_t> hull;         // per point: rep on the convex hull (open fan)
+    std::vector<std::uint32_t> rep;        // per point: its vertex (the group's first point)
+    std::vector<std::uint32_t> group_size; // per representative: points in its group (else 0)
+    std::vector<double> x, y, z;           // per point: local x-y, z (group mean for reps)
+    double x0 = 0, y0 = 0;                 // local frame origin (original = local + origin)
+    std::vector<std::uint32_t> ring_start; // size n + 1; ring of rep v: [ring_start[v], [v+1])
+    std::vector<std::uint32_t> ring;       // neighbour ids (representatives), ccw
+    std::vector<std::uint8_t> hull;        // per point: rep on the convex hull (open fan)
     bool degenerate = false;
 
     std::size_t size() const { return rep.size(); }

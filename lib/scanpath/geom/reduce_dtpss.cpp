@@ -19,7 +19,9 @@ using V3 = std::array<double, 3>;
 V3 cross(const V3& a, const V3& b) {
     return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
 }
-double dot(const V3& a, const V3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+double dot(const V3& a, const V3& b) {
+    return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
 double angle_between(const V3& a, const V3& b) {
     return std::atan2(std::sqrt(dot(cross(a, b), cross(a, b))), dot(a, b));
 }
@@ -68,7 +70,7 @@ double star_tac(const V3& v, const V3* ring, std::size_t k) {
         }
         if (hull.size() < 3)
             continue;
-        bool surrounds = true;  // every gap between extreme directions below pi around the pole
+        bool surrounds = true; // every gap between extreme directions below pi around the pole
         double perimeter = 0;
         for (std::size_t i = 0; i < hull.size() && surrounds; ++i) {
             const V3& a = dir[hull[i]];
@@ -81,7 +83,7 @@ double star_tac(const V3& v, const V3* ring, std::size_t k) {
             break;
         }
     }
-    return 2 * kplus - K;  // K+ + K-, K- = K+ - K
+    return 2 * kplus - K; // K+ + K-, K- = K+ - K
 }
 
 namespace {
@@ -172,8 +174,8 @@ private:
                 bool ok = true;
                 for (std::uint32_t j = nxt_[c]; j != a && ok; j = nxt_[j]) {
                     if (delaunay) {
-                        ok = incircle(g_.x[P[a]], g_.y[P[a]], g_.x[P[i]], g_.y[P[i]],
-                                      g_.x[P[c]], g_.y[P[c]], g_.x[P[j]], g_.y[P[j]]) <= 0;
+                        ok = incircle(g_.x[P[a]], g_.y[P[a]], g_.x[P[i]], g_.y[P[i]], g_.x[P[c]],
+                                      g_.y[P[c]], g_.x[P[j]], g_.y[P[j]]) <= 0;
                     } else {
                         ok = !(orient(P[a], P[i], P[j]) >= 0 && orient(P[i], P[c], P[j]) >= 0 &&
                                orient(P[c], P[a], P[j]) >= 0);
@@ -210,16 +212,15 @@ private:
         triangulate_hole(P);
         // audit: vertical distance of v from the new surface over its x-y
         for (const auto& t : tris_) {
-            if (orient(t[0], t[1], v) < 0 || orient(t[1], t[2], v) < 0 ||
-                orient(t[2], t[0], v) < 0)
+            if (orient(t[0], t[1], v) < 0 || orient(t[1], t[2], v) < 0 || orient(t[2], t[0], v) < 0)
                 continue;
             const double x1 = g_.x[t[1]] - g_.x[t[0]], y1 = g_.y[t[1]] - g_.y[t[0]];
             const double x2 = g_.x[t[2]] - g_.x[t[0]], y2 = g_.y[t[2]] - g_.y[t[0]];
             const double px = g_.x[v] - g_.x[t[0]], py = g_.y[v] - g_.y[t[0]];
             const double det = x1 * y2 - x2 * y1;
             const double l1 = (px * y2 - x2 * py) / det, l2 = (x1 * py - px * y1) / det;
-            const double z = g_.z[t[0]] + l1 * (g_.z[t[1]] - g_.z[t[0]]) +
-                             l2 * (g_.z[t[2]] - g_.z[t[0]]);
+            const double z =
+                g_.z[t[0]] + l1 * (g_.z[t[1]] - g_.z[t[0]]) + l2 * (g_.z[t[2]] - g_.z[t[0]]);
             const double dv = std::fabs(g_.z[v] - z);
             st_.max_dev = std::max(st_.max_dev, dv);
             st_.sum_dev += dv;

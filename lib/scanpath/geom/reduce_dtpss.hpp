@@ -40,7 +40,7 @@ namespace scanpath::geom {
 
 struct DtpssStats {
     std::size_t removed = 0;
-    std::size_t candidates = 0;      // removable vertices (interior, not pinned)
+    std::size_t candidates = 0; // removable vertices (interior, not pinned)
     std::size_t tac_evaluations = 0;
     std::size_t fallback_ears = 0;   // ears taken without the Delaunay test (never expected)
     double max_removed_tac = 0;      // largest TAC of a vertex when it was removed (< eps)

@@ -86,7 +86,7 @@ std::vector<MlregCell> reduce_mlreg(const std::vector<PathPoint>& pts,
         idx[i] = i;
 
     struct Square {
-        std::size_t b, e;  // range in idx
+        std::size_t b, e; // range in idx
         double x0, y0, side;
         int depth;
     };
@@ -139,8 +139,7 @@ std::vector<MlregCell> reduce_mlreg(const std::vector<PathPoint>& pts,
         c.extra.assign(n_extra, 0.0);
         for (std::size_t k = s.b; k < s.e; ++k) {
             const PathPoint& p = pts[idx[k]];
-            const double res =
-                std::fabs(p.z - (f.mz + f.bx * (p.x - f.mx) + f.by * (p.y - f.my)));
+            const double res = std::fabs(p.z - (f.mz + f.bx * (p.x - f.mx) + f.by * (p.y - f.my)));
             c.max_residual = std::max(c.max_residual, res);
             c.sum_residual += res;
             for (std::size_t e = 0; e < n_extra; ++e)

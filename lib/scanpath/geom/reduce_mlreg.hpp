@@ -31,23 +31,22 @@
 namespace scanpath::geom {
 
 struct MlregCell {
-    PathPoint centroid;            // x, y, z means; flags cleared
-    std::vector<double> extra;     // means of the extra columns
-    std::size_t count = 0;         // input points in the square
-    double max_residual = 0;       // max |z - plane| of those points (0 for < 3 points)
-    double sum_residual = 0;       // sum of |z - plane|
+    PathPoint centroid;        // x, y, z means; flags cleared
+    std::vector<double> extra; // means of the extra columns
+    std::size_t count = 0;     // input points in the square
+    double max_residual = 0;   // max |z - plane| of those points (0 for < 3 points)
+    double sum_residual = 0;   // sum of |z - plane|
     int depth = 0;
 };
 
 struct MlregStats {
-    std::size_t squares = 0;       // squares fitted
+    std::size_t squares = 0; // squares fitted
     int max_depth = 0;
 };
 
 std::vector<MlregCell> reduce_mlreg(const std::vector<PathPoint>& pts,
                                     const std::vector<double>& extra, std::size_t n_extra,
-                                    double gamma, double noise_floor,
-                                    MlregStats* stats = nullptr);
+                                    double gamma, double noise_floor, MlregStats* stats = nullptr);
 
 // Plane fit of pts[idx[k]]: returns R (>= 0, 1 when SST is 0 or s_z <= noise_floor) and fills
 // the plane z = c + bx (x - mx) + by (y - my). Exposed for the tests.

@@ -44,12 +44,18 @@ struct V3 {
     double x, y, z;
 };
 
-inline V3 sub(const PathPoint& a, const PathPoint& b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
-inline double dot(const V3& a, const V3& b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
+inline V3 sub(const PathPoint& a, const PathPoint& b) {
+    return {a.x - b.x, a.y - b.y, a.z - b.z};
+}
+inline double dot(const V3& a, const V3& b) {
+    return a.x * b.x + a.y * b.y + a.z * b.z;
+}
 inline V3 cross(const V3& a, const V3& b) {
     return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
 }
-inline double norm(const V3& a) { return std::sqrt(dot(a, a)); }
+inline double norm(const V3& a) {
+    return std::sqrt(dot(a, a));
+}
 inline double max_abs(const PathPoint& p) {
     return std::max({std::fabs(p.x), std::fabs(p.y), std::fabs(p.z)});
 }
@@ -60,21 +66,23 @@ inline bool same_xyz(const PathPoint& a, const PathPoint& b) {
     return a.x == b.x && a.y == b.y && a.z == b.z;
 }
 // Angle between two unit vectors, accurate for small angles.
-inline double angle_3d(const V3& u, const V3& v) { return std::atan2(norm(cross(u, v)), dot(u, v)); }
+inline double angle_3d(const V3& u, const V3& v) {
+    return std::atan2(norm(cross(u, v)), dot(u, v));
+}
 inline double angle_2d(double ux, double uy, double vx, double vy) {
     return std::atan2(std::fabs(ux * vy - uy * vx), ux * vx + uy * vy);
 }
 
-constexpr double kMargin = 1e-9;      // relative safety margin of the kinetic skips
-constexpr double kResetMotion = 1e3;  // accumulated motion that triggers a fresh full test
-constexpr double kRebase = 2.5;       // re-base when the motion from the reference exceeds
-                                      // this many mean steps
+constexpr double kMargin = 1e-9;     // relative safety margin of the kinetic skips
+constexpr double kResetMotion = 1e3; // accumulated motion that triggers a fresh full test
+constexpr double kRebase = 2.5;      // re-base when the motion from the reference exceeds
+                                     // this many mean steps
 constexpr double kHuge = 1e300;
 
 struct Entry {
     double key;
-    std::uint32_t j;    // offset from the run's anchor
-    std::uint32_t ver;  // entry version (ATDSZ: a point has entries in two heaps)
+    std::uint32_t j;   // offset from the run's anchor
+    std::uint32_t ver; // entry version (ATDSZ: a point has entries in two heaps)
 };
 struct Later {
     bool operator()(const Entry& a, const Entry& b) const {
@@ -145,7 +153,7 @@ void reduce_tds(const std::vector<PathPoint>& pts, std::size_t begin, std::size_
         return;
     std::size_t a = begin;
     while (true) {
-        std::size_t b = a + 1;  // axis point: the next point that differs from p_a
+        std::size_t b = a + 1; // axis point: the next point that differs from p_a
         while (b < end && same_xyz(pts[b], pts[a]))
             ++b;
         if (b >= end)
@@ -155,7 +163,7 @@ void reduce_tds(const std::vector<PathPoint>& pts, std::size_t begin, std::size_
             ++j;
         if (j >= end)
             break;
-        keep.push_back(j - 1);  // the last point inside the cylinder
+        keep.push_back(j - 1); // the last point inside the cylinder
         a = j - 1;
     }
     keep.push_back(end - 1);
@@ -190,18 +198,18 @@ void atds_reference(const std::vector<PathPoint>& pts, std::size_t begin, std::s
 
 } // namespace
 
-void reduce_atdso_reference(const std::vector<PathPoint>& pts, std::size_t begin,
-                            std::size_t end, double eps, std::vector<std::size_t>& keep) {
+void reduce_atdso_reference(const std::vector<PathPoint>& pts, std::size_t begin, std::size_t end,
+                            double eps, std::vector<std::size_t>& keep) {
     atds_reference(pts, begin, end, eps, keep, segment_distance);
 }
 
-void reduce_atdsz_reference(const std::vector<PathPoint>& pts, std::size_t begin,
-                            std::size_t end, double eps, std::vector<std::size_t>& keep) {
+void reduce_atdsz_reference(const std::vector<PathPoint>& pts, std::size_t begin, std::size_t end,
+                            double eps, std::vector<std::size_t>& keep) {
     atds_reference(pts, begin, end, eps, keep, vertical_deviation);
 }
 
-void reduce_atdso(const std::vector<PathPoint>& pts, std::size_t begin, std::size_t end,
-                  double eps, std::vector<std::size_t>& keep) {
+void reduce_atdso(const std::vector<PathPoint>& pts, std::size_t begin, std::size_t end, double eps,
+                  std::vector<std::size_t>& keep) {
     if (begin >= end)
         return;
     keep.push_back(begin);
@@ -295,8 +303,8 @@ void reduce_atdso(const std::vector<PathPoint>& pts, std::size_t begin, std::siz
     keep.push_back(end - 1);
 }
 
-void reduce_atdsz(const std::vector<PathPoint>& pts, std::size_t begin, std::size_t end,
-                  double eps, std::vector<std::size_t>& keep) {
+void reduce_atdsz(const std::vector<PathPoint>& pts, std::size_t begin, std::size_t end, double eps,
+                  std::vector<std::size_t>& keep) {
     if (begin >= end)
         return;
     keep.push_back(begin);
@@ -316,8 +324,8 @@ void reduce_atdsz(const std::vector<PathPoint>& pts, std::size_t begin, std::siz
         ver.assign(1, 0);
         // Motion of the slope vector g and of the x-y direction e, each against a reference
         // (see reduce_atdso): X* = distance from the reference now, D* = sum of re-basing jumps.
-        double rgx = 0, rgy = 0, rex = 0, rey = 0;      // references
-        double mgx = 0, mgy = 0, mex = 0, mey = 0;      // smoothed g and e
+        double rgx = 0, rgy = 0, rex = 0, rey = 0; // references
+        double mgx = 0, mgy = 0, mex = 0, mey = 0; // smoothed g and e
         double DG = 0, DT = 0, XG = 0, XT = 0, step_g = 0, step_t = 0;
         bool have_prev = false;
         double prev_gx = 0, prev_gy = 0, prev_ex = 0, prev_ey = 0, prev_len = 0;
@@ -381,12 +389,13 @@ void reduce_atdsz(const std::vector<PathPoint>& pts, std::size_t begin, std::siz
                 const double rho = std::hypot(vx, vy);
                 const double slack =
                     eps - f -
-                    kMargin * (scale_a + std::max({std::fabs(vx), std::fabs(vy),
-                                                   std::fabs(q.z - pa.z)}) + std::fabs(dz));
-                double kg = -kHuge, kt = -kHuge;  // default: due at the next step
+                    kMargin *
+                        (scale_a + std::max({std::fabs(vx), std::fabs(vy), std::fabs(q.z - pa.z)}) +
+                         std::fabs(dz));
+                double kg = -kHuge, kt = -kHuge; // default: due at the next step
                 if (slack > 0) {
                     if (rho == 0) {
-                        kg = kt = kInf;  // at p_0's x-y position: deviation |z_j - z_0| fixed
+                        kg = kt = kInf; // at p_0's x-y position: deviation |z_j - z_0| fixed
                     } else if (rho <= len && vx * dx + vy * dy > 0) {
                         const double budget = kHalfPi - angle_2d(vx, vy, ex, ey) - kMargin;
                         if (budget > 0) {
@@ -486,7 +495,7 @@ void reduce_ulreg(const std::vector<PathPoint>& pts, std::size_t begin, std::siz
         if (1 - std::fabs(r) > gamma) {
             if (j == end - 1)
                 break;
-            keep.push_back(j);  // the last point read; it starts the next run
+            keep.push_back(j); // the last point read; it starts the next run
             n = 1;
             w = mw = 0;
             mz = p.z;

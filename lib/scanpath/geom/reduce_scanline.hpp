@@ -56,16 +56,16 @@ void reduce_tds(const std::vector<PathPoint>& pts, std::size_t begin, std::size_
 // p_j, 0 < j < i, is within eps (segment_distance) of the axis; otherwise keep p_{i-1} and
 // restart from it. Bound: every removed point is within eps of the chord between its kept
 // neighbours.
-void reduce_atdso(const std::vector<PathPoint>& pts, std::size_t begin, std::size_t end,
-                  double eps, std::vector<std::size_t>& keep);
-void reduce_atdso_reference(const std::vector<PathPoint>& pts, std::size_t begin,
-                            std::size_t end, double eps, std::vector<std::size_t>& keep);
+void reduce_atdso(const std::vector<PathPoint>& pts, std::size_t begin, std::size_t end, double eps,
+                  std::vector<std::size_t>& keep);
+void reduce_atdso_reference(const std::vector<PathPoint>& pts, std::size_t begin, std::size_t end,
+                            double eps, std::vector<std::size_t>& keep);
 
 // ATDSZ: ATDSO with vertical_deviation. Bound: removed points within eps vertically.
-void reduce_atdsz(const std::vector<PathPoint>& pts, std::size_t begin, std::size_t end,
-                  double eps, std::vector<std::size_t>& keep);
-void reduce_atdsz_reference(const std::vector<PathPoint>& pts, std::size_t begin,
-                            std::size_t end, double eps, std::vector<std::size_t>& keep);
+void reduce_atdsz(const std::vector<PathPoint>& pts, std::size_t begin, std::size_t end, double eps,
+                  std::vector<std::size_t>& keep);
+void reduce_atdsz_reference(const std::vector<PathPoint>& pts, std::size_t begin, std::size_t end,
+                            double eps, std::vector<std::size_t>& keep);
 
 // ULREG: running univariate regression of z on w (Welford updates, O(1) per point).
 //   gamma        correlation tolerance, >= 0: the run stops when 1 - |r| > gamma
@@ -77,8 +77,8 @@ void reduce_ulreg(const std::vector<PathPoint>& pts, std::size_t begin, std::siz
 // report and the tests): direct distance evaluations versus the k(k-1)/2-type count the literal
 // algorithm performs.
 struct AtdsCounters {
-    unsigned long long direct = 0;     // distance evaluations done
-    unsigned long long reference = 0;  // evaluations the O(k^2) algorithm would have done
+    unsigned long long direct = 0;    // distance evaluations done
+    unsigned long long reference = 0; // evaluations the O(k^2) algorithm would have done
 };
 AtdsCounters& atds_counters();
 

@@ -23,7 +23,8 @@ bool segments_intersect(const std::array<double, 2>& a, const std::array<double,
                         const std::array<double, 2>& c, const std::array<double, 2>& d,
                         CrossingKind& kind) {
     // Quick bounding-box rejection.
-    if (std::max(a[0], b[0]) < std::min(c[0], d[0]) || std::max(c[0], d[0]) < std::min(a[0], b[0]) ||
+    if (std::max(a[0], b[0]) < std::min(c[0], d[0]) ||
+        std::max(c[0], d[0]) < std::min(a[0], b[0]) ||
         std::max(a[1], b[1]) < std::min(c[1], d[1]) || std::max(c[1], d[1]) < std::min(a[1], b[1]))
         return false;
     const int o1 = orient2d(a[0], a[1], b[0], b[1], c[0], c[1]);
@@ -42,9 +43,10 @@ bool segments_intersect(const std::array<double, 2>& a, const std::array<double,
     return false;
 }
 
-void find_segment_crossings(const std::vector<std::array<double, 2>>& xy,
-                            const std::vector<Seg>& segs, const std::vector<std::uint32_t>& query,
-                            const std::function<void(std::uint32_t, std::uint32_t, CrossingKind)>& visit) {
+void find_segment_crossings(
+    const std::vector<std::array<double, 2>>& xy, const std::vector<Seg>& segs,
+    const std::vector<std::uint32_t>& query,
+    const std::function<void(std::uint32_t, std::uint32_t, CrossingKind)>& visit) {
     const std::size_t m = segs.size();
     if (m < 2)
         return;

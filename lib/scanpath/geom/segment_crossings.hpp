@@ -24,9 +24,10 @@ enum class CrossingKind { Proper, Touch };
 
 using Seg = std::array<std::uint32_t, 2>;
 
-void find_segment_crossings(const std::vector<std::array<double, 2>>& xy,
-                            const std::vector<Seg>& segs, const std::vector<std::uint32_t>& query,
-                            const std::function<void(std::uint32_t, std::uint32_t, CrossingKind)>& visit);
+void find_segment_crossings(
+    const std::vector<std::array<double, 2>>& xy, const std::vector<Seg>& segs,
+    const std::vector<std::uint32_t>& query,
+    const std::function<void(std::uint32_t, std::uint32_t, CrossingKind)>& visit);
 
 // Classify one pair exactly; returns false when they do not intersect.
 bool segments_intersect(const std::array<double, 2>& a, const std::array<double, 2>& b,

@@ -28,11 +28,21 @@ void escape(std::string& out, const std::string& s) {
     out += '"';
     for (unsigned char c : s) {
         switch (c) {
-        case '"': out += "\\\""; break;
-        case '\\': out += "\\\\"; break;
-        case '\n': out += "\\n"; break;
-        case '\t': out += "\\t"; break;
-        case '\r': out += "\\r"; break;
+        case '"':
+            out += "\\\"";
+            break;
+        case '\\':
+            out += "\\\\";
+            break;
+        case '\n':
+            out += "\\n";
+            break;
+        case '\t':
+            out += "\\t";
+            break;
+        case '\r':
+            out += "\\r";
+            break;
         default:
             if (c < 0x20) {
                 static const char* hex = "0123456789abcdef";
@@ -49,8 +59,10 @@ void escape(std::string& out, const std::string& s) {
 } // namespace
 
 void Json::dump_to(std::string& out, int indent, int depth) const {
-    const std::string pad = indent ? "\n" + std::string(static_cast<std::size_t>(indent * (depth + 1)), ' ') : "";
-    const std::string pad_end = indent ? "\n" + std::string(static_cast<std::size_t>(indent * depth), ' ') : "";
+    const std::string pad =
+        indent ? "\n" + std::string(static_cast<std::size_t>(indent * (depth + 1)), ' ') : "";
+    const std::string pad_end =
+        indent ? "\n" + std::string(static_cast<std::size_t>(indent * depth), ' ') : "";
     if (std::holds_alternative<std::nullptr_t>(v_)) {
         out += "null";
     } else if (auto b = std::get_if<bool>(&v_)) {

@@ -44,8 +44,8 @@ bool LineReader::fill() {
     pos_ = 0;
     if (end_ == 0) {
         if (std::ferror(f_))
-            throw InputError(display_, line_no_ + 1, std::string("read error: ") +
-                                                         std::strerror(errno));
+            throw InputError(display_, line_no_ + 1,
+                             std::string("read error: ") + std::strerror(errno));
         eof_ = true;
         return false;
     }
@@ -126,7 +126,7 @@ std::size_t split_fields(std::string_view line, std::vector<std::string_view>& f
             ++j;
             while (j < n && blank(line[j]))
                 ++j;
-            if (j == n) {  // trailing separator: an empty last field
+            if (j == n) { // trailing separator: an empty last field
                 fields.push_back(std::string_view());
                 break;
             }

@@ -10,8 +10,7 @@ namespace scanpath::io {
 
 namespace {
 
-constexpr int kX = 0, kY = 1, kZ = 2, kInf = 3, kFeature = 4, kValue = 5, kSteiner = 6,
-              kExtra = 7;
+constexpr int kX = 0, kY = 1, kZ = 2, kInf = 3, kFeature = 4, kValue = 5, kSteiner = 6, kExtra = 7;
 
 int known_slot(std::string_view n) {
     if (n == "x")
@@ -99,8 +98,7 @@ PathReader::PathReader(LineReader& in) : in_(in) {
                                  "expected a path stream, found a '" + std::string(kind) +
                                      "' stream");
             long long v = 0;
-            if (w.size() < 2 || w[1].size() < 2 || w[1][0] != 'v' ||
-                !parse_int(w[1].substr(1), v))
+            if (w.size() < 2 || w[1].size() < 2 || w[1][0] != 'v' || !parse_int(w[1].substr(1), v))
                 throw InputError(in_.name(), in_.line_number(), "malformed stream header");
             if (v != 1)
                 throw InputError(in_.name(), in_.line_number(),
@@ -211,19 +209,33 @@ bool PathReader::next(Path& path) {
                                      "): not a " + (parse_double(f_[c], v) ? "finite " : "") +
                                      "number: '" + shorten(f_[c]) + "'");
             switch (slot_[c]) {
-            case kX: p.x = v; break;
-            case kY: p.y = v; break;
-            case kZ: p.z = v; break;
-            case kInf: p.inf = v != 0; break;
+            case kX:
+                p.x = v;
+                break;
+            case kY:
+                p.y = v;
+                break;
+            case kZ:
+                p.z = v;
+                break;
+            case kInf:
+                p.inf = v != 0;
+                break;
             case kFeature:
                 if (v != 0 && v != 1 && v != -1)
                     throw InputError(in_.name(), in_.line_number(),
                                      "feature must be -1, 0 or 1, found '" + shorten(f_[c]) + "'");
                 p.feature = static_cast<FeatureKind>(static_cast<int>(v));
                 break;
-            case kValue: p.value = v; break;
-            case kSteiner: p.steiner = v != 0; break;
-            default: path.extra[base + static_cast<std::size_t>(slot_[c] - kExtra)] = v; break;
+            case kValue:
+                p.value = v;
+                break;
+            case kSteiner:
+                p.steiner = v != 0;
+                break;
+            default:
+                path.extra[base + static_cast<std::size_t>(slot_[c] - kExtra)] = v;
+                break;
             }
         }
         path.points.push_back(p);
@@ -318,13 +330,27 @@ void PathWriter::write(const Path& path) {
                 if (c)
                     *q++ = ' ';
                 switch (slot_[c]) {
-                case kX: q = num(q, p.x); break;
-                case kY: q = num(q, p.y); break;
-                case kZ: q = num(q, p.z); break;
-                case kInf: *q++ = p.inf ? '1' : '0'; break;
-                case kFeature: q = std::to_chars(q, q + 8, static_cast<int>(p.feature)).ptr; break;
-                case kValue: q = num(q, p.value); break;
-                case kSteiner: *q++ = p.steiner ? '1' : '0'; break;
+                case kX:
+                    q = num(q, p.x);
+                    break;
+                case kY:
+                    q = num(q, p.y);
+                    break;
+                case kZ:
+                    q = num(q, p.z);
+                    break;
+                case kInf:
+                    *q++ = p.inf ? '1' : '0';
+                    break;
+                case kFeature:
+                    q = std::to_chars(q, q + 8, static_cast<int>(p.feature)).ptr;
+                    break;
+                case kValue:
+                    q = num(q, p.value);
+                    break;
+                case kSteiner:
+                    *q++ = p.steiner ? '1' : '0';
+                    break;
                 default: {
                     const std::size_t k = static_cast<std::size_t>(slot_[c] - kExtra);
                     q = num(q, k < n_extra ? path.extra[i * n_extra + k] : 0.0);
@@ -345,13 +371,27 @@ void PathWriter::write(const Path& path) {
             if (c)
                 b += ' ';
             switch (slot_[c]) {
-            case kX: append_number(b, p.x); break;
-            case kY: append_number(b, p.y); break;
-            case kZ: append_number(b, p.z); break;
-            case kInf: b += p.inf ? '1' : '0'; break;
-            case kFeature: append_int(b, static_cast<int>(p.feature)); break;
-            case kValue: append_number(b, p.value); break;
-            case kSteiner: b += p.steiner ? '1' : '0'; break;
+            case kX:
+                append_number(b, p.x);
+                break;
+            case kY:
+                append_number(b, p.y);
+                break;
+            case kZ:
+                append_number(b, p.z);
+                break;
+            case kInf:
+                b += p.inf ? '1' : '0';
+                break;
+            case kFeature:
+                append_int(b, static_cast<int>(p.feature));
+                break;
+            case kValue:
+                append_number(b, p.value);
+                break;
+            case kSteiner:
+                b += p.steiner ? '1' : '0';
+                break;
             default: {
                 const std::size_t k = static_cast<std::size_t>(slot_[c] - kExtra);
                 append_number(b, k < n_extra ? path.extra[i * n_extra + k] : 0.0);

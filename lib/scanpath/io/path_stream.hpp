@@ -41,7 +41,7 @@ private:
     void setup_columns();
     LineReader& in_;
     StreamHeader header_;
-    std::vector<int> slot_;  // per input column: 0..6 known field, 7+k extra k, -1 ignore
+    std::vector<int> slot_; // per input column: 0..6 known field, 7+k extra k, -1 ignore
     std::size_t n_extra_ = 0;
     std::size_t need_ = 3;
     bool pending_segment_ = false;

@@ -196,16 +196,26 @@ MeshData read_ply(LineReader& in) {
         for (std::size_t k = 0; k < e.props.size(); ++k) {
             const auto& n = e.props[k].name;
             const int ik = static_cast<int>(k);
-            if (n == "x") ix = ik;
-            else if (n == "y") iy = ik;
-            else if (n == "z") iz = ik;
-            else if (n == "inf") iinf = ik;
-            else if (n == "feature") ifeat = ik;
-            else if (n == "value") ival = ik;
-            else if (n == "steiner") istei = ik;
-            else if (n == "vertex1") iv1 = ik;
-            else if (n == "vertex2") iv2 = ik;
-            else if (n == "kind") ikind = ik;
+            if (n == "x")
+                ix = ik;
+            else if (n == "y")
+                iy = ik;
+            else if (n == "z")
+                iz = ik;
+            else if (n == "inf")
+                iinf = ik;
+            else if (n == "feature")
+                ifeat = ik;
+            else if (n == "value")
+                ival = ik;
+            else if (n == "steiner")
+                istei = ik;
+            else if (n == "vertex1")
+                iv1 = ik;
+            else if (n == "vertex2")
+                iv2 = ik;
+            else if (n == "kind")
+                ikind = ik;
             if (e.props[k].list && (n == "vertex_indices" || n == "vertex_index"))
                 ilist = ik;
         }
@@ -253,14 +263,18 @@ MeshData read_ply(LineReader& in) {
                 p.x = vals[static_cast<std::size_t>(ix)];
                 p.y = vals[static_cast<std::size_t>(iy)];
                 p.z = vals[static_cast<std::size_t>(iz)];
-                if (iinf >= 0) p.inf = vals[static_cast<std::size_t>(iinf)] != 0;
+                if (iinf >= 0)
+                    p.inf = vals[static_cast<std::size_t>(iinf)] != 0;
                 if (ifeat >= 0) {
                     const double fv = vals[static_cast<std::size_t>(ifeat)];
-                    p.feature = fv > 0 ? FeatureKind::Upper
-                                       : fv < 0 ? FeatureKind::Lower : FeatureKind::None;
+                    p.feature = fv > 0   ? FeatureKind::Upper
+                                : fv < 0 ? FeatureKind::Lower
+                                         : FeatureKind::None;
                 }
-                if (ival >= 0) p.value = vals[static_cast<std::size_t>(ival)];
-                if (istei >= 0) p.steiner = vals[static_cast<std::size_t>(istei)] != 0;
+                if (ival >= 0)
+                    p.value = vals[static_cast<std::size_t>(ival)];
+                if (istei >= 0)
+                    p.steiner = vals[static_cast<std::size_t>(istei)] != 0;
                 m.vertices.push_back(p);
             } else if (is_f) {
                 if (list.size() != 3)

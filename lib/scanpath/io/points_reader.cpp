@@ -94,10 +94,10 @@ PointsReadResult read_points(LineReader& in, const PointsReadOptions& opt) {
             if (std::fabs(p[static_cast<std::size_t>(k)]) > kMaxCoordinate)
                 throw InputError(in.name(), in.line_number(),
                                  "column " + std::to_string(idx[k] + 1) + " (" +
-                                     opt.columns[static_cast<std::size_t>(idx[k])] +
-                                     "): " + (std::isfinite(p[static_cast<std::size_t>(k)])
-                                                  ? "value out of range (|v| > 1e100): '"
-                                                  : "not a finite number: '") +
+                                     opt.columns[static_cast<std::size_t>(idx[k])] + "): " +
+                                     (std::isfinite(p[static_cast<std::size_t>(k)])
+                                          ? "value out of range (|v| > 1e100): '"
+                                          : "not a finite number: '") +
                                      shorten(tok) + "'");
             if (!std::isfinite(p[static_cast<std::size_t>(k)]))
                 throw InputError(in.name(), in.line_number(),

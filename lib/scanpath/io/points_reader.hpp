@@ -37,7 +37,7 @@ struct PointsReadResult {
     std::uint64_t blank_lines = 0;
     std::uint64_t title_lines = 0;
     std::uint64_t segment_lines = 0;
-    std::uint64_t extra_column_rows = 0;  // rows with more fields than named columns
+    std::uint64_t extra_column_rows = 0; // rows with more fields than named columns
 };
 
 // Throws UsageError when the column list is invalid.

@@ -46,7 +46,7 @@ TriangleTree::TriangleTree(std::vector<V3> points, std::vector<std::array<std::u
         lo = {std::min(lo.x, c.x), std::min(lo.y, c.y), std::min(lo.z, c.z)};
         hi = {std::max(hi.x, c.x), std::max(hi.y, c.y), std::max(hi.z, c.z)};
     }
-    auto spread = [](std::uint64_t v) {  // 21 bits → every third bit
+    auto spread = [](std::uint64_t v) { // 21 bits → every third bit
         v &= 0x1fffff;
         v = (v | v << 32) & 0x1f00000000ffffULL;
         v = (v | v << 16) & 0x1f0000ff0000ffULL;
@@ -107,11 +107,10 @@ void TriangleTree::build(std::uint32_t node, std::uint32_t begin, std::uint32_t 
         int bit = 63;
         while (!((diff >> bit) & 1u))
             --bit;
-        const std::uint64_t mask = ~((std::uint64_t{1} << bit) - 1);  // bits ≥ bit
+        const std::uint64_t mask = ~((std::uint64_t{1} << bit) - 1); // bits ≥ bit
         const std::uint64_t split = (codes_[begin] & mask) | (std::uint64_t{1} << bit);
         mid = static_cast<std::uint32_t>(
-            std::lower_bound(codes_.begin() + begin, codes_.begin() + end, split) -
-            codes_.begin());
+            std::lower_bound(codes_.begin() + begin, codes_.begin() + end, split) - codes_.begin());
     }
     const auto left = static_cast<std::uint32_t>(nodes_.size());
     nodes_.emplace_back();
@@ -122,8 +121,10 @@ void TriangleTree::build(std::uint32_t node, std::uint32_t begin, std::uint32_t 
     build(left + 1, mid, end, depth + 1);
     const Node& a = nodes_[left];
     const Node& b = nodes_[left + 1];
-    nodes_[node].lo = {std::min(a.lo.x, b.lo.x), std::min(a.lo.y, b.lo.y), std::min(a.lo.z, b.lo.z)};
-    nodes_[node].hi = {std::max(a.hi.x, b.hi.x), std::max(a.hi.y, b.hi.y), std::max(a.hi.z, b.hi.z)};
+    nodes_[node].lo = {std::min(a.lo.x, b.lo.x), std::min(a.lo.y, b.lo.y),
+                       std::min(a.lo.z, b.lo.z)};
+    nodes_[node].hi = {std::max(a.hi.x, b.hi.x), std::max(a.hi.y, b.hi.y),
+                       std::max(a.hi.z, b.hi.z)};
 }
 
 TriangleTree::Hit TriangleTree::nearest(V3 q) const {
@@ -146,8 +147,8 @@ TriangleTree::Hit TriangleTree::nearest(V3 q) const {
             for (std::uint32_t i = n.first; i < n.first + n.count; ++i) {
                 const std::uint32_t f = order_[i];
                 const auto& t = faces_[f];
-                const V3 c = closest_point_on_triangle(q, points_[t[0]], points_[t[1]],
-                                                       points_[t[2]]);
+                const V3 c =
+                    closest_point_on_triangle(q, points_[t[0]], points_[t[1]], points_[t[2]]);
                 const V3 d = q - c;
                 const double d2 = dot(d, d);
                 if (d2 < best.dist2 || (d2 == best.dist2 && f < best.face)) {

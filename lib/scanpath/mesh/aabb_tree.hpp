@@ -37,8 +37,7 @@ public:
     };
     Hit nearest(V3 q) const;
 
-    template <class F>
-    void visit_xy(double x, double y, F&& f) const {
+    template <class F> void visit_xy(double x, double y, F&& f) const {
         if (nodes_.empty())
             return;
         std::uint32_t stack[128];
@@ -71,15 +70,15 @@ public:
 private:
     struct Node {
         V3 lo, hi;
-        std::uint32_t first = 0;  // leaf: first index into order_; inner: left child
-        std::uint32_t count = 0;  // leaf: number of faces; inner: 0
+        std::uint32_t first = 0; // leaf: first index into order_; inner: left child
+        std::uint32_t count = 0; // leaf: number of faces; inner: 0
     };
     void build(std::uint32_t node, std::uint32_t begin, std::uint32_t end, int depth);
     std::vector<V3> points_;
     std::vector<std::array<std::uint32_t, 3>> faces_;
     std::vector<std::uint32_t> order_;
     std::vector<Node> nodes_;
-    std::vector<std::uint64_t> codes_;  // during the build only
+    std::vector<std::uint64_t> codes_; // during the build only
 };
 
 } // namespace scanpath::mesh

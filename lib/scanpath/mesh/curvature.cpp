@@ -39,8 +39,9 @@ double cross2(const std::array<double, 2>& o, const std::array<double, 2>& a,
 double hull_cone_angle_sum(V3 a, const std::vector<V3>& u) {
     a = unit(a);
     // Orthonormal basis e1, e2 ⟂ a.
-    const V3 helper = std::fabs(a.x) < 0.6 ? V3{1, 0, 0} : std::fabs(a.y) < 0.6 ? V3{0, 1, 0}
-                                                                                : V3{0, 0, 1};
+    const V3 helper = std::fabs(a.x) < 0.6   ? V3{1, 0, 0}
+                      : std::fabs(a.y) < 0.6 ? V3{0, 1, 0}
+                                             : V3{0, 0, 1};
     const V3 e1 = unit(cross(a, helper));
     const V3 e2 = cross(a, e1);
     struct P {
@@ -53,9 +54,8 @@ double hull_cone_angle_sum(V3 a, const std::vector<V3>& u) {
         const double s = dot(a, u[i]);
         pts.push_back({{dot(e1, u[i]) / s, dot(e2, u[i]) / s}, i});
     }
-    std::sort(pts.begin(), pts.end(), [](const P& p, const P& q) {
-        return p.q < q.q || (p.q == q.q && p.i < q.i);
-    });
+    std::sort(pts.begin(), pts.end(),
+              [](const P& p, const P& q) { return p.q < q.q || (p.q == q.q && p.i < q.i); });
     // Andrew's monotone chain, collinear points dropped.
     std::vector<P> h(2 * pts.size() + 1);
     std::size_t k = 0;
@@ -70,7 +70,7 @@ double hull_cone_angle_sum(V3 a, const std::vector<V3>& u) {
             --k;
         h[k++] = p;
     }
-    const std::size_t m = k > 1 ? k - 1 : k;  // last point repeats the first
+    const std::size_t m = k > 1 ? k - 1 : k; // last point repeats the first
     if (m == 0)
         return 0;
     if (m == 1)
@@ -137,7 +137,7 @@ StarCurvature star_curvature(V3 v, const std::vector<V3>& ring, double angle_sum
     }
     r.k_minus = r.k_plus - r.k;
     if (r.k_minus < 0)
-        r.k_minus = 0;  // rounding only: K⁺ ≥ K by construction
+        r.k_minus = 0; // rounding only: K⁺ ≥ K by construction
     r.tac = r.k_plus + r.k_minus;
     return r;
 }
@@ -185,7 +185,7 @@ std::vector<unsigned char> interior_vertices(const MeshData& mesh, const EdgeTab
         do {
             const auto& t = mesh.faces[f];
             const int k = t[0] == v ? 0 : t[1] == v ? 1 : 2;
-            const std::uint32_t w = t[static_cast<std::size_t>((k + 2) % 3)];  // previous corner
+            const std::uint32_t w = t[static_cast<std::size_t>((k + 2) % 3)]; // previous corner
             const std::size_t e = et.find(static_cast<std::uint32_t>(v), w);
             f = et.faces[e][0] == f ? et.faces[e][1] : et.faces[e][0];
             ++steps;

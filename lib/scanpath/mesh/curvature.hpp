@@ -38,8 +38,8 @@ namespace scanpath::mesh {
 
 struct StarCurvature {
     double k = 0, k_plus = 0, k_minus = 0, tac = 0;
-    bool hull_vertex = false;  // v is a vertex of the hull of its star
-    bool gave_up = false;      // no separating direction search (k > 40): K⁺ taken as 0
+    bool hull_vertex = false; // v is a vertex of the hull of its star
+    bool gave_up = false;     // no separating direction search (k > 40): K⁺ taken as 0
 };
 
 StarCurvature star_curvature(V3 v, const std::vector<V3>& ring, double angle_sum);
@@ -49,17 +49,17 @@ std::vector<unsigned char> interior_vertices(const MeshData& mesh, const EdgeTab
 
 struct TacResult {
     double total = 0;
-    double k_plus = 0, k_minus = 0;      // sums of K⁺ and K⁻
+    double k_plus = 0, k_minus = 0; // sums of K⁺ and K⁻
     std::size_t interior_vertices = 0;
-    std::size_t hull_vertices = 0;       // interior vertices with K⁺ > 0 (v is a hull vertex)
+    std::size_t hull_vertices = 0; // interior vertices with K⁺ > 0 (v is a hull vertex)
     std::size_t gave_up = 0;
 };
 
 TacResult mesh_tac(const MeshData& mesh, const EdgeTable& edges);
 
 struct AbnResult {
-    double total = 0;          // over all interior edges
-    double untagged = 0;       // over interior edges not tagged path/∞/feature
+    double total = 0;    // over all interior edges
+    double untagged = 0; // over interior edges not tagged path/∞/feature
     std::size_t interior_edges = 0;
     std::size_t untagged_edges = 0;
 };

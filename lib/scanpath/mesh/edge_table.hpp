@@ -20,10 +20,10 @@ namespace scanpath::mesh {
 inline constexpr std::uint32_t kNoFace = 0xffffffffu;
 
 struct EdgeTable {
-    std::vector<std::array<std::uint32_t, 2>> edges;  // (a, b), a < b, sorted
+    std::vector<std::array<std::uint32_t, 2>> edges; // (a, b), a < b, sorted
     std::vector<std::uint32_t> face_count;
-    std::vector<std::array<std::uint32_t, 2>> faces;  // first two incident faces
-    std::vector<std::uint32_t> forward;               // faces traversing a→b
+    std::vector<std::array<std::uint32_t, 2>> faces; // first two incident faces
+    std::vector<std::uint32_t> forward;              // faces traversing a→b
     // Index of edge {a, b} (any order), or edges.size() when absent. O(log E).
     std::size_t find(std::uint32_t a, std::uint32_t b) const;
 };

@@ -6,7 +6,9 @@
 
 namespace scanpath::mesh {
 
-double triangle_area(V3 a, V3 b, V3 c) { return 0.5 * norm(cross(b - a, c - a)); }
+double triangle_area(V3 a, V3 b, V3 c) {
+    return 0.5 * norm(cross(b - a, c - a));
+}
 
 double mesh_area(const MeshData& m) {
     double s = 0;
@@ -44,13 +46,15 @@ BoundaryChains boundary_loops(const MeshData& m, const EdgeTable& et) {
         const auto& f = m.faces[et.faces[e][0]];
         bool ab = false;
         for (int k = 0; k < 3; ++k)
-            if (f[static_cast<std::size_t>(k)] == a && f[static_cast<std::size_t>((k + 1) % 3)] == b)
+            if (f[static_cast<std::size_t>(k)] == a &&
+                f[static_cast<std::size_t>((k + 1) % 3)] == b)
                 ab = true;
         d.push_back(ab ? D{a, b} : D{b, a});
     }
     r.boundary_edges = d.size();
-    std::sort(d.begin(), d.end(),
-              [](const D& p, const D& q) { return p.from < q.from || (p.from == q.from && p.to < q.to); });
+    std::sort(d.begin(), d.end(), [](const D& p, const D& q) {
+        return p.from < q.from || (p.from == q.from && p.to < q.to);
+    });
     std::vector<unsigned char> used(d.size(), 0);
     auto first_out = [&](std::uint32_t v) {
         auto it = std::lower_bound(d.begin(), d.end(), v,
@@ -134,7 +138,8 @@ MeshDefects mesh_defects(const MeshData& m, const EdgeTable& et) {
             ++r.repeated_index_faces;
             ++r.degenerate_faces;
         } else if (2 * triangle_area(v3(m.vertices[f[0]]), v3(m.vertices[f[1]]),
-                                     v3(m.vertices[f[2]])) <= eps) {
+                                     v3(m.vertices[f[2]])) <=
+                   eps) {
             ++r.degenerate_faces;
         }
         auto s = f;
@@ -166,14 +171,15 @@ MeshDefects mesh_defects(const MeshData& m, const EdgeTable& et) {
     };
     // Faces sharing an edge: the edge table holds only the first two faces; link every face
     // of an edge by a second pass over half-edges.
-    std::vector<std::array<std::uint32_t, 3>> half;  // (min, max, face)
+    std::vector<std::array<std::uint32_t, 3>> half; // (min, max, face)
     half.reserve(3 * nf);
     for (std::size_t fi = 0; fi < nf; ++fi) {
         const auto& f = m.faces[fi];
         if (has_repeated_index(f))
             continue;
         for (int k = 0; k < 3; ++k) {
-            const auto a = f[static_cast<std::size_t>(k)], b = f[static_cast<std::size_t>((k + 1) % 3)];
+            const auto a = f[static_cast<std::size_t>(k)],
+                       b = f[static_cast<std::size_t>((k + 1) % 3)];
             half.push_back({std::min(a, b), std::max(a, b), static_cast<std::uint32_t>(fi)});
         }
     }
@@ -201,7 +207,7 @@ MeshDefects mesh_defects(const MeshData& m, const EdgeTable& et) {
             for (auto v : m.faces[fi])
                 inc[fill[v]++] = static_cast<std::uint32_t>(fi);
     std::vector<std::uint32_t> lp;
-    std::vector<std::array<std::uint32_t, 2>> opp;  // (other vertex, local face)
+    std::vector<std::array<std::uint32_t, 2>> opp; // (other vertex, local face)
     for (std::size_t v = 0; v < nv; ++v) {
         const std::uint32_t n = start[v + 1] - start[v];
         if (n < 2)

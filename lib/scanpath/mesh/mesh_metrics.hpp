@@ -35,15 +35,15 @@ struct BoundingBox {
 BoundingBox bounding_box(const MeshData& mesh);
 
 struct BoundaryChains {
-    std::vector<std::vector<std::uint32_t>> loops;  // vertex cycles (first not repeated)
-    std::vector<std::vector<std::uint32_t>> open;   // open chains (first to last)
+    std::vector<std::vector<std::uint32_t>> loops; // vertex cycles (first not repeated)
+    std::vector<std::vector<std::uint32_t>> open;  // open chains (first to last)
     double loop_length = 0, open_length = 0;
     std::size_t boundary_edges = 0;
 };
 BoundaryChains boundary_loops(const MeshData& mesh, const EdgeTable& edges);
 
 struct MeshDefects {
-    std::size_t degenerate_faces = 0;  // repeated index or zero area
+    std::size_t degenerate_faces = 0; // repeated index or zero area
     std::size_t repeated_index_faces = 0;
     std::size_t duplicate_faces = 0;
     std::size_t non_manifold_edges = 0;

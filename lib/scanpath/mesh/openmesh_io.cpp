@@ -181,7 +181,8 @@ void write_mesh_as(const MeshData& mesh, const std::string& path, const std::str
         OpenMesh::IO::BaseImporter::VHandles vh(3);
         for (const auto& f : mesh.faces) {
             for (int k = 0; k < 3; ++k)
-                vh[static_cast<std::size_t>(k)] = OpenMesh::VertexHandle(static_cast<int>(f[static_cast<std::size_t>(k)]));
+                vh[static_cast<std::size_t>(k)] =
+                    OpenMesh::VertexHandle(static_cast<int>(f[static_cast<std::size_t>(k)]));
             imp.add_face(vh);
         }
     }

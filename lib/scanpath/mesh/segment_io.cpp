@@ -82,9 +82,9 @@ MeshData read_openmesh(const std::string& name, std::uint64_t& merged) {
         std::map<std::array<double, 3>, std::uint32_t> first;
         for (std::size_t i = 0; i < nv; ++i)
             if (!om.status(OMesh::VertexHandle(static_cast<int>(i))).fixed_nonmanifold())
-                first.emplace(std::array<double, 3>{m.vertices[i].x, m.vertices[i].y,
-                                                    m.vertices[i].z},
-                              static_cast<std::uint32_t>(i));
+                first.emplace(
+                    std::array<double, 3>{m.vertices[i].x, m.vertices[i].y, m.vertices[i].z},
+                    static_cast<std::uint32_t>(i));
         for (std::size_t i = 0; i < nv; ++i) {
             if (!om.status(OMesh::VertexHandle(static_cast<int>(i))).fixed_nonmanifold())
                 continue;

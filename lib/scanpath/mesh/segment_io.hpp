@@ -24,8 +24,8 @@ namespace scanpath::mesh {
 
 struct SegmentMeshRead {
     MeshData mesh;
-    std::string reader;                 // "scanpath-ply" or "openmesh"
-    std::uint64_t merged_vertices = 0;  // OpenMesh non-manifold copies merged back
+    std::string reader;                // "scanpath-ply" or "openmesh"
+    std::uint64_t merged_vertices = 0; // OpenMesh non-manifold copies merged back
 };
 
 SegmentMeshRead read_segment_mesh(const std::string& name);

@@ -2,12 +2,11 @@
 
 #include "scanpath/core/errors.hpp"
 
+#include <algorithm>
 #include <boost/graph/boykov_kolmogorov_max_flow.hpp>
 #include <boost/graph/compressed_sparse_row_graph.hpp>
 #include <boost/property_map/property_map.hpp>
 #include <boost/range/iterator_range.hpp>
-
-#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -18,19 +17,23 @@ namespace {
 
 constexpr std::uint32_t kNone = std::numeric_limits<std::uint32_t>::max();
 
-Vec3d sub(const Vec3d& a, const Vec3d& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
+Vec3d sub(const Vec3d& a, const Vec3d& b) {
+    return {a[0] - b[0], a[1] - b[1], a[2] - b[2]};
+}
 Vec3d cross(const Vec3d& a, const Vec3d& b) {
     return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
 }
-double dot(const Vec3d& a, const Vec3d& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+double dot(const Vec3d& a, const Vec3d& b) {
+    return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
 Vec3d vpos(const MeshData& m, std::uint32_t v) {
     return {m.vertices[v].x, m.vertices[v].y, m.vertices[v].z};
 }
 
 // Where a path node sits: a vertex, or an inner point of an edge.
 struct NodeSite {
-    std::uint32_t vertex = kNone;  // when a vertex
-    std::uint32_t edge = kNone;    // when an inner edge point
+    std::uint32_t vertex = kNone; // when a vertex
+    std::uint32_t edge = kNone;   // when an inner edge point
 };
 
 NodeSite site_of(const PartitionGraph& g, std::uint32_t node) {
@@ -72,9 +75,9 @@ struct CutSegment {
     NodeSite sp, sq;
 };
 
-using Graph = boost::compressed_sparse_row_graph<boost::directedS, boost::no_property,
-                                                 boost::no_property, boost::no_property,
-                                                 std::uint32_t, std::uint32_t>;
+using Graph =
+    boost::compressed_sparse_row_graph<boost::directedS, boost::no_property, boost::no_property,
+                                       boost::no_property, std::uint32_t, std::uint32_t>;
 using GEdge = boost::graph_traits<Graph>::edge_descriptor;
 
 } // namespace
@@ -153,7 +156,9 @@ std::vector<std::uint8_t> label_faces(const MeshData& mesh, const SegmentTopolog
         if (opt.capacity == CutCapacity::Cost)
             c *= 0.5 * (graph.cost_factor(topo.edges[e][0]) + graph.cost_factor(topo.edges[e][1]));
         const double q = std::round(c / unit);
-        ecap[e] = q < 1 ? 1 : q > 1e12 ? static_cast<std::int64_t>(1e12) : static_cast<std::int64_t>(q);
+        ecap[e] = q < 1      ? 1
+                  : q > 1e12 ? static_cast<std::int64_t>(1e12)
+                             : static_cast<std::int64_t>(q);
         cap_sum += static_cast<long double>(ecap[e]);
     }
     std::vector<double>().swap(elen);
@@ -185,8 +190,7 @@ std::vector<std::uint8_t> label_faces(const MeshData& mesh, const SegmentTopolog
     if (!(range > 0))
         throw std::runtime_error("the mesh has no extent along the up vector (flat across --up)");
     st.top_level = opt.top_above ? *opt.top_above : st.h_max - opt.top_fraction * range;
-    st.bottom_level =
-        opt.bottom_below ? *opt.bottom_below : st.h_min + opt.bottom_fraction * range;
+    st.bottom_level = opt.bottom_below ? *opt.bottom_below : st.h_min + opt.bottom_fraction * range;
     if (st.bottom_level >= st.top_level)
         throw UsageError("top and bottom seed levels overlap (bottom " +
                          std::to_string(st.bottom_level) + " >= top " +
@@ -233,8 +237,10 @@ std::vector<std::uint8_t> label_faces(const MeshData& mesh, const SegmentTopolog
         }
         ++ncomp;
         if (!top || !bottom) {
-            std::uint8_t l = top ? kUpper : bottom ? kLower
-                             : hsum / static_cast<double>(members.size()) > mid ? kUpper : kLower;
+            std::uint8_t l = top                                                ? kUpper
+                             : bottom                                           ? kLower
+                             : hsum / static_cast<double>(members.size()) > mid ? kUpper
+                                                                                : kLower;
             if (top)
                 ++st.upper_only;
             else if (bottom)
@@ -272,7 +278,7 @@ std::vector<std::uint8_t> label_faces(const MeshData& mesh, const SegmentTopolog
         tgt.reserve(guess);
         res.reserve(guess);
         arc_edge.reserve(guess);
-        std::int64_t direct = 0;  // top seed next to bottom seed: always cut
+        std::int64_t direct = 0; // top seed next to bottom seed: always cut
         for (auto f : members) {
             if (local[f] != kNone)
                 continue;
@@ -411,7 +417,7 @@ std::vector<std::uint8_t> label_faces(const MeshData& mesh, const SegmentTopolog
     // --- 4. Cut triangles: area side, side identity from uncut neighbours.
     struct SideInfo {
         double left_fraction = 0.5;
-        int votes[2][3] = {{0, 0, 0}, {0, 0, 0}};  // [left?][label]
+        int votes[2][3] = {{0, 0, 0}, {0, 0, 0}}; // [left?][label]
     };
     std::vector<SideInfo> info(segs.size());
     long long global[2][3] = {{0, 0, 0}, {0, 0, 0}};
@@ -466,8 +472,8 @@ std::vector<std::uint8_t> label_faces(const MeshData& mesh, const SegmentTopolog
     auto majority = [](long long up, long long lo) -> std::uint8_t {
         return up > lo ? kUpper : lo > up ? kLower : 0;
     };
-    const std::uint8_t g_left = majority(global[1][kUpper] + global[0][kLower],
-                                         global[1][kLower] + global[0][kUpper]);
+    const std::uint8_t g_left =
+        majority(global[1][kUpper] + global[0][kLower], global[1][kLower] + global[0][kUpper]);
     for (std::size_t i = 0; i < segs.size(); ++i) {
         const auto& I = info[i];
         std::uint8_t L = majority(I.votes[1][kUpper], I.votes[1][kLower]);

@@ -36,10 +36,10 @@ inline constexpr std::uint8_t kUpper = 1, kLower = 2;
 enum class CutCapacity { Length, Cost };
 
 struct LabelOptions {
-    Vec3d up{0, 0, 1};                    // any length > 0
-    double top_fraction = 0.1;            // of the height range, (0, 1)
+    Vec3d up{0, 0, 1};         // any length > 0
+    double top_fraction = 0.1; // of the height range, (0, 1)
     double bottom_fraction = 0.1;
-    std::optional<double> top_above;      // absolute height along the unit up vector
+    std::optional<double> top_above; // absolute height along the unit up vector
     std::optional<double> bottom_below;
     CutCapacity capacity = CutCapacity::Length;
 };
@@ -48,10 +48,10 @@ struct LabelStats {
     double h_min = 0, h_max = 0, top_level = 0, bottom_level = 0;
     std::uint64_t top_seeds = 0, bottom_seeds = 0;
     std::uint64_t cut_faces = 0, blocked_edges = 0;
-    std::uint64_t cut_faces_by_majority = 0;  // no uncut neighbour: global side rule
+    std::uint64_t cut_faces_by_majority = 0; // no uncut neighbour: global side rule
     std::uint64_t components = 0, upper_only = 0, lower_only = 0, unseeded = 0, graph_cut = 0;
-    std::uint64_t graph_cut_faces = 0;       // faces in components that needed the max-flow
-    double flow = 0;                          // total min-cut capacity, in capacity units
+    std::uint64_t graph_cut_faces = 0; // faces in components that needed the max-flow
+    double flow = 0;                   // total min-cut capacity, in capacity units
     std::uint64_t upper_faces = 0, lower_faces = 0;
 };
 

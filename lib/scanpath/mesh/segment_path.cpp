@@ -5,8 +5,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
-#include <new>
 #include <functional>
+#include <new>
 #include <string>
 
 namespace scanpath::mesh {
@@ -16,8 +16,7 @@ namespace {
 // Indexed 4-ary min-heap on (key, node) with decrease-key: every node is in the heap at most
 // once, so the heap holds only the search frontier.
 // Zero-filled array from calloc: pages the search never touches cost nothing.
-template <class T>
-class ZeroArray {
+template <class T> class ZeroArray {
 public:
     explicit ZeroArray(std::size_t n) : p_(static_cast<T*>(std::calloc(n ? n : 1, sizeof(T)))) {
         if (!p_)
@@ -241,7 +240,7 @@ void for_each_neighbor(const PartitionGraph& g, const SegmentTopology& topo, std
                     const auto m = topo.edges[e2][j == 0 ? 0 : 1];
                     if (m == a || m == b)
                         continue;
-                    if (opposite_done)  // the vertex opposite e, shared by both other edges
+                    if (opposite_done) // the vertex opposite e, shared by both other edges
                         continue;
                     opposite_done = true;
                 }

@@ -32,9 +32,9 @@ using Vec3d = std::array<double, 3>;
 
 struct CutPathOptions {
     bool edge_partition = true;
-    double min_interval = 0;        // d_min, input units (> 0 when edge_partition)
-    unsigned max_intervals = 64;    // per edge
-    double curvature_weight = 4;    // β of c(K) = exp(β K), per radian (≥ 0)
+    double min_interval = 0;     // d_min, input units (> 0 when edge_partition)
+    unsigned max_intervals = 64; // per edge
+    double curvature_weight = 4; // β of c(K) = exp(β K), per radian (≥ 0)
 };
 
 // No path between two control points (different components).
@@ -62,10 +62,10 @@ public:
     std::uint32_t intervals(std::uint32_t edge) const {
         return edge_node_start_[edge + 1] - edge_node_start_[edge] + 1;
     }
-    std::uint32_t edge_node(std::uint32_t edge, std::uint32_t k) const;  // k in 0..n (0,n: vertices)
+    std::uint32_t edge_node(std::uint32_t edge, std::uint32_t k) const; // k in 0..n (0,n: vertices)
     Vec3d position(std::uint32_t node) const;
     double curvature(std::uint32_t node) const;
-    double cost_factor(std::uint32_t node) const;  // c(K)
+    double cost_factor(std::uint32_t node) const; // c(K)
     double cost_of(double K) const { return std::exp(beta_ * K); }
     double min_cost_factor() const { return c_min_; }
     void neighbors(std::uint32_t node, std::vector<std::uint32_t>& out) const;
@@ -86,18 +86,18 @@ private:
     double c_min_ = 1;
     std::uint32_t nv_;
     std::size_t n_nodes_;
-    std::vector<std::uint32_t> edge_node_start_;  // prefix sums of inner nodes per edge
+    std::vector<std::uint32_t> edge_node_start_; // prefix sums of inner nodes per edge
 };
 
 struct CutLeg {
-    std::uint32_t from = 0, to = 0;  // control vertices
+    std::uint32_t from = 0, to = 0; // control vertices
     double length = 0, cost = 0;
-    std::uint64_t settled = 0;       // nodes settled by the search
-    std::size_t first_node = 0;      // index into CutPath::nodes where the leg starts
+    std::uint64_t settled = 0;  // nodes settled by the search
+    std::size_t first_node = 0; // index into CutPath::nodes where the leg starts
 };
 
 struct CutPath {
-    std::vector<std::uint32_t> nodes;  // graph nodes in order; a closed path repeats the first
+    std::vector<std::uint32_t> nodes; // graph nodes in order; a closed path repeats the first
     std::vector<CutLeg> legs;
     double length = 0, cost = 0;
 };

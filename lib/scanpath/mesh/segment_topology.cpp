@@ -65,8 +65,10 @@ SegmentTopology build_segment_topology(const MeshData& mesh) {
             std::swap(a, b);
         const auto* lo = t.edges.data() + edge_start[a];
         const auto* hi = t.edges.data() + edge_start[a + 1];
-        const auto* it = std::lower_bound(
-            lo, hi, b, [](const std::array<std::uint32_t, 2>& e, std::uint32_t x) { return e[1] < x; });
+        const auto* it =
+            std::lower_bound(lo, hi, b, [](const std::array<std::uint32_t, 2>& e, std::uint32_t x) {
+                return e[1] < x;
+            });
         SCANPATH_ASSERT(it != hi && (*it)[1] == b, "edge not found");
         return static_cast<std::uint32_t>(it - t.edges.data());
     };
@@ -78,7 +80,8 @@ SegmentTopology build_segment_topology(const MeshData& mesh) {
             continue;
         const auto& q = mesh.faces[f];
         for (int k = 0; k < 3; ++k) {
-            const auto e = find_edge(q[static_cast<std::size_t>(k)], q[static_cast<std::size_t>((k + 1) % 3)]);
+            const auto e =
+                find_edge(q[static_cast<std::size_t>(k)], q[static_cast<std::size_t>((k + 1) % 3)]);
             t.face_edges[f][static_cast<std::size_t>(k)] = e;
             ++t.edge_face_start[e + 1];
         }

@@ -20,11 +20,11 @@ namespace scanpath::mesh {
 
 struct SegmentTopology {
     std::uint32_t n_vertices = 0, n_faces = 0;
-    std::vector<std::uint8_t> face_ok;                  // 0: degenerate (repeated index)
-    std::vector<std::array<std::uint32_t, 2>> edges;    // a < b
+    std::vector<std::uint8_t> face_ok;               // 0: degenerate (repeated index)
+    std::vector<std::array<std::uint32_t, 2>> edges; // a < b
     std::vector<std::array<std::uint32_t, 3>> face_edges;
-    std::vector<std::uint32_t> edge_face_start, edge_face;      // CSR, edges.size() + 1
-    std::vector<std::uint32_t> vertex_face_start, vertex_face;  // CSR, n_vertices + 1
+    std::vector<std::uint32_t> edge_face_start, edge_face;     // CSR, edges.size() + 1
+    std::vector<std::uint32_t> vertex_face_start, vertex_face; // CSR, n_vertices + 1
     std::uint64_t degenerate_faces = 0, boundary_edges = 0, nonmanifold_edges = 0;
 
     std::size_t n_edges() const { return edges.size(); }

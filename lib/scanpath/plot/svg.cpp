@@ -34,11 +34,21 @@ std::string xml_escape(std::string_view s) {
     o.reserve(s.size());
     for (char c : s) {
         switch (c) {
-        case '&': o += "&amp;"; break;
-        case '<': o += "&lt;"; break;
-        case '>': o += "&gt;"; break;
-        case '"': o += "&quot;"; break;
-        case '\'': o += "&apos;"; break;
+        case '&':
+            o += "&amp;";
+            break;
+        case '<':
+            o += "&lt;";
+            break;
+        case '>':
+            o += "&gt;";
+            break;
+        case '"':
+            o += "&quot;";
+            break;
+        case '\'':
+            o += "&apos;";
+            break;
         default:
             // Control characters are not allowed in XML 1.0.
             if (static_cast<unsigned char>(c) < 0x20 && c != '\t' && c != '\n')
@@ -61,7 +71,7 @@ std::string hex(Rgb c) {
 }
 
 Rgb path_colour(std::size_t i) {
-    static const Rgb p[8] = {{44, 160, 44},  {255, 127, 14}, {148, 103, 189}, {140, 86, 75},
+    static const Rgb p[8] = {{44, 160, 44},   {255, 127, 14}, {148, 103, 189}, {140, 86, 75},
                              {227, 119, 194}, {23, 190, 207}, {188, 189, 34},  {0, 110, 100}};
     return p[i % 8];
 }
@@ -71,8 +81,8 @@ Rgb height_ramp(double t) {
         t = 0;
     if (t > 1)
         t = 1;
-    static const Rgb stop[5] = {{48, 18, 160}, {30, 150, 230}, {60, 190, 90}, {240, 220, 50},
-                                {215, 40, 30}};
+    static const Rgb stop[5] = {
+        {48, 18, 160}, {30, 150, 230}, {60, 190, 90}, {240, 220, 50}, {215, 40, 30}};
     const double u = t * 4;
     const int k = std::min(3, static_cast<int>(u));
     const double f = u - k;
@@ -187,8 +197,8 @@ void Svg::text(double x, double y, std::string_view t, double size, std::string_
 
 void Svg::line(double x1, double y1, double x2, double y2, Rgb c, double w,
                std::string_view extra) {
-    s_ += "<line x1=\"" + px(x1) + "\" y1=\"" + px(y1) + "\" x2=\"" + px(x2) + "\" y2=\"" +
-          px(y2) + "\" stroke=\"" + hex(c) + "\" stroke-width=\"" + px(w) + "\"";
+    s_ += "<line x1=\"" + px(x1) + "\" y1=\"" + px(y1) + "\" x2=\"" + px(x2) + "\" y2=\"" + px(y2) +
+          "\" stroke=\"" + hex(c) + "\" stroke-width=\"" + px(w) + "\"";
     if (!extra.empty())
         s_ += " " + std::string(extra);
     s_ += "/>\n";
@@ -211,8 +221,12 @@ void Svg::circle(double x, double y, double r, Rgb fill, std::string_view extra)
     s_ += "/>\n";
 }
 
-void Svg::open_group(std::string_view attrs) { s_ += "<g " + std::string(attrs) + ">\n"; }
-void Svg::close_group() { s_ += "</g>\n"; }
+void Svg::open_group(std::string_view attrs) {
+    s_ += "<g " + std::string(attrs) + ">\n";
+}
+void Svg::close_group() {
+    s_ += "</g>\n";
+}
 
 void Svg::axes(const Frame& f, std::string_view xlabel, std::string_view ylabel, bool grid) {
     const Rgb grid_c{230, 230, 230};
@@ -240,8 +254,7 @@ void Svg::axes(const Frame& f, std::string_view xlabel, std::string_view ylabel,
     }
     text(f.left + f.width / 2, f.top + f.height + 34, xlabel, 12, "middle");
     const double yx = f.left - 52, yy = f.top + f.height / 2;
-    text(yx, yy, ylabel, 12, "middle",
-         "transform=\"rotate(-90 " + px(yx) + " " + px(yy) + ")\"");
+    text(yx, yy, ylabel, 12, "middle", "transform=\"rotate(-90 " + px(yx) + " " + px(yy) + ")\"");
     close_group();
 }
 
@@ -266,7 +279,7 @@ void Svg::legend(double x, double y, const std::vector<Entry>& entries) {
         else
             line(x, y - 4, x + 14, y - 4, e.colour, 2.5);
         text(x + 18, y, e.label, 11);
-        std::size_t chars = 0;  // code points, not bytes (labels may hold "∞", "µ")
+        std::size_t chars = 0; // code points, not bytes (labels may hold "∞", "µ")
         for (unsigned char c : e.label)
             chars += (c & 0xC0) != 0x80;
         x += 26 + 6.2 * static_cast<double>(chars);

@@ -25,15 +25,15 @@ std::string xml_escape(std::string_view s);
 struct Rgb {
     std::uint8_t r = 0, g = 0, b = 0;
 };
-std::string hex(Rgb c);           // "#rrggbb"
-Rgb path_colour(std::size_t i);   // categorical, 8 colours, no red/blue/grey (those mark
-                                  // features and ∞-parts)
-Rgb height_ramp(double t);        // t in [0,1] (clamped): blue → cyan → green → yellow → red
-Rgb scale(Rgb c, double f);       // c × f per channel, clamped to [0,255]
+std::string hex(Rgb c);         // "#rrggbb"
+Rgb path_colour(std::size_t i); // categorical, 8 colours, no red/blue/grey (those mark
+                                // features and ∞-parts)
+Rgb height_ramp(double t);      // t in [0,1] (clamped): blue → cyan → green → yellow → red
+Rgb scale(Rgb c, double f);     // c × f per channel, clamped to [0,255]
 
-inline const Rgb kUpper{214, 39, 40};     // upper (convex) feature points
-inline const Rgb kLower{31, 63, 191};     // lower (concave) feature points
-inline const Rgb kInf{150, 150, 150};     // ∞-parts
+inline const Rgb kUpper{214, 39, 40}; // upper (convex) feature points
+inline const Rgb kLower{31, 63, 191}; // lower (concave) feature points
+inline const Rgb kInf{150, 150, 150}; // ∞-parts
 inline const Rgb kAxis{51, 51, 51};
 
 // Decimal text of mant × 10^exp10 without floating point ("-0.25", "1200").
@@ -70,15 +70,14 @@ public:
     void open_group(std::string_view attrs);
     void close_group();
     // Axes around a frame: box, ticks and labels on the left and bottom, light grid lines.
-    void axes(const Frame& f, std::string_view xlabel, std::string_view ylabel,
-              bool grid = true);
+    void axes(const Frame& f, std::string_view xlabel, std::string_view ylabel, bool grid = true);
     // Scale bar of a nice length ~ 1/5 of the frame width, bottom right inside the frame.
     void scale_bar(const Frame& f, std::string_view units);
     // Legend row: swatches (colour + label) from (x, y) to the right.
     struct Entry {
         Rgb colour;
         std::string label;
-        bool dot = false;  // a marker dot rather than a line swatch
+        bool dot = false; // a marker dot rather than a line swatch
     };
     void legend(double x, double y, const std::vector<Entry>& entries);
     std::string finish();

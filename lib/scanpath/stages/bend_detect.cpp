@@ -1,9 +1,8 @@
 #include "scanpath/stages/bend_detect.hpp"
 
+#include "scanpath/core/errors.hpp"
 #include "scanpath/stages/path_filter.hpp"
 #include "scanpath/stages/profile_input.hpp"
-
-#include "scanpath/core/errors.hpp"
 
 #include <spdlog/spdlog.h>
 
@@ -31,9 +30,9 @@ geom::BendParams make_bend_params(const BendDetectOptions& opt, const geom::Prof
     return p;
 }
 
-BendDetectSummary run_bend_detect(io::PathReader& in, io::Output& out,
-                                  const BendDetectOptions& opt, const std::string& history,
-                                  spdlog::logger& log, io::Json* report) {
+BendDetectSummary run_bend_detect(io::PathReader& in, io::Output& out, const BendDetectOptions& opt,
+                                  const std::string& history, spdlog::logger& log,
+                                  io::Json* report) {
     const std::vector<std::string> in_extra = in.header().extra_columns();
     ProfileInput pin = open_profile_input(in, opt.recompute_stats, opt.units, log);
     StreamHeader& h = pin.header;

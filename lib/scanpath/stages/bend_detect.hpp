@@ -32,15 +32,15 @@ class logger;
 namespace scanpath {
 
 struct BendDetectOptions {
-    geom::BendParams params;            // max_gap, max_dz and mm_per_unit filled by the stage
-    std::optional<double> max_gap;      // default φ + σ (input units)
-    std::optional<double> max_dz;       // default φ_z + σ_z (input units)
+    geom::BendParams params;       // max_gap, max_dz and mm_per_unit filled by the stage
+    std::optional<double> max_gap; // default φ + σ (input units)
+    std::optional<double> max_dz;  // default φ_z + σ_z (input units)
     bool all_valuations = false;
     bool recompute_stats = false;
-    bool filter_z = false;              // detect on a z-filtered copy (path-filter's z filter,
-                                        // default options), write the unfiltered z
+    bool filter_z = false; // detect on a z-filtered copy (path-filter's z filter,
+                           // default options), write the unfiltered z
     double mm_per_unit = 1.0;
-    std::string units;                  // written to the header's units stat when not empty
+    std::string units; // written to the header's units stat when not empty
 };
 
 // The per-path parameters for the given raw-data statistics.
@@ -50,8 +50,8 @@ struct BendDetectSummary {
     std::uint64_t paths = 0, points = 0, upper = 0, lower = 0;
 };
 
-BendDetectSummary run_bend_detect(io::PathReader& in, io::Output& out,
-                                  const BendDetectOptions& opt, const std::string& history,
-                                  spdlog::logger& log, io::Json* report = nullptr);
+BendDetectSummary run_bend_detect(io::PathReader& in, io::Output& out, const BendDetectOptions& opt,
+                                  const std::string& history, spdlog::logger& log,
+                                  io::Json* report = nullptr);
 
 } // namespace scanpath

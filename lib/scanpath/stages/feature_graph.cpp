@@ -27,8 +27,8 @@ MeshData run_feature_graph(const MeshData& in, const FeatureGraphStageOptions& o
         features::CreaseRefineOptions ro = opt.refine_opt;
         ro.radius = opt.refine_radius * gopt.path_spacing;
         ro.trace_step = opt.trace_step * gopt.path_spacing;
-        ro.threads = opt.threads > 0 ? opt.threads
-                                     : std::max(1u, std::thread::hardware_concurrency());
+        ro.threads =
+            opt.threads > 0 ? opt.threads : std::max(1u, std::thread::hardware_concurrency());
         ro.radius_max = opt.refine_radius_max * gopt.path_spacing;
         if (auto pr = in.header.stat_number("precision"); pr && *pr > 0 && std::isfinite(*pr))
             ro.noise = *pr;
@@ -46,8 +46,8 @@ MeshData run_feature_graph(const MeshData& in, const FeatureGraphStageOptions& o
     if (log) {
         log->info("path spacing {} (estimated: {}), d_max {}", G.path_spacing,
                   gopt.path_spacing > 0 ? "no" : "yes", G.max_distance);
-        log->info("feature points: {} upper, {} lower; {} feature edges", G.points[0],
-                  G.points[1], G.edges.size());
+        log->info("feature points: {} upper, {} lower; {} feature edges", G.points[0], G.points[1],
+                  G.edges.size());
     }
     // Share of the feature edges that are not Delaunay edges ([A] §8: 33.5–86.7%).
     std::uint64_t not_in_input = 0, not_delaunay = 0;

@@ -24,17 +24,17 @@ namespace scanpath {
 
 struct FeatureGraphStageOptions {
     features::FeatureGraphOptions graph;
-    bool insert = true;            // step 4: force the edges into the triangulation
-    bool restore_delaunay = true;  // Lawson-flip the free edges around each insertion
-    bool delaunay_fraction = true; // report the share of feature edges not in the Delaunay
-                                   // triangulation of the mesh's vertices
-    bool refine = true;            // step 0: crease fit, relocation, directions
-                                   // (features/crease_refine.hpp); false = [A]
-    double refine_radius = 1.5;    // its neighbourhood radius, in path spacings
-    double refine_radius_max = 2.5;  // the larger one where the first shows no crease
-    unsigned threads = 0;          // crease fit threads; 0 = the machine's cores
-    double trace_step = 1.0;       // crease tracing step, in path spacings (0 = no tracing)
-    features::CreaseRefineOptions refine_opt;  // radius is set from refine_radius
+    bool insert = true;             // step 4: force the edges into the triangulation
+    bool restore_delaunay = true;   // Lawson-flip the free edges around each insertion
+    bool delaunay_fraction = true;  // report the share of feature edges not in the Delaunay
+                                    // triangulation of the mesh's vertices
+    bool refine = true;             // step 0: crease fit, relocation, directions
+                                    // (features/crease_refine.hpp); false = [A]
+    double refine_radius = 1.5;     // its neighbourhood radius, in path spacings
+    double refine_radius_max = 2.5; // the larger one where the first shows no crease
+    unsigned threads = 0;           // crease fit threads; 0 = the machine's cores
+    double trace_step = 1.0;        // crease tracing step, in path spacings (0 = no tracing)
+    features::CreaseRefineOptions refine_opt; // radius is set from refine_radius
 };
 
 // Runs SPEC §6 steps 1–5 on `in`. Fills `report` (feature points, trees, graphs, edges per

@@ -19,7 +19,9 @@ using mesh::V3;
 
 namespace {
 
-double frac(double x) { return x - std::floor(x); }
+double frac(double x) {
+    return x - std::floor(x);
+}
 
 } // namespace
 
@@ -107,7 +109,7 @@ VerticalStats vertical_errors(const std::vector<V3>& samples, const mesh::Triang
             const V3 a = P[f[0]], b = P[f[1]], c = P[f[2]];
             const double det = (b.x - a.x) * (c.y - a.y) - (c.x - a.x) * (b.y - a.y);
             if (det == 0)
-                return;  // vertical or degenerate face: no height
+                return; // vertical or degenerate face: no height
             const double l1 = ((q.x - a.x) * (c.y - a.y) - (c.x - a.x) * (q.y - a.y)) / det;
             const double l2 = ((b.x - a.x) * (q.y - a.y) - (q.x - a.x) * (b.y - a.y)) / det;
             const double l0 = 1 - l1 - l2;
@@ -223,12 +225,16 @@ MeshData read_geometry(const std::string& path) {
 
 namespace {
 
-std::string num(double v) { return io::format_number(v); }
-std::string at(const V3& p) { return num(p.x) + " " + num(p.y) + " " + num(p.z); }
+std::string num(double v) {
+    return io::format_number(v);
+}
+std::string at(const V3& p) {
+    return num(p.x) + " " + num(p.y) + " " + num(p.z);
+}
 
 std::string dist_line(const DistanceStats& d) {
-    return "n " + std::to_string(d.n) + ", mean " + num(d.mean) + ", rms " + num(d.rms) +
-           ", max " + num(d.max) + (d.n ? " at " + at(d.where) : "");
+    return "n " + std::to_string(d.n) + ", mean " + num(d.mean) + ", rms " + num(d.rms) + ", max " +
+           num(d.max) + (d.n ? " at " + at(d.where) : "");
 }
 
 io::Json dist_json(const DistanceStats& d) {
@@ -238,8 +244,8 @@ io::Json dist_json(const DistanceStats& d) {
     j["rms"] = d.rms;
     j["max"] = d.max;
     if (d.n)
-        j["max_at"] = io::Json(io::Json::Array{io::Json(d.where.x), io::Json(d.where.y),
-                                               io::Json(d.where.z)});
+        j["max_at"] = io::Json(
+            io::Json::Array{io::Json(d.where.x), io::Json(d.where.y), io::Json(d.where.z)});
     return j;
 }
 
@@ -250,7 +256,8 @@ std::string mesh_compare_text(const MeshCompareResult& r) {
     s += "a_to_b: " + dist_line(r.a_to_b) + "\n";
     if (r.have_b_to_a)
         s += "b_to_a: " + dist_line(r.b_to_a) + "\n";
-    s += "hausdorff: " + num(r.hausdorff) + (r.have_b_to_a ? " (symmetric)" : " (one-sided, A to B)") + "\n";
+    s += "hausdorff: " + num(r.hausdorff) +
+         (r.have_b_to_a ? " (symmetric)" : " (one-sided, A to B)") + "\n";
     if (r.have_vertical) {
         const auto& v = r.vertical;
         s += "vertical: n " + std::to_string(v.n) + ", outside " + std::to_string(v.outside) +

@@ -30,13 +30,13 @@
 namespace scanpath {
 
 struct MeshCompareOptions {
-    int face_samples = 0;  // extra samples per face of a mesh (0 = vertices only)
+    int face_samples = 0; // extra samples per face of a mesh (0 = vertices only)
 };
 
 struct DistanceStats {
     std::size_t n = 0;
     double mean = 0, rms = 0, max = 0;
-    mesh::V3 where;  // the sample with the largest distance
+    mesh::V3 where; // the sample with the largest distance
 };
 
 struct VerticalStats {
@@ -48,7 +48,7 @@ struct VerticalStats {
 struct MeshCompareResult {
     DistanceStats a_to_b, b_to_a;
     bool have_b_to_a = false;
-    double hausdorff = 0;  // symmetric when have_b_to_a, else h(A,B)
+    double hausdorff = 0; // symmetric when have_b_to_a, else h(A,B)
     VerticalStats vertical;
     bool have_vertical = false;
 };

@@ -25,14 +25,24 @@ MeshInfo compute_mesh_info(const MeshData& m) {
             continue;
         }
         if (tag[i])
-            continue;  // tagged twice: count once (first tag wins)
-        tag[i] = static_cast<unsigned char>(e.kind == EdgeKind::Other ? 5 : static_cast<int>(e.kind));
+            continue; // tagged twice: count once (first tag wins)
+        tag[i] =
+            static_cast<unsigned char>(e.kind == EdgeKind::Other ? 5 : static_cast<int>(e.kind));
         switch (e.kind) {
-        case EdgeKind::Path: ++r.edges_path; break;
-        case EdgeKind::Inf: ++r.edges_inf; break;
-        case EdgeKind::Feature: ++r.edges_feature; break;
-        case EdgeKind::Boundary: ++r.edges_boundary_tag; break;
-        case EdgeKind::Other: break;
+        case EdgeKind::Path:
+            ++r.edges_path;
+            break;
+        case EdgeKind::Inf:
+            ++r.edges_inf;
+            break;
+        case EdgeKind::Feature:
+            ++r.edges_feature;
+            break;
+        case EdgeKind::Boundary:
+            ++r.edges_boundary_tag;
+            break;
+        case EdgeKind::Other:
+            break;
         }
     }
     r.edges_other = r.edges - r.edges_path - r.edges_inf - r.edges_feature - r.edges_boundary_tag;
@@ -54,8 +64,12 @@ MeshInfo compute_mesh_info(const MeshData& m) {
 
 namespace {
 
-std::string num(double v) { return io::format_number(v); }
-std::string cnt(std::size_t v) { return std::to_string(v); }
+std::string num(double v) {
+    return io::format_number(v);
+}
+std::string cnt(std::size_t v) {
+    return std::to_string(v);
+}
 
 } // namespace
 
@@ -80,23 +94,23 @@ std::string mesh_info_text(const MeshInfo& r) {
     if (r.bbox.empty)
         line("bbox", "empty");
     else
-        line("bbox", "x " + num(r.bbox.lo.x) + " " + num(r.bbox.hi.x) + ", y " +
-                         num(r.bbox.lo.y) + " " + num(r.bbox.hi.y) + ", z " + num(r.bbox.lo.z) +
-                         " " + num(r.bbox.hi.z));
+        line("bbox", "x " + num(r.bbox.lo.x) + " " + num(r.bbox.hi.x) + ", y " + num(r.bbox.lo.y) +
+                         " " + num(r.bbox.hi.y) + ", z " + num(r.bbox.lo.z) + " " +
+                         num(r.bbox.hi.z));
     line("boundary", cnt(r.boundary_loops) + " loops, length " + num(r.boundary_length) + " (" +
                          cnt(r.boundary_edges) + " boundary edges; open chains " +
-                         cnt(r.boundary_open_chains) + ", length " +
-                         num(r.boundary_open_length) + ")");
-    line("tac", num(r.tac.total) + " (interior vertices " + cnt(r.tac.interior_vertices) +
-                    ", K+ " + num(r.tac.k_plus) + ", K- " + num(r.tac.k_minus) + ")");
+                         cnt(r.boundary_open_chains) + ", length " + num(r.boundary_open_length) +
+                         ")");
+    line("tac", num(r.tac.total) + " (interior vertices " + cnt(r.tac.interior_vertices) + ", K+ " +
+                    num(r.tac.k_plus) + ", K- " + num(r.tac.k_minus) + ")");
     line("abn", num(r.abn.total) + " (interior edges " + cnt(r.abn.interior_edges) +
                     "; untagged edges " + num(r.abn.untagged) + " over " +
                     cnt(r.abn.untagged_edges) + ")");
-    line("defects", "degenerate faces " + cnt(r.defects.degenerate_faces) +
-                        ", duplicate faces " + cnt(r.defects.duplicate_faces) +
-                        ", non-manifold edges " + cnt(r.defects.non_manifold_edges) +
-                        ", non-manifold vertices " + cnt(r.defects.non_manifold_vertices) +
-                        ", inconsistently oriented edges " + cnt(r.defects.inconsistent_edges));
+    line("defects", "degenerate faces " + cnt(r.defects.degenerate_faces) + ", duplicate faces " +
+                        cnt(r.defects.duplicate_faces) + ", non-manifold edges " +
+                        cnt(r.defects.non_manifold_edges) + ", non-manifold vertices " +
+                        cnt(r.defects.non_manifold_vertices) + ", inconsistently oriented edges " +
+                        cnt(r.defects.inconsistent_edges));
     line("components", cnt(r.defects.components));
     line("euler", std::to_string(r.euler));
     return s;

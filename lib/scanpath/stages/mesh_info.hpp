@@ -22,7 +22,7 @@ namespace scanpath {
 struct MeshInfo {
     std::size_t vertices = 0, faces = 0;
     std::size_t inf_vertices = 0, feature_upper = 0, feature_lower = 0, steiner_vertices = 0;
-    std::size_t edges = 0;  // distinct face edges
+    std::size_t edges = 0; // distinct face edges
     std::size_t edges_path = 0, edges_inf = 0, edges_feature = 0, edges_boundary_tag = 0;
     std::size_t edges_other = 0, tagged_not_in_faces = 0;
     double area = 0;
@@ -32,7 +32,7 @@ struct MeshInfo {
     mesh::TacResult tac;
     mesh::AbnResult abn;
     mesh::MeshDefects defects;
-    long long euler = 0;  // V - E + F (isolated vertices included)
+    long long euler = 0; // V - E + F (isolated vertices included)
 };
 
 MeshInfo compute_mesh_info(const MeshData& mesh);

@@ -43,7 +43,8 @@ io::Json vec_json(const mesh::Vec3d& p) {
 MeshSegmentResult segment_mesh(const MeshData& m, const std::vector<mesh::Vec3d>& control,
                                const MeshSegmentOptions& opt, spdlog::logger* log) {
     MeshSegmentResult r;
-    const double ul = std::sqrt(opt.up[0] * opt.up[0] + opt.up[1] * opt.up[1] + opt.up[2] * opt.up[2]);
+    const double ul =
+        std::sqrt(opt.up[0] * opt.up[0] + opt.up[1] * opt.up[1] + opt.up[2] * opt.up[2]);
     if (!(ul > 0) || !std::isfinite(ul))
         throw UsageError("--up must be a non-zero finite vector");
     if (control.size() < 2)

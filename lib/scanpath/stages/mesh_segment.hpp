@@ -30,24 +30,24 @@
 namespace scanpath {
 
 struct MeshSegmentOptions {
-    mesh::Vec3d up{0, 0, 1};         // --up; any length > 0
-    bool closed = false;             // --closed: the path returns to the first point
-    bool edge_partition = true;      // --no-edge-partition turns it off (vertex graph)
-    double min_interval = 0;         // --min-interval d_min (input units); 0 = mean edge / 3
-    double curvature_weight = 4;     // --curvature-weight β of c(K) = exp(β K), per radian
-    mesh::LabelOptions labels;       // seeds and capacities (labels.up is set from up)
+    mesh::Vec3d up{0, 0, 1};     // --up; any length > 0
+    bool closed = false;         // --closed: the path returns to the first point
+    bool edge_partition = true;  // --no-edge-partition turns it off (vertex graph)
+    double min_interval = 0;     // --min-interval d_min (input units); 0 = mean edge / 3
+    double curvature_weight = 4; // --curvature-weight β of c(K) = exp(β K), per radian
+    mesh::LabelOptions labels;   // seeds and capacities (labels.up is set from up)
 };
 
 struct MeshSegmentResult {
-    std::vector<std::uint8_t> part;           // per face: 1 upper, 2 lower
-    std::vector<mesh::Vec3d> path_points;     // the cut path, in order
-    std::vector<double> curvature;            // K per vertex
+    std::vector<std::uint8_t> part;       // per face: 1 upper, 2 lower
+    std::vector<mesh::Vec3d> path_points; // the cut path, in order
+    std::vector<double> curvature;        // K per vertex
     mesh::CutPath path;
     std::vector<std::uint32_t> control_vertices;
     std::vector<double> snap_distance;
     double mean_edge_length = 0, min_interval = 0;
     mesh::LabelStats labels;
-    io::Json report;                          // the "segment" section of --report
+    io::Json report; // the "segment" section of --report
 };
 
 MeshSegmentResult segment_mesh(const MeshData& mesh, const std::vector<mesh::Vec3d>& control,

@@ -1,8 +1,7 @@
 #include "scanpath/stages/path_filter.hpp"
 
-#include "scanpath/stages/profile_input.hpp"
-
 #include "scanpath/core/errors.hpp"
+#include "scanpath/stages/profile_input.hpp"
 
 #include <spdlog/spdlog.h>
 
@@ -11,8 +10,8 @@
 
 namespace scanpath {
 
-PathFilterParams make_path_filter_params(const PathFilterOptions& opt,
-                                         const geom::ProfileStats& st, double precision) {
+PathFilterParams make_path_filter_params(const PathFilterOptions& opt, const geom::ProfileStats& st,
+                                         double precision) {
     if (opt.iterations < 0)
         throw UsageError("--iterations must be >= 0");
     if (!(opt.mm_per_unit > 0))
@@ -43,7 +42,7 @@ void filter_path(Path& path, const PathFilterParams& prm, PathFilterScratch& s) 
     if (n < 3 || (!prm.xy && !prm.z))
         return;
     for (int it = 0; it < prm.iterations; ++it) {
-        s.buf = pts;  // Jacobi: out starts as a copy, runs write their interior
+        s.buf = pts; // Jacobi: out starts as a copy, runs write their interior
         std::size_t b = 0;
         bool changed = false;
         while (b < n) {
@@ -69,9 +68,9 @@ void filter_path(Path& path, const PathFilterParams& prm, PathFilterScratch& s) 
     }
 }
 
-PathFilterSummary run_path_filter(io::PathReader& in, io::Output& out,
-                                  const PathFilterOptions& opt, const std::string& history,
-                                  spdlog::logger& log, io::Json* report) {
+PathFilterSummary run_path_filter(io::PathReader& in, io::Output& out, const PathFilterOptions& opt,
+                                  const std::string& history, spdlog::logger& log,
+                                  io::Json* report) {
     ProfileInput pin = open_profile_input(in, opt.recompute_stats, opt.units, log);
     StreamHeader& h = pin.header;
     const geom::ProfileStats& st = pin.stats;
@@ -85,8 +84,8 @@ PathFilterSummary run_path_filter(io::PathReader& in, io::Output& out,
         log.warn("phi is 0: the x-y filter's attraction is off (nu = 0)");
     log.info("x-y filter: {}, d_a={} d_b={} phi={}; z filter: {}, window={} phi_z={} "
              "max shift={}; {} iteration(s)",
-             prm.xy ? (opt.plain ? "plain Laplacian" : "limited gravitation") : "off",
-             prm.grav.d_a, prm.grav.d_b, st.phi,
+             prm.xy ? (opt.plain ? "plain Laplacian" : "limited gravitation") : "off", prm.grav.d_a,
+             prm.grav.d_b, st.phi,
              prm.z ? (opt.plain ? "plain low-pass" : "low-pass/median") : "off",
              2 * prm.lpm.half_window, st.phi_z, prm.lpm.max_shift, prm.iterations);
     h.history.push_back(history);

@@ -34,20 +34,20 @@ class logger;
 namespace scanpath {
 
 struct PathFilterOptions {
-    bool xy = true;             // run the x–y filter
-    bool z = true;              // run the z filter
-    int iterations = 1;         // passes (≥ 0)
-    bool plain = false;         // plain Laplacian / plain low-pass for comparison
-    double d_a_mm = 0.025;      // ϕ_dist: full adaption up to this step, mm
-    double d_b_mm = 0.075;      // ϕ_dist: no adaption from this step on, mm
-    double window_phi = 3.0;    // z window length in multiples of φ
-    double zeta_low = 0.1;      // ϕ_Δz: pure low-pass up to zeta_low · φ_z
-    double zeta_high = 1.0;     // ϕ_Δz: pure median from zeta_high · φ_z on
-    double max_shift = 3.0;     // z moves by at most this x the header's precision (the
-                                // split's noise estimate); 0 or no precision stat: no limit
-    bool recompute_stats = false;  // ignore the header's φ, σ, φ_z, σ_z (whole-input memory)
-    double mm_per_unit = 1.0;   // the data's unit in mm (--units)
-    std::string units;          // written to the header's units stat when not empty
+    bool xy = true;               // run the x–y filter
+    bool z = true;                // run the z filter
+    int iterations = 1;           // passes (≥ 0)
+    bool plain = false;           // plain Laplacian / plain low-pass for comparison
+    double d_a_mm = 0.025;        // ϕ_dist: full adaption up to this step, mm
+    double d_b_mm = 0.075;        // ϕ_dist: no adaption from this step on, mm
+    double window_phi = 3.0;      // z window length in multiples of φ
+    double zeta_low = 0.1;        // ϕ_Δz: pure low-pass up to zeta_low · φ_z
+    double zeta_high = 1.0;       // ϕ_Δz: pure median from zeta_high · φ_z on
+    double max_shift = 3.0;       // z moves by at most this x the header's precision (the
+                                  // split's noise estimate); 0 or no precision stat: no limit
+    bool recompute_stats = false; // ignore the header's φ, σ, φ_z, σ_z (whole-input memory)
+    double mm_per_unit = 1.0;     // the data's unit in mm (--units)
+    std::string units;            // written to the header's units stat when not empty
 };
 
 struct PathFilterParams {
@@ -76,8 +76,8 @@ struct PathFilterSummary {
 };
 
 // run_path_filter: the whole tool on streams. `history` is appended to the header history.
-PathFilterSummary run_path_filter(io::PathReader& in, io::Output& out,
-                                  const PathFilterOptions& opt, const std::string& history,
-                                  spdlog::logger& log, io::Json* report = nullptr);
+PathFilterSummary run_path_filter(io::PathReader& in, io::Output& out, const PathFilterOptions& opt,
+                                  const std::string& history, spdlog::logger& log,
+                                  io::Json* report = nullptr);
 
 } // namespace scanpath

@@ -17,9 +17,12 @@ double now_s() {
 
 const char* criterion_name(tri::Criterion c) {
     switch (c) {
-    case tri::Criterion::Abn: return "abn";
-    case tri::Criterion::Tac: return "tac";
-    default: return "delaunay";
+    case tri::Criterion::Abn:
+        return "abn";
+    case tri::Criterion::Tac:
+        return "tac";
+    default:
+        return "delaunay";
     }
 }
 
@@ -27,8 +30,8 @@ const char* criterion_name(tri::Criterion c) {
 MeshData finish_mesh(tri::PathTriangulator& b, StreamHeader header,
                      const PathTriangulateOptions& opt, io::Json* report, spdlog::logger* log,
                      double t_start, double t_read) {
-    const bool need_work = opt.criterion != tri::Criterion::Delaunay || opt.optimize_ea ||
-                           opt.energies;
+    const bool need_work =
+        opt.criterion != tri::Criterion::Delaunay || opt.optimize_ea || opt.energies;
     tri::TriangulationWork work;
     auto res = b.finish(need_work ? &work : nullptr);
     const double t_tri = now_s();
@@ -64,8 +67,8 @@ MeshData finish_mesh(tri::PathTriangulator& b, StreamHeader header,
         if (res.degenerate)
             log->warn("all points are collinear: no triangles");
         log->info("{} vertices, {} triangles, {} Steiner points, {} forcing + {} restoring flips",
-                  res.vertices.size(), res.faces.size(), res.steiner,
-                  res.counters.force_flips, res.counters.restore_flips);
+                  res.vertices.size(), res.faces.size(), res.steiner, res.counters.force_flips,
+                  res.counters.restore_flips);
         log->info("times: insertion {:.3f} s, forcing {:.3f} s for {} path edges ({:.1f} ns per "
                   "edge)",
                   res.seconds_insert, res.seconds_force, res.path_edges,

@@ -30,9 +30,9 @@ namespace scanpath {
 struct PathTriangulateOptions {
     tri::PathTriangulationOptions tri;
     tri::Criterion criterion = tri::Criterion::Delaunay;
-    bool optimize_ea = false;   // --optimize ea (starts from the TAC-greedy triangulation)
+    bool optimize_ea = false; // --optimize ea (starts from the TAC-greedy triangulation)
     tri::EaOptions ea;
-    bool energies = false;      // compute TAC and ABN for the report even for --criterion delaunay
+    bool energies = false; // compute TAC and ABN for the report even for --criterion delaunay
 };
 
 // Triangulate a whole path set read from `in` and write the mesh stream to `out`.

@@ -24,8 +24,8 @@ ProfileInput open_profile_input(io::PathReader& in, bool recompute, const std::s
                      "whole input",
                      st.phi, st.phi_z);
         else
-            log.info("recomputed statistics: phi={} sigma={} phi_z={} sigma_z={}", st.phi,
-                     st.sigma, st.phi_z, st.sigma_z);
+            log.info("recomputed statistics: phi={} sigma={} phi_z={} sigma_z={}", st.phi, st.sigma,
+                     st.phi_z, st.sigma_z);
         geom::set_profile_stats(r.header, st);
     }
     if (!units.empty())

@@ -59,7 +59,7 @@ Frame equal_scale_frame(Box b, const ScanPlotOptions& opt, double right_margin, 
         ph = max_ph;
         pw = ph * dx / dy;
     }
-    if (ph < 80) {  // very flat data: keep a readable band, widen the y range
+    if (ph < 80) { // very flat data: keep a readable band, widen the y range
         const double extra = (80 / pw * dx - dy) / 2;
         b.y0 -= extra;
         b.y1 += extra;
@@ -79,7 +79,9 @@ Frame equal_scale_frame(Box b, const ScanPlotOptions& opt, double right_margin, 
     return f;
 }
 
-std::string units_label(const std::string& u) { return u == "um" ? "µm" : u; }
+std::string units_label(const std::string& u) {
+    return u == "um" ? "µm" : u;
+}
 
 // Polyline point list builder with screen-space thinning.
 class Poly {
@@ -135,7 +137,9 @@ void polyline(Svg& svg, const Poly& p, Rgb c, double w, const char* extra = "") 
     s += "/>\n";
 }
 
-Rgb feature_colour(FeatureKind k) { return k == FeatureKind::Upper ? plot::kUpper : plot::kLower; }
+Rgb feature_colour(FeatureKind k) {
+    return k == FeatureKind::Upper ? plot::kUpper : plot::kLower;
+}
 
 long long path_id(const Path& p, std::size_t ordinal) {
     if (auto v = get_attr(p.attrs, "path")) {
@@ -153,7 +157,7 @@ std::string count_text(std::size_t n, const char* what) {
 // Mesh edges on a frame, one <path> per style.
 void draw_mesh_edges(Svg& svg, const MeshData& m, const Frame& f, bool untagged) {
     const auto et = mesh::build_edge_table(m);
-    std::vector<unsigned char> kind(et.edges.size(), 0);  // 0 none,1 path,2 inf,3 feature,4 bnd
+    std::vector<unsigned char> kind(et.edges.size(), 0); // 0 none,1 path,2 inf,3 feature,4 bnd
     std::vector<std::array<std::uint32_t, 2>> extra_feature;
     for (const auto& e : m.edges) {
         const std::size_t i = et.find(e.a, e.b);
@@ -215,8 +219,8 @@ void draw_mesh_edges(Svg& svg, const MeshData& m, const Frame& f, bool untagged)
         seg(d[feature_style(e[0], e[1])], e[0], e[1]);
     const char* colour[6] = {"#cfcfcf", "#9a9a9a", "#d62728", "#1f3fbf", "#8e44ad", "#111111"};
     const char* width[6] = {"0.5", "0.7", "1.6", "1.6", "1.6", "1.3"};
-    const char* cls[6] = {"mesh-other", "mesh-path", "feature-upper", "feature-lower",
-                          "feature-mixed", "boundary"};
+    const char* cls[6] = {"mesh-other",    "mesh-path",     "feature-upper",
+                          "feature-lower", "feature-mixed", "boundary"};
     for (int k = 0; k < 6; ++k) {
         if (d[k].empty())
             continue;
@@ -319,7 +323,7 @@ namespace {
 struct ProfilePath {
     long long id = 0;
     const Path* path = nullptr;
-    std::vector<double> w;  // arc length of each point, offset included
+    std::vector<double> w; // arc length of each point, offset included
     double offset = 0, length = 0;
     const Path* raw = nullptr;
     std::vector<double> raw_w;
@@ -403,8 +407,7 @@ std::string plot_profile(const std::vector<Path>& paths, const StreamHeader& hea
         }
     }
     if (sel.empty())
-        throw UsageError("no path with id in " + std::to_string(from) + ".." +
-                         std::to_string(to));
+        throw UsageError("no path with id in " + std::to_string(from) + ".." + std::to_string(to));
     if (sel.size() > 200)
         throw UsageError("profile of " + std::to_string(sel.size()) +
                          " paths: choose at most 200 (--path / --paths)");
@@ -622,7 +625,7 @@ std::string plot_shaded(const MeshData& m, const ScanPlotOptions& opt) {
     double W = 0, H = 0;
     const double right = use_h ? 84 : 24;
     const Frame f = equal_scale_frame(b, opt, right, W, H);
-    const double lx = -0.5, ly = 0.5, lz = std::sqrt(0.5);  // azimuth 315°, altitude 45°
+    const double lx = -0.5, ly = 0.5, lz = std::sqrt(0.5); // azimuth 315°, altitude 45°
     const Rgb base{205, 210, 220};
     auto colour_of = [&](std::uint32_t fi, double z) {
         const auto& t = m.faces[fi];
@@ -642,7 +645,7 @@ std::string plot_shaded(const MeshData& m, const ScanPlotOptions& opt) {
             }
             lam = std::max(0.0, (nx * lx + ny * ly + nz * lz) / nn);
         }
-        const double lq = std::round(lam * 32) / 32;  // quantised
+        const double lq = std::round(lam * 32) / 32; // quantised
         const double tq = std::round((z - z0) / (z1 - z0) * 64) / 64;
         if (use_h && use_l)
             return plot::scale(plot::height_ramp(tq), 0.35 + 0.65 * lq);
@@ -702,25 +705,33 @@ std::string plot_shaded(const MeshData& m, const ScanPlotOptions& opt) {
                 sy[k] = (f.sy(v.y) - f.top) / cell;
                 sz[k] = v.z;
             }
-            const double det = (sx[1] - sx[0]) * (sy[2] - sy[0]) - (sx[2] - sx[0]) * (sy[1] - sy[0]);
+            const double det =
+                (sx[1] - sx[0]) * (sy[2] - sy[0]) - (sx[2] - sx[0]) * (sy[1] - sy[0]);
             if (det == 0)
                 continue;
-            const double mnx = std::min({sx[0], sx[1], sx[2]}), mxx = std::max({sx[0], sx[1], sx[2]});
-            const double mny = std::min({sy[0], sy[1], sy[2]}), mxy = std::max({sy[0], sy[1], sy[2]});
+            const double mnx = std::min({sx[0], sx[1], sx[2]}),
+                         mxx = std::max({sx[0], sx[1], sx[2]});
+            const double mny = std::min({sy[0], sy[1], sy[2]}),
+                         mxy = std::max({sy[0], sy[1], sy[2]});
             const long c0 = std::max(0L, static_cast<long>(std::ceil(mnx - 0.5)));
-            const long c1 = std::min(static_cast<long>(cols) - 1, static_cast<long>(std::floor(mxx - 0.5)));
+            const long c1 =
+                std::min(static_cast<long>(cols) - 1, static_cast<long>(std::floor(mxx - 0.5)));
             const long r0 = std::max(0L, static_cast<long>(std::ceil(mny - 0.5)));
-            const long r1 = std::min(static_cast<long>(rows) - 1, static_cast<long>(std::floor(mxy - 0.5)));
+            const long r1 =
+                std::min(static_cast<long>(rows) - 1, static_cast<long>(std::floor(mxy - 0.5)));
             for (long r = r0; r <= r1; ++r)
                 for (long c = c0; c <= c1; ++c) {
                     const double qx = c + 0.5, qy = r + 0.5;
-                    const double l1 = ((qx - sx[0]) * (sy[2] - sy[0]) - (sx[2] - sx[0]) * (qy - sy[0])) / det;
-                    const double l2 = ((sx[1] - sx[0]) * (qy - sy[0]) - (qx - sx[0]) * (sy[1] - sy[0])) / det;
+                    const double l1 =
+                        ((qx - sx[0]) * (sy[2] - sy[0]) - (sx[2] - sx[0]) * (qy - sy[0])) / det;
+                    const double l2 =
+                        ((sx[1] - sx[0]) * (qy - sy[0]) - (qx - sx[0]) * (sy[1] - sy[0])) / det;
                     const double l0 = 1 - l1 - l2;
                     if (l0 < -1e-9 || l1 < -1e-9 || l2 < -1e-9)
                         continue;
                     const double z = l0 * sz[0] + l1 * sz[1] + l2 * sz[2];
-                    const std::size_t k = static_cast<std::size_t>(r) * cols + static_cast<std::size_t>(c);
+                    const std::size_t k =
+                        static_cast<std::size_t>(r) * cols + static_cast<std::size_t>(c);
                     if (z > zbuf[k]) {
                         zbuf[k] = z;
                         fbuf[k] = fi;
@@ -738,7 +749,8 @@ std::string plot_shaded(const MeshData& m, const ScanPlotOptions& opt) {
                     continue;
                 }
                 const Rgb col = colour_of(fbuf[k], zbuf[k]);
-                const std::uint32_t key = (std::uint32_t{col.r} << 16) | (std::uint32_t{col.g} << 8) | col.b;
+                const std::uint32_t key =
+                    (std::uint32_t{col.r} << 16) | (std::uint32_t{col.g} << 8) | col.b;
                 std::size_t e = c + 1;
                 while (e < cols) {
                     const std::size_t k2 = r * cols + e;

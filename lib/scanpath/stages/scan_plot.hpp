@@ -37,17 +37,17 @@
 namespace scanpath {
 
 struct ScanPlotOptions {
-    double width = 900;           // page width, px
-    double max_height = 900;      // page height limit for the equal-scale views, px
-    std::string title;            // shown at the top; default: the view's description
-    std::string units = "mm";     // axis labels
+    double width = 900;       // page width, px
+    double max_height = 900;  // page height limit for the equal-scale views, px
+    std::string title;        // shown at the top; default: the view's description
+    std::string units = "mm"; // axis labels
     // profile
-    long long path_from = -1, path_to = -1;  // path ids (attribute path=, else order); -1 = first
-    double threshold = 0.5;                  // nv selection threshold line
+    long long path_from = -1, path_to = -1; // path ids (attribute path=, else order); -1 = first
+    double threshold = 0.5;                 // nv selection threshold line
     // shaded
-    std::string shading = "both";  // height | lambert | both
-    double cell = 2;                  // raster cell size, px
-    std::size_t max_triangles = 20000;  // polygons up to this many faces, raster above
+    std::string shading = "both";      // height | lambert | both
+    double cell = 2;                   // raster cell size, px
+    std::size_t max_triangles = 20000; // polygons up to this many faces, raster above
 };
 
 std::string plot_top(const std::vector<Path>& paths, const StreamHeader& header,

@@ -33,8 +33,7 @@ inline double dist2d(const P3& a, const P3& b) {
 }
 
 // Median of a vector (modified in place); 0 when empty.
-template <class T>
-double median_of(std::vector<T>& v) {
+template <class T> double median_of(std::vector<T>& v) {
     if (v.empty())
         return 0;
     const std::size_t mid = v.size() / 2;
@@ -42,17 +41,23 @@ double median_of(std::vector<T>& v) {
     return v[mid];
 }
 
-constexpr double kMedAbsToSigma = 0.8264;  // median |N(0, 1.5σ²)| = 0.8264 σ
+constexpr double kMedAbsToSigma = 0.8264; // median |N(0, 1.5σ²)| = 0.8264 σ
 
-enum Reason : int { kJoin = 0, kBreakDistance, kBreakReversal, kBreakCollinear, kBreakTurn,
-                    kBreakCrossing };
+enum Reason : int {
+    kJoin = 0,
+    kBreakDistance,
+    kBreakReversal,
+    kBreakCollinear,
+    kBreakTurn,
+    kBreakCrossing
+};
 
 constexpr std::uint32_t kSelfCrossingGap = 10;
 // The crossing check considers an edge only when it is this much longer than its neighbours.
 constexpr double kLongFactor = 1.5;
 
-const char* const kReasonName[] = {"join", "distance", "reversal", "not collinear", "turn",
-                                   "crossing"};
+const char* const kReasonName[] = {"join",          "distance", "reversal",
+                                   "not collinear", "turn",     "crossing"};
 
 } // namespace
 
@@ -83,14 +88,14 @@ std::optional<double> estimate_plate(const std::vector<P3>& pts, double precisio
             s += hist[k];
         return s;
     };
-    std::uint64_t below = 0;  // points below the mode's window (bins < b - 2): the plate's own
-                              // spread over the neighbouring bins is not "below" it
+    std::uint64_t below = 0; // points below the mode's window (bins < b - 2): the plate's own
+                             // spread over the neighbouring bins is not "below" it
     for (std::size_t b = 0; b < nb; ++b) {
         if (b >= 3)
             below += hist[b - 3];
         const std::uint64_t m = mass(b);
-        const bool local_max = (b == 0 || hist[b] >= hist[b - 1]) &&
-                               (b + 1 == nb || hist[b] >= hist[b + 1]);
+        const bool local_max =
+            (b == 0 || hist[b] >= hist[b - 1]) && (b + 1 == nb || hist[b] >= hist[b + 1]);
         if (local_max && static_cast<double>(m) >= 0.05 * static_cast<double>(n)) {
             if (static_cast<double>(below) > 0.10 * static_cast<double>(n))
                 return std::nullopt;
@@ -108,8 +113,7 @@ std::optional<double> estimate_plate(const std::vector<P3>& pts, double precisio
     return std::nullopt;
 }
 
-SplitResult split_paths(const std::vector<P3>& pts, const SplitOptions& opt,
-                        spdlog::logger* log) {
+SplitResult split_paths(const std::vector<P3>& pts, const SplitOptions& opt, spdlog::logger* log) {
     SplitResult res;
     const std::size_t n = pts.size();
     SCANPATH_ASSERT(n < std::numeric_limits<std::uint32_t>::max(), "too many points");
@@ -141,7 +145,7 @@ SplitResult split_paths(const std::vector<P3>& pts, const SplitOptions& opt,
         maxy = std::max(maxy, p[1]);
     }
     const double scale = n ? std::hypot(maxx - minx, maxy - miny) : 1.0;
-    const double near = phi + sigma;  // steps up to this are "probably the same path"
+    const double near = phi + sigma; // steps up to this are "probably the same path"
 
     // --- robust noise estimates (sub-sampled to at most ~1M triples, fixed stride) ---
     const std::size_t stride = std::max<std::size_t>(1, n / 1000000);
@@ -156,8 +160,8 @@ SplitResult split_paths(const std::vector<P3>& pts, const SplitOptions& opt,
             const double cxv = c[0] - a[0], cyv = c[1] - a[1];
             const double len = std::hypot(cxv, cyv);
             if (len > 0) {
-                off.push_back(static_cast<float>(
-                    std::fabs(cxv * (b[1] - a[1]) - cyv * (b[0] - a[0])) / len));
+                off.push_back(
+                    static_cast<float>(std::fabs(cxv * (b[1] - a[1]) - cyv * (b[0] - a[0])) / len));
                 const double t = l1 / (l1 + l2);
                 rz.push_back(static_cast<float>(std::fabs(b[2] - (a[2] + t * (c[2] - a[2])))));
             }
@@ -203,11 +207,11 @@ SplitResult split_paths(const std::vector<P3>& pts, const SplitOptions& opt,
     const double sin_tol = std::sin(opt.tolerance_deg * kDeg);
     const double lambda = opt.lambda_mm / opt.mm_per_unit;
     const double turn = opt.turn_angle_deg * kDeg;
-    const double l_min = 40.0 * sigma_xy;  // reference chord long enough to give a direction
+    const double l_min = 40.0 * sigma_xy; // reference chord long enough to give a direction
     const double resolved = opt.resolve_factor * sigma_xy;
     const int k = std::max(1, opt.reference_points);
     std::vector<std::uint8_t> reason(n ? n - 1 : 0, kJoin);
-    std::size_t s = 0;  // current path start
+    std::size_t s = 0; // current path start
     std::uint64_t counts[6] = {0, 0, 0, 0, 0, 0};
     for (std::size_t i = 0; i + 1 < n; ++i) {
         const P3& a = pts[i];
@@ -222,7 +226,8 @@ SplitResult split_paths(const std::vector<P3>& pts, const SplitOptions& opt,
             double rx = 0, ry = 0, L = 0;
             bool have = false;
             if (i > s) {
-                const std::size_t lo = i >= s + static_cast<std::size_t>(k) ? i - static_cast<std::size_t>(k) : s;
+                const std::size_t lo =
+                    i >= s + static_cast<std::size_t>(k) ? i - static_cast<std::size_t>(k) : s;
                 for (std::size_t j = i; j-- > lo;) {
                     const double d = dist2d(pts[j], a);
                     if (d > L) {
@@ -243,7 +248,8 @@ SplitResult split_paths(const std::vector<P3>& pts, const SplitOptions& opt,
                     const double st = dist2d(pts[j - 1], pts[j]);
                     if (j > i + 2 && st > 2.0 * near)
                         break;
-                    if (La > 0 && ax * (pts[j][0] - pts[j - 1][0]) + ay * (pts[j][1] - pts[j - 1][1]) < 0)
+                    if (La > 0 &&
+                        ax * (pts[j][0] - pts[j - 1][0]) + ay * (pts[j][1] - pts[j - 1][1]) < 0)
                         break;
                     const double d = dist2d(b, pts[j]);
                     if (d > La) {
@@ -294,8 +300,8 @@ SplitResult split_paths(const std::vector<P3>& pts, const SplitOptions& opt,
         if (r != kJoin) {
             s = i + 1;
             if (log && log->should_log(spdlog::level::debug))
-                log->debug("break before point {} (line of data {}): {}, step {:.6g}", i + 2,
-                           i + 2, kReasonName[r], l);
+                log->debug("break before point {} (line of data {}): {}, step {:.6g}", i + 2, i + 2,
+                           kReasonName[r], l);
         }
     }
 
@@ -311,7 +317,8 @@ SplitResult split_paths(const std::vector<P3>& pts, const SplitOptions& opt,
             for (std::size_t d = 1; d <= 2; ++d) {
                 if (i >= d && reason[i - d] == kJoin && (d == 1 || reason[i - 1] == kJoin))
                     m = std::max(m, dist2d(pts[i - d], pts[i - d + 1]));
-                if (i + d + 1 < n && reason[i + d - 1] == kJoin && (d == 1 || reason[i + 1] == kJoin))
+                if (i + d + 1 < n && reason[i + d - 1] == kJoin &&
+                    (d == 1 || reason[i + 1] == kJoin))
                     m = std::max(m, dist2d(pts[i + d], pts[i + d + 1]));
             }
             return m;
@@ -350,11 +357,11 @@ SplitResult split_paths(const std::vector<P3>& pts, const SplitOptions& opt,
                     const double bx = B1[0] - B0[0], by = B1[1] - B0[1];
                     const double den = ax * by - ay * bx;
                     if (den == 0)
-                        return;  // collinear touch: no single crossing point
-                    const double t = std::clamp(
-                        ((B0[0] - A0[0]) * by - (B0[1] - A0[1]) * bx) / den, 0.0, 1.0);
-                    const double u = std::clamp(
-                        ((B0[0] - A0[0]) * ay - (B0[1] - A0[1]) * ax) / den, 0.0, 1.0);
+                        return; // collinear touch: no single crossing point
+                    const double t =
+                        std::clamp(((B0[0] - A0[0]) * by - (B0[1] - A0[1]) * bx) / den, 0.0, 1.0);
+                    const double u =
+                        std::clamp(((B0[0] - A0[0]) * ay - (B0[1] - A0[1]) * ax) / den, 0.0, 1.0);
                     const double za = A0[2] + t * (A1[2] - A0[2]);
                     const double zb = B0[2] + u * (B1[2] - B0[2]);
                     const double la = std::hypot(ax, ay), lb = std::hypot(bx, by);
@@ -425,8 +432,9 @@ SplitResult split_paths(const std::vector<P3>& pts, const SplitOptions& opt,
     auto q = [&](double f) -> std::uint32_t {
         if (sorted.empty())
             return 0;
-        return sorted[std::min(sorted.size() - 1,
-                               static_cast<std::size_t>(f * static_cast<double>(sorted.size() - 1) + 0.5))];
+        return sorted[std::min(
+            sorted.size() - 1,
+            static_cast<std::size_t>(f * static_cast<double>(sorted.size() - 1) + 0.5))];
     };
     std::size_t singles = 0;
     for (auto v : lens)

@@ -32,28 +32,28 @@ class logger;
 namespace scanpath {
 
 struct SplitOptions {
-    double lambda_mm = 4.0;           // decay length of rule (2b), mm
-    double tolerance_deg = 5.0;       // base angular tolerance of (2a)/(2b), degrees
-    bool break_on_turn = true;        // --break-on-reversal
-    double turn_angle_deg = 60.0;     // turn that starts a new path when l ≤ φ, degrees
-    double resolve_factor = 8.0;      // steps shorter than this × σ_xy never break by turning
-    int reference_points = 5;         // k: at most k points back for the reference direction
-    bool noise_aware = true;          // widen the tolerance by the direction uncertainty
-    double noise_sigmas = 5.0;        // ... by this many standard deviations of it
-    std::optional<double> sigma_xy;   // x–y noise; estimated when absent
-    std::optional<double> precision;  // scanner precision (z); estimated when absent
-    std::optional<double> tds_epsilon;  // data reduced with TDS tolerance ε: τ = 4ε
-    double tau_factor = 5.0;          // τ = tau_factor × precision
+    double lambda_mm = 4.0;            // decay length of rule (2b), mm
+    double tolerance_deg = 5.0;        // base angular tolerance of (2a)/(2b), degrees
+    bool break_on_turn = true;         // --break-on-reversal
+    double turn_angle_deg = 60.0;      // turn that starts a new path when l ≤ φ, degrees
+    double resolve_factor = 8.0;       // steps shorter than this × σ_xy never break by turning
+    int reference_points = 5;          // k: at most k points back for the reference direction
+    bool noise_aware = true;           // widen the tolerance by the direction uncertainty
+    double noise_sigmas = 5.0;         // ... by this many standard deviations of it
+    std::optional<double> sigma_xy;    // x–y noise; estimated when absent
+    std::optional<double> precision;   // scanner precision (z); estimated when absent
+    std::optional<double> tds_epsilon; // data reduced with TDS tolerance ε: τ = 4ε
+    double tau_factor = 5.0;           // τ = tau_factor × precision
     bool crossing_check = true;
-    std::optional<double> z_plate;    // z ≤ z_plate is an ∞-point
-    bool plate_auto = false;          // estimate z_plate
+    std::optional<double> z_plate; // z ≤ z_plate is an ∞-point
+    bool plate_auto = false;       // estimate z_plate
     double mm_per_unit = 1.0;
 };
 
 struct SplitResult {
-    std::vector<std::uint32_t> path_start;  // index of the first point of each path
-    std::vector<std::uint8_t> inf;          // per point
-    StreamHeader header;                    // stats filled in
+    std::vector<std::uint32_t> path_start; // index of the first point of each path
+    std::vector<std::uint8_t> inf;         // per point
+    StreamHeader header;                   // stats filled in
     io::Json report;
 };
 

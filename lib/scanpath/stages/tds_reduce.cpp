@@ -17,13 +17,20 @@ namespace scanpath {
 
 std::string_view to_string(ReduceMethod m) {
     switch (m) {
-    case ReduceMethod::Tds: return "tds";
-    case ReduceMethod::Atdso: return "atdso";
-    case ReduceMethod::Atdsz: return "atdsz";
-    case ReduceMethod::Ulreg: return "ulreg";
-    case ReduceMethod::Mlreg: return "mlreg";
-    case ReduceMethod::Tds2d: return "2dtds";
-    case ReduceMethod::Dtpss: return "dtpss";
+    case ReduceMethod::Tds:
+        return "tds";
+    case ReduceMethod::Atdso:
+        return "atdso";
+    case ReduceMethod::Atdsz:
+        return "atdsz";
+    case ReduceMethod::Ulreg:
+        return "ulreg";
+    case ReduceMethod::Mlreg:
+        return "mlreg";
+    case ReduceMethod::Tds2d:
+        return "2dtds";
+    case ReduceMethod::Dtpss:
+        return "dtpss";
     }
     return "?";
 }
@@ -47,9 +54,13 @@ ReduceMethod parse_reduce_method(std::string_view n) {
                      "' (tds, atdso, atdsz, ulreg, mlreg, 2dtds, dtpss)");
 }
 
-bool is_whole_set(ReduceMethod m) { return m == ReduceMethod::Tds2d || m == ReduceMethod::Dtpss; }
+bool is_whole_set(ReduceMethod m) {
+    return m == ReduceMethod::Tds2d || m == ReduceMethod::Dtpss;
+}
 
-bool is_streaming(ReduceMethod m) { return m != ReduceMethod::Mlreg && !is_whole_set(m); }
+bool is_streaming(ReduceMethod m) {
+    return m != ReduceMethod::Mlreg && !is_whole_set(m);
+}
 
 bool vertical_metric(ReduceMethod m) {
     return m == ReduceMethod::Atdsz || m == ReduceMethod::Ulreg;
@@ -70,7 +81,9 @@ void PathAudit::add(const PathAudit& o) {
 void reduce_run(const std::vector<PathPoint>& pts, std::size_t b, std::size_t e,
                 const ReduceOptions& opt, std::vector<std::size_t>& keep) {
     switch (opt.method) {
-    case ReduceMethod::Tds: geom::reduce_tds(pts, b, e, opt.epsilon, keep); return;
+    case ReduceMethod::Tds:
+        geom::reduce_tds(pts, b, e, opt.epsilon, keep);
+        return;
     case ReduceMethod::Atdso:
         if (opt.reference)
             geom::reduce_atdso_reference(pts, b, e, opt.epsilon, keep);
@@ -88,7 +101,8 @@ void reduce_run(const std::vector<PathPoint>& pts, std::size_t b, std::size_t e,
         return;
     case ReduceMethod::Mlreg:
     case ReduceMethod::Tds2d:
-    case ReduceMethod::Dtpss: break;
+    case ReduceMethod::Dtpss:
+        break;
     }
     SCANPATH_ASSERT(false, "reduce_run: " + std::string(to_string(opt.method)) +
                                " is not a per-path method");
@@ -97,8 +111,7 @@ void reduce_run(const std::vector<PathPoint>& pts, std::size_t b, std::size_t e,
 namespace {
 
 // Calls f(b, e, is_inf) for the maximal runs of equal inf flag (one run when !inf_aware).
-template <class F>
-void for_each_run(const std::vector<PathPoint>& pts, bool inf_aware, F f) {
+template <class F> void for_each_run(const std::vector<PathPoint>& pts, bool inf_aware, F f) {
     const std::size_t n = pts.size();
     if (!inf_aware) {
         f(std::size_t{0}, n, false);
@@ -203,9 +216,8 @@ void reduce_path(const Path& in, const ReduceOptions& opt, Path& out, PathAudit*
     reduce_path_impl(in, opt, out, audit, keep);
 }
 
-std::vector<std::vector<std::size_t>> select_whole_set(const std::vector<Path>& paths,
-                                                       const ReduceOptions& opt,
-                                                       ReduceSummary* summary) {
+std::vector<std::vector<std::size_t>>
+select_whole_set(const std::vector<Path>& paths, const ReduceOptions& opt, ReduceSummary* summary) {
     SCANPATH_ASSERT(is_whole_set(opt.method), "select_whole_set: not a whole-set method");
     // surface points of all paths, their origin, and the pinned run ends
     std::vector<PathPoint> pts;
@@ -283,7 +295,7 @@ StreamHeader reduced_header(const StreamHeader& in, const ReduceOptions& opt,
         h.set_stat("gamma", opt.gamma);
         h.set_stat("noise_floor", opt.noise_floor);
     } else if (opt.method == ReduceMethod::Dtpss) {
-        h.set_stat("tac_epsilon", opt.epsilon);  // radians, not a length
+        h.set_stat("tac_epsilon", opt.epsilon); // radians, not a length
     } else {
         h.set_stat("epsilon", opt.epsilon);
     }
@@ -416,9 +428,9 @@ ReduceSummary run_tds_reduce(io::PathReader& in, io::Output& out, const ReduceOp
     if (log) {
         log->info("{}: {} paths, {} -> {} points ({:.4g}%), max deviation {:.6g}",
                   to_string(opt.method), s.paths_in, s.total.in, s.total.out,
-                  s.total.in ? 100.0 * static_cast<double>(s.total.out) /
-                                   static_cast<double>(s.total.in)
-                             : 0.0,
+                  s.total.in
+                      ? 100.0 * static_cast<double>(s.total.out) / static_cast<double>(s.total.in)
+                      : 0.0,
                   s.total.max_dev);
         if (s.atds_reference)
             log->debug("kinetic bounds: {} distance tests instead of {}", s.atds_direct,
@@ -431,7 +443,7 @@ namespace {
 
 void audit_json(io::Json& j, const PathAudit& a, bool with_counts_only, bool with_3d = true) {
     j["points_in"] = static_cast<unsigned long long>(a.in);
-    if (with_counts_only) {  // mlreg per path: its output points belong to no input path
+    if (with_counts_only) { // mlreg per path: its output points belong to no input path
         if (a.inf_runs)
             j["inf_runs"] = static_cast<unsigned long long>(a.inf_runs);
         return;

@@ -48,12 +48,12 @@ bool is_streaming(ReduceMethod m);
 
 struct ReduceOptions {
     ReduceMethod method = ReduceMethod::Tds;
-    double epsilon = 0.01;      // tolerance ε, >= 0: input units (tds, atdso, atdsz, 2dtds),
-                                // radians of TAC (dtpss)
-    double gamma = 0.001;       // correlation tolerance γ, >= 0 (ulreg, mlreg)
-    double noise_floor = 0;     // s_z at or below it counts as r = 1 (ulreg, mlreg), input units
-    bool inf_aware = true;      // cut paths at ∞ transitions (TDS∞); off: ∞ flags ignored
-    bool reference = false;     // atdso/atdsz: the literal O(k^2) algorithm (same output)
+    double epsilon = 0.01;  // tolerance ε, >= 0: input units (tds, atdso, atdsz, 2dtds),
+                            // radians of TAC (dtpss)
+    double gamma = 0.001;   // correlation tolerance γ, >= 0 (ulreg, mlreg)
+    double noise_floor = 0; // s_z at or below it counts as r = 1 (ulreg, mlreg), input units
+    bool inf_aware = true;  // cut paths at ∞ transitions (TDS∞); off: ∞ flags ignored
+    bool reference = false; // atdso/atdsz: the literal O(k^2) algorithm (same output)
 };
 
 // Audit of one path: counts, and the deviation of each removed surface point from the chord
@@ -61,15 +61,15 @@ struct ReduceOptions {
 // distance for tds and atdso, vertical for atdsz and ulreg); both metrics are also kept.
 struct PathAudit {
     std::size_t in = 0, out = 0;
-    std::size_t removed = 0;       // removed surface points (the deviation statistics' count)
-    std::size_t removed_inf = 0;   // removed ∞-points (not in the deviation statistics)
+    std::size_t removed = 0;     // removed surface points (the deviation statistics' count)
+    std::size_t removed_inf = 0; // removed ∞-points (not in the deviation statistics)
     std::size_t inf_runs = 0;
     double max_dev = 0, sum_dev = 0;
     double max_dev_3d = 0, max_dev_vertical = 0;
     void add(const PathAudit& o);
 };
 
-bool is_whole_set(ReduceMethod m);  // 2dtds, dtpss: selection over all paths, paths kept
+bool is_whole_set(ReduceMethod m); // 2dtds, dtpss: selection over all paths, paths kept
 
 // Indices (ascending) of the points of `pts` the method keeps. Only the per-path methods.
 std::vector<std::size_t> reduce_indices(const std::vector<PathPoint>& pts,
@@ -92,7 +92,7 @@ bool vertical_metric(ReduceMethod m);
 struct ReduceSummary {
     PathAudit total;
     std::size_t paths_in = 0, paths_out = 0;
-    std::vector<std::pair<std::string, PathAudit>> per_path;  // when requested
+    std::vector<std::pair<std::string, PathAudit>> per_path; // when requested
     // mlreg
     std::size_t squares = 0, cells = 0;
     int max_depth = 0;

@@ -60,8 +60,8 @@ TrimResult run_trim_boundary(const MeshData& in, const TrimOptions& opt, io::Jso
     MeshData refined;
     const MeshData* base = &in;
     if (opt.half_way && opt.use_inf && has_inf && removed) {
-        refined = features::split_half_way(in, cls, opt.half_way_factor * S, &split,
-                                            opt.half_way_slope);
+        refined =
+            features::split_half_way(in, cls, opt.half_way_factor * S, &split, opt.half_way_slope);
         base = &refined;
     }
     TrimResult res;
@@ -109,8 +109,7 @@ TrimResult run_trim_boundary(const MeshData& in, const TrimOptions& opt, io::Jso
         log->info("removed {} of {} triangles ({} at ∞-points, {} at ∞-edges, {} long edges, "
                   "{} bridges), split {} half-way, filled {} notch triangles; {} boundary loops",
                   removed, in.faces.size(), by_inf_point, by_inf_edge, by_length, by_span, split,
-                  filled,
-                  loops.size());
+                  filled, loops.size());
     auto& R = report;
     R["faces_in"] = static_cast<unsigned long long>(in.faces.size());
     R["faces_out"] = static_cast<unsigned long long>(res.mesh.faces.size());
@@ -131,10 +130,14 @@ TrimResult run_trim_boundary(const MeshData& in, const TrimOptions& opt, io::Jso
 }
 
 MeshFormat parse_mesh_format(const std::string& name) {
-    if (name == "ply") return MeshFormat::Ply;
-    if (name == "off") return MeshFormat::Off;
-    if (name == "obj") return MeshFormat::Obj;
-    if (name == "stl") return MeshFormat::Stl;
+    if (name == "ply")
+        return MeshFormat::Ply;
+    if (name == "off")
+        return MeshFormat::Off;
+    if (name == "obj")
+        return MeshFormat::Obj;
+    if (name == "stl")
+        return MeshFormat::Stl;
     throw UsageError("--format: expected ply, off, obj or stl, got '" + name + "'");
 }
 
@@ -157,7 +160,7 @@ void write_mesh_format(io::Output& out, const MeshData& m, MeshFormat f) {
     }
     std::string& b = out.buf();
     if (f == MeshFormat::Off) {
-        b += "OFF\n";  // no comments: not every OFF reader skips them
+        b += "OFF\n"; // no comments: not every OFF reader skips them
         b += std::to_string(m.vertices.size()) + " " + std::to_string(m.faces.size()) + " 0\n";
     } else if (f == MeshFormat::Obj) {
         b += io::header_lines(m.header, "# ");

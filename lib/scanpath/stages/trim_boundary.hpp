@@ -7,8 +7,9 @@
 //          heuristic [A] compares against). use_inf = false applies the length rule alone.
 //          Then (beyond [A], with the ∞ rule) faces bridging an ∞ region past its single
 //          ∞-edge are peeled (features::peel_bridges), the faces at the boundary are split
-//          half-way between their surface and ∞ vertices (features::split_half_way), and notches of the boundary that hold no vertex
-//          at all — no ∞ evidence — are filled (features::fill_notches).
+//          half-way between their surface and ∞ vertices (features::split_half_way), and notches of
+//          the boundary that hold no vertex at all — no ∞ evidence — are filled
+//          (features::fill_notches).
 // Output:  the kept triangles (unused vertices dropped, order kept; boundary edges tagged
 //          EdgeKind::Boundary unless they are feature edges), and the boundary loops as paths
 //          (closed: the first point repeated at the end, attribute closed=1).
@@ -30,29 +31,29 @@ class logger;
 namespace scanpath {
 
 struct TrimOptions {
-    bool use_inf = true;     // remove triangles at ∞-points / ∞-edges
-    double max_edge = 0;     // > 0: remove triangles with an edge longer than max_edge × φ
-    double phi = 0;          // φ override (input units); 0 = header stat phi
-    bool fill = true;        // fill boundary notches free of ∞ evidence (features::fill_notches)
-    double fill_factor = 2;  // ... whose new edge is at most this × the path spacing
-    bool half_way = true;    // split boundary faces half-way between surface and ∞ vertices
-    double half_way_factor = 2;  // ... whose surface–∞ edges are at most this × the path spacing
-    double half_way_slope = 3;   // ... and no steeper than this (|dz| / x-y length; 0 = any)
-    double path_spacing = 0; // 0 = header stat path_spacing, else estimated
-    double span_factor = 4;  // > 0: peel faces bridging an ∞ region (features::peel_bridges,
-                             // slack = this × S); 0 = off ([A]'s rule exactly)
+    bool use_inf = true;    // remove triangles at ∞-points / ∞-edges
+    double max_edge = 0;    // > 0: remove triangles with an edge longer than max_edge × φ
+    double phi = 0;         // φ override (input units); 0 = header stat phi
+    bool fill = true;       // fill boundary notches free of ∞ evidence (features::fill_notches)
+    double fill_factor = 2; // ... whose new edge is at most this × the path spacing
+    bool half_way = true;   // split boundary faces half-way between surface and ∞ vertices
+    double half_way_factor = 2; // ... whose surface–∞ edges are at most this × the path spacing
+    double half_way_slope = 3;  // ... and no steeper than this (|dz| / x-y length; 0 = any)
+    double path_spacing = 0;    // 0 = header stat path_spacing, else estimated
+    double span_factor = 4;     // > 0: peel faces bridging an ∞ region (features::peel_bridges,
+                                // slack = this × S); 0 = off ([A]'s rule exactly)
 };
 
 struct TrimResult {
     MeshData mesh;
-    std::vector<Path> boundary;  // one closed path per boundary loop
+    std::vector<Path> boundary; // one closed path per boundary loop
 };
 
 TrimResult run_trim_boundary(const MeshData& in, const TrimOptions& opt, io::Json& report,
                              spdlog::logger* log = nullptr);
 
 enum class MeshFormat { Ply, Off, Obj, Stl };
-MeshFormat parse_mesh_format(const std::string& name);  // ply|off|obj|stl, else UsageError
+MeshFormat parse_mesh_format(const std::string& name); // ply|off|obj|stl, else UsageError
 
 // Write `m` in the given format: PLY is the mesh stream (all flags and tagged edges); OFF, OBJ
 // and ASCII STL carry the geometry only (OBJ with our header as comments).

@@ -146,7 +146,8 @@ std::vector<Segment> plan_segments(const detail::Rect& r, const ScanSpec& spec, 
         break;
     case Strategy::CrossRaster: {
         out = parallel_lines(r, dir_from_deg(spec.angle_deg), ls, min_len, spec.clip_radius);
-        const auto second = parallel_lines(r, dir_from_deg(spec.angle_deg + 90), ls, min_len, spec.clip_radius);
+        const auto second =
+            parallel_lines(r, dir_from_deg(spec.angle_deg + 90), ls, min_len, spec.clip_radius);
         out.insert(out.end(), second.begin(), second.end());
         break;
     }
@@ -429,9 +430,8 @@ Scan generate_scan(const ScanSpec& spec_in) {
             cov = coverage(shape, region, dir_from_deg(spec_in.angle_deg), spec_in.sampling,
                            spec_in.clip_radius);
             if (spec_in.strategy == Strategy::CrossRaster) {
-                const Coverage c2 =
-                    coverage(shape, region, dir_from_deg(spec_in.angle_deg + 90),
-                             spec_in.sampling, spec_in.clip_radius);
+                const Coverage c2 = coverage(shape, region, dir_from_deg(spec_in.angle_deg + 90),
+                                             spec_in.sampling, spec_in.clip_radius);
                 cov.g += c2.g;
             }
         } else {

@@ -17,22 +17,34 @@ constexpr double kTwoPi = 6.283185307179586476925286766559;
 
 using V3 = std::array<double, 3>;
 
-V3 sub(const V3& a, const V3& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
+V3 sub(const V3& a, const V3& b) {
+    return {a[0] - b[0], a[1] - b[1], a[2] - b[2]};
+}
 V3 cross(const V3& a, const V3& b) {
     return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
 }
-double dot(const V3& a, const V3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
-double norm(const V3& a) { return std::sqrt(dot(a, a)); }
-double angle(const V3& a, const V3& b) { return std::atan2(norm(cross(a, b)), dot(a, b)); }
+double dot(const V3& a, const V3& b) {
+    return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
+double norm(const V3& a) {
+    return std::sqrt(dot(a, a));
+}
+double angle(const V3& a, const V3& b) {
+    return std::atan2(norm(cross(a, b)), dot(a, b));
+}
 
-V3 pos(const TriangulationWork& w, std::uint32_t v) { return {w.t.x(v), w.t.y(v), w.z[v]}; }
+V3 pos(const TriangulationWork& w, std::uint32_t v) {
+    return {w.t.x(v), w.t.y(v), w.z[v]};
+}
 
 V3 normal(const TriangulationWork& w, std::uint32_t a, std::uint32_t b, std::uint32_t c) {
     const V3 pa = pos(w, a);
     return cross(sub(pos(w, b), pa), sub(pos(w, c), pa));
 }
 
-bool real(const Triangulation& t, std::uint32_t e) { return !t.is_ghost(e / 3); }
+bool real(const Triangulation& t, std::uint32_t e) {
+    return !t.is_ghost(e / 3);
+}
 
 // Free interior edge: both triangles real, not constrained.
 bool free_interior(const Triangulation& t, std::uint32_t e) {
@@ -48,7 +60,9 @@ double edge_abn(const TriangulationWork& w, std::uint32_t e) {
 }
 
 // Undo a flip done by Triangulation::flip(e): the diagonal now sits at next(e).
-void unflip(Triangulation& t, std::uint32_t e) { t.flip(next_he(e)); }
+void unflip(Triangulation& t, std::uint32_t e) {
+    t.flip(next_he(e));
+}
 
 struct Queue {
     std::deque<std::array<std::uint32_t, 2>> q;
@@ -92,7 +106,7 @@ double vertex_tac(const TriangulationWork& w, std::uint32_t v) {
     do {
         const std::uint32_t u = t.dest(e);
         if (u == kInfinite)
-            return 0;  // hull vertex
+            return 0; // hull vertex
         V3 q = sub(pos(w, u), pv);
         const double l = norm(q);
         dirs.push_back({q[0] / l, q[1] / l, q[2] / l});
@@ -135,7 +149,7 @@ double vertex_tac(const TriangulationWork& w, std::uint32_t v) {
         for (std::size_t i = 0; i < keep.size() && ok; ++i) {
             const V3& a = D[keep[i]];
             const V3& b = D[keep[(i + 1) % keep.size()]];
-            ok = a[0] * b[1] - a[1] * b[0] > 0;  // gap below π around the pole
+            ok = a[0] * b[1] - a[1] * b[0] > 0; // gap below π around the pole
             per += angle(a, b);
         }
         if (ok && per < kTwoPi) {
@@ -182,8 +196,7 @@ std::uint64_t improve_abn(TriangulationWork& w) {
         double after = edge_abn(w, next_he(e));
         std::array<std::uint32_t, 4> now{};
         // the same four edges after the flip, found by their endpoints
-        const std::array<std::array<std::uint32_t, 2>, 4> ends{
-            {{u, d}, {d, v}, {v, c}, {c, u}}};
+        const std::array<std::array<std::uint32_t, 2>, 4> ends{{{u, d}, {d, v}, {v, c}, {c, u}}};
         for (std::size_t i = 0; i < 4; ++i) {
             now[i] = t.find_edge(ends[i][0], ends[i][1]);
             if (now[i] != kNone && free_interior(t, now[i]))
@@ -203,8 +216,7 @@ std::uint64_t improve_abn(TriangulationWork& w) {
 namespace {
 
 // Greedy TAC descent from a queue; tac[] holds each vertex's TAC and is kept current.
-std::uint64_t tac_descent(TriangulationWork& w, std::vector<double>& tac, Queue& q,
-                          double* total) {
+std::uint64_t tac_descent(TriangulationWork& w, std::vector<double>& tac, Queue& q, double* total) {
     Triangulation& t = w.t;
     std::uint64_t flips = 0, guard = 0;
     const std::uint64_t cap = 400 * static_cast<std::uint64_t>(t.halfedge_count()) + 1000;

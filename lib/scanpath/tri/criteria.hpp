@@ -43,15 +43,15 @@ std::uint64_t improve_tac(TriangulationWork& w);
 struct EaOptions {
     std::uint64_t seed = 1;
     int generations = 60;
-    int parents = 4;       // μ
-    int offspring = 8;     // λ
-    double mutation = 0.02;  // m0 as a fraction of the free interior edges (at least 1 flip)
+    int parents = 4;        // μ
+    int offspring = 8;      // λ
+    double mutation = 0.02; // m0 as a fraction of the free interior edges (at least 1 flip)
 };
 
 struct EaResult {
     double tac_start = 0, tac_best = 0;
     int generations = 0;
-    std::uint64_t flips = 0;  // mutation + descent flips over all offspring
+    std::uint64_t flips = 0; // mutation + descent flips over all offspring
 };
 
 EaResult optimize_tac_ea(TriangulationWork& w, const EaOptions& opt);

@@ -12,8 +12,8 @@ namespace scanpath::tri {
 
 namespace {
 
-constexpr std::uint8_t kPathCode = static_cast<std::uint8_t>(EdgeKind::Path);  // 1
-constexpr std::uint8_t kInfCode = static_cast<std::uint8_t>(EdgeKind::Inf);    // 2
+constexpr std::uint8_t kPathCode = static_cast<std::uint8_t>(EdgeKind::Path); // 1
+constexpr std::uint8_t kInfCode = static_cast<std::uint8_t>(EdgeKind::Inf);   // 2
 
 int count_trailing_zeros(std::uint64_t v) {
     int n = 0;
@@ -49,7 +49,9 @@ void PathTriangulator::reserve(std::size_t points) {
     advise_huge_pages(pts_.data(), pts_.capacity() * sizeof(PathPoint));
 }
 
-void PathTriangulator::add_path(const Path& path) { add_path(path.points); }
+void PathTriangulator::add_path(const Path& path) {
+    add_path(path.points);
+}
 
 void PathTriangulator::add_path(const std::vector<PathPoint>& p) {
     if (p.empty())
@@ -181,7 +183,7 @@ TriangulationResult PathTriangulator::finish(TriangulationWork* keep) {
     const double t0 = now();
     W.x0 = pts_[0].x;
     W.y0 = pts_[0].y;
-    T.reserve(n + n / 4 + 16);  // room for Steiner points: address space only
+    T.reserve(n + n / 4 + 16); // room for Steiner points: address space only
     for (const auto& p : pts_)
         T.add_vertex(p.x - W.x0, p.y - W.y0);
 
@@ -301,8 +303,8 @@ TriangulationResult PathTriangulator::finish(TriangulationWork* keep) {
 
     // Force the path edges in path order.
     std::vector<PathPoint> steiner_pts;
-    std::vector<std::array<std::uint32_t, 4>> steiner_orig;  // per vertex id - n
-    std::vector<std::uint32_t> steiner_slot;                 // per vertex id - n: index or kNone
+    std::vector<std::array<std::uint32_t, 4>> steiner_orig; // per vertex id - n
+    std::vector<std::uint32_t> steiner_slot;                // per vertex id - n: index or kNone
     auto zx = [&](std::uint32_t v) { return T.x(v); };
     auto zy = [&](std::uint32_t v) { return T.y(v); };
     auto zof = [&](std::uint32_t v) {
@@ -345,29 +347,28 @@ TriangulationResult PathTriangulator::finish(TriangulationWork* keep) {
         t = std::clamp(t, 0.0, 1.0);
         return zof(e[0]) + t * (zof(e[1]) - zof(e[0]));
     };
-    const Triangulation::SteinerFn on_steiner = [&](std::uint32_t s, std::uint32_t a,
-                                                    std::uint32_t b, std::uint8_t ka,
-                                                    std::uint32_t c, std::uint32_t d,
-                                                    std::uint8_t kc) {
-        const auto A = orig_edge(a, b), B = orig_edge(c, d);
-        const double px = T.x(s), py = T.y(s);
-        double la = 0, lb = 0;
-        const double za = z_on(A, px, py, la), zb = z_on(B, px, py, lb);
-        double z = zb;  // the crossed edge was forced first: it belongs to the earlier path
-        if (opt_.steiner_z == SteinerZ::Weighted && la + lb > 0)
-            z = (za * lb + zb * la) / (la + lb);
-        PathPoint q;
-        q.x = px + W.x0;
-        q.y = py + W.y0;
-        q.z = z;
-        q.inf = ka == kInfCode && kc == kInfCode;
-        q.steiner = true;
-        if (steiner_slot.size() <= s - n)
-            steiner_slot.resize(s - n + 1, kNone);
-        steiner_slot[s - n] = static_cast<std::uint32_t>(steiner_pts.size());
-        steiner_pts.push_back(q);
-        steiner_orig.push_back({A[0], A[1], B[0], B[1]});
-    };
+    const Triangulation::SteinerFn on_steiner =
+        [&](std::uint32_t s, std::uint32_t a, std::uint32_t b, std::uint8_t ka, std::uint32_t c,
+            std::uint32_t d, std::uint8_t kc) {
+            const auto A = orig_edge(a, b), B = orig_edge(c, d);
+            const double px = T.x(s), py = T.y(s);
+            double la = 0, lb = 0;
+            const double za = z_on(A, px, py, la), zb = z_on(B, px, py, lb);
+            double z = zb; // the crossed edge was forced first: it belongs to the earlier path
+            if (opt_.steiner_z == SteinerZ::Weighted && la + lb > 0)
+                z = (za * lb + zb * la) / (la + lb);
+            PathPoint q;
+            q.x = px + W.x0;
+            q.y = py + W.y0;
+            q.z = z;
+            q.inf = ka == kInfCode && kc == kInfCode;
+            q.steiner = true;
+            if (steiner_slot.size() <= s - n)
+                steiner_slot.resize(s - n + 1, kNone);
+            steiner_slot[s - n] = static_cast<std::uint32_t>(steiner_pts.size());
+            steiner_pts.push_back(q);
+            steiner_orig.push_back({A[0], A[1], B[0], B[1]});
+        };
     for (std::size_t p = 0; p < start_.size(); ++p) {
         const std::uint32_t b0 = start_[p];
         const std::uint32_t e0 = p + 1 < start_.size() ? start_[p + 1] : n;
@@ -453,8 +454,8 @@ TriangulationResult PathTriangulator::finish(TriangulationWork* keep) {
                 if (a == b)
                     continue;
                 const bool inf = pts_[a].inf || pts_[b].inf;
-                res.edges.push_back({std::min(a, b), std::max(a, b),
-                                     inf ? EdgeKind::Inf : EdgeKind::Path});
+                res.edges.push_back(
+                    {std::min(a, b), std::max(a, b), inf ? EdgeKind::Inf : EdgeKind::Path});
             }
         }
         std::sort(res.edges.begin(), res.edges.end(), [](const MeshEdge& l, const MeshEdge& r) {

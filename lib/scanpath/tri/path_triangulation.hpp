@@ -43,26 +43,26 @@ enum class SteinerZ { Weighted, FirstPath };
 
 struct PathTriangulationOptions {
     SteinerZ steiner_z = SteinerZ::Weighted;
-    bool check = false;  // run check_triangulation after each phase (slow; for debugging)
+    bool check = false; // run check_triangulation after each phase (slow; for debugging)
     // Insertion order inside a BRIO round: Hilbert order over this many cells per side of
     // the bounding box (≤ 65536), input order inside a cell. 1 = pure scan order.
     double hilbert_cells = 65536;
 };
 
 struct TriangulationResult {
-    std::vector<PathPoint> vertices;                  // input order of first appearance, then Steiner
-    std::vector<std::array<std::uint32_t, 3>> faces;  // canonical
-    std::vector<MeshEdge> edges;                      // kind Path or Inf; a < b; sorted
-    std::vector<std::uint32_t> input_vertex;          // per kept input point: its output vertex
-    std::uint64_t input_points = 0;    // points given
-    std::uint64_t dropped_inf = 0;     // inner points of ∞-runs dropped
-    std::uint64_t merged = 0;          // points merged into an equal projection
-    std::uint64_t steiner = 0;         // Steiner vertices
-    std::uint64_t path_edges = 0;      // path and ∞ edges given (after the ∞ rule, non-zero length)
+    std::vector<PathPoint> vertices; // input order of first appearance, then Steiner
+    std::vector<std::array<std::uint32_t, 3>> faces; // canonical
+    std::vector<MeshEdge> edges;                     // kind Path or Inf; a < b; sorted
+    std::vector<std::uint32_t> input_vertex;         // per kept input point: its output vertex
+    std::uint64_t input_points = 0;                  // points given
+    std::uint64_t dropped_inf = 0;                   // inner points of ∞-runs dropped
+    std::uint64_t merged = 0;                        // points merged into an equal projection
+    std::uint64_t steiner = 0;                       // Steiner vertices
+    std::uint64_t path_edges = 0; // path and ∞ edges given (after the ∞ rule, non-zero length)
     TriCounters counters;
-    double seconds_insert = 0;   // wall time of the Delaunay insertion (report only)
-    double seconds_force = 0;    // wall time of forcing the path edges (report only)
-    bool degenerate = false;           // all points collinear: no faces
+    double seconds_insert = 0; // wall time of the Delaunay insertion (report only)
+    double seconds_force = 0;  // wall time of forcing the path edges (report only)
+    bool degenerate = false;   // all points collinear: no faces
 };
 
 // Incremental builder: add paths, then finish() once.
@@ -79,17 +79,17 @@ public:
 
 private:
     PathTriangulationOptions opt_;
-    std::vector<PathPoint> pts_;         // kept points, path after path
-    std::vector<std::uint32_t> start_;   // first point of each path in pts_
+    std::vector<PathPoint> pts_;       // kept points, path after path
+    std::vector<std::uint32_t> start_; // first point of each path in pts_
     std::uint64_t given_ = 0, dropped_ = 0;
 };
 
 // The triangulation with the per-vertex data the criteria need (local frame).
 struct TriangulationWork {
     Triangulation t;
-    std::vector<double> z;                 // per triangulation vertex (merged mean for groups)
-    std::vector<std::uint32_t> out_id;     // triangulation vertex → result vertex (kNone if unused)
-    double x0 = 0, y0 = 0;                 // local frame origin
+    std::vector<double> z;             // per triangulation vertex (merged mean for groups)
+    std::vector<std::uint32_t> out_id; // triangulation vertex → result vertex (kNone if unused)
+    double x0 = 0, y0 = 0;             // local frame origin
 };
 
 // Convenience: the whole path set at once.

@@ -41,8 +41,7 @@ inline void advise_huge_pages(void* p, std::size_t bytes) {
 #endif
 }
 
-template <class T>
-class PodArray {
+template <class T> class PodArray {
     static_assert(std::is_trivially_copyable_v<T>, "PodArray holds trivially copyable values");
 
 public:
@@ -138,7 +137,8 @@ private:
             if (mapped_) {
                 q = mremap(p_, cap_ * sizeof(T), bytes, MREMAP_MAYMOVE);
             } else {
-                q = mmap(nullptr, bytes, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+                q = mmap(nullptr, bytes, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1,
+                         0);
                 if (q != MAP_FAILED && n_)
                     std::memcpy(q, p_, n_ * sizeof(T));
                 if (q != MAP_FAILED)

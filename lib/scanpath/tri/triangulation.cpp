@@ -81,7 +81,7 @@ std::uint32_t Triangulation::real_edge(std::uint32_t e) const {
         return 0;
     const std::uint32_t t = e / 3;
     if (is_ghost(t))
-        return twin_[3 * t];  // ghosts keep their hull edge in slot 0
+        return twin_[3 * t]; // ghosts keep their hull edge in slot 0
     return e;
 }
 
@@ -94,7 +94,8 @@ void Triangulation::start_triangulation(std::uint32_t a, std::uint32_t b, std::u
     tri_[e + 1] = b;
     tri_[e + 2] = c;
     // Ghosts (y, x, ∞) across each hull edge x→y: slot 0 y→x, slot 1 x→∞, slot 2 ∞→y.
-    const std::uint32_t gab = 3 * new_triangle(), gbc = 3 * new_triangle(), gca = 3 * new_triangle();
+    const std::uint32_t gab = 3 * new_triangle(), gbc = 3 * new_triangle(),
+                        gca = 3 * new_triangle();
     auto set_ghost = [&](std::uint32_t g, std::uint32_t yv, std::uint32_t xv) {
         tri_[g] = yv;
         tri_[g + 1] = xv;
@@ -117,7 +118,7 @@ void Triangulation::start_triangulation(std::uint32_t a, std::uint32_t b, std::u
 }
 
 std::pair<Triangulation::Where, std::uint32_t> Triangulation::locate(double px, double py,
-                                                                      std::uint32_t start) {
+                                                                     std::uint32_t start) {
     std::uint32_t t = real_edge(start) / 3;
     std::uint32_t entered = kNone;
     std::size_t guard = 0;
@@ -174,11 +175,11 @@ void Triangulation::split_triangle(std::uint32_t e, std::uint32_t v) {
     const std::uint32_t g = 3 * new_triangle();
     const std::uint32_t tw1 = twin_[e1], tw2 = twin_[e2];
     const std::uint8_t fl1 = flag_[e1], fl2 = flag_[e2];
-    tri_[e2] = v;  // T0 = (a, b, v)
-    tri_[h] = b;   // T1 = (b, c, v)
+    tri_[e2] = v; // T0 = (a, b, v)
+    tri_[h] = b;  // T1 = (b, c, v)
     tri_[h + 1] = c;
     tri_[h + 2] = v;
-    tri_[g] = c;   // T2 = (c, a, v)
+    tri_[g] = c; // T2 = (c, a, v)
     tri_[g + 1] = a;
     tri_[g + 2] = v;
     link(h, tw1);
@@ -205,16 +206,16 @@ void Triangulation::split_edge(std::uint32_t e, std::uint32_t v) {
     const std::uint8_t fe = flag_[e];
     const std::uint32_t tw_e1 = twin_[e1], tw_f1 = twin_[f1];
     const std::uint8_t fl_e1 = flag_[e1], fl_f1 = flag_[f1];
-    const std::uint32_t n = 3 * new_triangle();  // N1 = (v, b, c)
-    const std::uint32_t m = 3 * new_triangle();  // N2 = (v, a, d)
+    const std::uint32_t n = 3 * new_triangle(); // N1 = (v, b, c)
+    const std::uint32_t m = 3 * new_triangle(); // N2 = (v, a, d)
     tri_[n] = v;
     tri_[n + 1] = b;
     tri_[n + 2] = c;
     tri_[m] = v;
     tri_[m + 1] = a;
     tri_[m + 2] = d;
-    tri_[e1] = v;  // T1' = (a, v, c)
-    tri_[f1] = v;  // T2' = (b, v, d)
+    tri_[e1] = v; // T1' = (a, v, c)
+    tri_[f1] = v; // T2' = (b, v, d)
     link(n + 1, tw_e1);
     flag_[n + 1] = fl_e1;
     link(n + 2, e1);
@@ -240,24 +241,24 @@ void Triangulation::insert_outside(std::uint32_t g, std::uint32_t v) {
     // g: slot 0 of a ghost whose hull edge sees v. Extend to the whole visible chain.
     auto visible = [&](std::uint32_t gt) {
         const std::uint32_t b0 = 3 * gt;
-        return geom::orient2d(x(tri_[b0]), y(tri_[b0]), x(tri_[b0 + 1]), y(tri_[b0 + 1]),
-                              x(v), y(v)) > 0;
+        return geom::orient2d(x(tri_[b0]), y(tri_[b0]), x(tri_[b0 + 1]), y(tri_[b0 + 1]), x(v),
+                              y(v)) > 0;
     };
     std::uint32_t first = g / 3, last = g / 3;
     for (;;) {
-        const std::uint32_t p = twin_[3 * first + 1] / 3;  // previous hull edge's ghost
+        const std::uint32_t p = twin_[3 * first + 1] / 3; // previous hull edge's ghost
         if (p == last || !visible(p))
             break;
         first = p;
     }
     for (;;) {
-        const std::uint32_t q = twin_[3 * last + 2] / 3;  // next hull edge's ghost
+        const std::uint32_t q = twin_[3 * last + 2] / 3; // next hull edge's ghost
         if (q == first || !visible(q))
             break;
         last = q;
     }
-    const std::uint32_t before = twin_[3 * first + 1];  // slot 2 of the ghost before the chain
-    const std::uint32_t after = twin_[3 * last + 2];    // slot 1 of the ghost after the chain
+    const std::uint32_t before = twin_[3 * first + 1]; // slot 2 of the ghost before the chain
+    const std::uint32_t after = twin_[3 * last + 2];   // slot 1 of the ghost after the chain
     const std::uint32_t xs = tri_[3 * first + 1];
     const std::uint32_t xe = tri_[3 * last];
     // relabel the chain: ∞ → v (the ghosts become real triangles (x_{j+1}, x_j, v))
@@ -267,8 +268,8 @@ void Triangulation::insert_outside(std::uint32_t g, std::uint32_t v) {
         if (t == last)
             break;
     }
-    const std::uint32_t h1 = 3 * new_triangle();  // (v, xs, ∞)
-    const std::uint32_t h2 = 3 * new_triangle();  // (xe, v, ∞)
+    const std::uint32_t h1 = 3 * new_triangle(); // (v, xs, ∞)
+    const std::uint32_t h2 = 3 * new_triangle(); // (xe, v, ∞)
     tri_[h1] = v;
     tri_[h1 + 1] = xs;
     tri_[h1 + 2] = kInfinite;
@@ -291,7 +292,7 @@ void Triangulation::legalize(std::uint32_t v) {
             continue;
         const std::uint32_t f = twin_[e];
         const std::uint32_t tf = f / 3;
-        if (tri_[3 * tf + 2] == kInfinite)  // ghosts hold ∞ in slot 2
+        if (tri_[3 * tf + 2] == kInfinite) // ghosts hold ∞ in slot 2
             continue;
         const std::uint32_t a = tri_[e], b = tri_[next_he(e)], d = tri_[prev_he(f)];
         if (geom::incircle(x(a), y(a), x(b), y(b), x(v), y(v), x(d), y(d)) > 0) {
@@ -376,9 +377,15 @@ std::uint32_t Triangulation::insert_point(std::uint32_t v, std::uint32_t hint) {
         last_ = e;
         return w;
     }
-    case Where::Inside: split_triangle(e, v); break;
-    case Where::OnEdge: split_edge(e, v); break;
-    case Where::Outside: insert_outside(e, v); break;
+    case Where::Inside:
+        split_triangle(e, v);
+        break;
+    case Where::OnEdge:
+        split_edge(e, v);
+        break;
+    case Where::Outside:
+        insert_outside(e, v);
+        break;
     }
     legalize(v);
     last_ = vt_[v];
@@ -511,10 +518,10 @@ void Triangulation::force_edge(std::uint32_t a0, std::uint32_t b0, std::uint8_t 
             }
             bool created = false;
             if (w == kNone) {
-                set_constraint(h, 0);  // re-forced below, as one edge or as two pieces
+                set_constraint(h, 0); // re-forced below, as one edge or as two pieces
                 const std::uint32_t sv = add_vertex(px, py);
                 w = insert_point(sv, h);
-                created = w == sv;  // else it rounded onto an existing vertex: use that one
+                created = w == sv; // else it rounded onto an existing vertex: use that one
             }
             if (created) {
                 ++counters.steiner;
@@ -553,9 +560,9 @@ void Triangulation::force_edge(std::uint32_t a0, std::uint32_t b0, std::uint8_t 
                     const std::uint32_t u = tri_[e], w = tri_[next_he(e)];
                     const std::uint32_t c = tri_[prev_he(e)], d = tri_[prev_he(twin_[e])];
                     if (orient(c, d, u) * orient(c, d, w) >= 0)
-                        continue;  // unforceable now
-                    const bool still = c != a && c != b && d != a && d != b &&
-                                       side(c) * side(d) < 0;
+                        continue; // unforceable now
+                    const bool still =
+                        c != a && c != b && d != a && d != b && side(c) * side(d) < 0;
                     if (pass == 0 && still)
                         continue;
                     pick = i;

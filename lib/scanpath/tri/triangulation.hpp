@@ -35,30 +35,34 @@
 
 namespace scanpath::tri {
 
-inline constexpr std::uint32_t kInfinite = 0xffffffffu;  // the vertex at infinity
-inline constexpr std::uint32_t kNone = 0xffffffffu;      // no half-edge
+inline constexpr std::uint32_t kInfinite = 0xffffffffu; // the vertex at infinity
+inline constexpr std::uint32_t kNone = 0xffffffffu;     // no half-edge
 
-inline std::uint32_t next_he(std::uint32_t e) { return e % 3 == 2 ? e - 2 : e + 1; }
-inline std::uint32_t prev_he(std::uint32_t e) { return e % 3 == 0 ? e + 2 : e - 1; }
+inline std::uint32_t next_he(std::uint32_t e) {
+    return e % 3 == 2 ? e - 2 : e + 1;
+}
+inline std::uint32_t prev_he(std::uint32_t e) {
+    return e % 3 == 0 ? e + 2 : e - 1;
+}
 
 struct TriCounters {
-    std::uint64_t insert_flips = 0;    // Lawson flips while inserting points
-    std::uint64_t force_flips = 0;     // flips that forced constrained edges (SPEC §5.3)
-    std::uint64_t restore_flips = 0;   // Lawson flips restoring the constrained Delaunay property
-    std::uint64_t walk_steps = 0;      // triangles visited by point location
-    std::uint64_t duplicates = 0;      // inserted points equal to an existing vertex
-    std::uint64_t forced_edges = 0;    // constraints that were not already edges
-    std::uint64_t steiner = 0;         // Steiner vertices created at constraint crossings
-    std::uint64_t vertex_splits = 0;   // constraints split at a vertex lying on them
+    std::uint64_t insert_flips = 0;  // Lawson flips while inserting points
+    std::uint64_t force_flips = 0;   // flips that forced constrained edges (SPEC §5.3)
+    std::uint64_t restore_flips = 0; // Lawson flips restoring the constrained Delaunay property
+    std::uint64_t walk_steps = 0;    // triangles visited by point location
+    std::uint64_t duplicates = 0;    // inserted points equal to an existing vertex
+    std::uint64_t forced_edges = 0;  // constraints that were not already edges
+    std::uint64_t steiner = 0;       // Steiner vertices created at constraint crossings
+    std::uint64_t vertex_splits = 0; // constraints split at a vertex lying on them
 };
 
 class Triangulation {
 public:
     // Crossing callback: Steiner vertex s was created where the constraint being forced (a, b)
     // crosses the constrained edge (c, d). kinds are the constraint kinds of both.
-    using SteinerFn = std::function<void(std::uint32_t s, std::uint32_t a, std::uint32_t b,
-                                         std::uint8_t kind_ab, std::uint32_t c, std::uint32_t d,
-                                         std::uint8_t kind_cd)>;
+    using SteinerFn =
+        std::function<void(std::uint32_t s, std::uint32_t a, std::uint32_t b, std::uint8_t kind_ab,
+                           std::uint32_t c, std::uint32_t d, std::uint8_t kind_cd)>;
 
     Triangulation() = default;
     void reserve(std::size_t n_vertices);
@@ -84,7 +88,8 @@ public:
     // lying on it and at crossings with earlier constraints (on_steiner is called for each
     // Steiner vertex created, which the caller must mirror in its own vertex attributes);
     // then restore the constrained Delaunay property around it by Lawson flips.
-    void force_edge(std::uint32_t a, std::uint32_t b, std::uint8_t kind, const SteinerFn& on_steiner);
+    void force_edge(std::uint32_t a, std::uint32_t b, std::uint8_t kind,
+                    const SteinerFn& on_steiner);
 
     // --- access ---
     std::size_t halfedge_count() const { return tri_.size(); }
@@ -152,7 +157,7 @@ private:
     void split_edge(std::uint32_t e, std::uint32_t v);
     void insert_outside(std::uint32_t g, std::uint32_t v);
     void legalize(std::uint32_t v);
-    std::uint32_t real_edge(std::uint32_t e) const;  // a half-edge of a real triangle near e
+    std::uint32_t real_edge(std::uint32_t e) const; // a half-edge of a real triangle near e
     std::uint32_t rnd() {
         rng_ ^= rng_ << 13;
         rng_ ^= rng_ >> 17;

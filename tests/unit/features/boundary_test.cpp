@@ -1,5 +1,3 @@
-#include "fixtures.hpp"
-
 #include "scanpath/core/errors.hpp"
 #include "scanpath/features/boundary.hpp"
 #include "scanpath/features/editable_triangulation.hpp"
@@ -7,7 +5,6 @@
 #include "scanpath/io/line_reader.hpp"
 #include "scanpath/stages/path_triangulate.hpp"
 #include "scanpath/stages/trim_boundary.hpp"
-#include "support/temp_file.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -17,6 +14,9 @@
 #include <fstream>
 #include <random>
 #include <sstream>
+
+#include "fixtures.hpp"
+#include "support/temp_file.hpp"
 
 using namespace scanpath;
 using namespace scanpath::features;
@@ -54,7 +54,7 @@ TEST_CASE("classify_faces: triangles at ∞-points and ∞-edges go", "[features
         bool inf = false;
         for (auto v : m.faces[f])
             inf = inf || m.vertices[v].inf;
-        REQUIRE((cls[f] != kKeep) == inf);  // here every ∞-edge has ∞ ends
+        REQUIRE((cls[f] != kKeep) == inf); // here every ∞-edge has ∞ ends
         removed += cls[f] != kKeep;
     }
     REQUIRE(removed > 0);
@@ -179,7 +179,7 @@ TEST_CASE("fill_notches: the staircase around a disk is filled, nothing crosses 
         for (auto v : f)
             REQUIRE_FALSE(m.vertices[v].inf);
         const auto &a = m.vertices[f[0]], &b = m.vertices[f[1]], &c = m.vertices[f[2]];
-        REQUIRE((b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x) > 0);  // ccw
+        REQUIRE((b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x) > 0); // ccw
     }
     io::Json rep;
     TrimOptions with, without;
@@ -216,7 +216,7 @@ MeshData noisy_ring(std::uint64_t seed) {
     std::vector<Path> paths;
     for (int row = 0; row < 30; ++row) {
         const double y = -9.3 + 0.64 * row;
-        std::vector<std::pair<double, double>> xz;  // true x, z
+        std::vector<std::pair<double, double>> xz; // true x, z
         for (double x = -10; x <= 10; x += 0.22) {
             const double d = std::hypot(x, y);
             xz.emplace_back(x, d >= r && d <= R ? 2.0 : 0.0);
@@ -276,8 +276,7 @@ double into_hole(const MeshData& m, const std::vector<std::uint8_t>& cls) {
 
 } // namespace
 
-TEST_CASE("peel_bridges: slivers across a hole's single ∞-edges go, the ring stays",
-          "[features]") {
+TEST_CASE("peel_bridges: slivers across a hole's single ∞-edges go, the ring stays", "[features]") {
     const double S = 0.64;
     int bridged = 0;
     for (std::uint64_t seed = 1; seed <= 6; ++seed) {
@@ -293,12 +292,12 @@ TEST_CASE("peel_bridges: slivers across a hole's single ∞-edges go, the ring s
         INFO("seed " << seed << ": into the hole " << before << " -> " << after << ", peeled "
                      << peeled << " of " << kept_before);
         REQUIRE(after < S);
-        REQUIRE(peeled * 100 < kept_before);  // slivers only, not the ring
+        REQUIRE(peeled * 100 < kept_before); // slivers only, not the ring
         // the fixpoint: peeling again removes nothing
         REQUIRE(peel_bridges(m, cls, 4 * S) == 0);
     }
     INFO("seeds whose ∞ rule alone leaves a face across the hole: " << bridged);
-    REQUIRE(bridged > 0);  // the failure the rule is for occurs here
+    REQUIRE(bridged > 0); // the failure the rule is for occurs here
 }
 
 TEST_CASE("split_half_way: the boundary moves half-way to the ∞-points, still a triangulation",
@@ -321,16 +320,16 @@ TEST_CASE("split_half_way: the boundary moves half-way to the ∞-points, still 
     for (std::size_t v = m.vertices.size(); v < r.vertices.size(); ++v) {
         REQUIRE(r.vertices[v].steiner);
         REQUIRE_FALSE(r.vertices[v].inf);
-        REQUIRE(r.vertices[v].z == 1.0);  // half-way between the disk (2) and the plate (0)
+        REQUIRE(r.vertices[v].z == 1.0); // half-way between the disk (2) and the plate (0)
     }
     for (const auto& f : r.faces) {
         const auto &a = r.vertices[f[0]], &b = r.vertices[f[1]], &c = r.vertices[f[2]];
-        REQUIRE((b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x) > 0);  // ccw
+        REQUIRE((b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x) > 0); // ccw
     }
     io::Json rep;
     TrimOptions with, without, steep;
     with.fill = without.fill = steep.fill = false;
-    with.half_way_slope = 0;  // split at any slope (this disk is a vertical step)
+    with.half_way_slope = 0; // split at any slope (this disk is a vertical step)
     without.half_way = false;
     const auto a = run_trim_boundary(m, with, rep), b = run_trim_boundary(m, without, rep);
     // the default slope limit (3) leaves the faces of a steep wall whole: Alberts' boundary

@@ -1,5 +1,3 @@
-#include "fixtures.hpp"
-
 #include "scanpath/features/crease_refine.hpp"
 #include "scanpath/features/editable_triangulation.hpp"
 
@@ -7,14 +5,20 @@
 
 #include <cmath>
 
+#include "fixtures.hpp"
+
 using namespace scanpath;
 using namespace scanpath::features;
 
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
-double ridge_x(double y) { return 3.03 + 0.41 * y; }  // never on a sample
-double roof_z(double x, double y) { return 2 - 0.8 * std::fabs(x - ridge_x(y)); }
+double ridge_x(double y) {
+    return 3.03 + 0.41 * y;
+} // never on a sample
+double roof_z(double x, double y) {
+    return 2 - 0.8 * std::fabs(x - ridge_x(y));
+}
 
 } // namespace
 
@@ -25,7 +29,7 @@ TEST_CASE("fit_two_planes: a noise-free ridge is found with its direction and of
     std::vector<std::array<double, 3>> pts;
     for (double y = -1; y <= 1.001; y += 0.5)
         for (double x = -1; x <= 1.001; x += 0.1) {
-            const double d = (x - 0.1) * -ty + y * tx;  // signed distance to the ridge
+            const double d = (x - 0.1) * -ty + y * tx; // signed distance to the ridge
             pts.push_back({x, y, 1 - 0.5 * std::fabs(d)});
         }
     CreaseRefineOptions opt;
@@ -50,7 +54,7 @@ TEST_CASE("fit_two_planes: too few or collinear points give no fit", "[features]
     std::vector<std::array<double, 3>> line;
     for (int i = 0; i < 20; ++i)
         line.push_back({0.1 * i - 1, 0, std::fabs(0.1 * i - 1)});
-    CHECK_FALSE(fit_two_planes(line, opt).ok);  // one path alone: no plane on either side
+    CHECK_FALSE(fit_two_planes(line, opt).ok); // one path alone: no plane on either side
     CHECK_FALSE(fit_two_planes({{0, 0, 0}, {1, 0, 0}, {0, 1, 1}}, opt).ok);
     CHECK_FALSE(fit_two_planes({}, opt).ok);
 }
@@ -85,7 +89,7 @@ TEST_CASE("refine_creases: feature points a sample off the ridge move onto it", 
             continue;
         INFO("feature at " << p.x << " " << p.y << " " << p.z);
         CHECK(p.value == 0.8);
-        if (v >= n0) {  // a new Steiner vertex: exactly on the ridge, at the apex height
+        if (v >= n0) { // a new Steiner vertex: exactly on the ridge, at the apex height
             CHECK(p.steiner);
             CHECK(p.x == Approx(ridge_x(p.y)).margin(1e-9));
             CHECK(p.z == Approx(2).margin(1e-9));
@@ -104,7 +108,7 @@ TEST_CASE("refine_creases: a valley is not taken for a ridge", "[features]") {
     for (auto& p : paths)
         for (auto& q : p)
             if (std::fabs(q.x - ridge_x(q.y)) < 0.13)
-                q.feature = FeatureKind::Upper;  // wrong kind
+                q.feature = FeatureKind::Upper; // wrong kind
     EditableTriangulation tri(testing::cdt_mesh(paths));
     CreaseRefineOptions opt;
     opt.radius = 1.5;

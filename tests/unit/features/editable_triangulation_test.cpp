@@ -1,5 +1,3 @@
-#include "fixtures.hpp"
-
 #include "scanpath/features/editable_triangulation.hpp"
 
 #include <catch2/catch.hpp>
@@ -7,6 +5,8 @@
 #include <cmath>
 #include <random>
 #include <set>
+
+#include "fixtures.hpp"
 
 using namespace scanpath;
 using features::EditableTriangulation;
@@ -53,7 +53,7 @@ TEST_CASE("EditableTriangulation: round trip of a square", "[features]") {
     REQUIRE(t.has_edge(2, 0));
     REQUIRE_FALSE(t.has_edge(1, 3));
     REQUIRE(t.find_halfedge(0, 2).valid());
-    REQUIRE_FALSE(t.find_halfedge(1, 0).valid());  // hull edge seen from outside
+    REQUIRE_FALSE(t.find_halfedge(1, 0).valid()); // hull edge seen from outside
     REQUIRE(t.kind(1, 0) == EdgeKind::Path);
     const MeshData back = t.to_mesh();
     REQUIRE(back.faces == m.faces);
@@ -132,11 +132,13 @@ TEST_CASE("EditableTriangulation: walk counts the crossed path edges", "[feature
 
 TEST_CASE("insert_constraint: a long edge through free edges is forced by flips", "[features]") {
     const auto seed = GENERATE(range(1, 21));
-    EditableTriangulation t(testing::cdt_mesh(random_points(static_cast<std::uint64_t>(seed), 200)));
+    EditableTriangulation t(
+        testing::cdt_mesh(random_points(static_cast<std::uint64_t>(seed), 200)));
     const std::size_t nt = t.triangle_count();
     std::mt19937_64 rng(static_cast<std::uint64_t>(seed) * 7);
     for (int k = 0; k < 10; ++k) {
-        const auto a = static_cast<std::uint32_t>(rng() % 200), b = static_cast<std::uint32_t>(rng() % 200);
+        const auto a = static_cast<std::uint32_t>(rng() % 200),
+                   b = static_cast<std::uint32_t>(rng() % 200);
         if (a == b)
             continue;
         auto r = t.insert_constraint(a, b, EdgeKind::Feature);
@@ -150,15 +152,14 @@ TEST_CASE("insert_constraint: a long edge through free edges is forced by flips"
             REQUIRE(r.steiner == 0);
         t.check();
     }
-    REQUIRE(t.triangle_count() == nt);  // flips only: the count stays
+    REQUIRE(t.triangle_count() == nt); // flips only: the count stays
 }
 
 TEST_CASE("insert_constraint: crossing a path edge inserts a Steiner point with the path's z",
           "[features]") {
     // Three rows; row 1 has a slope in z so the path edge's z is well defined.
-    auto paths = testing::raster_paths(3, 0, 1, 0, 3, 1, [](double x, double y) {
-        return y == 1 ? x : 0.0;
-    });
+    auto paths = testing::raster_paths(3, 0, 1, 0, 3, 1,
+                                       [](double x, double y) { return y == 1 ? x : 0.0; });
     EditableTriangulation t(testing::cdt_mesh(paths));
     // From (0.?) row 0 vertex 0 = (0,0) to row 2 vertex (3,2) (index 11).
     const std::uint32_t a = 0, b = 11;
@@ -173,7 +174,7 @@ TEST_CASE("insert_constraint: crossing a path edge inserts a Steiner point with 
     REQUIRE(p.steiner);
     REQUIRE(p.x == Approx(1.5));
     REQUIRE(p.y == Approx(1));
-    REQUIRE(p.z == Approx(1.5));  // the path edge's z (row 1: z = x), not the segment's 0
+    REQUIRE(p.z == Approx(1.5)); // the path edge's z (row 1: z = x), not the segment's 0
     REQUIRE(t.kind(a, s) == EdgeKind::Feature);
     REQUIRE(t.kind(s, b) == EdgeKind::Feature);
     // Path edge (1,1)-(2,1) = vertices 5-6 is split into two path edges.
@@ -211,8 +212,8 @@ TEST_CASE("make_delaunay: ignoring constraints gives the Delaunay triangulation"
     // Force some random edges (they are feature constraints now), then drop them.
     std::mt19937_64 rng(static_cast<std::uint64_t>(seed));
     for (int k = 0; k < 5; ++k)
-        t.insert_constraint(static_cast<std::uint32_t>(rng() % 150), static_cast<std::uint32_t>(rng() % 150),
-                            EdgeKind::Feature, false);
+        t.insert_constraint(static_cast<std::uint32_t>(rng() % 150),
+                            static_cast<std::uint32_t>(rng() % 150), EdgeKind::Feature, false);
     t.make_delaunay(true);
     t.check();
     const auto a = t.to_mesh(), b = plain.to_mesh();

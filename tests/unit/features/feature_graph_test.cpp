@@ -1,5 +1,3 @@
-#include "fixtures.hpp"
-
 #include "scanpath/features/feature_graph.hpp"
 
 #include <catch2/catch.hpp>
@@ -7,12 +5,16 @@
 #include <cmath>
 #include <map>
 
+#include "fixtures.hpp"
+
 using namespace scanpath;
 using namespace scanpath::features;
 
 namespace {
 
-double ridge_x(double y) { return 3 + 0.4 * y; }
+double ridge_x(double y) {
+    return 3 + 0.4 * y;
+}
 
 // Raster over a roof with an oblique ridge; the ridge point of every row is a feature point.
 MeshData roof(int rows = 10, bool upper = true) {
@@ -91,11 +93,11 @@ TEST_CASE("build_feature_graphs: leaves close a rim loop", "[features]") {
     EditableTriangulation t(testing::cdt_mesh(paths));
     FeatureGraphOptions opt;
     opt.crease_test = GENERATE(false, true);
-    opt.max_distance = 3;  // the rows meet the rim tangentially: 2.4 apart at the poles
+    opt.max_distance = 3; // the rows meet the rim tangentially: 2.4 apart at the poles
     const auto g = build_feature_graphs(t, opt);
     REQUIRE(g.points[0] == nf);
     REQUIRE(g.graphs[0] == 1);
-    REQUIRE(g.edges.size() == nf);  // a cycle: as many edges as points
+    REQUIRE(g.edges.size() == nf); // a cycle: as many edges as points
     for (const auto& [v, d] : degrees(g))
         REQUIRE(d == 2);
     REQUIRE(g.leaf_edges[0] == 1);
@@ -115,9 +117,9 @@ TEST_CASE("connection_allowed: no connection across an outside region", "[featur
             id[{r, static_cast<int>(std::lround(q.x * 2))}] = k++;
         }
     EditableTriangulation t(testing::cdt_mesh(paths));
-    REQUIRE(connection_allowed(t, id[{3, 6}], id[{3, 7}]));     // (3,3)-(3.5,3) left of the hole
-    REQUIRE_FALSE(connection_allowed(t, id[{3, 7}], id[{3, 13}]));  // across the hole
-    REQUIRE_FALSE(connection_allowed(t, id[{1, 10}], id[{5, 10}]));  // through it vertically
+    REQUIRE(connection_allowed(t, id[{3, 6}], id[{3, 7}]));        // (3,3)-(3.5,3) left of the hole
+    REQUIRE_FALSE(connection_allowed(t, id[{3, 7}], id[{3, 13}])); // across the hole
+    REQUIRE_FALSE(connection_allowed(t, id[{1, 10}], id[{5, 10}])); // through it vertically
     REQUIRE(connection_allowed(t, id[{0, 2}], id[{6, 4}]));
 }
 
@@ -127,8 +129,10 @@ TEST_CASE("crease_test: ridges pass, flat ground and the wrong kind fail", "[fea
     std::uint32_t a = kNone, b = kNone;
     for (std::uint32_t v = 0; v < ridge.vertex_count(); ++v)
         if (ridge.point(v).feature == FeatureKind::Upper) {
-            if (ridge.point(v).y == 2) a = v;
-            if (ridge.point(v).y == 3) b = v;
+            if (ridge.point(v).y == 2)
+                a = v;
+            if (ridge.point(v).y == 3)
+                b = v;
         }
     REQUIRE(a != kNone);
     REQUIRE(b != kNone);
@@ -157,10 +161,10 @@ TEST_CASE("build_feature_graphs: the crease test drops a connection across flat 
         for (auto& q : p)
             if (q.x == 3 || q.x == 7)
                 q.feature = FeatureKind::Upper;
-    paths[2][20].feature = FeatureKind::Upper;  // x = 5, flat floor
+    paths[2][20].feature = FeatureKind::Upper; // x = 5, flat floor
     EditableTriangulation t(testing::cdt_mesh(paths));
     FeatureGraphOptions opt;
-    opt.max_distance = 2.5;  // reaches from the stray point to both ridges
+    opt.max_distance = 2.5; // reaches from the stray point to both ridges
     const auto with = build_feature_graphs(t, opt);
     opt.crease_test = false;
     const auto without = build_feature_graphs(t, opt);

@@ -16,9 +16,9 @@ MeshData cdt_mesh(const std::vector<std::vector<PathPoint>>& paths);
 
 // Raster paths parallel to x: rows y = y0 + r·dy (r < rows), points x = x0 + k·dx (≤ x1),
 // plus, per row, the extra x positions extra(r) (sorted in); z = height(x, y).
-std::vector<std::vector<PathPoint>> raster_paths(
-    int rows, double y0, double dy, double x0, double x1, double dx,
-    const std::function<double(double, double)>& height,
-    const std::function<std::vector<double>(int)>& extra = {});
+std::vector<std::vector<PathPoint>>
+raster_paths(int rows, double y0, double dy, double x0, double x1, double dx,
+             const std::function<double(double, double)>& height,
+             const std::function<std::vector<double>(int)>& extra = {});
 
 } // namespace scanpath::testing

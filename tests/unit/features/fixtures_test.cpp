@@ -1,13 +1,13 @@
-#include "fixtures.hpp"
+#include <catch2/catch.hpp>
 
 #include <CGAL/Constrained_Delaunay_triangulation_2.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Triangulation_vertex_base_with_info_2.h>
-#include <catch2/catch.hpp>
-
 #include <algorithm>
 #include <cmath>
 #include <map>
+
+#include "fixtures.hpp"
 
 namespace scanpath::testing {
 
@@ -57,10 +57,10 @@ MeshData cdt_mesh(const std::vector<std::vector<PathPoint>>& paths) {
     return m;
 }
 
-std::vector<std::vector<PathPoint>> raster_paths(
-    int rows, double y0, double dy, double x0, double x1, double dx,
-    const std::function<double(double, double)>& height,
-    const std::function<std::vector<double>(int)>& extra) {
+std::vector<std::vector<PathPoint>>
+raster_paths(int rows, double y0, double dy, double x0, double x1, double dx,
+             const std::function<double(double, double)>& height,
+             const std::function<std::vector<double>(int)>& extra) {
     std::vector<std::vector<PathPoint>> out;
     for (int r = 0; r < rows; ++r) {
         const double y = y0 + r * dy;
@@ -99,6 +99,6 @@ TEST_CASE("cdt_mesh: raster paths give a triangulation with tagged path edges", 
     auto paths = testing::raster_paths(3, 0, 1, 0, 2, 0.5, [](double, double) { return 0.0; });
     const MeshData m = testing::cdt_mesh(paths);
     REQUIRE(m.vertices.size() == 15);
-    REQUIRE(m.faces.size() == 16);  // 2n - 2 - h = 30 - 2 - 12
+    REQUIRE(m.faces.size() == 16); // 2n - 2 - h = 30 - 2 - 12
     REQUIRE(m.edges.size() == 12);
 }

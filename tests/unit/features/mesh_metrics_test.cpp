@@ -1,5 +1,3 @@
-#include "fixtures.hpp"
-
 #include "scanpath/features/mesh_metrics.hpp"
 #include "scanpath/io/json.hpp"
 #include "scanpath/stages/feature_graph.hpp"
@@ -8,13 +6,19 @@
 
 #include <cmath>
 
+#include "fixtures.hpp"
+
 using namespace scanpath;
 using namespace scanpath::features;
 
 namespace {
 
-double ridge_x(double y) { return 3 + 0.4 * y; }
-double roof_z(double x, double y) { return 2 - 0.8 * std::fabs(x - ridge_x(y)); }
+double ridge_x(double y) {
+    return 3 + 0.4 * y;
+}
+double roof_z(double x, double y) {
+    return 2 - 0.8 * std::fabs(x - ridge_x(y));
+}
 
 MeshData roof_mesh() {
     auto paths = testing::raster_paths(10, 0, 1, 0, 10, 0.25, roof_z,
@@ -53,7 +57,7 @@ TEST_CASE("crease_coverage and vertical_error: feature edges restore the ridge",
     CHECK(c0.covered < c0.length);
     const auto v0 = vertical_error(before, roof_z), v1 = vertical_error(after, roof_z);
     REQUIRE(v1.rms < v0.rms);
-    REQUIRE(v1.max_abs < 1e-9);  // every face is now planar on the roof
+    REQUIRE(v1.max_abs < 1e-9); // every face is now planar on the roof
 }
 
 TEST_CASE("boundary_error: a trimmed square against its outline", "[features]") {

@@ -26,7 +26,7 @@ BendValuations vals(const std::vector<double>& signed_nv) {
         v.nv_up.push_back(s > 0 ? s : 0);
         v.nv_low.push_back(s < 0 ? -s : 0);
     }
-    v.v_up = v.nv_up;  // own valuations as strong as the reinforced ones
+    v.v_up = v.nv_up; // own valuations as strong as the reinforced ones
     v.v_low = v.nv_low;
     return v;
 }
@@ -47,22 +47,21 @@ TEST_CASE("select_bends: one feature per interval, highest fv, kind kept", "[geo
     CHECK(f[1].kind == FeatureKind::Lower);
     CHECK(f[1].begin == 5);
     CHECK(f[1].end == 7);
-    CHECK(f[2].index == 8);  // tie: the first
+    CHECK(f[2].index == 8); // tie: the first
 }
 
-TEST_CASE("select_bends: two strong bends in one interval give two points (split_gap)",
-          "[geom]") {
+TEST_CASE("select_bends: two strong bends in one interval give two points (split_gap)", "[geom]") {
     auto p = pts(9);
     auto v = vals({0.9, 0.95, 0.8, 0.7, 0.7, 0.8, 0.95, 0.9, 0});
-    v.v_up = {0.3, 0.9, 0.1, 0, 0.1, 0.2, 0.9, 0, 0};  // bends at 1 and 6, weak between
+    v.v_up = {0.3, 0.9, 0.1, 0, 0.1, 0.2, 0.9, 0, 0}; // bends at 1 and 6, weak between
     auto f = select_bends(p, v, params());
     REQUIRE(f.size() == 2);
     CHECK(f[0].index == 1);
     CHECK(f[1].index == 6);
-    CHECK(f[0].begin == 0);  // both report the whole interval
+    CHECK(f[0].begin == 0); // both report the whole interval
     CHECK(f[1].end == 8);
     BendParams a = params();
-    a.split_gap = 0;  // [A]: one per interval
+    a.split_gap = 0; // [A]: one per interval
     f = select_bends(p, v, a);
     REQUIRE(f.size() == 1);
     CHECK(f[0].index == 1);
@@ -86,12 +85,12 @@ TEST_CASE("select_bends: a kind change splits an interval, inf-points break it",
 TEST_CASE("detect_bends: an inf-point at the bend leaves the mark to its neighbour", "[geom]") {
     auto p = pts(21);
     for (std::size_t i = 0; i < p.size(); ++i) {
-        p[i].z = std::max(0.0, (p[i].x - 1) * 2);  // plate, then a steep rise at x = 1
+        p[i].z = std::max(0.0, (p[i].x - 1) * 2); // plate, then a steep rise at x = 1
         p[i].inf = p[i].z <= 0;
     }
     BendValuations v;
     detect_bends(p, params(), v);
-    CHECK(p[10].feature == FeatureKind::None);  // the foot itself is on the plate
+    CHECK(p[10].feature == FeatureKind::None); // the foot itself is on the plate
     CHECK(p[11].feature == FeatureKind::Lower);
 }
 

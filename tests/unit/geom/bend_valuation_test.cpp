@@ -43,7 +43,7 @@ TEST_CASE("bend_valuations: [A]'s slope curvature saturates on a noisy steep wal
     std::vector<PathPoint> p;
     double x = 0;
     for (int i = 0; i < 40; ++i) {
-        x += 0.026 + (i % 2 ? 0.012 : -0.012);  // x–y noise on the tiny steps of a wall
+        x += 0.026 + (i % 2 ? 0.012 : -0.012); // x–y noise on the tiny steps of a wall
         p.push_back(PathPoint{x, 0, 0.25 * i});
     }
     BendParams P = params();
@@ -78,9 +78,9 @@ TEST_CASE("bend_valuations: a ridge is upper, a valley lower", "[geom]") {
     auto ridge = sample([](double x) { return 2 - std::fabs(x - 2); }, 21, 0.2);
     BendValuations v;
     bend_valuations(ridge, params(), v);
-    CHECK(v.av[10] == Approx(0.9));   // min(0.9, F(90°))
-    CHECK(v.cv[10] == Approx(0.8));   // lines of the two slopes: δ = 90°
-    CHECK(v.uv[10] == Approx(0.8));   // c = 2 / 0.4: saturates
+    CHECK(v.av[10] == Approx(0.9)); // min(0.9, F(90°))
+    CHECK(v.cv[10] == Approx(0.8)); // lines of the two slopes: δ = 90°
+    CHECK(v.uv[10] == Approx(0.8)); // c = 2 / 0.4: saturates
     CHECK(v.nv(10) > 0.99);
     CHECK(v.av[9] == 0);
     auto valley = sample([](double x) { return std::fabs(x - 2); }, 21, 0.2);
@@ -103,12 +103,13 @@ TEST_CASE("bend_valuations: a bend between two samples is shared (second angle)"
     // r_2nd = min(0.9, F(60°)) = 0.909 → 0.9, shared in proportion to α_20, α_21
     const double r2 = 0.9;
     CHECK(std::fabs(v.av[20]) + std::fabs(v.av[21]) == Approx(r2).margin(0.05));
-    CHECK(v.av[20] < 0);  // both lower: the profile bends upwards
+    CHECK(v.av[20] < 0); // both lower: the profile bends upwards
     CHECK(v.av[21] < 0);
     // with steps above the 0.1 mm limit the second angle is off
     P.second_max_step_mm = 0.04;
     bend_valuations(p, P, v);
-    CHECK(std::fabs(v.av[20]) == Approx(f_bigangle(std::atan(0.025 * s / 0.05) * 57.29577951308232)));
+    CHECK(std::fabs(v.av[20]) ==
+          Approx(f_bigangle(std::atan(0.025 * s / 0.05) * 57.29577951308232)));
 }
 
 TEST_CASE("bend_valuations: reinforcement adds same-kind neighbours only", "[geom]") {
@@ -118,13 +119,13 @@ TEST_CASE("bend_valuations: reinforcement adds same-kind neighbours only", "[geo
             if (x < 2)
                 return 0.0;
             if (x < 3)
-                return -(x - 2) * 0.2;  // a gentle downward kink at 2
+                return -(x - 2) * 0.2; // a gentle downward kink at 2
             return -0.2;
         },
         40, 0.1);
     BendValuations v;
     BendParams P = params();
-    P.nbhd_distance = NbhdDistance::Projected;  // [A]'s literal distance w
+    P.nbhd_distance = NbhdDistance::Projected; // [A]'s literal distance w
     bend_valuations(p, P, v);
     // the reinforced value follows the formula of SPEC §4 step 5
     for (std::size_t i = 0; i < p.size(); ++i) {
@@ -145,11 +146,12 @@ TEST_CASE("bend_valuations: along a tall steep wall the arc distance keeps the t
           "[geom]") {
     // plate, an 84° wall 20 mm high (80 samples of 0.25 mm along it), a flat top
     std::vector<PathPoint> p;
-    const double c = std::cos(84 * 3.141592653589793 / 180), sn = std::sin(84 * 3.141592653589793 / 180);
+    const double c = std::cos(84 * 3.141592653589793 / 180),
+                 sn = std::sin(84 * 3.141592653589793 / 180);
     double x = 0, z = 0;
     for (int i = 0; i < 20; ++i, x += 0.25)
         p.push_back(PathPoint{x, 0, 0});
-    x -= 0.25;  // back to the last plate point
+    x -= 0.25; // back to the last plate point
     for (int i = 0; i < 80; ++i) {
         x += 0.25 * c;
         z += 0.25 * sn;
@@ -166,9 +168,9 @@ TEST_CASE("bend_valuations: along a tall steep wall the arc distance keeps the t
     bend_valuations(p, P, proj);
     // the wall is 2.1 mm of w: with w the top edge (p_99) reinforces the wall's lower half
     CHECK(proj.nv_up[40] > 0.3);
-    CHECK(arc.nv_up[40] == 0);  // 15 mm of profile away: beyond the cut-off
-    CHECK(arc.nv(19) < -0.9);   // the foot
-    CHECK(arc.nv(99) > 0.9);    // the top edge
+    CHECK(arc.nv_up[40] == 0); // 15 mm of profile away: beyond the cut-off
+    CHECK(arc.nv(19) < -0.9);  // the foot
+    CHECK(arc.nv(99) > 0.9);   // the top edge
 }
 
 TEST_CASE("bend_valuations: the same scan in metres gives the same valuations", "[geom]") {
@@ -197,13 +199,13 @@ TEST_CASE("bend_valuations: inf-points are valued (and reinforce) like any point
 TEST_CASE("bend_valuations: vertical walls and repeated points are handled", "[geom]") {
     std::vector<PathPoint> p(12);
     for (int i = 0; i < 12; ++i) {
-        p[i].x = i < 6 ? i * 0.1 : 0.5;  // a vertical wall from i = 5 on
+        p[i].x = i < 6 ? i * 0.1 : 0.5; // a vertical wall from i = 5 on
         p[i].z = i < 6 ? 0 : (i - 5) * 0.1;
     }
-    p[8] = p[7];  // a repeated point
+    p[8] = p[7]; // a repeated point
     BendValuations v;
     bend_valuations(p, params(), v);
-    CHECK(v.nv(5) < -0.9);  // the foot of the wall: lower
+    CHECK(v.nv(5) < -0.9); // the foot of the wall: lower
     for (std::size_t i = 0; i < p.size(); ++i) {
         CHECK(std::isfinite(v.nv(i)));
         CHECK(std::isfinite(v.uv[i]));

@@ -26,10 +26,10 @@ TEST_CASE("phi_dist: ramps from 1 at d_a to 0 at d_b", "[geom]") {
 }
 
 TEST_CASE("filter_gravitation_xy: dense zig-zag collapses, ends fixed, z untouched", "[geom]") {
-    auto in = line_xy(9, 0.01, 0.001);  // steps ≈ 0.01 ≤ d_a
+    auto in = line_xy(9, 0.01, 0.001); // steps ≈ 0.01 ≤ d_a
     auto out = in;
     GravitationParams prm;
-    prm.phi = 0.01;  // ν ≈ 0.5: m + (p − m)/2 is the straight line for a ±amp zig-zag
+    prm.phi = 0.01; // ν ≈ 0.5: m + (p − m)/2 is the straight line for a ±amp zig-zag
     filter_gravitation_xy(in, 0, in.size(), prm, out);
     CHECK(out.front().y == in.front().y);
     CHECK(out.back().y == in.back().y);

@@ -36,7 +36,7 @@ TEST_CASE("weighted_median: rectangles of different widths", "[geom]") {
     CHECK(weighted_median(v) == 2);
     v = {{1, 3}, {2, 1}, {3, 1}};
     CHECK(weighted_median(v) == 1);
-    v = {{1, 1}, {2, 1}};  // half falls between the two
+    v = {{1, 1}, {2, 1}}; // half falls between the two
     CHECK(weighted_median(v) == 1.5);
     v = {{5, 0.5}, {1, 0.25}, {9, 0.25}};
     CHECK(weighted_median(v) == 5);
@@ -77,7 +77,7 @@ TEST_CASE("filter_lp_median_z: a spike is removed by the median", "[geom]") {
 
 TEST_CASE("filter_lp_median_z: small noise gets the low-pass", "[geom]") {
     const std::vector<double> z = {0, 0.001, -0.001, 0.002, 0, 0};
-    const auto r = run(z, 1.0);  // |lp − med| ≪ 0.1 φ_z: pure low-pass
+    const auto r = run(z, 1.0); // |lp − med| ≪ 0.1 φ_z: pure low-pass
     // p_1's window shrinks to ±0.1 at the path start: [0, 0.2] holds ½, 1, ½ rectangles
     CHECK(r[1] == Approx((0 * 0.05 + 0.001 * 0.1 - 0.001 * 0.05) / 0.2));
     CHECK(r[2] == Approx((0.001 - 0.001 + 0.002) / 3));
@@ -98,7 +98,7 @@ TEST_CASE("filter_lp_median_z: uneven spacing weights by rectangle width", "[geo
     auto out = in;
     LpMedianParams prm;
     prm.half_window = 0.15;
-    prm.phi_z = 100;  // pure low-pass
+    prm.phi_z = 100; // pure low-pass
     LpMedianScratch s;
     filter_lp_median_z(in, 0, in.size(), prm, out, s);
     // rectangles: 0:[0,0.05] 1:[0.05,0.125] 2:[0.125,0.225] 3:[0.225,0.35] ∩ [0,0.3]

@@ -30,8 +30,9 @@ TEST_CASE("incircle: co-circular grid points are exactly on the circle", "[geom]
     CHECK(incircle(0, 0, 1, 0, 1, 1, 0, 1) == 0);
     CHECK(incircle(0, 0, 1, 0, 1, 1, 0.5, 0.5) == 1);
     CHECK(incircle(0, 0, 1, 0, 1, 1, 2, 2) == -1);
-    const double s = 0.1;  // not exactly representable
-    CHECK(incircle(0, 0, 3 * s, 0, 3 * s, 3 * s, 0, 3 * s) == incircle_exact(0, 0, 3 * s, 0, 3 * s, 3 * s, 0, 3 * s));
+    const double s = 0.1; // not exactly representable
+    CHECK(incircle(0, 0, 3 * s, 0, 3 * s, 3 * s, 0, 3 * s) ==
+          incircle_exact(0, 0, 3 * s, 0, 3 * s, 3 * s, 0, 3 * s));
     std::mt19937_64 rng(3);
     for (int k = 0; k < 10000; ++k) {
         const double ox = 1e6 + static_cast<double>(rng() % 1000) * 0.1;

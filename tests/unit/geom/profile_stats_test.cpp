@@ -27,7 +27,7 @@ TEST_CASE("profile_arclength: accumulates projected steps", "[geom]") {
 TEST_CASE("ProfileStatsAccumulator: within-path steps only", "[geom]") {
     ProfileStatsAccumulator acc;
     acc.add_path({pt(0, 0, 0), pt(1, 0, 1), pt(3, 0, 0)});
-    acc.add_path({pt(100, 0, 50)});  // one point: no step, no jump counted
+    acc.add_path({pt(100, 0, 50)}); // one point: no step, no jump counted
     acc.add_path({pt(0, 1, 0), pt(1, 1, 0)});
     REQUIRE(acc.pairs() == 3);
     const auto s = acc.result();

@@ -1,5 +1,4 @@
 #include "scanpath/geom/reduce_2dtds.hpp"
-
 #include "scanpath/geom/reduce_delaunay.hpp"
 
 #include <catch2/catch.hpp>
@@ -22,11 +21,12 @@ PathPoint P(double x, double y, double z) {
     return p;
 }
 
-double u01(std::mt19937_64& g) { return static_cast<double>(g() >> 11) * 0x1p-53; }
+double u01(std::mt19937_64& g) {
+    return static_cast<double>(g() >> 11) * 0x1p-53;
+}
 
 // jittered grid, z from f
-template <class F>
-std::vector<PathPoint> grid(int nx, int ny, std::uint64_t seed, F f) {
+template <class F> std::vector<PathPoint> grid(int nx, int ny, std::uint64_t seed, F f) {
     std::mt19937_64 g(seed);
     std::vector<PathPoint> pts;
     for (int i = 0; i < nx; ++i)
@@ -71,8 +71,8 @@ TEST_CASE("select_2dtds: eps 0 on a rough surface keeps everything", "[geom][red
 
 TEST_CASE("select_2dtds: a roof keeps the ridge, removes the faces", "[geom][reduce]") {
     // z = -|x - 9.5|: two planes; the ridge between x = 9 and 10
-    const auto pts =
-        grid(20, 20, 3, [](double x, double, auto& g) { return -std::fabs(x - 9.5) + 1e-4 * u01(g); });
+    const auto pts = grid(
+        20, 20, 3, [](double x, double, auto& g) { return -std::fabs(x - 9.5) + 1e-4 * u01(g); });
     std::vector<std::uint32_t> slab;
     std::vector<SlabPlane> planes;
     Tds2Stats st;

@@ -1,6 +1,5 @@
-#include "scanpath/geom/reduce_delaunay.hpp"
-
 #include "scanpath/geom/predicates.hpp"
+#include "scanpath/geom/reduce_delaunay.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -22,7 +21,9 @@ PathPoint P(double x, double y, double z) {
     return p;
 }
 
-double u01(std::mt19937_64& g) { return static_cast<double>(g() >> 11) * 0x1p-53; }
+double u01(std::mt19937_64& g) {
+    return static_cast<double>(g() >> 11) * 0x1p-53;
+}
 
 } // namespace
 
@@ -57,10 +58,9 @@ TEST_CASE("delaunay_graph: rings are symmetric, counter-clockwise, hull flagged"
     CHECK(edges / 2 == 3 * pts.size() - 3 - hull);
 }
 
-TEST_CASE("delaunay_graph: equal x-y points form one vertex with the mean z",
-          "[geom][reduce]") {
-    std::vector<PathPoint> pts{P(0, 0, 0), P(1, 0, 0), P(0, 1, 0), P(1, 1, 0),
-                               P(0.5, 0.4, 1), P(0.5, 0.4, 3)};
+TEST_CASE("delaunay_graph: equal x-y points form one vertex with the mean z", "[geom][reduce]") {
+    std::vector<PathPoint> pts{P(0, 0, 0), P(1, 0, 0),     P(0, 1, 0),
+                               P(1, 1, 0), P(0.5, 0.4, 1), P(0.5, 0.4, 3)};
     const DelaunayGraph d = delaunay_graph(pts);
     REQUIRE(!d.degenerate);
     CHECK(d.rep[5] == 4);

@@ -1,6 +1,5 @@
-#include "scanpath/geom/reduce_dtpss.hpp"
-
 #include "scanpath/geom/reduce_delaunay.hpp"
+#include "scanpath/geom/reduce_dtpss.hpp"
 #include "scanpath/tri/criteria.hpp"
 #include "scanpath/tri/path_triangulation.hpp"
 
@@ -26,10 +25,11 @@ PathPoint P(double x, double y, double z) {
     return p;
 }
 
-double u01(std::mt19937_64& g) { return static_cast<double>(g() >> 11) * 0x1p-53; }
+double u01(std::mt19937_64& g) {
+    return static_cast<double>(g() >> 11) * 0x1p-53;
+}
 
-template <class F>
-std::vector<PathPoint> random_points(std::size_t n, std::uint64_t seed, F f) {
+template <class F> std::vector<PathPoint> random_points(std::size_t n, std::uint64_t seed, F f) {
     std::mt19937_64 g(seed);
     std::vector<PathPoint> pts;
     for (std::size_t i = 0; i < n; ++i) {
@@ -73,7 +73,9 @@ std::vector<std::array<std::uint32_t, 3>> delaunay_faces(const std::vector<PathP
 TEST_CASE("star_tac: equals tri::vertex_tac on random terrains", "[geom][reduce]") {
     for (std::uint64_t seed : {1u, 2u, 3u}) {
         const auto pts = random_points(300, seed, [seed](double x, double y, auto& g) {
-            return seed == 1 ? u01(g) : (seed == 2 ? std::sin(x) * std::cos(y) : 0.02 * x * x + 0.1 * u01(g));
+            return seed == 1
+                       ? u01(g)
+                       : (seed == 2 ? std::sin(x) * std::cos(y) : 0.02 * x * x + 0.1 * u01(g));
         });
         scanpath::tri::PathTriangulator b;
         for (const auto& p : pts)
@@ -113,8 +115,7 @@ TEST_CASE("star_tac: flat, cone and saddle stars", "[geom][reduce]") {
     CHECK(star_tac({0, 0, 0}, tilted.data(), 6) == Approx(0).margin(1e-12));
     // peak and pit: TAC = K (angle defect) > 0
     CHECK(star_tac({0, 0, 0.5}, ring.data(), 6) > 0.1);
-    CHECK(star_tac({0, 0, -0.5}, ring.data(), 6) ==
-          Approx(star_tac({0, 0, 0.5}, ring.data(), 6)));
+    CHECK(star_tac({0, 0, -0.5}, ring.data(), 6) == Approx(star_tac({0, 0, 0.5}, ring.data(), 6)));
     // saddle: z alternating up and down
     auto saddle = ring;
     for (int i = 0; i < 6; ++i)
@@ -123,7 +124,8 @@ TEST_CASE("star_tac: flat, cone and saddle stars", "[geom][reduce]") {
 }
 
 TEST_CASE("select_dtpss: a plane keeps only its hull and the pinned points", "[geom][reduce]") {
-    const auto pts = random_points(500, 5, [](double x, double y, auto&) { return 2 + 0.5 * x - y; });
+    const auto pts =
+        random_points(500, 5, [](double x, double y, auto&) { return 2 + 0.5 * x - y; });
     std::vector<std::uint8_t> pinned(pts.size(), 0);
     pinned[10] = pinned[20] = 1;
     DtpssStats st;
@@ -204,6 +206,6 @@ TEST_CASE("select_dtpss: co-circular grid holes stay valid triangulations", "[ge
         CHECK(used[i] == keep[i]);
         n += keep[i];
     }
-    const std::size_t h = 56;  // the grid's boundary points stay (hull, incl. collinear ones)
+    const std::size_t h = 56; // the grid's boundary points stay (hull, incl. collinear ones)
     CHECK(faces.size() == 2 * n - 2 - h);
 }

@@ -41,7 +41,7 @@ TEST_CASE("fit_plane: exact plane, collinear x-y, constant z", "[geom][reduce]")
     CHECK(f.r == Approx(1));
     CHECK(f.sse == Approx(0).margin(1e-12));
 
-    std::vector<PathPoint> line;  // x-y collinear: regression along the line
+    std::vector<PathPoint> line; // x-y collinear: regression along the line
     for (int i = 0; i < 10; ++i)
         line.push_back(P(i, 2 * i, 0.1 * i * i));
     std::vector<std::size_t> li(line.size());
@@ -53,7 +53,7 @@ TEST_CASE("fit_plane: exact plane, collinear x-y, constant z", "[geom][reduce]")
 
     std::vector<PathPoint> flat = {P(0, 0, 2), P(1, 0, 2), P(0, 1, 2)};
     std::vector<std::size_t> fi = {0, 1, 2};
-    CHECK(fit_plane(flat, fi.data(), 3, 0).r == 1);  // SST = 0
+    CHECK(fit_plane(flat, fi.data(), 3, 0).r == 1); // SST = 0
 }
 
 TEST_CASE("reduce_mlreg: a plane gives one centroid", "[geom][reduce]") {
@@ -72,7 +72,7 @@ TEST_CASE("reduce_mlreg: a roof subdivides; smaller gamma, more points", "[geom]
     auto roof = grid(40, [](double x, double) { return 5 - std::fabs(x - 7.3); });
     CHECK(reduce_mlreg(roof, {}, 0, 0.05, 0).size() > 4);
     auto pts = grid(40, [](double x, double y) {
-        return std::sqrt(900 - (x - 10) * (x - 10) - (y - 10) * (y - 10));  // a dome
+        return std::sqrt(900 - (x - 10) * (x - 10) - (y - 10) * (y - 10)); // a dome
     });
     const auto coarse = reduce_mlreg(pts, {}, 0, 0.05, 0);
     const auto fine = reduce_mlreg(pts, {}, 0, 0.0001, 0);
@@ -81,13 +81,13 @@ TEST_CASE("reduce_mlreg: a roof subdivides; smaller gamma, more points", "[geom]
     std::size_t total = 0;
     for (const auto& c : fine)
         total += c.count;
-    CHECK(total == pts.size());  // every point in exactly one square
+    CHECK(total == pts.size()); // every point in exactly one square
 }
 
 TEST_CASE("reduce_mlreg: coincident x-y points stop the recursion", "[geom][reduce]") {
     std::vector<PathPoint> pts;
     for (int i = 0; i < 50; ++i)
-        pts.push_back(P(1, 1, i * 0.1));  // a vertical column: never a plane
+        pts.push_back(P(1, 1, i * 0.1)); // a vertical column: never a plane
     pts.push_back(P(2, 2, 0));
     const auto cells = reduce_mlreg(pts, {}, 0, 0.001, 0);
     REQUIRE(!cells.empty());

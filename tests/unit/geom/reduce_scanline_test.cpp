@@ -35,14 +35,14 @@ TEST_CASE("line_distance, segment_distance, vertical_deviation: basic values", "
     const PathPoint a = P(0, 0, 0), b = P(2, 0, 0);
     CHECK(line_distance(P(1, 1, 0), a, b) == Approx(1));
     CHECK(line_distance(P(5, 0, 3), a, b) == Approx(3));
-    CHECK(segment_distance(P(5, 0, 3), a, b) == Approx(std::sqrt(18.0)));  // beyond: to b
-    CHECK(segment_distance(P(-3, 4, 0), a, b) == Approx(5)); // behind: to a
+    CHECK(segment_distance(P(5, 0, 3), a, b) == Approx(std::sqrt(18.0))); // beyond: to b
+    CHECK(segment_distance(P(-3, 4, 0), a, b) == Approx(5));              // behind: to a
     CHECK(segment_distance(P(1, 0, 0.5), a, b) == Approx(0.5));
-    CHECK(line_distance(P(3, 4, 0), a, a) == Approx(5));     // degenerate axis: to the point
+    CHECK(line_distance(P(3, 4, 0), a, a) == Approx(5)); // degenerate axis: to the point
     const PathPoint c = P(2, 0, 2);
-    CHECK(vertical_deviation(P(1, 5, 1.5), a, c) == Approx(0.5));  // x-y offset ignored
-    CHECK(vertical_deviation(P(3, 0, 0), a, c) == Approx(2));      // clamped to the end
-    CHECK(vertical_deviation(P(0, 0, 1), a, P(0, 0, 3)) == 0);     // vertical chord: in range
+    CHECK(vertical_deviation(P(1, 5, 1.5), a, c) == Approx(0.5)); // x-y offset ignored
+    CHECK(vertical_deviation(P(3, 0, 0), a, c) == Approx(2));     // clamped to the end
+    CHECK(vertical_deviation(P(0, 0, 1), a, P(0, 0, 3)) == 0);    // vertical chord: in range
     CHECK(vertical_deviation(P(0, 0, 4), a, P(0, 0, 3)) == Approx(1));
 }
 
@@ -56,8 +56,8 @@ TEST_CASE("reduce_tds: hand example", "[geom][reduce]") {
 }
 
 TEST_CASE("reduce_tds: the axis skips repeated points", "[geom][reduce]") {
-    const std::vector<PathPoint> pts = {P(0, 0, 0), P(0, 0, 0), P(0, 0, 0), P(1, 0, 0),
-                                        P(2, 0, 0), P(3, 0, 1)};
+    const std::vector<PathPoint> pts = {P(0, 0, 0), P(0, 0, 0), P(0, 0, 0),
+                                        P(1, 0, 0), P(2, 0, 0), P(3, 0, 1)};
     CHECK(run(reduce_tds, pts, 0.01) == V{0, 4, 5});
     const std::vector<PathPoint> same = {P(1, 1, 1), P(1, 1, 1), P(1, 1, 1)};
     CHECK(run(reduce_tds, same, 0.01) == V{0, 2});
@@ -119,7 +119,7 @@ TEST_CASE("regression: kinetic ATDSZ must re-test a point when the chord turns p
 TEST_CASE("regression: kinetic ATDSO re-tests everything when the chord shrinks",
           "[geom][reduce]") {
     const double e = 0.05;
-    const std::vector<PathPoint> pts = {P(0, 0, 0), P(1, 0, 0), P(2, 0, 0), P(3, 0, 0),
+    const std::vector<PathPoint> pts = {P(0, 0, 0),       P(1, 0, 0),     P(2, 0, 0),  P(3, 0, 0),
                                         P(1.5, 0.001, 0), P(0.5, 0, 0.2), P(0.2, 0, 0)};
     CHECK(run(reduce_atdso, pts, e) == run(reduce_atdso_reference, pts, e));
 }
@@ -141,17 +141,17 @@ TEST_CASE("reduce_ulreg: straight runs keep their ends, a bend starts a new run"
     REQUIRE(k.size() >= 3);
     CHECK(k.front() == 0);
     CHECK(k.back() == 40);
-    CHECK(k[1] > 20);  // the last point read when r fell, past the bend ([W])
+    CHECK(k[1] > 20); // the last point read when r fell, past the bend ([W])
     CHECK(k[1] < 26);
 }
 
 TEST_CASE("reduce_ulreg: the noise floor keeps flat noisy runs whole", "[geom][reduce]") {
     std::vector<PathPoint> flat;
     for (int i = 0; i < 200; ++i)
-        flat.push_back(P(i * 0.1, 0, (i * 7919 % 13) * 0.0001));  // +-0.6 um pseudo-noise
+        flat.push_back(P(i * 0.1, 0, (i * 7919 % 13) * 0.0001)); // +-0.6 um pseudo-noise
     std::vector<std::size_t> k;
     reduce_ulreg(flat, 0, flat.size(), 0.01, 0, k);
-    CHECK(k.size() > 10);  // r ~ 0 on noise: a break every few points
+    CHECK(k.size() > 10); // r ~ 0 on noise: a break every few points
     k.clear();
     reduce_ulreg(flat, 0, flat.size(), 0.01, 0.001, k);
     CHECK(k == V{0, 199});

@@ -38,7 +38,8 @@ TEST_CASE("find_segment_crossings: equals brute force on random segments", "[geo
     for (std::uint32_t i = 0; i < segs.size(); ++i)
         for (std::uint32_t j = i + 1; j < segs.size(); ++j) {
             CrossingKind k{};
-            if (segments_intersect(xy[segs[i][0]], xy[segs[i][1]], xy[segs[j][0]], xy[segs[j][1]], k))
+            if (segments_intersect(xy[segs[i][0]], xy[segs[i][1]], xy[segs[j][0]], xy[segs[j][1]],
+                                   k))
                 want.insert({i, j});
         }
     CHECK(got == want);

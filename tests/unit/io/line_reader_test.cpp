@@ -1,13 +1,13 @@
 #include "scanpath/core/errors.hpp"
 #include "scanpath/io/line_reader.hpp"
 
-#include "support/temp_file.hpp"
-
 #include <catch2/catch.hpp>
 
 #include <cstdio>
 #include <fstream>
 #include <string>
+
+#include "support/temp_file.hpp"
 
 using namespace scanpath;
 using namespace scanpath::io;

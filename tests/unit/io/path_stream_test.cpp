@@ -1,19 +1,21 @@
 #include "scanpath/core/errors.hpp"
 #include "scanpath/io/path_stream.hpp"
 
-#include "support/temp_file.hpp"
-
 #include <catch2/catch.hpp>
 
 #include <cstdio>
 #include <fstream>
 #include <sstream>
 
+#include "support/temp_file.hpp"
+
 using namespace scanpath;
 using namespace scanpath::io;
 
 namespace {
-std::string temp_name() { return scanpath::testing::temp_name("ps"); }
+std::string temp_name() {
+    return scanpath::testing::temp_name("ps");
+}
 std::string slurp(const std::string& f) {
     std::ifstream in(f, std::ios::binary);
     std::stringstream ss;
@@ -71,7 +73,8 @@ TEST_CASE("PathWriter/PathReader: write, read, write gives identical bytes", "[i
     paths[1].points.push_back(PathPoint{});
     paths[1].extra.push_back(7);
     const auto text = write_paths(h, paths);
-    CHECK(text.rfind("# scanpath-paths v1\n# columns: x y z inf feature value steiner av\n", 0) == 0);
+    CHECK(text.rfind("# scanpath-paths v1\n# columns: x y z inf feature value steiner av\n", 0) ==
+          0);
     StreamHeader h2;
     const auto back = read_paths(text, &h2);
     REQUIRE(back.size() == 2);
@@ -109,7 +112,8 @@ TEST_CASE("PathReader: errors name file and line", "[io]") {
     };
     CHECK(msg("# scanpath-paths v1\n# columns: x y z inf\n> path=0\n1 2 3\n") ==
           "4: expected 4 columns (x y z inf), found 3");
-    CHECK(msg("# scanpath-paths v9\n") == "1: path stream version 9 is not supported (this build reads v1)");
+    CHECK(msg("# scanpath-paths v9\n") ==
+          "1: path stream version 9 is not supported (this build reads v1)");
     CHECK(msg("# scanpath-mesh v1\n").find("expected a path stream") != std::string::npos);
     CHECK(msg("> a\n1 2 x\n") == "2: column 3 (z): not a number: 'x'");
     CHECK(msg("> a\n1 2 nan\n") == "2: column 3 (z): not a finite number: 'nan'");

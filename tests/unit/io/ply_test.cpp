@@ -2,13 +2,13 @@
 
 #include <OpenMesh/Core/IO/MeshIO.hh>
 #include <OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh>
-#include "support/temp_file.hpp"
-
 #include <catch2/catch.hpp>
 
 #include <cstdio>
 #include <fstream>
 #include <sstream>
+
+#include "support/temp_file.hpp"
 
 using namespace scanpath;
 
@@ -32,7 +32,9 @@ MeshData sample_mesh() {
     m.edges = {{0, 1, EdgeKind::Path}, {2, 3, EdgeKind::Inf}};
     return m;
 }
-std::string name(const char* tag) { return scanpath::testing::temp_name(tag, ".ply"); }
+std::string name(const char* tag) {
+    return scanpath::testing::temp_name(tag, ".ply");
+}
 } // namespace
 
 TEST_CASE("write_ply/read_ply: round trip", "[io]") {

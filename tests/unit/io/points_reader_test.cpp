@@ -1,12 +1,12 @@
 #include "scanpath/core/errors.hpp"
 #include "scanpath/io/points_reader.hpp"
 
-#include "support/temp_file.hpp"
-
 #include <catch2/catch.hpp>
 
 #include <cstdio>
 #include <fstream>
+
+#include "support/temp_file.hpp"
 
 using namespace scanpath;
 using namespace scanpath::io;
@@ -59,7 +59,8 @@ TEST_CASE("read_points: located errors", "[io]") {
     CHECK(error_of("1 2 nan\n").find("not a finite number") != std::string::npos);
     CHECK(error_of("1 2 inf\n").find("not a finite number") != std::string::npos);
     CHECK(error_of("1 2 3\n4 5 1e999\n").find(":2:") != std::string::npos);
-    CHECK(error_of("1 2 3\n1e200 0 0\n").find(":2: column 1 (x): value out of range") != std::string::npos);
+    CHECK(error_of("1 2 3\n1e200 0 0\n").find(":2: column 1 (x): value out of range") !=
+          std::string::npos);
     CHECK(error_of("").empty());
     CHECK(read_str("").points.empty());
 }

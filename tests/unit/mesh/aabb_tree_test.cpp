@@ -1,16 +1,18 @@
 #include "scanpath/mesh/aabb_tree.hpp"
 
-#include "mesh_test_util.hpp"
-
 #include <catch2/catch.hpp>
 
 #include <random>
+
+#include "mesh_test_util.hpp"
 
 using namespace scanpath;
 using namespace scanpath::mesh;
 
 namespace {
-double unit01(std::mt19937_64& g) { return static_cast<double>(g() >> 11) * 0x1.0p-53; }
+double unit01(std::mt19937_64& g) {
+    return static_cast<double>(g() >> 11) * 0x1.0p-53;
+}
 } // namespace
 
 TEST_CASE("TriangleTree: nearest equals brute force", "[mesh]") {

@@ -1,10 +1,10 @@
 #include "scanpath/mesh/curvature.hpp"
 
-#include "mesh_test_util.hpp"
-
 #include <catch2/catch.hpp>
 
 #include <cmath>
+
+#include "mesh_test_util.hpp"
 
 using namespace scanpath;
 using namespace scanpath::mesh;
@@ -48,7 +48,8 @@ TEST_CASE("star_curvature: convex cone apex, K+ = K", "[mesh]") {
     const double h = 0.8;
     const auto m = testing::fan_mesh({0, 0, h}, ring(6, 1, [](int) { return 0.0; }));
     const auto s = centre_curvature(m);
-    const double half = std::atan(std::sin(kPi / 6) / std::sqrt(std::pow(std::cos(kPi / 6), 2) + h * h));
+    const double half =
+        std::atan(std::sin(kPi / 6) / std::sqrt(std::pow(std::cos(kPi / 6), 2) + h * h));
     const double k = 2 * kPi - 6 * 2 * half;
     CHECK(s.hull_vertex);
     CHECK(s.k == Approx(k).epsilon(1e-12));
@@ -61,7 +62,8 @@ TEST_CASE("star_curvature: convex cone apex, K+ = K", "[mesh]") {
 }
 
 TEST_CASE("star_curvature: saddle, v inside its star's hull", "[mesh]") {
-    const auto m = testing::fan_mesh({0, 0, 0}, ring(6, 1, [](int i) { return i % 2 ? 0.5 : -0.5; }));
+    const auto m =
+        testing::fan_mesh({0, 0, 0}, ring(6, 1, [](int i) { return i % 2 ? 0.5 : -0.5; }));
     const auto s = centre_curvature(m);
     CHECK_FALSE(s.hull_vertex);
     CHECK(s.k < 0);
@@ -82,7 +84,8 @@ TEST_CASE("star_curvature: roof ridge is developable", "[mesh]") {
 
 TEST_CASE("star_curvature: mixed star has K+ and K-", "[mesh]") {
     // A corner: three ring points up, the rest flat → v on the hull with a reflex part.
-    const auto m = testing::fan_mesh({0, 0, 0}, ring(8, 1, [](int i) { return i < 3 ? -0.6 : 0.3; }));
+    const auto m =
+        testing::fan_mesh({0, 0, 0}, ring(8, 1, [](int i) { return i < 3 ? -0.6 : 0.3; }));
     const auto s = centre_curvature(m);
     CHECK(s.tac >= std::fabs(s.k) - 1e-12);
     CHECK(s.k_plus >= 0);
@@ -91,7 +94,8 @@ TEST_CASE("star_curvature: mixed star has K+ and K-", "[mesh]") {
 }
 
 TEST_CASE("mesh_tac: interior vertices only; plane gives 0", "[mesh]") {
-    const auto plane = testing::grid_mesh(6, 6, [](double x, double y) { return 0.3 * x - 0.2 * y; });
+    const auto plane =
+        testing::grid_mesh(6, 6, [](double x, double y) { return 0.3 * x - 0.2 * y; });
     const auto et = build_edge_table(plane);
     const auto t = mesh_tac(plane, et);
     CHECK(t.interior_vertices == 25);

@@ -1,10 +1,10 @@
 #include "scanpath/stages/mesh_compare.hpp"
 
-#include "mesh_test_util.hpp"
-
 #include <catch2/catch.hpp>
 
 #include <cmath>
+
+#include "mesh_test_util.hpp"
 
 using namespace scanpath;
 
@@ -60,8 +60,8 @@ TEST_CASE("compare_meshes: one-sided Hausdorff differs for a partial copy", "[me
     const auto big = testing::grid_mesh(8, 8.0, [](double, double) { return 0.0; });
     const auto small = testing::grid_mesh(4, 4.0, [](double, double) { return 0.0; });
     const auto r = compare_meshes(small, big, {});
-    CHECK(r.a_to_b.max == 0);                        // small lies on big
-    CHECK(r.b_to_a.max == Approx(std::sqrt(32.0)));  // big's corner (8,8) to (4,4)
+    CHECK(r.a_to_b.max == 0);                       // small lies on big
+    CHECK(r.b_to_a.max == Approx(std::sqrt(32.0))); // big's corner (8,8) to (4,4)
     CHECK(r.hausdorff == Approx(std::sqrt(32.0)));
     CHECK(r.vertical.outside == 0);
     const auto r2 = compare_meshes(big, small, {});

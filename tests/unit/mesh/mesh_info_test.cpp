@@ -1,8 +1,8 @@
 #include "scanpath/stages/mesh_info.hpp"
 
-#include "mesh_test_util.hpp"
-
 #include <catch2/catch.hpp>
+
+#include "mesh_test_util.hpp"
 
 using namespace scanpath;
 
@@ -11,7 +11,7 @@ TEST_CASE("compute_mesh_info: counts, tags, boundary", "[mesh]") {
     m.edges.push_back({0, 1, EdgeKind::Path});
     m.edges.push_back({1, 2, EdgeKind::Path});
     m.edges.push_back({5, 6, EdgeKind::Feature});
-    m.edges.push_back({0, 15, EdgeKind::Feature});  // not a face edge
+    m.edges.push_back({0, 15, EdgeKind::Feature}); // not a face edge
     m.vertices[5].feature = FeatureKind::Upper;
     m.vertices[0].inf = true;
     const auto r = compute_mesh_info(m);

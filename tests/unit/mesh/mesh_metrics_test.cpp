@@ -1,8 +1,8 @@
 #include "scanpath/mesh/mesh_metrics.hpp"
 
-#include "mesh_test_util.hpp"
-
 #include <catch2/catch.hpp>
+
+#include "mesh_test_util.hpp"
 
 using namespace scanpath;
 using namespace scanpath::mesh;
@@ -15,7 +15,7 @@ TEST_CASE("mesh_metrics: grid area, bbox and one boundary loop", "[mesh]") {
     CHECK(b.hi.y == 2);
     CHECK(b.lo.z == 1);
     const auto et = build_edge_table(m);
-    CHECK(et.edges.size() == 16 + 16 + 8 + 16);  // 40 axis edges + 16 diagonals
+    CHECK(et.edges.size() == 16 + 16 + 8 + 16); // 40 axis edges + 16 diagonals
     const auto bl = boundary_loops(m, et);
     CHECK(bl.loops.size() == 1);
     CHECK(bl.open.empty());
@@ -53,26 +53,26 @@ TEST_CASE("mesh_defects: non-manifold edge, duplicate, degenerate, bow-tie", "[m
         p.z = z;
         m.vertices.push_back(p);
     };
-    add(0, 0, 0);   // 0
-    add(1, 0, 0);   // 1
-    add(0, 1, 0);   // 2
-    add(0, -1, 0);  // 3
-    add(0, 0, 1);   // 4
-    add(2, 0, 0);   // 5  collinear with 0, 1
-    add(-1, -1, 0); // 6
-    add(-1, 1, 0);  // 7
-    add(9, 9, 9);   // 8 isolated
-    m.faces = {{0, 1, 2}, {1, 0, 3}, {0, 1, 4},  // edge 0-1 has three faces
-               {0, 1, 2},                        // duplicate
-               {0, 1, 5},                        // zero area
-               {3, 3, 1}};                       // repeated index
+    add(0, 0, 0);                               // 0
+    add(1, 0, 0);                               // 1
+    add(0, 1, 0);                               // 2
+    add(0, -1, 0);                              // 3
+    add(0, 0, 1);                               // 4
+    add(2, 0, 0);                               // 5  collinear with 0, 1
+    add(-1, -1, 0);                             // 6
+    add(-1, 1, 0);                              // 7
+    add(9, 9, 9);                               // 8 isolated
+    m.faces = {{0, 1, 2}, {1, 0, 3}, {0, 1, 4}, // edge 0-1 has three faces
+               {0, 1, 2},                       // duplicate
+               {0, 1, 5},                       // zero area
+               {3, 3, 1}};                      // repeated index
     auto et = build_edge_table(m);
     auto d = mesh_defects(m, et);
     CHECK(d.non_manifold_edges == 1);
     CHECK(d.duplicate_faces == 1);
     CHECK(d.degenerate_faces == 2);
     CHECK(d.repeated_index_faces == 1);
-    CHECK(d.isolated_vertices == 3);  // 6, 7, 8
+    CHECK(d.isolated_vertices == 3); // 6, 7, 8
     CHECK(d.non_manifold_vertices == 0);
 }
 

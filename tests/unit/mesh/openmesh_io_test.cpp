@@ -1,14 +1,13 @@
-#include "scanpath/mesh/openmesh_io.hpp"
-
 #include "scanpath/core/errors.hpp"
-
-#include "mesh_test_util.hpp"
+#include "scanpath/mesh/openmesh_io.hpp"
 
 #include <catch2/catch.hpp>
 
 #include <cstdio>
 #include <string>
 #include <unistd.h>
+
+#include "mesh_test_util.hpp"
 
 using namespace scanpath;
 
@@ -26,7 +25,7 @@ TEST_CASE("write_mesh_as / read_mesh_any: OFF, OBJ, STL round trip", "[mesh]") {
         const MeshData r = mesh::read_mesh_any(name);
         std::remove(name.c_str());
         INFO(fmt);
-        REQUIRE(r.vertices.size() == m.vertices.size());  // STL: identical points merged
+        REQUIRE(r.vertices.size() == m.vertices.size()); // STL: identical points merged
         REQUIRE(r.faces.size() == m.faces.size());
         double area_in = 0, area_out = 0;
         for (std::size_t i = 0; i < m.faces.size(); ++i) {

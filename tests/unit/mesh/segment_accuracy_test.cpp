@@ -1,10 +1,11 @@
 // Acceptance 1 and 2 of issue 8 on generated two-part meshes (tests/support/two_part_mesh).
 #include "scanpath/stages/mesh_segment.hpp"
-#include "support/two_part_mesh.hpp"
 
 #include <catch2/catch.hpp>
 
 #include <cmath>
+
+#include "support/two_part_mesh.hpp"
 
 using namespace scanpath;
 using testing::P3;
@@ -48,7 +49,7 @@ TEST_CASE("segment_mesh: open wavy crevice and a closed loop through 4 points", 
                      << o.res.labels.cut_faces << " regions " << o.res.labels.components);
     CHECK(o.accuracy >= 0.98);
     CHECK(o.distance_edges <= 0.5);
-    CHECK(o.res.labels.graph_cut == 0);  // the loop separates on its own
+    CHECK(o.res.labels.graph_cut == 0); // the loop separates on its own
 }
 
 TEST_CASE("segment_mesh: open path and the graph cut closes the rest", "[mesh][segment]") {
@@ -70,7 +71,7 @@ TEST_CASE("segment_mesh: open path and the graph cut closes the rest", "[mesh][s
 TEST_CASE("segment_mesh: partly closed crevice needs the graph cut", "[mesh][segment]") {
     testing::TwoPartSpec s;
     s.seed = GENERATE(1u, 3u);
-    s.closed_from = 290 * kPi / 180;  // closed over 290°..340°
+    s.closed_from = 290 * kPi / 180; // closed over 290°..340°
     s.closed_to = 340 * kPi / 180;
     const auto tp = testing::make_two_part_mesh(s);
     MeshSegmentOptions opt;
@@ -92,8 +93,8 @@ TEST_CASE("segment_mesh: even edge partition beats vertex Dijkstra", "[mesh][seg
     const auto part = run(tp, cps, opt);
     opt.edge_partition = false;
     const auto plain = run(tp, cps, opt);
-    INFO("partition " << part.distance_edges << " plain " << plain.distance_edges
-                      << " accuracy " << part.accuracy << " vs " << plain.accuracy);
+    INFO("partition " << part.distance_edges << " plain " << plain.distance_edges << " accuracy "
+                      << part.accuracy << " vs " << plain.accuracy);
     CHECK(part.distance_edges < plain.distance_edges);
     CHECK(part.distance_edges < 0.9 * plain.distance_edges);
     CHECK(part.accuracy >= plain.accuracy);

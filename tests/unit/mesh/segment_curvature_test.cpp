@@ -1,11 +1,12 @@
 // Directional curvature (SPEC §8.1) — acceptance 3 of issue 8.
 #include "scanpath/geom/directional_curvature.hpp"
-#include "support/two_part_mesh.hpp"
 
 #include <catch2/catch.hpp>
 
 #include <cmath>
 #include <functional>
+
+#include "support/two_part_mesh.hpp"
 
 using namespace scanpath;
 
@@ -41,7 +42,8 @@ double at(const MeshData& m, const std::vector<double>& K, double x, double y) {
 
 } // namespace
 
-TEST_CASE("directional_curvature: groove concave and ridge convex and plane zero", "[geom][segment]") {
+TEST_CASE("directional_curvature: groove concave and ridge convex and plane zero",
+          "[geom][segment]") {
     const auto groove = height_field(8, 0.5, [](double x, double) { return std::abs(x); });
     const auto ridge = height_field(8, 0.5, [](double x, double) { return -std::abs(x); });
     const auto plane = height_field(8, 0.5, [](double x, double y) { return 0.3 * x + 0.1 * y; });
@@ -64,13 +66,13 @@ TEST_CASE("directional_curvature: groove concave and ridge convex and plane zero
 TEST_CASE("directional_curvature: curvature around the up axis does not count", "[geom][segment]") {
     testing::TwoPartSpec s;
     s.depth = 0;
-    s.crown = 0;  // a plain cylinder wall
+    s.crown = 0; // a plain cylinder wall
     s.caps = false;
     s.jitter = 0;
     const auto tp = testing::make_two_part_mesh(s);
     const auto K = geom::directional_curvature(tp.mesh, {0, 0, 1});
     for (std::size_t v = 0; v < K.size(); ++v)
-        if (std::abs(tp.mesh.vertices[v].z) < 5)  // away from the open rims
+        if (std::abs(tp.mesh.vertices[v].z) < 5) // away from the open rims
             CHECK(std::abs(K[v]) < 1e-6);
 }
 
@@ -106,10 +108,10 @@ TEST_CASE("directional_curvature: concave along the interface and convex on the 
     REQUIRE(n_i > 100);
     REQUIRE(n_c > 200);
     CHECK(sum_i / n_i < -0.2);
-    CHECK(neg_i == n_i);             // every vertex on the interface is concave
+    CHECK(neg_i == n_i); // every vertex on the interface is concave
     CHECK(sum_c / n_c > 0.05);
-    CHECK(pos_c >= 0.95 * n_c);      // the crowns are convex
-    CHECK(sum_f / n_f < 0.02);       // the plain wall is ~0
+    CHECK(pos_c >= 0.95 * n_c); // the crowns are convex
+    CHECK(sum_f / n_f < 0.02);  // the plain wall is ~0
 }
 
 TEST_CASE("directional_curvature: skips masked and degenerate faces", "[geom][segment]") {

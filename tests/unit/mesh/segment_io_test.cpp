@@ -6,7 +6,6 @@
 #include "scanpath/io/ply.hpp"
 #include "scanpath/mesh/segment_io.hpp"
 #include "scanpath/mesh/segment_labels.hpp"
-#include "support/two_part_mesh.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -16,6 +15,8 @@
 #include <sstream>
 #include <string>
 #include <unistd.h>
+
+#include "support/two_part_mesh.hpp"
 
 using namespace scanpath;
 
@@ -113,11 +114,12 @@ TEST_CASE("read_segment_mesh: OFF and OBJ and STL through OpenMesh", "[mesh][seg
     }
     SECTION("ASCII STL merges repeated corners") {
         const std::string name = temp_name(".stl");
-        write_text(name, "solid t\n"
-                         "facet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nvertex 0 1 0\n"
-                         "endloop\nendfacet\n"
-                         "facet normal 0 0 1\nouter loop\nvertex 1 0 0\nvertex 1 1 0\nvertex 0 1 0\n"
-                         "endloop\nendfacet\nendsolid t\n");
+        write_text(name,
+                   "solid t\n"
+                   "facet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nvertex 0 1 0\n"
+                   "endloop\nendfacet\n"
+                   "facet normal 0 0 1\nouter loop\nvertex 1 0 0\nvertex 1 1 0\nvertex 0 1 0\n"
+                   "endloop\nendfacet\nendsolid t\n");
         const auto r = mesh::read_segment_mesh(name);
         CHECK(r.mesh.vertices.size() == 4);
         CHECK(r.mesh.faces.size() == 2);
@@ -155,8 +157,8 @@ TEST_CASE("two_part_mesh: writer", "[mesh][segment][two-part-writer]") {
         std::string pts, truth;
         for (double d : {345.0, 60.0, 140.0, 210.0, 285.0}) {
             const auto p = testing::interface_point(spec, d * 3.14159265358979323846 / 180);
-            pts += std::to_string(p[0]) + " " + std::to_string(p[1]) + " " +
-                   std::to_string(p[2]) + "\n";
+            pts += std::to_string(p[0]) + " " + std::to_string(p[1]) + " " + std::to_string(p[2]) +
+                   "\n";
         }
         for (auto l : tp.truth)
             truth += l == 1 ? "1\n" : "2\n";

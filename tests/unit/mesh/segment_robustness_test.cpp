@@ -3,11 +3,12 @@
 #include "scanpath/core/errors.hpp"
 #include "scanpath/mesh/segment_topology.hpp"
 #include "scanpath/stages/mesh_segment.hpp"
-#include "support/two_part_mesh.hpp"
 
 #include <catch2/catch.hpp>
 
 #include <cmath>
+
+#include "support/two_part_mesh.hpp"
 
 using namespace scanpath;
 
@@ -35,7 +36,8 @@ double agreement_first(const std::vector<std::uint8_t>& a, const std::vector<std
 
 } // namespace
 
-TEST_CASE("segment_topology: edges and boundary and non-manifold and degenerate faces", "[mesh][segment]") {
+TEST_CASE("segment_topology: edges and boundary and non-manifold and degenerate faces",
+          "[mesh][segment]") {
     MeshData m;
     for (int i = 0; i < 5; ++i) {
         PathPoint p;
@@ -44,7 +46,7 @@ TEST_CASE("segment_topology: edges and boundary and non-manifold and degenerate 
         p.z = i == 4 ? 1 : 0;
         m.vertices.push_back(p);
     }
-    m.faces = {{0, 1, 2}, {1, 3, 2}, {1, 2, 4}, {0, 0, 3}};  // edge 1-2 has three faces
+    m.faces = {{0, 1, 2}, {1, 3, 2}, {1, 2, 4}, {0, 0, 3}}; // edge 1-2 has three faces
     const auto t = mesh::build_segment_topology(m);
     CHECK(t.degenerate_faces == 1);
     CHECK(t.face_ok[3] == 0);
@@ -74,7 +76,7 @@ TEST_CASE("segment_mesh: several components", "[mesh][segment]") {
     const auto tp = testing::make_two_part_mesh(s);
     MeshData m = tp.mesh;
     auto truth = tp.truth;
-    testing::append_mesh(m, tp.mesh, {30, 0, 0});           // a second drum: no path on it
+    testing::append_mesh(m, tp.mesh, {30, 0, 0}); // a second drum: no path on it
     truth.insert(truth.end(), tp.truth.begin(), tp.truth.end());
     testing::TwoPartSpec small;
     small.radius = 2;
@@ -83,16 +85,16 @@ TEST_CASE("segment_mesh: several components", "[mesh][segment]") {
     small.n_z = 6;
     small.depth = 0;
     small.crown = 0;
-    testing::append_mesh(m, testing::make_two_part_mesh(small).mesh, {0, 30, 5.5});  // floats high
+    testing::append_mesh(m, testing::make_two_part_mesh(small).mesh, {0, 30, 5.5}); // floats high
     MeshSegmentOptions opt;
     opt.closed = true;
     SECTION("the cut drum is right; the others are labelled without a path") {
         const auto r = segment_mesh(m, picks(s, {10, 130, 250}), opt);
         CHECK(agreement_first(r.part, truth, tp.truth.size()) >= 0.98);
-        CHECK(r.labels.graph_cut == 1);       // the second drum, by max-flow alone
-        CHECK(r.labels.upper_only >= 2);      // upper half of drum 1 and the small one
+        CHECK(r.labels.graph_cut == 1);  // the second drum, by max-flow alone
+        CHECK(r.labels.upper_only >= 2); // upper half of drum 1 and the small one
         for (std::size_t f = truth.size(); f < m.faces.size(); ++f)
-            CHECK(r.part[f] == mesh::kUpper);  // the small drum is only top seeds
+            CHECK(r.part[f] == mesh::kUpper); // the small drum is only top seeds
     }
     SECTION("control points on different components are an error") {
         auto cps = picks(s, {10, 130});
@@ -127,7 +129,7 @@ TEST_CASE("segment_mesh: non-manifold fin and degenerate faces", "[mesh][segment
 TEST_CASE("segment_mesh: up vector along x", "[mesh][segment]") {
     const testing::TwoPartSpec s;
     auto tp = testing::make_two_part_mesh(s);
-    for (auto& v : tp.mesh.vertices) {  // rotate z → x: (x, y, z) → (z, y, −x)
+    for (auto& v : tp.mesh.vertices) { // rotate z → x: (x, y, z) → (z, y, −x)
         const double x = v.x;
         v.x = v.z;
         v.z = -x;

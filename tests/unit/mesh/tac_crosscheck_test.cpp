@@ -44,8 +44,8 @@ void write_scan(const std::string& name) {
         for (unsigned i = 0; i < 25; ++i) {
             const double x = 0.5 * i + 0.13 * (j % 3) + 0.12 * jitter(i, j);
             const double y = 0.6 * j + 0.15 * std::sin(0.7 * i + j) + 0.08 * jitter(j + 50, i);
-            const double z = 4 - 0.7 * std::fabs(x - 6) + 0.3 * std::sin(y) +
-                             0.02 * jitter(i + 100, j + 7);
+            const double z =
+                4 - 0.7 * std::fabs(x - 6) + 0.3 * std::sin(y) + 0.02 * jitter(i + 100, j + 7);
             f << x << " " << y << " " << z << "\n";
         }
     }

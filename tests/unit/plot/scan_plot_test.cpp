@@ -1,8 +1,5 @@
-#include "scanpath/stages/scan_plot.hpp"
-
 #include "scanpath/core/errors.hpp"
-
-#include "../mesh/mesh_test_util.hpp"
+#include "scanpath/stages/scan_plot.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -11,6 +8,8 @@
 #include <cstdlib>
 #include <fstream>
 #include <unistd.h>
+
+#include "../mesh/mesh_test_util.hpp"
 
 using namespace scanpath;
 
@@ -69,9 +68,9 @@ TEST_CASE("plot_top: valid XML, byte-stable, features and ∞ drawn", "[plot]") 
     CHECK(a == b);
     CHECK(a.rfind("<?xml", 0) == 0);
     CHECK(a.find("roof &lt;test&gt; &amp; co") != std::string::npos);
-    CHECK(a.find("#969696") != std::string::npos);  // ∞-part grey
-    CHECK(a.find("#d62728") != std::string::npos);  // upper feature
-    CHECK(a.find("#1f3fbf") != std::string::npos);  // lower feature
+    CHECK(a.find("#969696") != std::string::npos); // ∞-part grey
+    CHECK(a.find("#d62728") != std::string::npos); // upper feature
+    CHECK(a.find("#1f3fbf") != std::string::npos); // lower feature
     CHECK(a.find("class=\"boundary\"") != std::string::npos);
     CHECK(xml_valid(a));
 }
@@ -97,12 +96,14 @@ TEST_CASE("plot_profile: valuations panel, selection by id, raw overlay", "[plot
 }
 
 TEST_CASE("plot_shaded: polygons for small meshes, bounded raster for big ones", "[plot]") {
-    const auto small = testing::grid_mesh(6, 10.0, [](double x, double y) { return std::sin(x) + y * 0.1; });
+    const auto small =
+        testing::grid_mesh(6, 10.0, [](double x, double y) { return std::sin(x) + y * 0.1; });
     ScanPlotOptions opt;
     const std::string p = plot_shaded(small, opt);
     CHECK(p.find("class=\"triangles\"") != std::string::npos);
     CHECK(xml_valid(p));
-    const auto big = testing::grid_mesh(250, 10.0, [](double x, double y) { return std::sin(x) * std::cos(y); });
+    const auto big =
+        testing::grid_mesh(250, 10.0, [](double x, double y) { return std::sin(x) * std::cos(y); });
     REQUIRE(big.faces.size() == 125000);
     opt.shading = "lambert";
     const std::string r = plot_shaded(big, opt);

@@ -92,14 +92,14 @@ TEST_CASE("split_paths: serpentine whose line step equals the in-line spacing", 
     CHECK(pr.recall == 1.0);
     SplitOptions literal;
     literal.break_on_turn = false;
-    CHECK(starts_of(pts, literal).size() == 1);  // the paper's rule 1 alone joins everything
+    CHECK(starts_of(pts, literal).size() == 1); // the paper's rule 1 alone joins everything
 }
 
 TEST_CASE("split_paths: a U-turn sampled by several points stays one path", "[stages][split]") {
     std::vector<P3> pts;
     for (int k = 0; k < 20; ++k)
         pts.push_back({k * 0.2, 0, 0});
-    for (int a = 1; a < 12; ++a) {  // semicircle of radius 0.5 sampled every 15 degrees
+    for (int a = 1; a < 12; ++a) { // semicircle of radius 0.5 sampled every 15 degrees
         const double t = -M_PI / 2 + a * M_PI / 12;
         pts.push_back({3.8 + 0.5 * std::cos(t), 0.5 + 0.5 * std::sin(t), 0});
     }
@@ -113,11 +113,11 @@ TEST_CASE("split_paths: reversal and carriage return break, repeated points do n
     std::vector<P3> pts;
     for (int k = 0; k < 10; ++k)
         pts.push_back({k * 0.2, 0, 1});
-    pts.push_back(pts.back());  // repeated point
+    pts.push_back(pts.back()); // repeated point
     for (int k = 0; k < 10; ++k)
-        pts.push_back({k * 0.2, 0.5, 1});  // carriage return
+        pts.push_back({k * 0.2, 0.5, 1}); // carriage return
     for (int k = 0; k < 10; ++k)
-        pts.push_back({1.8 - k * 0.2, 0.6, 1});  // short reversal
+        pts.push_back({1.8 - k * 0.2, 0.6, 1}); // short reversal
     const auto s = starts_of(pts);
     REQUIRE(s.size() == 3);
     CHECK(s[1] == 11);
@@ -133,7 +133,7 @@ TEST_CASE("split_paths: crossing check removes a long wrong edge", "[stages][spl
     for (int k = 0; k < 10; ++k)
         pts.push_back({2.6 + k * 0.2, 0, 0});
     SplitOptions opt;
-    opt.lambda_mm = 1e6;  // make the gap pass rule 2b
+    opt.lambda_mm = 1e6; // make the gap pass rule 2b
     const std::size_t base = pts.size();
     for (int k = 0; k < 10; ++k)
         pts.push_back({2.2, -1 + k * 0.2, 5});
@@ -165,7 +165,8 @@ TEST_CASE("split_paths: statistics and degenerate input", "[stages][split]") {
     CHECK(*r.header.stat_number("phi_z") == 2.0);
 }
 
-TEST_CASE("split_paths: header statistics are within paths, all-pairs ones kept", "[stages][split]") {
+TEST_CASE("split_paths: header statistics are within paths, all-pairs ones kept",
+          "[stages][split]") {
     std::vector<P3> pts;
     for (int line = 0; line < 3; ++line)
         for (int k = 0; k < 10; ++k)
@@ -175,7 +176,7 @@ TEST_CASE("split_paths: header statistics are within paths, all-pairs ones kept"
     CHECK(*r.header.stat_number("phi") == Approx(0.25));
     CHECK(*r.header.stat_number("sigma") == Approx(0.0).margin(1e-12));
     CHECK(*r.header.stat_number("phi_z") == Approx(0.1));
-    CHECK(*r.header.stat_number("phi_all") > 0.35);  // includes the two carriage returns
+    CHECK(*r.header.stat_number("phi_all") > 0.35); // includes the two carriage returns
 }
 
 TEST_CASE("estimate_plate: finds the plate under generated objects", "[stages][split]") {
@@ -189,7 +190,7 @@ TEST_CASE("estimate_plate: finds the plate under generated objects", "[stages][s
     const auto res = split_paths(scan.points, opt);
     const auto zp = res.header.stat_number("z_plate");
     REQUIRE(zp);
-    CHECK(*zp > 0.05);  // above the plate's noise
+    CHECK(*zp > 0.05); // above the plate's noise
     CHECK(*zp < 0.5);
     std::size_t agree = 0;
     for (std::size_t i = 0; i < scan.points.size(); ++i)
@@ -213,6 +214,6 @@ TEST_CASE("estimate_plate: a plate spread over two histogram bins is found", "[s
     }
     const auto zp = estimate_plate(pts, 0.012);
     REQUIRE(zp);
-    CHECK(*zp > 0.0);  // above the plate's middle
+    CHECK(*zp > 0.0); // above the plate's middle
     CHECK(*zp < 0.3);
 }

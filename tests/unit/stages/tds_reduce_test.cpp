@@ -1,9 +1,8 @@
-#include "scanpath/stages/tds_reduce.hpp"
-
 #include "scanpath/core/errors.hpp"
 #include "scanpath/io/line_reader.hpp"
 #include "scanpath/io/output.hpp"
 #include "scanpath/io/path_stream.hpp"
+#include "scanpath/stages/tds_reduce.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -161,8 +160,7 @@ TEST_CASE("run_tds_reduce: bad tolerances are usage errors", "[stages][reduce]")
     CHECK(parse_reduce_method("atdsz") == ReduceMethod::Atdsz);
 }
 
-TEST_CASE("run_tds_reduce: 2dtds and dtpss keep the paths and their inf-runs",
-          "[stages][reduce]") {
+TEST_CASE("run_tds_reduce: 2dtds and dtpss keep the paths and their inf-runs", "[stages][reduce]") {
     for (auto m : {ReduceMethod::Tds2d, ReduceMethod::Dtpss}) {
         ReduceOptions opt;
         opt.method = m;

@@ -229,10 +229,10 @@ TEST_CASE("generate_scan: meander connectors are paths of their own", "[synth]")
     const Scan s = generate_scan(spec_of(Object::Piston, Strategy::Meander, 10000));
     const auto paths = path_ranges(s);
     REQUIRE(paths.size() > 20);
-    REQUIRE(paths.size() % 2 == 1);  // line, connector, line, ..., line
+    REQUIRE(paths.size() % 2 == 1); // line, connector, line, ..., line
     const double ls = s.line_spacing;
     for (std::size_t k = 1; k + 1 < paths.size(); k += 2) {
-        const auto [a, b] = paths[k];  // a connector
+        const auto [a, b] = paths[k]; // a connector
         const auto& corner = s.points[paths[k - 1].second];
         // It runs perpendicular to the lines (+y) from the corner, for ls, sampled.
         REQUIRE(b - a + 1 >= 2);
@@ -240,7 +240,7 @@ TEST_CASE("generate_scan: meander connectors are paths of their own", "[synth]")
             REQUIRE(s.points[i][0] == Approx(corner[0]).margin(1e-9));
         REQUIRE(s.points[a][1] > corner[1]);
         REQUIRE(s.points[a][1] - corner[1] <= 1.5 * s.spacing + 1e-9);
-        REQUIRE(s.points[b][1] == Approx(corner[1] + ls));  // ends at the next line's corner
+        REQUIRE(s.points[b][1] == Approx(corner[1] + ls)); // ends at the next line's corner
         // The next line goes along x, opposite to the previous line.
         const auto [c, d] = paths[k + 1];
         const double prev_dir = corner[0] - s.points[paths[k - 1].first][0];

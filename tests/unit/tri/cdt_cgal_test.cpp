@@ -1,18 +1,18 @@
 // Independent cross-check of the path triangulation against CGAL's
 // Constrained_Delaunay_triangulation_2 (the only test file that includes CGAL).
 #include "scanpath/tri/path_triangulation.hpp"
-#include "unit/tri/tri_check.hpp"
-#include "unit/tri/tri_gen.hpp"
+
+#include <catch2/catch.hpp>
 
 #include <CGAL/Constrained_Delaunay_triangulation_2.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Triangulation_vertex_base_with_info_2.h>
-
-#include <catch2/catch.hpp>
-
 #include <algorithm>
 #include <array>
 #include <vector>
+
+#include "unit/tri/tri_check.hpp"
+#include "unit/tri/tri_gen.hpp"
 
 using namespace scanpath;
 using namespace scanpath::tri;
@@ -23,7 +23,8 @@ using K = CGAL::Exact_predicates_inexact_constructions_kernel;
 using Vb = CGAL::Triangulation_vertex_base_with_info_2<std::uint32_t, K>;
 using Fb = CGAL::Constrained_triangulation_face_base_2<K>;
 using Tds = CGAL::Triangulation_data_structure_2<Vb, Fb>;
-using CDT = CGAL::Constrained_Delaunay_triangulation_2<K, Tds, CGAL::No_constraint_intersection_tag>;
+using CDT =
+    CGAL::Constrained_Delaunay_triangulation_2<K, Tds, CGAL::No_constraint_intersection_tag>;
 
 using EdgeSet = std::vector<std::array<std::uint32_t, 2>>;
 
@@ -105,7 +106,7 @@ void cross_check(const std::vector<Path>& paths, bool original_segments) {
         std::sort(segs.begin(), segs.end());
         segs.erase(std::unique(segs.begin(), segs.end()), segs.end());
     } else {
-        segs = mine.constrained;  // split at Steiner points: our own sub-segments
+        segs = mine.constrained; // split at Steiner points: our own sub-segments
     }
     const Edges theirs = cgal(w.t, used_vertices(w.t), segs);
     REQUIRE(theirs.all.size() == mine.all.size());

@@ -1,9 +1,9 @@
 #include "scanpath/tri/criteria.hpp"
 
+#include <catch2/catch.hpp>
+
 #include "unit/tri/tri_check.hpp"
 #include "unit/tri/tri_gen.hpp"
-
-#include <catch2/catch.hpp>
 
 using namespace scanpath;
 using namespace scanpath::tri;
@@ -47,16 +47,16 @@ TEST_CASE("vertex_tac: flat, cone and saddle stars", "[tri][criteria]") {
     w.t = t;
     w.z.assign(7, 0.0);
     CHECK(vertex_tac(w, 0) == Approx(0).margin(1e-12));
-    w.z[0] = -0.5;  // a pit: convex vertex, TAC = K = 2π − Σθ > 0
+    w.z[0] = -0.5; // a pit: convex vertex, TAC = K = 2π − Σθ > 0
     const double pit = vertex_tac(w, 0);
     CHECK(pit > 0.1);
-    w.z[0] = 0.5;  // a peak: same curvature
+    w.z[0] = 0.5; // a peak: same curvature
     CHECK(vertex_tac(w, 0) == Approx(pit));
     w.z[0] = 0;
-    for (int i = 1; i <= 6; ++i)  // a monkey saddle: K < 0, K+ = 0, TAC = −K
+    for (int i = 1; i <= 6; ++i) // a monkey saddle: K < 0, K+ = 0, TAC = −K
         w.z[static_cast<std::size_t>(i)] = (i % 2) ? 0.4 : -0.4;
     CHECK(vertex_tac(w, 0) > 0.05);
-    CHECK(vertex_tac(w, 1) == 0);  // hull vertex
+    CHECK(vertex_tac(w, 1) == 0); // hull vertex
 }
 
 TEST_CASE("criteria: abn and tac lower their energies on the cylinders", "[tri][criteria]") {
@@ -68,7 +68,7 @@ TEST_CASE("criteria: abn and tac lower their energies on the cylinders", "[tri][
     CHECK(fa > 0);
     CHECK(abn_energy(wa) < abn0);
     REQUIRE(check_triangulation(wa.t, false).empty());
-    CHECK(constrained_edges(wa.t) == c0);  // path edges untouched
+    CHECK(constrained_edges(wa.t) == c0); // path edges untouched
     auto wt = w;
     const auto ft = improve_tac(wt);
     CHECK(ft > 0);

@@ -14,7 +14,9 @@
 
 namespace scanpath::testgen {
 
-inline double unit(std::mt19937_64& r) { return static_cast<double>(r() >> 11) * 0x1.0p-53; }
+inline double unit(std::mt19937_64& r) {
+    return static_cast<double>(r() >> 11) * 0x1.0p-53;
+}
 
 inline double height(double x, double y) {
     // a bump and a ridge: smooth with a crease, deterministic
@@ -29,7 +31,7 @@ inline double cylinders(double x, double y) {
     double z = 0;
     for (int i = 0; i < 3; ++i) {
         const double d = std::hypot(x - cx[i], y - cy[i]);
-        const double wall = (r[i] + 0.1 - d) / 0.1;  // 10 % wide steep wall
+        const double wall = (r[i] + 0.1 - d) / 0.1; // 10 % wide steep wall
         z = std::max(z, h[i] * std::clamp(wall, 0.0, 1.0));
     }
     return z;
@@ -38,13 +40,13 @@ inline double cylinders(double x, double y) {
 struct RasterSpec {
     int lines = 20;
     int points_per_line = 40;
-    double length = 10;       // line length
-    double angle = 0.3;       // radians, line direction
-    double noise = 0.0;       // x-y jitter (fraction of spacing)
-    bool cross = false;       // add a second raster at angle + 90°
-    double ox = 0, oy = 0;    // offset (UTM-like tests)
+    double length = 10;    // line length
+    double angle = 0.3;    // radians, line direction
+    double noise = 0.0;    // x-y jitter (fraction of spacing)
+    bool cross = false;    // add a second raster at angle + 90°
+    double ox = 0, oy = 0; // offset (UTM-like tests)
     std::uint64_t seed = 1;
-    double inf_below = -1e300;  // points with height below are ∞-points
+    double inf_below = -1e300; // points with height below are ∞-points
     double (*surface)(double, double) = height;
 };
 

@@ -1,13 +1,13 @@
-#include "scanpath/tri/triangulation.hpp"
-
 #include "scanpath/geom/predicates.hpp"
 #include "scanpath/tri/path_triangulation.hpp"
-#include "unit/tri/tri_check.hpp"
-#include "unit/tri/tri_gen.hpp"
+#include "scanpath/tri/triangulation.hpp"
 
 #include <catch2/catch.hpp>
 
 #include <random>
+
+#include "unit/tri/tri_check.hpp"
+#include "unit/tri/tri_gen.hpp"
 
 using namespace scanpath;
 using namespace scanpath::tri;
@@ -56,12 +56,12 @@ TEST_CASE("Triangulation: random points are Delaunay", "[tri]") {
 
 TEST_CASE("Triangulation: grid with co-circular points, duplicates, collinear start", "[tri]") {
     std::vector<std::array<double, 2>> p;
-    for (int i = 0; i < 30; ++i)  // a collinear run first
+    for (int i = 0; i < 30; ++i) // a collinear run first
         p.push_back({static_cast<double>(i), 0.0});
     for (int j = 1; j < 30; ++j)
         for (int i = 0; i < 30; ++i)
             p.push_back({static_cast<double>(i), static_cast<double>(j)});
-    for (int i = 0; i < 50; ++i)  // duplicates
+    for (int i = 0; i < 50; ++i) // duplicates
         p.push_back({static_cast<double>(i % 30), static_cast<double>((i * 7) % 30)});
     auto t = insert_all(p);
     REQUIRE(check_triangulation(t, true).empty());
@@ -97,8 +97,9 @@ TEST_CASE("Triangulation: forcing edges keeps a valid CDT", "[tri]") {
     for (int k = 0; k < 40; ++k) {
         const auto a = static_cast<std::uint32_t>(rng() % p.size());
         const auto b = static_cast<std::uint32_t>(rng() % p.size());
-        t.force_edge(a, b, 1, [&](std::uint32_t, std::uint32_t, std::uint32_t, std::uint8_t,
-                                  std::uint32_t, std::uint32_t, std::uint8_t) { ++steiner; });
+        t.force_edge(a, b, 1,
+                     [&](std::uint32_t, std::uint32_t, std::uint32_t, std::uint8_t, std::uint32_t,
+                         std::uint32_t, std::uint8_t) { ++steiner; });
         INFO("seed " << seed << " constraint " << k);
         REQUIRE(check_triangulation(t, true).empty());
     }
