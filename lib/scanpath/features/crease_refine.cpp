@@ -1,5 +1,7 @@
 #include "scanpath/features/crease_refine.hpp"
 
+#include "scanpath/features/feature_graph.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <exception>
@@ -125,6 +127,56 @@ double dist_xy(const std::array<double, 2>& a, const std::array<double, 2>& b) {
     return std::hypot(a[0] - b[0], a[1] - b[1]);
 }
 
+// Cosine of the angle between the normals of two planes z = a x + b y + c.
+double normals_cos(const PlaneFit& A, const PlaneFit& B) {
+    return (A.a * B.a + A.b * B.b + 1) /
+           std::sqrt((A.a * A.a + A.b * A.b + 1) * (B.a * B.a + B.b * B.b + 1));
+}
+
+bool is_surface(const EditableTriangulation& tri, std::uint32_t u) {
+    return !tri.point(u).inf && tri.vertex_triangle(u) != kNone;
+}
+
+// Work space of one neighbourhood query (one per thread).
+struct Neighbourhood {
+    std::vector<std::uint32_t> stamp, queue;
+    std::uint32_t gen = 0;
+    std::vector<std::array<double, 3>> pts, sub; // relative to the centre; sub: a subset
+    std::vector<double> dist;                    // x–y distance of each of pts from the centre
+};
+
+// The surface vertices within R (x–y) of centre c reached over triangulation edges from the
+// qualifying `seeds`, breadth first, as points relative to (c, z0) with their distances.
+template <class Seeds>
+void gather(const EditableTriangulation& tri, const Seeds& seeds, const std::array<double, 2>& c,
+            double z0, double R, Neighbourhood& N) {
+    if (N.stamp.size() < tri.vertex_count())
+        N.stamp.resize(tri.vertex_count(), 0);
+    const std::uint32_t gen = ++N.gen;
+    N.queue.clear();
+    N.pts.clear();
+    N.dist.clear();
+    auto visit = [&](std::uint32_t w) {
+        if (N.stamp[w] == gen)
+            return;
+        N.stamp[w] = gen;
+        if (is_surface(tri, w) && dist_xy(tri.xy(w), c) <= R)
+            N.queue.push_back(w);
+    };
+    for (std::uint32_t s : seeds)
+        visit(s);
+    for (std::size_t k = 0; k < N.queue.size(); ++k) {
+        const std::uint32_t u = N.queue[k];
+        const auto& xu = tri.xy(u);
+        N.pts.push_back({xu[0] - c[0], xu[1] - c[1], tri.point(u).z - z0});
+        N.dist.push_back(dist_xy(xu, c));
+        tri.for_each_star(u, [&](std::uint32_t t) {
+            for (std::uint32_t w : tri.tri(t))
+                visit(w);
+        });
+    }
+}
+
 // Squared residual of the least-squares quadric z = c0 + c1 x + c2 y + c3 x² + c4 xy + c5 y²
 // (a smooth surface); +inf when the points do not determine it. *slope2: its squared gradient
 // at the centre.
@@ -197,10 +249,7 @@ Crease find_crease(const std::vector<std::array<double, 3>>& pts, FeatureKind ki
     if (!fit.ok)
         return cr;
     const PlaneFit &A = fit.side[0], &B = fit.side[1];
-    const double na = std::sqrt(A.a * A.a + A.b * A.b + 1);
-    const double nb = std::sqrt(B.a * B.a + B.b * B.b + 1);
-    const double cosang = (A.a * B.a + A.b * B.b + 1) / (na * nb);
-    if (!(cosang <= cos_bend))
+    if (!(normals_cos(A, B) <= cos_bend))
         return cr;
     const double ga = A.a - B.a, gb = A.b - B.b, gc = A.c - B.c; // f = zA − zB
     const double gl = std::hypot(ga, gb);
@@ -281,16 +330,6 @@ void trace(EditableTriangulation& tri, const CreaseRefineOptions& opt, double R,
            double snap, CreaseRefineResult& res) {
     const double h = opt.trace_step;
     const double cos_turn = std::cos(30 * kPi / 180);
-    auto surface = [&](std::uint32_t u) {
-        return !tri.point(u).inf && tri.vertex_triangle(u) != kNone;
-    };
-    auto outside_tri = [&](std::uint32_t t) {
-        const auto& f = tri.tri(t);
-        for (int i = 0; i < 3; ++i)
-            if (tri.point(f[i]).inf || tri.edge_kind(t, i) == EdgeKind::Inf)
-                return true;
-        return false;
-    };
     // feature points per kind in a grid of cell h (lookups only: no iteration order matters)
     std::map<std::tuple<int, long long, long long>, std::vector<std::uint32_t>> grid;
     auto cell = [&](FeatureKind k, const std::array<double, 2>& q) {
@@ -299,7 +338,7 @@ void trace(EditableTriangulation& tri, const CreaseRefineOptions& opt, double R,
                                static_cast<long long>(std::floor(q[1] / h)));
     };
     for (std::uint32_t v = 0; v < tri.vertex_count(); ++v)
-        if (tri.point(v).feature != FeatureKind::None && surface(v))
+        if (tri.point(v).feature != FeatureKind::None && is_surface(tri, v))
             grid[cell(tri.point(v).feature, tri.xy(v))].push_back(v);
     auto near_feature = [&](FeatureKind k, const std::array<double, 2>& q, double r,
                             std::uint32_t self) {
@@ -315,10 +354,7 @@ void trace(EditableTriangulation& tri, const CreaseRefineOptions& opt, double R,
             }
         return false;
     };
-    std::vector<std::uint32_t> stamp(tri.vertex_count(), 0), queue;
-    std::uint32_t gen = 0;
-    std::vector<std::array<double, 3>> pts, sub;
-    std::vector<double> dist;
+    Neighbourhood N;
     const double Rg = std::max(R, opt.radius_max);
     const std::uint64_t limit = 20 * (res.features + 1);
     const std::size_t nseeds = tri.vertex_count();
@@ -338,36 +374,10 @@ void trace(EditableTriangulation& tri, const CreaseRefineOptions& opt, double R,
                 if (near_feature(kind, q, 0.6 * h, cur))
                     break;
                 const std::uint32_t tq = tri.locate(cur, q);
-                if (tq == kNone || outside_tri(tq))
+                if (tq == kNone || is_outside_triangle(tri, tq))
                     break;
-                // neighbourhood of q
-                ++gen;
-                if (stamp.size() < tri.vertex_count())
-                    stamp.resize(tri.vertex_count(), 0);
-                queue.clear();
-                pts.clear();
-                dist.clear();
-                for (std::uint32_t u : tri.tri(tq))
-                    if (stamp[u] != gen) {
-                        stamp[u] = gen;
-                        if (surface(u) && dist_xy(tri.xy(u), q) <= Rg)
-                            queue.push_back(u);
-                    }
-                for (std::size_t k = 0; k < queue.size(); ++k) {
-                    const std::uint32_t u = queue[k];
-                    const auto& xu = tri.xy(u);
-                    pts.push_back({xu[0] - q[0], xu[1] - q[1], tri.point(u).z - zc});
-                    dist.push_back(dist_xy(xu, q));
-                    for (std::uint32_t tt : tri.star(u))
-                        for (std::uint32_t w : tri.tri(tt)) {
-                            if (stamp[w] == gen)
-                                continue;
-                            stamp[w] = gen;
-                            if (surface(w) && dist_xy(tri.xy(w), q) <= Rg)
-                                queue.push_back(w);
-                        }
-                }
-                const Crease cr = find_crease_scales(pts, dist, kind, opt, cos_bend, sub);
+                gather(tri, tri.tri(tq), q, zc, Rg, N);
+                const Crease cr = find_crease_scales(N.pts, N.dist, kind, opt, cos_bend, N.sub);
                 if (!cr.ok)
                     break;
                 std::array<double, 2> d = cr.dir;
@@ -386,7 +396,7 @@ void trace(EditableTriangulation& tri, const CreaseRefineOptions& opt, double R,
                     break;
                 const double z = zc + cr.A.a * cx + cr.A.b * cy + cr.A.c;
                 const std::uint32_t tc = tri.locate(cur, c);
-                if (tc == kNone || outside_tri(tc))
+                if (tc == kNone || is_outside_triangle(tri, tc))
                     break;
                 // onto an existing vertex within snap, else a new one
                 std::uint32_t nv = kNone;
@@ -446,13 +456,9 @@ TwoPlaneFit fit_two_planes(const std::vector<std::array<double, 3>>& pts,
         scan_direction(pts, i * step, opt, max_offset, spread * spread, w, best);
     if (!best.ok)
         return best;
-    { // no refinement when the coarse best bends by less than half the minimum
-        const PlaneFit &A = best.side[0], &B = best.side[1];
-        const double c = (A.a * B.a + A.b * B.b + 1) /
-                         std::sqrt((A.a * A.a + A.b * A.b + 1) * (B.a * B.a + B.b * B.b + 1));
-        if (c > std::cos(0.5 * opt.min_bend_deg * kPi / 180))
-            return best;
-    }
+    // no refinement when the coarse best bends by less than half the minimum
+    if (normals_cos(best.side[0], best.side[1]) > std::cos(0.5 * opt.min_bend_deg * kPi / 180))
+        return best;
     // refine around the best direction
     const double phi0 = std::atan2(best.ny, best.nx);
     for (int j = -3; j <= 3; ++j)
@@ -473,17 +479,14 @@ CreaseRefineResult refine_creases(EditableTriangulation& tri, const CreaseRefine
     const double max_dz = opt.max_dz > 0 ? opt.max_dz : R / 2;
     const double cos_bend = std::cos(opt.min_bend_deg * kPi / 180);
 
-    auto surface = [&](std::uint32_t u) {
-        return !tri.point(u).inf && tri.vertex_triangle(u) != kNone;
-    };
+    auto surface = [&](std::uint32_t u) { return is_surface(tri, u); };
     // Vertices adjacent to u (each once per incident triangle side; duplicates harmless).
     auto for_neighbours = [&](std::uint32_t u, auto&& f) {
-        for (std::uint32_t t : tri.star(u)) {
-            const auto& tv = tri.tri(t);
-            for (int i = 0; i < 3; ++i)
-                if (tv[i] != u)
-                    f(tv[i]);
-        }
+        tri.for_each_star(u, [&](std::uint32_t t) {
+            for (std::uint32_t w : tri.tri(t))
+                if (w != u)
+                    f(w);
+        });
     };
 
     struct Target {
@@ -500,43 +503,17 @@ CreaseRefineResult refine_creases(EditableTriangulation& tri, const CreaseRefine
         std::array<double, 2> dir{0, 0};
         Target tg;
     };
-    struct Local {
-        std::vector<std::uint32_t> stamp, queue;
-        std::uint32_t gen = 0;
-        std::vector<std::array<double, 3>> pts, sub;
-        std::vector<double> dist;
-    };
     const double Rg = std::max(R, opt.radius_max);
     // Steps 1-4 only read the triangulation: each feature point on its own, on up to
     // opt.threads threads (the results do not depend on their number), applied in order below.
-    auto work = [&](std::uint32_t v, Local& L, Outcome& O) {
+    auto work = [&](std::uint32_t v, Neighbourhood& L, Outcome& O) {
         const PathPoint& pv = tri.point(v);
-        // 1. neighbourhood
-        auto& stamp = L.stamp;
-        auto& queue = L.queue;
-        auto& pts = L.pts;
-        auto& dist = L.dist;
-        const std::uint32_t gen = ++L.gen;
-        queue.assign(1, v);
-        stamp[v] = gen;
-        pts.clear();
-        dist.clear();
         const auto& xv = tri.xy(v);
-        for (std::size_t q = 0; q < queue.size(); ++q) {
-            const std::uint32_t u = queue[q];
-            const auto& xu = tri.xy(u);
-            pts.push_back({xu[0] - xv[0], xu[1] - xv[1], tri.point(u).z - pv.z});
-            dist.push_back(dist_xy(xu, xv));
-            for_neighbours(u, [&](std::uint32_t w) {
-                if (stamp[w] == gen)
-                    return;
-                stamp[w] = gen;
-                if (surface(w) && dist_xy(tri.xy(w), xv) <= Rg)
-                    queue.push_back(w);
-            });
-        }
+        // 1. neighbourhood
+        const std::uint32_t seed[1] = {v};
+        gather(tri, seed, xv, pv.z, Rg, L);
         // 2.-3. fit and verdict
-        const Crease cr = find_crease_scales(pts, dist, pv.feature, opt, cos_bend, L.sub);
+        const Crease cr = find_crease_scales(L.pts, L.dist, pv.feature, opt, cos_bend, L.sub);
         if (!cr.ok)
             return;
         const PlaneFit& A = cr.A;
@@ -638,8 +615,7 @@ CreaseRefineResult refine_creases(EditableTriangulation& tri, const CreaseRefine
     std::vector<Outcome> outcome(feats.size());
     const unsigned nthreads = static_cast<unsigned>(std::clamp<std::size_t>(opt.threads, 1, 64));
     auto run = [&](unsigned id) {
-        Local L;
-        L.stamp.assign(nv0, 0);
+        Neighbourhood L;
         for (std::size_t k = id; k < feats.size(); k += nthreads)
             work(feats[k], L, outcome[k]);
     };
