@@ -23,6 +23,18 @@ using namespace scanpath::features;
 
 namespace {
 
+// Rows across a disk of radius 4 (paths along x, 0.6 apart, samples 0.25 apart) standing
+// h above the plate; outside the disk ∞-points on the plate.
+MeshData disk_mesh(double h) {
+    auto paths = testing::raster_paths(17, -4.8, 0.6, -6, 6, 0.25, [&](double x, double y) {
+        return std::hypot(x, y) <= 4 ? h : 0.0;
+    });
+    for (auto& p : paths)
+        for (auto& q : p)
+            q.inf = std::hypot(q.x, q.y) > 4;
+    return testing::cdt_mesh(paths);
+}
+
 double signed_area(const MeshData& m, const std::vector<std::uint32_t>& loop) {
     double a = 0;
     for (std::size_t i = 0; i < loop.size(); ++i) {
@@ -163,15 +175,8 @@ TEST_CASE("write_mesh_format: OFF, OBJ and STL", "[features]") {
 
 TEST_CASE("fill_notches: the staircase around a disk is filled, nothing crosses the outside",
           "[features]") {
-    // Rows across a disk of radius 4 (paths along x); outside it ∞-points on the plate.
     const double R = 4;
-    auto paths = testing::raster_paths(17, -4.8, 0.6, -6, 6, 0.25, [&](double x, double y) {
-        return std::hypot(x, y) <= R ? 2.0 : 0.0;
-    });
-    for (auto& p : paths)
-        for (auto& q : p)
-            q.inf = std::hypot(q.x, q.y) > R;
-    const MeshData m = testing::cdt_mesh(paths);
+    const MeshData m = disk_mesh(2.0);
     const auto cls = classify_faces(m, true, 0);
     const auto extra = fill_notches(m, cls, 2 * 0.6);
     REQUIRE_FALSE(extra.empty());
@@ -302,15 +307,8 @@ TEST_CASE("peel_bridges: slivers across a hole's single ∞-edges go, the ring s
 
 TEST_CASE("split_half_way: the boundary moves half-way to the ∞-points, still a triangulation",
           "[features]") {
-    // Rows across a disk of radius 4 (paths along x, 0.6 apart), ∞-points outside it.
     const double R = 4;
-    auto paths = testing::raster_paths(17, -4.8, 0.6, -6, 6, 0.25, [&](double x, double y) {
-        return std::hypot(x, y) <= R ? 2.0 : 0.0;
-    });
-    for (auto& p : paths)
-        for (auto& q : p)
-            q.inf = std::hypot(q.x, q.y) > R;
-    const MeshData m = testing::cdt_mesh(paths);
+    const MeshData m = disk_mesh(2.0);
     auto cls = classify_faces(m, true, 0);
     std::uint64_t split = 0;
     const MeshData r = split_half_way(m, cls, 2 * 0.6, &split);
@@ -352,13 +350,7 @@ TEST_CASE("split_half_way: the boundary moves half-way to the ∞-points, still 
 TEST_CASE("split_half_way: gentle surface-to-plate steps are split by default, steep ones not",
           "[features]") {
     for (double h : {0.2, 2.0}) {
-        auto paths = testing::raster_paths(17, -4.8, 0.6, -6, 6, 0.25, [&](double x, double y) {
-            return std::hypot(x, y) <= 4 ? h : 0.0;
-        });
-        for (auto& p : paths)
-            for (auto& q : p)
-                q.inf = std::hypot(q.x, q.y) > 4;
-        const MeshData m = testing::cdt_mesh(paths);
+        const MeshData m = disk_mesh(h);
         auto cls = classify_faces(m, true, 0);
         std::uint64_t split = 0;
         split_half_way(m, cls, 2 * 0.6, &split, 3.0);
