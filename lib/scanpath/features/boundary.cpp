@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <optional>
 #include <set>
 #include <tuple>
 
@@ -55,6 +56,36 @@ struct HalfEdges {
     }
 };
 
+// The tagged edges of a mesh by their smaller vertex (counting sort, edge-list order kept in
+// each bucket): linear to build, a lookup scans the few edges of one vertex.
+struct EdgeTags {
+    std::vector<std::uint32_t> first;                      // by min(a, b)
+    std::vector<std::pair<std::uint32_t, EdgeKind>> other; // (max(a, b), kind)
+    template <class Pred> EdgeTags(const MeshData& m, Pred keep) : first(m.vertices.size() + 1, 0) {
+        for (const auto& e : m.edges)
+            if (keep(e.kind))
+                ++first[std::min(e.a, e.b) + 1];
+        for (std::size_t v = 0; v + 1 < first.size(); ++v)
+            first[v + 1] += first[v];
+        other.resize(first.back());
+        std::vector<std::uint32_t> fill(first.begin(), first.end() - 1);
+        for (const auto& e : m.edges)
+            if (keep(e.kind))
+                other[fill[std::min(e.a, e.b)]++] = {std::max(e.a, e.b), e.kind};
+    }
+    bool empty() const { return other.empty(); }
+    // Kind of the first listed edge {a, b}, or nullptr.
+    const EdgeKind* find(std::uint32_t a, std::uint32_t b) const {
+        const std::uint32_t lo = std::min(a, b), hi = std::max(a, b);
+        if (lo + 1 >= first.size())
+            return nullptr;
+        for (std::uint32_t k = first[lo]; k < first[lo + 1]; ++k)
+            if (other[k].first == hi)
+                return &other[k].second;
+        return nullptr;
+    }
+};
+
 // A surface point whose path edges are all ∞-edges (a one-point surface run inside an
 // ∞-path: plate noise above z_plate) counts as an ∞-point.
 std::vector<std::uint8_t> lone_points(const MeshData& m) {
@@ -75,13 +106,7 @@ std::vector<std::uint8_t> lone_points(const MeshData& m) {
 } // namespace
 
 std::vector<std::uint8_t> classify_faces(const MeshData& m, bool use_inf, double max_edge_len) {
-    std::vector<Key> inf_edges;
-    if (use_inf) {
-        for (const auto& e : m.edges)
-            if (e.kind == EdgeKind::Inf)
-                inf_edges.push_back(ukey(e.a, e.b));
-        std::sort(inf_edges.begin(), inf_edges.end());
-    }
+    const EdgeTags inf_edges(m, [&](EdgeKind k) { return use_inf && k == EdgeKind::Inf; });
     const std::vector<std::uint8_t> lone =
         use_inf ? lone_points(m) : std::vector<std::uint8_t>(m.vertices.size(), 0);
     const double l2max = max_edge_len * max_edge_len;
@@ -94,7 +119,7 @@ std::vector<std::uint8_t> classify_faces(const MeshData& m, bool use_inf, double
             if (use_inf) {
                 if (m.vertices[a].inf || lone[a])
                     r |= kInfPoint;
-                if (std::binary_search(inf_edges.begin(), inf_edges.end(), ukey(a, b)))
+                if (inf_edges.find(a, b))
                     r |= kInfEdge;
             }
             const double dx = m.vertices[a].x - m.vertices[b].x;
@@ -111,21 +136,14 @@ std::uint64_t peel_bridges(const MeshData& m, std::vector<std::uint8_t>& cls, do
     SCANPATH_ASSERT(cls.size() == m.faces.size(), "peel_bridges: one flag per face");
     if (!(slack > 0))
         return 0;
-    std::vector<Key> tagged;
-    tagged.reserve(m.edges.size());
-    for (const auto& e : m.edges)
-        if (e.kind != EdgeKind::Other)
-            tagged.push_back(ukey(e.a, e.b));
+    const EdgeTags tagged(m, [](EdgeKind k) { return k != EdgeKind::Other; });
     if (tagged.empty())
         return 0; // no path edges (MLREG's one-point paths): free edges are all there is
-    std::sort(tagged.begin(), tagged.end());
     const HalfEdges he(m);
     auto len = [&](std::uint32_t a, std::uint32_t b) {
         return std::hypot(m.vertices[a].x - m.vertices[b].x, m.vertices[a].y - m.vertices[b].y);
     };
-    auto is_tagged = [&](std::uint32_t a, std::uint32_t b) {
-        return std::binary_search(tagged.begin(), tagged.end(), ukey(a, b));
-    };
+    auto is_tagged = [&](std::uint32_t a, std::uint32_t b) { return tagged.find(a, b) != nullptr; };
     auto qualifies = [&](std::uint32_t f) {
         const auto& t = m.faces[f];
         double tag_max = 0;
@@ -197,8 +215,23 @@ MeshData keep_faces(const MeshData& m, const std::vector<std::uint8_t>& keep) {
             k = 2;
         t = {t[k], t[(k + 1) % 3], t[(k + 2) % 3]};
     }
-    std::sort(faces.begin(), faces.end());
-    out.faces = std::move(faces);
+    if (std::is_sorted(faces.begin(), faces.end())) { // kept faces of a sorted mesh stay sorted
+        out.faces = std::move(faces);
+    } else { // counting sort on the first (smallest) vertex, then each vertex's few faces
+        const std::size_t nv = out.vertices.size();
+        std::vector<std::uint32_t> first(nv + 1, 0);
+        for (const auto& t : faces)
+            ++first[t[0] + 1];
+        for (std::size_t v = 0; v < nv; ++v)
+            first[v + 1] += first[v];
+        out.faces.resize(faces.size());
+        std::vector<std::uint32_t> fill(first.begin(), first.end() - 1);
+        for (const auto& t : faces)
+            out.faces[fill[t[0]]++] = t;
+        for (std::size_t v = 0; v < nv; ++v)
+            if (first[v + 1] - first[v] > 1)
+                std::sort(out.faces.begin() + first[v], out.faces.begin() + first[v + 1]);
+    }
     // Edges of the kept faces: interior (both directions present) or boundary.
     HalfEdges he(out);
     std::vector<std::pair<Key, EdgeKind>> tagged;
@@ -246,18 +279,12 @@ MeshData split_half_way(const MeshData& m, std::vector<std::uint8_t>& cls, doubl
     SCANPATH_ASSERT(cls.size() == m.faces.size(), "split_half_way: one flag per face");
     const std::vector<std::uint8_t> lone = lone_points(m);
     auto out_v = [&](std::uint32_t v) { return m.vertices[v].inf || lone[v]; };
-    // ∞-edges (by the first tag of each edge, as the edge list gives them), sorted for lookups
-    std::vector<std::pair<Key, EdgeKind>> tags;
-    tags.reserve(m.edges.size());
-    for (const auto& e : m.edges)
-        tags.emplace_back(ukey(e.a, e.b), e.kind);
-    std::stable_sort(tags.begin(), tags.end(),
-                     [](const auto& x, const auto& y) { return x.first < y.first; });
-    std::vector<Key> inf_keys;
-    for (std::size_t i = 0; i < tags.size(); ++i)
-        if ((i == 0 || tags[i].first != tags[i - 1].first) && tags[i].second == EdgeKind::Inf)
-            inf_keys.push_back(tags[i].first);
-    tags = {};
+    // ∞-edges: by the first tag of each edge, as the edge list gives them
+    const EdgeTags tags(m, [](EdgeKind) { return true; });
+    auto is_inf_edge = [&](std::uint32_t a, std::uint32_t b) {
+        const EdgeKind* k = tags.find(a, b);
+        return k && *k == EdgeKind::Inf;
+    };
     auto len = [&](std::uint32_t a, std::uint32_t b) {
         return std::hypot(m.vertices[a].x - m.vertices[b].x, m.vertices[a].y - m.vertices[b].y);
     };
@@ -299,7 +326,7 @@ MeshData split_half_way(const MeshData& m, std::vector<std::uint8_t>& cls, doubl
             if (out_v(a) != out_v(b)) {
                 ok = len(a, b) <= max_len;
             } else if (!out_v(a)) {
-                ok = !std::binary_search(inf_keys.begin(), inf_keys.end(), ukey(a, b));
+                ok = !is_inf_edge(a, b);
             }
         }
         if (!ok) {
@@ -374,8 +401,13 @@ MeshData split_half_way(const MeshData& m, std::vector<std::uint8_t>& cls, doubl
     return r;
 }
 
-std::vector<std::vector<std::uint32_t>> boundary_loops(const MeshData& m) {
-    HalfEdges he(m);
+namespace {
+
+std::vector<std::vector<std::uint32_t>> boundary_loops(const MeshData& m, const HalfEdges* given) {
+    std::optional<HalfEdges> own;
+    if (!given)
+        own.emplace(m);
+    const HalfEdges& he = given ? *given : *own;
     // Boundary half-edges: no twin. Sorted by (source, target).
     std::vector<Key> bnd;
     for (const auto& [a, b, f] : he.h)
@@ -422,6 +454,12 @@ std::vector<std::vector<std::uint32_t>> boundary_loops(const MeshData& m) {
     return loops;
 }
 
+} // namespace
+
+std::vector<std::vector<std::uint32_t>> boundary_loops(const MeshData& m) {
+    return boundary_loops(m, nullptr);
+}
+
 std::vector<std::array<std::uint32_t, 3>>
 fill_notches(const MeshData& m, const std::vector<std::uint8_t>& keep, double max_edge) {
     std::vector<std::array<std::uint32_t, 3>> added;
@@ -432,17 +470,11 @@ fill_notches(const MeshData& m, const std::vector<std::uint8_t>& keep, double ma
     for (std::size_t f = 0; f < m.faces.size(); ++f)
         if (keep[f] == kKeep)
             sub.faces.push_back(m.faces[f]);
-    // directed half-edges: those of the kept faces (sorted) and those of added triangles
-    std::vector<std::pair<std::uint32_t, std::uint32_t>> used_base;
-    used_base.reserve(3 * sub.faces.size());
-    for (const auto& f : sub.faces)
-        for (int i = 0; i < 3; ++i)
-            used_base.emplace_back(f[i], f[(i + 1) % 3]);
-    std::sort(used_base.begin(), used_base.end());
+    // directed half-edges: those of the kept faces and those of added triangles
+    const HalfEdges used_base(sub);
     std::set<std::pair<std::uint32_t, std::uint32_t>> used_new;
     auto used = [&](std::uint32_t a, std::uint32_t b) {
-        return std::binary_search(used_base.begin(), used_base.end(), std::make_pair(a, b)) ||
-               used_new.count({a, b}) > 0;
+        return used_base.face(a, b) != UINT32_MAX || used_new.count({a, b}) > 0;
     };
     // Local coordinates and a vertex grid (cell = max_edge).
     const double ox = m.vertices[0].x, oy = m.vertices[0].y;
@@ -486,7 +518,7 @@ fill_notches(const MeshData& m, const std::vector<std::uint8_t>& keep, double ma
         return true;
     };
     const double l2max = max_edge * max_edge;
-    for (auto loop : boundary_loops(sub)) {
+    for (auto loop : boundary_loops(sub, &used_base)) {
         std::size_t guard = 0;
         bool changed = true;
         while (changed && loop.size() >= 3) {

@@ -156,11 +156,18 @@ void gather(const EditableTriangulation& tri, const Seeds& seeds, const std::arr
     N.queue.clear();
     N.pts.clear();
     N.dist.clear();
+    // dist_xy(w, c) <= R, decided on squares where that is safe (hypot is slow; near the
+    // circle it decides, so the set is exactly the one hypot gives).
+    const double R2 = R * R, R2lo = R2 * (1 - 1e-12), R2hi = R2 * (1 + 1e-12);
     auto visit = [&](std::uint32_t w) {
         if (N.stamp[w] == gen)
             return;
         N.stamp[w] = gen;
-        if (is_surface(tri, w) && dist_xy(tri.xy(w), c) <= R)
+        if (!is_surface(tri, w))
+            return;
+        const auto& xw = tri.xy(w);
+        const double dx = xw[0] - c[0], dy = xw[1] - c[1], d2 = dx * dx + dy * dy;
+        if (d2 <= R2lo || (d2 <= R2hi && dist_xy(xw, c) <= R))
             N.queue.push_back(w);
     };
     for (std::uint32_t s : seeds)
