@@ -156,12 +156,10 @@ std::string history_line(const CLI::App& app, const std::string& name) {
     return s;
 }
 
-int tool_main(int argc, char** argv, const ToolInfo& info,
-              const std::function<void(CLI::App&, CommonOptions&)>& setup,
-              const std::function<void(Context&)>& run) {
-    std::signal(SIGPIPE, SIG_IGN);
-    CLI::App app{info.purpose, info.name};
-    CommonOptions common;
+namespace {
+
+// The options every tool has; returns --units (to know whether it was given).
+CLI::Option* declare_common(CLI::App& app, const ToolInfo& info, CommonOptions& common) {
     app.set_version_flag("--version", info.name + " " + SCANPATH_VERSION);
     if (info.default_input)
         app.add_option("input", common.input, "Input file; '-' or absent reads stdin")
@@ -177,12 +175,14 @@ int tool_main(int argc, char** argv, const ToolInfo& info,
     app.add_flag("--progress", common.progress,
                  "Progress on stderr even when it is not a terminal");
     app.add_flag("--strict", common.strict, "Turn data warnings into exit status 1");
-    auto* units = app.add_option("--units", common.units,
-                                 "Units of the data: mm|um|m|in|ft (scales the mm constants; "
-                                 "default: the stream's, else mm)")
-                      ->check(CLI::IsMember({"mm", "um", "m", "in", "ft"}));
-    setup(app, common);
+    return app
+        .add_option("--units", common.units,
+                    "Units of the data: mm|um|m|in|ft (scales the mm constants; "
+                    "default: the stream's, else mm)")
+        ->check(CLI::IsMember({"mm", "um", "m", "in", "ft"}));
+}
 
+std::string help_footer(const ToolInfo& info) {
     std::string footer;
     if (!info.notes.empty())
         footer += info.notes + "\n\n";
@@ -190,18 +190,11 @@ int tool_main(int argc, char** argv, const ToolInfo& info,
     footer += std::string("Memory: ") +
               (info.memory == Memory::PerPath ? "per path (streaming)" : "whole input") + "\n";
     footer += "Exit status: 0 ok, 1 data or I/O error, 2 usage error.\n";
-    app.footer(footer);
+    return footer;
+}
 
-    try {
-        app.parse(argc, argv);
-    } catch (const CLI::Success& e) {
-        return app.exit(e);
-    } catch (const CLI::ParseError& e) {
-        report_error(info.name, std::string(e.what()) + " (see --help)");
-        return kExitUsage;
-    }
-    common.units_given = units->count() > 0;
-
+// A logger named after the tool on stderr, with a fresh warning counter.
+std::shared_ptr<spdlog::logger> make_logger(const ToolInfo& info, const CommonOptions& common) {
     auto sink = std::make_shared<spdlog::sinks::stderr_color_sink_mt>();
     g_counter = std::make_shared<CountingSink>();
     auto log =
@@ -218,8 +211,14 @@ int tool_main(int argc, char** argv, const ToolInfo& info,
         lvl = spdlog::level::from_str(common.log_level);
     log->set_level(lvl);
     spdlog::set_default_logger(log);
+    return log;
+}
 
-    Context ctx(info, common, *log, history_line(app, info.name));
+// Runs one parsed tool: context, input progress, report, exceptions → messages and codes.
+int run_parsed(const ToolInfo& info, const CommonOptions& common, const std::string& history,
+               const std::function<void(Context&)>& run) {
+    auto log = make_logger(info, common);
+    Context ctx(info, common, *log, history);
     ctx.report["tool"] = info.name;
     ctx.report["version"] = SCANPATH_VERSION;
     ctx.report["options"] = ctx.history;
@@ -298,6 +297,135 @@ int tool_main(int argc, char** argv, const ToolInfo& info,
         write_report("error");
     }
     return kExitData;
+}
+
+} // namespace
+
+int tool_main(int argc, char** argv, const ToolInfo& info,
+              const std::function<void(CLI::App&, CommonOptions&)>& setup,
+              const std::function<void(Context&)>& run) {
+    std::signal(SIGPIPE, SIG_IGN);
+    CLI::App app{info.purpose, info.name};
+    CommonOptions common;
+    auto* units = declare_common(app, info, common);
+    setup(app, common);
+    app.footer(help_footer(info));
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::Success& e) {
+        return app.exit(e);
+    } catch (const CLI::ParseError& e) {
+        report_error(info.name, std::string(e.what()) + " (see --help)");
+        return kExitUsage;
+    }
+    common.units_given = units->count() > 0;
+    return run_parsed(info, common, history_line(app, info.name), run);
+}
+
+int stage_main(int argc, char** argv, const MeshStage& stage) {
+    return tool_main(argc, argv, stage.info, stage.setup, [&](Context& ctx) {
+        MeshData m = stage.run(ctx, nullptr);
+        stage.write(ctx, m);
+    });
+}
+
+int chain_main(int argc, char** argv, const ToolInfo& info, const std::vector<MeshStage>& stages) {
+    std::signal(SIGPIPE, SIG_IGN);
+    std::vector<std::string> args(argv + 1, argv + argc);
+    std::string names;
+    for (const auto& st : stages)
+        names += (names.empty() ? "" : ", ") + st.info.name;
+    if (args.empty() || args[0] == "-h" || args[0] == "--help") {
+        std::printf("%s\nUsage: %s STAGE [OPTIONS] [::: STAGE [OPTIONS]]...\n  STAGE: %s, in "
+                    "this order, each at most once\n\n%s",
+                    info.purpose.c_str(), info.name.c_str(), names.c_str(),
+                    help_footer(info).c_str());
+        return args.empty() ? kExitUsage : kExitOk;
+    }
+    if (args[0] == "--version") {
+        std::printf("%s %s\n", info.name.c_str(), SCANPATH_VERSION);
+        return kExitOk;
+    }
+    // Segments between ":::", each "STAGE options...".
+    struct Segment {
+        std::size_t stage;
+        std::vector<std::string> args;
+        std::unique_ptr<CLI::App> app;
+        CommonOptions common;
+        std::string history;
+        bool write = false;
+    };
+    std::vector<Segment> seg;
+    for (std::size_t i = 0; i < args.size();) {
+        std::size_t j = i;
+        while (j < args.size() && args[j] != ":::")
+            ++j;
+        if (j == i) {
+            report_error(info.name, "empty stage between ':::' (see --help)");
+            return kExitUsage;
+        }
+        std::size_t k = 0;
+        while (k < stages.size() && stages[k].info.name != args[i])
+            ++k;
+        if (k == stages.size()) {
+            report_error(info.name, "unknown stage '" + args[i] + "' (" + names + ")");
+            return kExitUsage;
+        }
+        if (!seg.empty() && k <= seg.back().stage) {
+            report_error(info.name, "stage " + args[i] + " out of order (" + names + ")");
+            return kExitUsage;
+        }
+        Segment s;
+        s.stage = k;
+        s.args.assign(args.begin() + static_cast<std::ptrdiff_t>(i) + 1,
+                      args.begin() + static_cast<std::ptrdiff_t>(j));
+        seg.push_back(std::move(s));
+        i = j < args.size() ? j + 1 : j;
+        if (j + 1 == args.size()) {
+            report_error(info.name, "nothing after the last ':::' (see --help)");
+            return kExitUsage;
+        }
+    }
+    // Parse every stage before any work: a usage error anywhere stops the chain at once.
+    for (std::size_t n = 0; n < seg.size(); ++n) {
+        auto& s = seg[n];
+        const MeshStage& st = stages[s.stage];
+        s.app = std::make_unique<CLI::App>(st.info.purpose, st.info.name);
+        auto* units = declare_common(*s.app, st.info, s.common);
+        st.setup(*s.app, s.common);
+        s.app->footer(help_footer(st.info));
+        std::vector<std::string> rev(s.args.rbegin(), s.args.rend());
+        try {
+            s.app->parse(rev);
+        } catch (const CLI::Success& e) {
+            return s.app->exit(e);
+        } catch (const CLI::ParseError& e) {
+            report_error(st.info.name, std::string(e.what()) + " (see --help)");
+            return kExitUsage;
+        }
+        s.common.units_given = units->count() > 0;
+        if (n > 0 && s.common.input != "-") {
+            report_error(st.info.name, "in a chain only the first stage reads INPUT (see --help)");
+            return kExitUsage;
+        }
+        // The last stage writes its output (stdout by default); an earlier one only with -o.
+        s.write = n + 1 == seg.size() || s.common.output != "-";
+        s.history = history_line(*s.app, st.info.name);
+    }
+    MeshData carry;
+    for (std::size_t n = 0; n < seg.size(); ++n) {
+        auto& s = seg[n];
+        const MeshStage& st = stages[s.stage];
+        const int rc = run_parsed(st.info, s.common, s.history, [&](Context& ctx) {
+            MeshData m = st.run(ctx, n ? &carry : nullptr);
+            if (s.write)
+                st.write(ctx, m);
+            carry = std::move(m);
+        });
+        if (rc != kExitOk)
+            return rc;
+    }
+    return kExitOk;
 }
 
 } // namespace scanpath::cli

@@ -9,6 +9,7 @@
 // Output opened through Context::output() is committed (renamed into place) only on success.
 #pragma once
 
+#include "scanpath/core/mesh_data.hpp"
 #include "scanpath/io/json.hpp"
 #include "scanpath/io/line_reader.hpp"
 #include "scanpath/io/output.hpp"
@@ -22,6 +23,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace scanpath::cli {
 
@@ -104,6 +106,27 @@ public:
 int tool_main(int argc, char** argv, const ToolInfo& info,
               const std::function<void(CLI::App&, CommonOptions&)>& setup,
               const std::function<void(Context&)>& run);
+
+// A whole-mesh stage (path-triangulate, feature-graph, trim-boundary) as a unit that can run
+// alone (stage_main: the tool) or in a chain in one process (chain_main: scanpath-mesh), the
+// mesh handed on in memory instead of as text; the bytes written are the same either way.
+struct MeshStage {
+    ToolInfo info;
+    std::function<void(CLI::App&, CommonOptions&)> setup; // the tool's own options
+    // The stage's work: `in` is the previous stage's mesh (may be moved from), or null to
+    // read ctx.input(). Returns the output mesh (history line appended).
+    std::function<MeshData(Context&, MeshData* in)> run;
+    // Writes the output to ctx.output() (and any side files the options ask for).
+    std::function<void(Context&, MeshData&)> write;
+};
+
+int stage_main(int argc, char** argv, const MeshStage& stage);
+
+// "STAGE [OPTIONS] [::: STAGE [OPTIONS]]...": every stage parsed first (usage errors exit 2
+// before any work), then run in order; only the first reads INPUT, the last writes its
+// output, an earlier one writes only with -o FILE. Each stage logs, reports and fails
+// under its own name; the first failure stops the chain with its exit status.
+int chain_main(int argc, char** argv, const ToolInfo& info, const std::vector<MeshStage>& stages);
 
 // The history line of a parsed app: "name version --opt=value ..." without I/O and logging
 // options (so the same options give the same bytes whatever the file names). Options whose

@@ -137,8 +137,21 @@ MeshData finish_mesh(tri::PathTriangulator& b, StreamHeader header,
 io::Json run_path_triangulate(io::PathReader& in, io::Output& out,
                               const PathTriangulateOptions& opt, const std::string& history,
                               spdlog::logger* log) {
-    const double t0 = now_s();
     io::Json report = io::Json::object();
+    MeshData m = read_and_triangulate(in, opt, history, log, report);
+    write_mesh_timed(out, m, report);
+    return report;
+}
+
+void write_mesh_timed(io::Output& out, const MeshData& m, io::Json& report) {
+    const double t2 = now_s();
+    io::write_ply(out, m);
+    report["seconds"]["write"] = now_s() - t2;
+}
+
+MeshData read_and_triangulate(io::PathReader& in, const PathTriangulateOptions& opt,
+                              const std::string& history, spdlog::logger* log, io::Json& report) {
+    const double t0 = now_s();
     tri::PathTriangulator b(opt.tri);
     if (in.line_reader().size())
         b.reserve(static_cast<std::size_t>(in.line_reader().size() / 16));
@@ -149,11 +162,7 @@ io::Json run_path_triangulate(io::PathReader& in, io::Output& out,
     StreamHeader h = in.header();
     h.history.push_back(history);
     const double t1 = now_s();
-    MeshData m = finish_mesh(b, std::move(h), opt, &report, log, t0, t1);
-    const double t2 = now_s();
-    io::write_ply(out, m);
-    report["seconds"]["write"] = now_s() - t2;
-    return report;
+    return finish_mesh(b, std::move(h), opt, &report, log, t0, t1);
 }
 
 MeshData path_triangulate_mesh(const std::vector<Path>& paths, StreamHeader header,

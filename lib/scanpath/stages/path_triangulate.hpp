@@ -41,6 +41,12 @@ io::Json run_path_triangulate(io::PathReader& in, io::Output& out,
                               const PathTriangulateOptions& opt, const std::string& history,
                               spdlog::logger* log);
 
+// The same in two steps: read and triangulate (report filled as above, without the write
+// time), then write with the write time added to the report.
+MeshData read_and_triangulate(io::PathReader& in, const PathTriangulateOptions& opt,
+                              const std::string& history, spdlog::logger* log, io::Json& report);
+void write_mesh_timed(io::Output& out, const MeshData& m, io::Json& report);
+
 // The same on paths in memory: returns the mesh (header = `header` with kind mesh and the
 // stats above). report may be null.
 MeshData path_triangulate_mesh(const std::vector<Path>& paths, StreamHeader header,

@@ -1,0 +1,360 @@
+// mesh_stages.cpp: the whole-mesh tools path-triangulate, feature-graph and trim-boundary as
+// MeshStage units (cli/tool_main.hpp): their options, work and output in one place, so the tool
+// (stage_main) and the in-process chain (chain_main, scanpath-mesh) are the same code.
+#include "scanpath/cli/mesh_stages.hpp"
+
+#include "scanpath/core/errors.hpp"
+#include "scanpath/io/path_stream.hpp"
+#include "scanpath/io/ply.hpp"
+#include "scanpath/mesh/openmesh_io.hpp"
+#include "scanpath/stages/feature_graph.hpp"
+#include "scanpath/stages/path_triangulate.hpp"
+#include "scanpath/stages/trim_boundary.hpp"
+
+#include <memory>
+
+namespace scanpath::cli {
+
+MeshStage path_triangulate_stage() {
+    struct State {
+        PathTriangulateOptions opt;
+        std::string criterion = "delaunay", optimize = "none", steiner_z = "weighted";
+        bool check = false;
+    };
+    auto S = std::make_shared<State>();
+    MeshStage st;
+    ToolInfo& info = st.info;
+    info.name = "path-triangulate";
+    info.purpose = "Triangulate scan paths: constrained Delaunay triangulation of the projected "
+                   "points with every path edge present (Steiner points at crossings)";
+    info.example = "scanpath-split scan.xyz --plate auto | tds-reduce --epsilon 0.01 | "
+                   "path-filter | bend-detect | path-triangulate --report tri.json -o mesh.ply";
+    info.memory = Memory::WholeInput;
+    info.notes =
+        "Method (SPEC §5, Alberts 2004 §5): the points are projected on the x-y plane (in a\n"
+        "local frame at the first point, so UTM-like coordinates keep full precision) and\n"
+        "triangulated incrementally with exact orientation and in-circle predicates (BRIO\n"
+        "rounds, scan order within a round). Every path edge is then forced by flips\n"
+        "(flipable first, forceable next, unforceable never); where it crosses an earlier\n"
+        "path edge a Steiner point is inserted (steiner=1), its z interpolated on both edges\n"
+        "and combined with reciprocal-length weights (--steiner-z first: the earlier path's\n"
+        "z). Lawson flips of non-path edges then give the constrained Delaunay triangulation.\n"
+        "∞-paths (runs of inf=1 points) keep only their first and last point; edges with an\n"
+        "∞ endpoint are ∞-edges (kind 2), the others path edges (kind 1).\n"
+        "Merging: points with identical x-y are one vertex: the first in input order, with\n"
+        "the mean z of the group, the strongest feature (largest value), inf only if all\n"
+        "merged points are ∞-points. A path edge through an existing vertex is split there.\n"
+        "--criterion abn|tac: greedy improving flips of non-path edges (convex quadrilaterals)\n"
+        "minimising the angle between normals (ABN) or the total absolute curvature (TAC).\n"
+        "--optimize ea: evolutionary TAC search [W] from the TAC-greedy result; seeded.\n"
+        "Output: ASCII PLY mesh stream (vertex flags inf feature value steiner; an edge\n"
+        "element with the path/∞ edges); faces canonical (smallest index first, sorted).";
+    st.setup = [S](CLI::App& app, CommonOptions&) {
+        auto& opt = S->opt;
+        auto& criterion = S->criterion;
+        auto& optimize = S->optimize;
+        auto& steiner_z = S->steiner_z;
+        auto& check = S->check;
+        app.add_option("--criterion", criterion,
+                       "delaunay (default: the constrained Delaunay triangulation) | abn | "
+                       "tac (data-dependent, by improving flips of non-path edges)")
+            ->check(CLI::IsMember({"delaunay", "abn", "tac"}));
+        app.add_option("--optimize", optimize,
+                       "none (default) | ea: evolutionary TAC optimisation [W]")
+            ->check(CLI::IsMember({"none", "ea"}));
+        app.add_option("--seed", opt.ea.seed, "Seed of --optimize ea (default 1)");
+        app.add_option("--generations", opt.ea.generations,
+                       "Generations of --optimize ea (default 60)")
+            ->check(CLI::Range(0, 1000000));
+        app.add_option("--population", opt.ea.parents,
+                       "Parents kept per generation of --optimize ea (default 4)")
+            ->check(CLI::Range(1, 1000));
+        app.add_option("--offspring", opt.ea.offspring,
+                       "Offspring per generation of --optimize ea (default 8)")
+            ->check(CLI::Range(1, 1000));
+        app.add_option("--mutation", opt.ea.mutation,
+                       "Random flips in the first generation, as a fraction of the free "
+                       "edges (default 0.02); decreases as 1/(1+generation)")
+            ->check(CLI::Range(0.0, 1.0));
+        app.add_option("--steiner-z", steiner_z,
+                       "z of a Steiner point: weighted (reciprocal-length mean of both "
+                       "edges, default) | first (the earlier path's edge)")
+            ->check(CLI::IsMember({"weighted", "first"}));
+        app.add_flag("--check", check, "Validate the triangulation (slow; for debugging)");
+    };
+    st.run = [S](Context& ctx, MeshData* in) {
+        if (in)
+            throw UsageError("path-triangulate reads a path stream: it starts a chain");
+        auto& opt = S->opt;
+        opt.criterion = S->criterion == "abn"   ? tri::Criterion::Abn
+                        : S->criterion == "tac" ? tri::Criterion::Tac
+                                                : tri::Criterion::Delaunay;
+        opt.optimize_ea = S->optimize == "ea";
+        opt.tri.steiner_z =
+            S->steiner_z == "first" ? tri::SteinerZ::FirstPath : tri::SteinerZ::Weighted;
+        opt.tri.check = S->check;
+        if (!ctx.common.report.empty())
+            opt.energies = true;
+        io::PathReader reader(ctx.input());
+        io::Json rep = io::Json::object();
+        MeshData m = read_and_triangulate(reader, opt, ctx.history, &ctx.log, rep);
+        ctx.report = std::move(rep);
+        return m;
+    };
+    st.write = [](Context& ctx, MeshData& m) { write_mesh_timed(ctx.output(), m, ctx.report); };
+    return st;
+}
+
+MeshStage feature_graph_stage() {
+    struct State {
+        FeatureGraphStageOptions opt;
+        bool no_crease = false, no_leaves = false, no_insert = false, no_restore = false,
+             no_refine = false;
+    };
+    auto S = std::make_shared<State>();
+    MeshStage st;
+    ToolInfo& info = st.info;
+    info.name = "feature-graph";
+    info.purpose = "Connect sharp feature points into feature graphs and force their edges into "
+                   "the triangulation";
+    info.example = "scanpath-split scan.xyz --plate auto | tds-reduce | path-filter | "
+                   "bend-detect | path-triangulate | feature-graph --report fg.json | "
+                   "trim-boundary -o part.ply";
+    info.memory = Memory::WholeInput;
+    info.notes =
+        "Method (SPEC §6, Alberts 2004 §6): per kind (upper with upper, lower with lower) a\n"
+        "modified Prim grows feature trees: from the lowest-numbered unused feature point it\n"
+        "adds the feature point closest (3D) to the tree, as long as it is within d_max and the\n"
+        "straight x-y connection stays inside the triangulation, crosses no ∞- or boundary edge\n"
+        "and no outside triangle (one with an ∞-point or ∞-edge). Leaves (degree 1) are then\n"
+        "joined in increasing distance, each at most once, closing loops such as a rim. Upper\n"
+        "and lower edges that cross are both removed (of two crossing edges of one kind, the\n"
+        "longer). Each remaining edge is forced into the triangulation: where it crosses a\n"
+        "path edge a Steiner point is inserted with the path edge's z (path edges win), elsewhere\n"
+        "crossed edges are flipped (flipable before forceable, [A] §5.3); the free edges around\n"
+        "it are then flipped back to constrained Delaunay (--no-delaunay-restore keeps them).\n"
+        "Inserted edges are tagged 'feature' (kind 3) in the PLY edge element.\n"
+        "Crease test (beyond [A], on by default): a candidate connection is kept only when the\n"
+        "surface bends across it: cross-sections perpendicular to it at its ends and at 1/4,\n"
+        "1/2, 3/4 must bend (ridge for upper, valley for lower) by at least --crease-angle\n"
+        "degrees, using offsets 0.5, 1 and 2 path spacings (both ends and half the inner\n"
+        "sections). Default d_max: 3 x the path spacing, estimated as the median distance from\n"
+        "a vertex to the nearest path edge of another path in its triangles (stat path_spacing\n"
+        "when the header has one). --report: feature points, trees, graphs and edges per kind,\n"
+        "rejected candidates, and the fraction of feature edges that are not edges of the\n"
+        "Delaunay triangulation of the mesh's vertices (Alberts reports 33.5-86.7%).";
+    st.setup = [S](CLI::App& app, CommonOptions&) {
+        auto& opt = S->opt;
+        auto& no_crease = S->no_crease;
+        auto& no_leaves = S->no_leaves;
+        auto& no_insert = S->no_insert;
+        auto& no_restore = S->no_restore;
+        auto& no_refine = S->no_refine;
+        app.add_option("--max-distance", opt.graph.max_distance,
+                       "d_max: longest feature edge, 3D, input units (default: "
+                       "--max-distance-factor x path spacing)")
+            ->check(CLI::PositiveNumber);
+        app.add_option("--max-distance-factor", opt.graph.max_distance_factor,
+                       "Default d_max in path spacings (default 3)")
+            ->check(CLI::PositiveNumber);
+        app.add_option("--path-spacing", opt.graph.path_spacing,
+                       "Distance between neighbouring scan paths, input units (default: "
+                       "estimated from the mesh)")
+            ->check(CLI::PositiveNumber);
+        app.add_flag("--no-crease-test", no_crease,
+                     "Connect by distance only, as Alberts 2004 does");
+        app.add_option("--crease-angle", opt.graph.crease_angle_deg,
+                       "Crease test: minimum bend across a connection, degrees (default 10)")
+            ->check(CLI::Range(0.0, 180.0));
+        app.add_flag("--no-refine", no_refine,
+                     "Skip step 0, the crease fit (relocation onto the fitted crease and "
+                     "the direction test), as Alberts 2004");
+        app.add_option("--refine-radius", opt.refine_radius,
+                       "Crease fit: neighbourhood radius in path spacings (default 1.5)")
+            ->check(CLI::PositiveNumber);
+        app.add_option("--refine-radius-max", opt.refine_radius_max,
+                       "Crease fit: the larger neighbourhood tried where --refine-radius "
+                       "shows no crease, in path spacings (default 2.5; <= "
+                       "--refine-radius: one scale only)")
+            ->check(CLI::NonNegativeNumber);
+        app.add_option("--threads", opt.threads,
+                       "Threads for the crease fit (default 0 = all cores; the output is "
+                       "the same for any number)");
+        app.add_option("--trace-step", opt.trace_step,
+                       "Crease fit: trace each fitted crease in steps of this many path "
+                       "spacings, adding feature points between the paths (default 1; 0 "
+                       "= no tracing)")
+            ->check(CLI::NonNegativeNumber);
+        app.add_option("--max-turn", opt.graph.max_turn_deg,
+                       "Direction test: a connection runs within this many degrees of the "
+                       "fitted crease direction at its ends (default 30)")
+            ->check(CLI::Range(0.0, 90.0));
+        app.add_option("--refine-bend", opt.refine_opt.min_bend_deg,
+                       "Crease fit: the two planes must bend by this, degrees (default 10)")
+            ->check(CLI::Range(0.0, 180.0));
+        app.add_flag("--no-leaf-connection", no_leaves,
+                     "Feature trees only (skip step 2, the leaf connections)");
+        app.add_flag("--no-insert", no_insert,
+                     "Compute and report the graphs but leave the triangulation as it is");
+        app.add_flag("--no-delaunay-restore", no_restore,
+                     "Keep the edges the forcing flips produced (no Lawson flips after)");
+    };
+    st.run = [S](Context& ctx, MeshData* in) {
+        auto& opt = S->opt;
+        opt.graph.crease_test = !S->no_crease;
+        opt.graph.connect_leaves = !S->no_leaves;
+        opt.refine = !S->no_refine;
+        opt.insert = !S->no_insert;
+        opt.restore_delaunay = !S->no_restore;
+        opt.delaunay_fraction = !ctx.common.report.empty(); // only the report needs it
+        MeshData read;
+        if (!in)
+            read = io::read_ply(ctx.input());
+        MeshData out =
+            run_feature_graph(in ? *in : read, opt, ctx.report["feature_graph"], &ctx.log);
+        out.header.history.push_back(ctx.history);
+        return out;
+    };
+    st.write = [](Context& ctx, MeshData& m) { io::write_ply(ctx.output(), m); };
+    return st;
+}
+
+MeshStage trim_boundary_stage() {
+    struct State {
+        TrimOptions opt;
+        std::string format = "ply", boundary;
+        bool no_inf = false, no_fill = false, no_half_way = false;
+        std::vector<Path> loops; // the last run's boundary, for write
+    };
+    auto S = std::make_shared<State>();
+    MeshStage st;
+    ToolInfo& info = st.info;
+    info.name = "trim-boundary";
+    info.purpose = "Remove the triangles outside the object (at ∞-points and ∞-edges) and "
+                   "extract the boundary";
+    info.example = "scanpath-split scan.xyz --plate auto | tds-reduce | path-filter | "
+                   "bend-detect | path-triangulate | feature-graph | trim-boundary "
+                   "--boundary outline.txt -o part.ply";
+    info.memory = Memory::WholeInput;
+    info.notes =
+        "Method (SPEC §7, Alberts 2004 §7): every triangle with an ∞-point (a point off the\n"
+        "object, z <= z_plate) or an ∞-edge is removed; the edges of the remaining mesh that\n"
+        "bordered a removed triangle, plus the convex-hull edges that remain, are the boundary.\n"
+        "Since ∞-paths are edges of the path-adaptive triangulation, kept triangles stay inside\n"
+        "the object except across ∞-runs shortened to one ∞-edge (bridge peeling). Without "
+        "∞-points nothing is removed unless --max-edge K asks for\n"
+        "the heuristic Alberts compares against: remove triangles with an edge longer than\n"
+        "K x phi (x-y length; phi, the mean point spacing, from the header). --no-inf applies\n"
+        "that heuristic alone, to compare both on the same mesh.\n"
+        "Notch filling (beyond Alberts, on by default, --no-fill): removing every triangle at an\n"
+        "∞-point leaves a staircase where a path's last surface point was joined to the next\n"
+        "path through that path's ∞-point. A boundary corner u-v-w turning away from the mesh\n"
+        "is filled with the triangle u-w-v when u-w is at most --fill-factor (2) path spacings\n"
+        "long and no vertex at all (surface or ∞) lies in it: no ∞ evidence, so the notch is\n"
+        "taken as object. Repeated until nothing changes.\n"
+        "Bridge peeling (beyond Alberts, with the ∞ rule, on by default): an ∞-path reaches the\n"
+        "triangulation as one ∞-edge between its end points, so on noisy data surface points at\n"
+        "both ends of an ∞-run (the walls of a hole) can form a sliver across the whole ∞ region\n"
+        "that touches neither an ∞-point nor an ∞-edge. A kept face is removed when a free edge\n"
+        "of it borders a removed face and is longer than 2 x its longest path edge\n"
+        "+ --span-factor (4) path spacings; repeated until none is left. --span-factor 0 = off.\n"
+        "Half-way boundary (beyond Alberts, with the ∞ rule, on by default, --no-half-way): the\n"
+        "true outline lies between a surface point and its ∞ neighbours, so a removed face with\n"
+        "both kinds of vertices (surface-∞ edges at most --half-way-factor (2) path spacings)\n"
+        "is split at the midpoints of those edges and its surface side kept; the midpoints are\n"
+        "new vertices (steiner flag, z halfway). Faces with a surface-∞ edge steeper than\n"
+        "--half-way-slope (3) are not split: on a steep wall the halfway z is a guess off by up\n"
+        "to half the wall. Without it the boundary runs through the last\n"
+        "surface points, always inside the outline.\n"
+        "Output: the kept triangles; vertices no kept triangle uses are dropped (the others\n"
+        "keep their order); boundary edges are tagged 'boundary' (kind 4) in the PLY edge\n"
+        "element unless they are feature edges. --format off|obj|stl writes geometry only:\n"
+        "to a file -o FILE through OpenMesh (STL binary), to stdout as ASCII (STL too).\n"
+        "--boundary FILE writes the boundary loops as a path stream: one closed path per loop\n"
+        "(first point repeated, attribute closed=1), the object on the left (outer loops\n"
+        "counter-clockwise, holes clockwise).";
+    st.setup = [S](CLI::App& app, CommonOptions&) {
+        auto& opt = S->opt;
+        auto& format = S->format;
+        auto& boundary = S->boundary;
+        auto& no_inf = S->no_inf;
+        auto& no_fill = S->no_fill;
+        auto& no_half_way = S->no_half_way;
+        app.add_option("--format", format, "Output format: ply (mesh stream), off, obj, stl")
+            ->check(CLI::IsMember({"ply", "off", "obj", "stl"}));
+        app.add_option("--boundary", boundary, "Write the boundary loops to FILE as a path stream");
+        app.add_option("--max-edge", opt.max_edge,
+                       "Also remove triangles with an edge longer than K x phi (K > 0)")
+            ->check(CLI::PositiveNumber);
+        app.add_option("--phi", opt.phi,
+                       "Mean point spacing for --max-edge, input units (default: header "
+                       "stat phi)")
+            ->check(CLI::PositiveNumber);
+        app.add_flag("--no-half-way", no_half_way,
+                     "Keep boundary faces whole: the boundary runs through the last surface "
+                     "points");
+        app.add_option("--half-way-slope", opt.half_way_slope,
+                       "Half-way split: only where the surface-∞ edges are at most this "
+                       "steep (|dz| / x-y length; default 3; 0 = any slope)")
+            ->check(CLI::NonNegativeNumber);
+        app.add_option("--half-way-factor", opt.half_way_factor,
+                       "Half-way split: longest surface-∞ edge in path spacings (default 2)")
+            ->check(CLI::PositiveNumber);
+        app.add_flag("--no-fill", no_fill, "Do not fill boundary notches (Alberts' rule exactly)");
+        app.add_option("--fill-factor", opt.fill_factor,
+                       "Notch filling: longest new edge in path spacings (default 2)")
+            ->check(CLI::PositiveNumber);
+        app.add_option("--span-factor", opt.span_factor,
+                       "Peel faces bridging an ∞ region: a free edge next to a removed face "
+                       "longer than 2 x the face's longest path edge + F path spacings "
+                       "(default 4; 0 = off)")
+            ->check(CLI::NonNegativeNumber);
+        app.add_flag("--no-inf", no_inf,
+                     "Ignore ∞-points and ∞-edges (use with --max-edge to compare)");
+    };
+    st.run = [S](Context& ctx, MeshData* in) {
+        auto& opt = S->opt;
+        opt.use_inf = !S->no_inf;
+        opt.fill = !S->no_fill;
+        opt.half_way = !S->no_half_way;
+        if (S->no_inf && !(opt.max_edge > 0))
+            throw UsageError("--no-inf without --max-edge would trim nothing");
+        parse_mesh_format(S->format);
+        MeshData read;
+        if (!in)
+            read = io::read_ply(ctx.input());
+        TrimResult res =
+            run_trim_boundary(in ? *in : read, opt, ctx.report["trim_boundary"], &ctx.log);
+        // The boundary file name is I/O, not processing: keep it out of the history so the
+        // same options give the same bytes whatever the file is called.
+        std::string hist = ctx.history;
+        if (auto k = hist.find(" --boundary="); k != std::string::npos) {
+            const auto e = hist.find(' ', k + 1);
+            hist.replace(k, (e == std::string::npos ? hist.size() : e) - k, " --boundary");
+        }
+        res.mesh.header.history.push_back(hist);
+        S->loops = std::move(res.boundary);
+        return std::move(res.mesh);
+    };
+    st.write = [S](Context& ctx, MeshData& m) {
+        if (!S->boundary.empty()) {
+            io::Output bout(S->boundary);
+            StreamHeader h = m.header;
+            h.kind = "paths";
+            h.columns = {"x", "y", "z"};
+            io::PathWriter w(bout, h);
+            for (const auto& p : S->loops)
+                w.write(p);
+            w.finish();
+            bout.commit();
+        }
+        const MeshFormat f = parse_mesh_format(S->format);
+        if (f != MeshFormat::Ply && ctx.common.output != "-" && !ctx.common.output.empty())
+            mesh::write_mesh_as(m, ctx.common.output, S->format); // OpenMesh writers
+        else
+            write_mesh_format(ctx.output(), m, f);
+    };
+    return st;
+}
+
+} // namespace scanpath::cli
