@@ -31,8 +31,9 @@ for n in ${BENCH_SIZES:-1000000}; do
     fi
     work="$dir/pipeline-$tag"
     mkdir -p "$work"
-    measure "scan2mesh-$tag" env SCANPATH_BIN="$bin" "$s2m" "$scan" -o "$work/mesh.ply" \
-        --report-dir "$work"
+    # The user's command as it is: no --report-dir (feature-graph's report computes the
+    # not-Delaunay fraction, a Delaunay triangulation of the whole mesh, only for the report).
+    measure "scan2mesh-$tag" env SCANPATH_BIN="$bin" "$s2m" "$scan" -o "$work/mesh.ply"
     [ -z "$cgal" ] || ratio "scan2mesh-$tag" "cgal-delaunay-$tag" "scan2mesh / CGAL Delaunay" "<= 2x time"
     # Without feature-graph's crease refinement (step 0), to show its share.
     measure "scan2mesh-norefine-$tag" env SCANPATH_BIN="$bin" "$s2m" "$scan" -o "$work/mesh-norefine.ply" \
