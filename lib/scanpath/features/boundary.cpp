@@ -6,7 +6,6 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
-#include <optional>
 #include <set>
 #include <tuple>
 
@@ -27,20 +26,27 @@ struct HalfEdge3 {
     std::uint32_t a, b, f; // a → b in face f
     bool operator<(const HalfEdge3& o) const { return std::tie(a, b, f) < std::tie(o.a, o.b, o.f); }
 };
+using Faces = std::vector<std::array<std::uint32_t, 3>>;
 struct HalfEdges {
     std::vector<HalfEdge3> h;
     std::vector<std::uint32_t> first; // h[first[a] .. first[a+1]) leave a
-    explicit HalfEdges(const MeshData& m) : first(m.vertices.size() + 1, 0) {
-        for (const auto& f : m.faces)
-            for (int i = 0; i < 3; ++i)
-                ++first[f[i] + 1];
+    explicit HalfEdges(const MeshData& m) : HalfEdges(m.faces, m.vertices.size()) {}
+    // The faces f of `faces` with keep[f] == kKeep (all without keep); face ids index `faces`.
+    HalfEdges(const Faces& faces, std::size_t nv, const std::vector<std::uint8_t>* keep = nullptr)
+        : first(nv + 1, 0) {
+        auto used = [&](std::size_t f) { return !keep || (*keep)[f] == kKeep; };
+        for (std::size_t f = 0; f < faces.size(); ++f)
+            if (used(f))
+                for (int i = 0; i < 3; ++i)
+                    ++first[faces[f][i] + 1];
         for (std::size_t v = 0; v + 1 < first.size(); ++v)
             first[v + 1] += first[v];
-        h.resize(m.faces.size() * 3);
+        h.resize(first.back());
         std::vector<std::uint32_t> fill(first.begin(), first.end() - 1);
-        for (std::uint32_t f = 0; f < m.faces.size(); ++f)
-            for (int i = 0; i < 3; ++i)
-                h[fill[m.faces[f][i]]++] = {m.faces[f][i], m.faces[f][(i + 1) % 3], f};
+        for (std::uint32_t f = 0; f < faces.size(); ++f)
+            if (used(f))
+                for (int i = 0; i < 3; ++i)
+                    h[fill[faces[f][i]]++] = {faces[f][i], faces[f][(i + 1) % 3], f};
         for (std::size_t v = 0; v + 1 < first.size(); ++v)
             if (first[v + 1] - first[v] > 1)
                 std::sort(h.begin() + first[v], h.begin() + first[v + 1]);
@@ -185,13 +191,23 @@ std::uint64_t peel_bridges(const MeshData& m, std::vector<std::uint8_t>& cls, do
     return peeled;
 }
 
+namespace {
+std::vector<std::vector<std::uint32_t>> boundary_loops(const Faces& faces, const HalfEdges& he);
+} // namespace
+
 MeshData keep_faces(const MeshData& m, const std::vector<std::uint8_t>& keep) {
+    return keep_faces(m, keep, {}, nullptr);
+}
+
+MeshData keep_faces(const MeshData& m, const std::vector<std::uint8_t>& keep,
+                    const std::vector<std::array<std::uint32_t, 3>>& extra,
+                    std::vector<std::vector<std::uint32_t>>* loops) {
     SCANPATH_ASSERT(keep.size() == m.faces.size(), "keep_faces: one flag per face");
     MeshData out;
     out.header = m.header;
     std::vector<std::uint32_t> remap(m.vertices.size(), UINT32_MAX);
     std::vector<std::array<std::uint32_t, 3>> faces;
-    faces.reserve(m.faces.size());
+    faces.reserve(m.faces.size() + extra.size());
     out.vertices.reserve(m.vertices.size());
     for (std::size_t f = 0; f < m.faces.size(); ++f)
         if (keep[f] == kKeep) {
@@ -199,6 +215,11 @@ MeshData keep_faces(const MeshData& m, const std::vector<std::uint8_t>& keep) {
             for (auto v : m.faces[f])
                 remap[v] = 0;
         }
+    for (const auto& t : extra) {
+        faces.push_back(t);
+        for (auto v : t)
+            remap[v] = 0;
+    }
     for (std::uint32_t v = 0; v < m.vertices.size(); ++v)
         if (remap[v] == 0) {
             remap[v] = static_cast<std::uint32_t>(out.vertices.size());
@@ -271,6 +292,8 @@ MeshData keep_faces(const MeshData& m, const std::vector<std::uint8_t>& keep) {
                 ++i;
         }
     }
+    if (loops)
+        *loops = boundary_loops(out.faces, he);
     return out;
 }
 
@@ -403,11 +426,7 @@ MeshData split_half_way(const MeshData& m, std::vector<std::uint8_t>& cls, doubl
 
 namespace {
 
-std::vector<std::vector<std::uint32_t>> boundary_loops(const MeshData& m, const HalfEdges* given) {
-    std::optional<HalfEdges> own;
-    if (!given)
-        own.emplace(m);
-    const HalfEdges& he = given ? *given : *own;
+std::vector<std::vector<std::uint32_t>> boundary_loops(const Faces& faces, const HalfEdges& he) {
     // Boundary half-edges: no twin. Sorted by (source, target).
     std::vector<Key> bnd;
     for (const auto& [a, b, f] : he.h)
@@ -420,7 +439,7 @@ std::vector<std::vector<std::uint32_t>> boundary_loops(const MeshData& m, const 
         return static_cast<std::size_t>(it - bnd.begin());
     };
     auto third = [&](std::uint32_t f, std::uint32_t a, std::uint32_t b) {
-        for (auto v : m.faces[f])
+        for (auto v : faces[f])
             if (v != a && v != b)
                 return v;
         return UINT32_MAX;
@@ -443,7 +462,7 @@ std::vector<std::vector<std::uint32_t>> boundary_loops(const MeshData& m, const 
             std::uint32_t w = third(f, u, v); // face (u, v, w): next half-edge v → w
             std::size_t g2 = 0;
             while (he.face(w, v) != UINT32_MAX) {
-                SCANPATH_ASSERT(++g2 <= m.faces.size(), "boundary_loops: rotation runaway");
+                SCANPATH_ASSERT(++g2 <= faces.size(), "boundary_loops: rotation runaway");
                 f = he.face(w, v);
                 w = third(f, w, v);
             }
@@ -457,7 +476,7 @@ std::vector<std::vector<std::uint32_t>> boundary_loops(const MeshData& m, const 
 } // namespace
 
 std::vector<std::vector<std::uint32_t>> boundary_loops(const MeshData& m) {
-    return boundary_loops(m, nullptr);
+    return boundary_loops(m.faces, HalfEdges(m));
 }
 
 std::vector<std::array<std::uint32_t, 3>>
@@ -465,13 +484,8 @@ fill_notches(const MeshData& m, const std::vector<std::uint8_t>& keep, double ma
     std::vector<std::array<std::uint32_t, 3>> added;
     if (!(max_edge > 0) || m.vertices.empty())
         return added;
-    MeshData sub;
-    sub.vertices = m.vertices;
-    for (std::size_t f = 0; f < m.faces.size(); ++f)
-        if (keep[f] == kKeep)
-            sub.faces.push_back(m.faces[f]);
     // directed half-edges: those of the kept faces and those of added triangles
-    const HalfEdges used_base(sub);
+    const HalfEdges used_base(m.faces, m.vertices.size(), &keep);
     std::set<std::pair<std::uint32_t, std::uint32_t>> used_new;
     auto used = [&](std::uint32_t a, std::uint32_t b) {
         return used_base.face(a, b) != UINT32_MAX || used_new.count({a, b}) > 0;
@@ -518,7 +532,7 @@ fill_notches(const MeshData& m, const std::vector<std::uint8_t>& keep, double ma
         return true;
     };
     const double l2max = max_edge * max_edge;
-    for (auto loop : boundary_loops(sub, &used_base)) {
+    for (auto loop : boundary_loops(m.faces, used_base)) {
         std::size_t guard = 0;
         bool changed = true;
         while (changed && loop.size() >= 3) {

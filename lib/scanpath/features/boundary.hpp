@@ -62,6 +62,11 @@ MeshData split_half_way(const MeshData& m, std::vector<std::uint8_t>& cls, doubl
 // and edges on the boundary of the kept faces are tagged EdgeKind::Boundary (feature edges
 // stay feature edges). Faces and edges stay canonical (sorted).
 MeshData keep_faces(const MeshData& m, const std::vector<std::uint8_t>& keep);
+// The same with `extra` faces (of m's vertices) kept too, and with loops: the boundary loops
+// of the result (as boundary_loops gives them), from the half-edges keep_faces builds anyway.
+MeshData keep_faces(const MeshData& m, const std::vector<std::uint8_t>& keep,
+                    const std::vector<std::array<std::uint32_t, 3>>& extra,
+                    std::vector<std::vector<std::uint32_t>>* loops);
 
 // Notch filling (beyond [A]): removing every triangle at an ∞-point leaves a staircase where
 // a path's last surface point is joined to the next path through that path's ∞-point (the

@@ -67,25 +67,16 @@ TrimResult run_trim_boundary(const MeshData& in, const TrimOptions& opt, io::Jso
     TrimResult res;
     std::uint64_t filled = 0;
     double fill_len = 0;
+    std::vector<std::array<std::uint32_t, 3>> extra;
     if (opt.fill && opt.use_inf && has_inf && removed) {
         fill_len = opt.fill_factor * S;
-        auto extra = features::fill_notches(*base, cls, fill_len);
+        extra = features::fill_notches(*base, cls, fill_len);
         filled = extra.size();
-        if (!extra.empty()) {
-            MeshData aug = *base;
-            auto keep = cls;
-            for (const auto& f : extra) {
-                aug.faces.push_back(f);
-                keep.push_back(features::kKeep);
-            }
-            res.mesh = features::keep_faces(aug, keep);
-        }
     }
-    if (!filled)
-        res.mesh = features::keep_faces(*base, cls);
+    std::vector<std::vector<std::uint32_t>> loops;
+    res.mesh = features::keep_faces(*base, cls, extra, &loops);
     if (max_len > 0)
         res.mesh.header.set_stat("trim_max_edge", max_len);
-    const auto loops = features::boundary_loops(res.mesh);
     double total = 0;
     for (std::size_t k = 0; k < loops.size(); ++k) {
         Path p;
