@@ -1,7 +1,8 @@
 # bench-lib.sh: the measuring helpers of scripts/bench and its fragments (scripts/bench.d/),
 # sourced, never run. Needs BENCH_DIR.
 #   measure NAME CMD...   runs CMD (stdout discarded), prints wall, CPU (user+sys), peak memory,
-#                         and appends "NAME wall cpu maxrss_kb" to $BENCH_DIR/times.txt
+#                         and appends "NAME wall cpu maxrss_kb" to $BENCH_DIR/times.txt;
+#                         with BENCH_REPEAT=N the fastest of N runs
 #   ratio A B LABEL TARGET  prints A/B for wall, CPU and memory from times.txt
 : "${BENCH_DIR:?bench-lib.sh needs BENCH_DIR}"
 touch "$BENCH_DIR/times.txt"
@@ -9,9 +10,16 @@ touch "$BENCH_DIR/times.txt"
 measure() {
     local name=$1; shift
     local t="$BENCH_DIR/.time.$$"
-    /usr/bin/time -f '%e %U %S %M' -o "$t" "$@" > /dev/null
-    local wall user sys rss
-    read -r wall user sys rss < "$t"
+    local wall user sys rss k w u s r
+    # BENCH_REPEAT=N: run N times and keep the fastest (wall) run: a shared VM's noise is
+    # one-sided (other work only slows a run down).
+    for ((k = 0; k < ${BENCH_REPEAT:-1}; ++k)); do
+        /usr/bin/time -f '%e %U %S %M' -o "$t" "$@" > /dev/null
+        read -r w u s r < "$t"
+        if [ "$k" = 0 ] || awk -v a="$w" -v b="$wall" 'BEGIN{exit !(a < b)}'; then
+            wall=$w user=$u sys=$s rss=$r
+        fi
+    done
     rm -f "$t"
     local cpu
     cpu=$(awk -v u="$user" -v s="$sys" 'BEGIN{printf "%.2f", u+s}')

@@ -106,25 +106,47 @@ bool LineReader::next(std::string_view& line) {
     return true;
 }
 
+namespace {
+
+// Character classes for the field splitter: 1 blank (space, tab), 2 separator (',' ';'),
+// 4 comment start ('#' '%'); 0 anything else.
+struct CharClass {
+    unsigned char c[256] = {};
+    constexpr CharClass() {
+        c[static_cast<unsigned char>(' ')] = 1;
+        c[static_cast<unsigned char>('\t')] = 1;
+        c[static_cast<unsigned char>(',')] = 2;
+        c[static_cast<unsigned char>(';')] = 2;
+        c[static_cast<unsigned char>('#')] = 4;
+        c[static_cast<unsigned char>('%')] = 4;
+    }
+};
+constexpr CharClass kClass;
+inline unsigned cls(char ch) {
+    return kClass.c[static_cast<unsigned char>(ch)];
+}
+
+} // namespace
+
 std::size_t split_fields(std::string_view line, std::vector<std::string_view>& fields) {
     fields.clear();
     const std::size_t n = line.size();
+    const char* p = line.data();
     std::size_t i = 0;
-    auto blank = [](char c) { return c == ' ' || c == '\t'; };
-    while (i < n && blank(line[i]))
+    while (i < n && cls(p[i]) == 1)
         ++i;
     if (i == n)
         return 0;
     for (;;) {
         std::size_t j = i;
-        while (j < n && !blank(line[j]) && line[j] != ',' && line[j] != ';')
+        while (j < n && (cls(p[j]) & 3) == 0)
             ++j;
         fields.push_back(line.substr(i, j - i));
-        while (j < n && blank(line[j]))
+        while (j < n && cls(p[j]) == 1)
             ++j;
-        if (j < n && (line[j] == ',' || line[j] == ';')) {
+        if (j < n && cls(p[j]) == 2) {
             ++j;
-            while (j < n && blank(line[j]))
+            while (j < n && cls(p[j]) == 1)
                 ++j;
             if (j == n) { // trailing separator: an empty last field
                 fields.push_back(std::string_view());
@@ -139,15 +161,16 @@ std::size_t split_fields(std::string_view line, std::vector<std::string_view>& f
 }
 
 std::string_view strip_comment(std::string_view line) {
+    const char* p = line.data();
     for (std::size_t i = 0; i < line.size(); ++i)
-        if (line[i] == '#' || line[i] == '%') {
+        if (cls(p[i]) == 4) {
             line = line.substr(0, i);
             break;
         }
-    while (!line.empty() && (line.back() == ' ' || line.back() == '\t'))
+    while (!line.empty() && cls(line.back()) == 1)
         line.remove_suffix(1);
     std::size_t s = 0;
-    while (s < line.size() && (line[s] == ' ' || line[s] == '\t'))
+    while (s < line.size() && cls(line[s]) == 1)
         ++s;
     return line.substr(s);
 }

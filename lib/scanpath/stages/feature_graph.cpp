@@ -5,6 +5,7 @@
 #include <spdlog/spdlog.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <thread>
 
@@ -12,15 +13,25 @@ namespace scanpath {
 
 using features::EditableTriangulation;
 
+namespace {
+double now_s() {
+    using namespace std::chrono;
+    return duration<double>(steady_clock::now().time_since_epoch()).count();
+}
+} // namespace
+
 MeshData run_feature_graph(const MeshData& in, const FeatureGraphStageOptions& opt,
                            io::Json& report, spdlog::logger* log) {
+    const double t0 = now_s();
     EditableTriangulation tri(in);
+    const double t1 = now_s();
     features::FeatureGraphOptions gopt = opt.graph;
     if (!(gopt.path_spacing > 0))
         if (auto s = in.header.stat_number("path_spacing"); s && *s > 0)
             gopt.path_spacing = *s;
     if (!(gopt.path_spacing > 0))
         gopt.path_spacing = features::estimate_path_spacing(tri);
+    const double t2 = now_s();
     // Step 0 (beyond [A]): fit the crease at each feature point.
     features::CreaseRefineResult fit;
     if (opt.refine && gopt.path_spacing > 0) {
@@ -42,7 +53,9 @@ MeshData run_feature_graph(const MeshData& in, const FeatureGraphStageOptions& o
                       fit.fitted, fit.features, fit.moved, fit.inserted, fit.merged, fit.traced,
                       fit.traced_onto);
     }
+    const double t3 = now_s();
     const auto G = features::build_feature_graphs(tri, gopt);
+    const double t4 = now_s();
     if (log) {
         log->info("path spacing {} (estimated: {}), d_max {}", G.path_spacing,
                   gopt.path_spacing > 0 ? "no" : "yes", G.max_distance);
@@ -59,6 +72,7 @@ MeshData run_feature_graph(const MeshData& in, const FeatureGraphStageOptions& o
         for (const auto& e : G.edges)
             not_delaunay += !dt.has_edge(e.a, e.b);
     }
+    const double t5 = now_s();
     // Step 4: insertion.
     std::uint64_t inserted = 0, failed = 0, pieces = 0, steiner = 0, flips = 0;
     std::uint64_t per_kind[2] = {0, 0};
@@ -79,12 +93,21 @@ MeshData run_feature_graph(const MeshData& in, const FeatureGraphStageOptions& o
     }
     for (const auto& e : G.edges)
         ++per_kind[e.kind == FeatureKind::Upper ? 0 : 1];
+    const double t6 = now_s();
     MeshData out = tri.to_mesh();
+    const double t7 = now_s();
     if (!out.header.stat("path_spacing"))
         out.header.set_stat("path_spacing", G.path_spacing);
     out.header.set_stat("feature_dmax", G.max_distance);
 
     auto& R = report;
+    R["seconds"]["build"] = t1 - t0;
+    R["seconds"]["path_spacing"] = t2 - t1;
+    R["seconds"]["crease_fit"] = t3 - t2;
+    R["seconds"]["graphs"] = t4 - t3;
+    R["seconds"]["delaunay_fraction"] = t5 - t4;
+    R["seconds"]["insertion"] = t6 - t5;
+    R["seconds"]["output"] = t7 - t6;
     R["feature_points"]["upper"] = G.points[0];
     R["feature_points"]["lower"] = G.points[1];
     R["path_spacing"] = G.path_spacing;
