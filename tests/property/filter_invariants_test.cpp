@@ -1,5 +1,6 @@
 // path-filter invariants on seeded random profiles: determinism, streaming = per-path,
 // x–y and z filters independent, ∞-points and run ends fixed, units.
+#include "scanpath/core/errors.hpp"
 #include "scanpath/geom/profile_stats.hpp"
 #include "scanpath/geom/profile_synth.hpp"
 #include "scanpath/io/path_stream.hpp"
@@ -216,4 +217,55 @@ TEST_CASE("path_filter: z moves by at most max_shift x precision; noise-free dat
         }
     }
     CHECK(limited > 0); // the random noise (up to 0.02) exceeds 3 x 0.002 somewhere
+}
+
+TEST_CASE("path_filter: slope-adaptive z window keeps gentle creases, smooths steep walls as "
+          "[A] does", "[property]") {
+    // flat, a crease into a 45° chamfer, a crease into an 84° wall, flat again; x–y noise
+    // shows as z noise times the slope, so the wall is noisy in z
+    const auto seed = GENERATE(range(1u, 6u));
+    ProfileRng rng(seed * 104729);
+    Path p;
+    const double step = 0.2;
+    for (int i = 0; i <= 60; ++i) {
+        double x = i * step;
+        const double xn = x + 0.02 * (rng.uniform01() - 0.5); // x–y noise
+        double z = 0;
+        if (xn > 4)
+            z = std::min(xn - 4, 1.0);
+        if (xn > 5)
+            z = 1 + std::min(9.5 * (xn - 5), 19.0); // wall up to x = 7
+        PathPoint q;
+        q.x = x;
+        q.z = z + 0.01 * (rng.uniform01() - 0.5);
+        p.points.push_back(q);
+    }
+    const std::vector<Path> paths{p};
+    const auto st = *profile_stats_from_header(header_with_stats(paths));
+    PathFilterOptions fixed, adaptive;
+    fixed.xy = adaptive.xy = false;
+    fixed.slope_window = 1;
+    const double precision = 0.03, sigma_xy = 0.03;
+    PathFilterScratch s;
+    Path a = p, f = p, off = p, nostat = p;
+    filter_path(a, make_path_filter_params(adaptive, st, precision, sigma_xy), s);
+    filter_path(f, make_path_filter_params(fixed, st, precision, sigma_xy), s);
+    filter_path(off, make_path_filter_params(fixed, st, precision), s);
+    filter_path(nostat, make_path_filter_params(adaptive, st, precision), s); // no sigma_xy
+    const std::size_t apex = 20; // x = 4: flat meets the chamfer
+    const double moved_a = std::fabs(a.points[apex].z - p.points[apex].z);
+    const double moved_f = std::fabs(f.points[apex].z - p.points[apex].z);
+    CHECK(moved_f > 0.02);
+    CHECK(moved_a < 0.5 * moved_f);
+    for (std::size_t i = 0; i < p.points.size(); ++i) {
+        // without sigma_xy (or with --slope-window 1) the window is [A]'s
+        REQUIRE(nostat.points[i].z == f.points[i].z);
+        REQUIRE(off.points[i].z == f.points[i].z);
+        // on the wall (slope 9.5 both sides) the window is the full one: the same result
+        if (i >= 27 && i <= 33)
+            REQUIRE(a.points[i].z == f.points[i].z);
+    }
+    PathFilterOptions bad;
+    bad.slope_window = 0;
+    REQUIRE_THROWS_AS(make_path_filter_params(bad, st), UsageError);
 }

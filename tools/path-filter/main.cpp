@@ -53,6 +53,12 @@ int main(int argc, char** argv) {
             app.add_option("--zeta-high", opt.zeta_high,
                            "z: pure median once |lp - med| >= this x phi_z (default 1)")
                 ->check(CLI::NonNegativeNumber);
+            app.add_option("--slope-window", opt.slope_window,
+                           "z: the window shrinks to this fraction of --window where the "
+                           "profile is flat, growing with the x-y noise the slope turns into z "
+                           "noise (header sigma_xy / precision; default 0.34; 1 = fixed, as "
+                           "[A])")
+                ->check(CLI::Range(0.0, 1.0));
             app.add_option("--max-shift", opt.max_shift,
                            "z: move a point by at most this x the header's precision (the "
                            "split's noise estimate; default 3; 0 = no limit, as [A])")

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <exception>
 #include <limits>
 #include <map>
@@ -307,25 +308,31 @@ Crease find_crease_scales(const std::vector<std::array<double, 3>>& pts,
         return find_crease(sub, kind, o, o.max_offset > 0 ? o.max_offset : r / 2, cos_bend, r);
     };
     const double r1 = opt.radius, r2 = opt.radius_max;
-    if (Crease c1 = attempt(r1); c1.ok || !(r2 > r1))
+    // Refit in a strip along a found crease (half-width r1 / 2, half-length r2): as many
+    // points along the crease, none of a parallel crease farther than r1 / 2 — a disc across
+    // two close creases gives a compromise.
+    auto strip = [&](const Crease& c) {
+        const CreaseRefineOptions o = scaled(r1);
+        sub.clear();
+        for (const auto& p : pts) {
+            const double along = p[0] * c.dir[0] + p[1] * c.dir[1];
+            const double across = -p[0] * c.dir[1] + p[1] * c.dir[0];
+            if (std::fabs(across) <= r1 / 2 && std::fabs(along) <= r2)
+                sub.push_back(p);
+        }
+        const Crease cs =
+            find_crease(sub, kind, o, o.max_offset > 0 ? o.max_offset : r1 / 2, cos_bend, r1);
+        return cs.ok ? cs : c;
+    };
+    Crease c1 = attempt(r1);
+    if (c1.ok)
+        return std::getenv("SP_STRIP1") ? strip(c1) : c1;
+    if (!(r2 > r1))
         return c1;
     Crease c2 = attempt(r2);
     if (!c2.ok)
         return c2;
-    // The large disc found a crease. Refit in a strip along it (half-width r1 / 2, half-length
-    // r2): as many points along the crease, none of a parallel crease farther than r1 / 2 —
-    // a disc of radius r2 across two close creases gives a compromise.
-    const CreaseRefineOptions o = scaled(r1);
-    sub.clear();
-    for (const auto& p : pts) {
-        const double along = p[0] * c2.dir[0] + p[1] * c2.dir[1];
-        const double across = -p[0] * c2.dir[1] + p[1] * c2.dir[0];
-        if (std::fabs(across) <= r1 / 2 && std::fabs(along) <= r2)
-            sub.push_back(p);
-    }
-    const Crease cs =
-        find_crease(sub, kind, o, o.max_offset > 0 ? o.max_offset : r1 / 2, cos_bend, r1);
-    return cs.ok ? cs : c2;
+    return strip(c2);
 }
 
 // Step 6: trace every fitted crease from its feature points, both ways, in steps of

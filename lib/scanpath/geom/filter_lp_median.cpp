@@ -52,7 +52,15 @@ void filter_lp_median_z(const std::vector<PathPoint>& in, std::size_t begin, std
     auto hi = [&](std::size_t k) { return k + 1 == n ? w_end : 0.5 * (w[k] + w[k + 1]); };
     const double a = prm.zeta_low * prm.phi_z, b = prm.zeta_high * prm.phi_z;
     for (std::size_t k = 1; k + 1 < n; ++k) {
-        const double h = std::min({prm.half_window, w[k] - w[0], w_end - w[k]});
+        double hw = prm.half_window;
+        if (prm.min_fraction < 1 && prm.xy_over_z > 0) {
+            const double dw = w[k + 1] - w[k - 1];
+            const double sl = dw > 0 ? (in[begin + k + 1].z - in[begin + k - 1].z) / dw : 0;
+            const double f =
+                prm.min_fraction * std::sqrt(1 + sl * sl * prm.xy_over_z * prm.xy_over_z);
+            hw *= std::clamp(f, prm.min_fraction, 1.0);
+        }
+        const double h = std::min({hw, w[k] - w[0], w_end - w[k]});
         if (!(h > 0))
             continue;
         const double L = w[k] - h, R = w[k] + h;

@@ -32,6 +32,13 @@ struct LpMedianParams {
     double zeta_high = 1.0; // b: pure median for |lp − med| ≥ b φ_z
     bool plain = false;     // plain low-pass instead
     double max_shift = 0;   // > 0: the result moves z by at most this (clamped); 0 = no limit
+    // Slope-adaptive window (beyond [A]; off when min_fraction >= 1 or xy_over_z <= 0): the
+    // z noise a point shows is σ_z √(1 + s² (σ_xy/σ_z)²) at profile slope s (x–y noise times
+    // the slope), so p_i's half window is half_window · clamp(min_fraction · √(1 + s_i² r²),
+    // min_fraction, 1), r = xy_over_z, s_i the raw slope between p_{i−1} and p_{i+1}: small on
+    // gentle parts (creases stay sharp), the full window on steep walls.
+    double min_fraction = 1;
+    double xy_over_z = 0;
 };
 
 // ϕ_Δz of SPEC §3 with breakpoints lo = a φ_z, hi = b φ_z.

@@ -80,7 +80,8 @@ BendDetectSummary run_bend_detect(io::PathReader& in, io::Output& out, const Ben
     fopt.xy = false;
     fopt.mm_per_unit = opt.mm_per_unit;
     const PathFilterParams fprm =
-        make_path_filter_params(fopt, st, h.stat_number("precision").value_or(0.0));
+        make_path_filter_params(fopt, st, h.stat_number("precision").value_or(0.0),
+                                h.stat_number("sigma_xy").value_or(0.0));
     PathFilterScratch fscratch;
     Path filtered;
     auto process = [&](Path& p) {

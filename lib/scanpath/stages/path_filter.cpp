@@ -11,7 +11,7 @@
 namespace scanpath {
 
 PathFilterParams make_path_filter_params(const PathFilterOptions& opt, const geom::ProfileStats& st,
-                                         double precision) {
+                                         double precision, double sigma_xy) {
     if (opt.iterations < 0)
         throw UsageError("--iterations must be >= 0");
     if (!(opt.mm_per_unit > 0))
@@ -33,6 +33,15 @@ PathFilterParams make_path_filter_params(const PathFilterOptions& opt, const geo
     p.lpm.plain = opt.plain;
     if (precision > 0 && std::isfinite(precision))
         p.lpm.max_shift = opt.max_shift * precision;
+    if (!(opt.slope_window > 0) || opt.slope_window > 1)
+        throw UsageError("--slope-window must be in (0, 1]");
+    // Slope-adaptive window only where the noise is measurable (noise-free scans keep [A]'s
+    // window, which the shift limit then keeps from moving anything).
+    if (opt.slope_window < 1 && !opt.plain && precision > 0.01 * st.phi && sigma_xy > 0 &&
+        std::isfinite(precision) && std::isfinite(sigma_xy)) {
+        p.lpm.min_fraction = opt.slope_window;
+        p.lpm.xy_over_z = sigma_xy / precision;
+    }
     return p;
 }
 
@@ -77,17 +86,19 @@ PathFilterSummary run_path_filter(io::PathReader& in, io::Output& out, const Pat
     const bool batch = pin.batch;
     std::vector<Path>& all = pin.all;
     const double precision = h.stat_number("precision").value_or(0.0);
-    const PathFilterParams prm = make_path_filter_params(opt, st, precision);
+    const double sigma_xy = h.stat_number("sigma_xy").value_or(0.0);
+    const PathFilterParams prm = make_path_filter_params(opt, st, precision, sigma_xy);
     if (prm.z && opt.max_shift > 0 && !(prm.lpm.max_shift > 0))
         log.info("no precision stat in the header: the z shift is not limited");
     if (prm.xy && !(st.phi > 0))
         log.warn("phi is 0: the x-y filter's attraction is off (nu = 0)");
-    log.info("x-y filter: {}, d_a={} d_b={} phi={}; z filter: {}, window={} phi_z={} "
-             "max shift={}; {} iteration(s)",
+    log.info("x-y filter: {}, d_a={} d_b={} phi={}; z filter: {}, window={} (flat: x {}, "
+             "sigma_xy/precision {}) phi_z={} max shift={}; {} iteration(s)",
              prm.xy ? (opt.plain ? "plain Laplacian" : "limited gravitation") : "off", prm.grav.d_a,
              prm.grav.d_b, st.phi,
              prm.z ? (opt.plain ? "plain low-pass" : "low-pass/median") : "off",
-             2 * prm.lpm.half_window, st.phi_z, prm.lpm.max_shift, prm.iterations);
+             2 * prm.lpm.half_window, prm.lpm.min_fraction, prm.lpm.xy_over_z, st.phi_z,
+             prm.lpm.max_shift, prm.iterations);
     h.history.push_back(history);
     io::PathWriter writer(out, h);
 

@@ -43,6 +43,10 @@ struct PathFilterOptions {
     double window_phi = 3.0;      // z window length in multiples of φ
     double zeta_low = 0.1;        // ϕ_Δz: pure low-pass up to zeta_low · φ_z
     double zeta_high = 1.0;       // ϕ_Δz: pure median from zeta_high · φ_z on
+    double slope_window = 0.34;   // slope-adaptive z window (geom::LpMedianParams::min_fraction)
+                                  // with r = sigma_xy / precision from the header, where the
+                                  // noise is measurable (precision > 1% of phi), not with
+                                  // plain; 1 = [A]
     double max_shift = 3.0;       // z moves by at most this x the header's precision (the
                                   // split's noise estimate); 0 or no precision stat: no limit
     bool recompute_stats = false; // ignore the header's φ, σ, φ_z, σ_z (whole-input memory)
@@ -60,7 +64,8 @@ struct PathFilterParams {
 // The per-path parameters for the given raw-data statistics; `precision` is the header's
 // noise estimate (0: unknown, no limit on the z shift).
 PathFilterParams make_path_filter_params(const PathFilterOptions& opt,
-                                         const geom::ProfileStats& stats, double precision = 0);
+                                         const geom::ProfileStats& stats, double precision = 0,
+                                         double sigma_xy = 0);
 
 struct PathFilterScratch {
     std::vector<PathPoint> buf;
