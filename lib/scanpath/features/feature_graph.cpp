@@ -150,34 +150,33 @@ double estimate_path_spacing(const EditableTriangulation& tri) {
     std::vector<double> all;
     bool any_path = false;
     const std::size_t nv = tri.vertex_count();
-    for (std::uint32_t v = 0; v < nv; ++v) {
-        if (tri.point(v).inf || tri.vertex_triangle(v) == kNone)
-            continue;
-        double best = -1;
-        tri.for_each_star(v, [&](std::uint32_t t) {
-            const auto& f = tri.tri(t);
-            int j = 0;
-            while (f[j] != v)
-                ++j;
+    // Per vertex v, the smallest distance to a path (or ∞) edge p-q of a triangle (v, p, q)
+    // whose edges at v are free: one pass over the triangles (the minimum over v's star).
+    std::vector<double> best(nv, -1);
+    for (std::uint32_t t = 0; t < tri.triangle_count(); ++t) {
+        const auto& f = tri.tri(t);
+        for (int j = 0; j < 3; ++j) {
+            const std::uint32_t v = f[j];
+            if (tri.point(v).inf)
+                continue;
             const int jn = (j + 1) % 3, jp = (j + 2) % 3;
-            const std::uint32_t p = f[jn], q = f[jp];
-            const EdgeKind kpq = tri.edge_kind(t, j);  // p → q
+            const EdgeKind kpq = tri.edge_kind(t, j); // p → q
+            if (kpq != EdgeKind::Path && kpq != EdgeKind::Inf)
+                continue;
+            any_path = true;
             const EdgeKind kqv = tri.edge_kind(t, jn); // q → v
             const EdgeKind kvp = tri.edge_kind(t, jp); // v → p
-            if (kpq == EdgeKind::Path || kpq == EdgeKind::Inf)
-                any_path = true;
-            if (kpq != EdgeKind::Path && kpq != EdgeKind::Inf)
-                return;
             if (kqv == EdgeKind::Path || kvp == EdgeKind::Path || kqv == EdgeKind::Inf ||
                 kvp == EdgeKind::Inf)
-                return;
-            const double dd = seg_dist(tri.xy(v), tri.xy(p), tri.xy(q));
-            if (best < 0 || dd < best)
-                best = dd;
-        });
-        if (best > 0)
-            d.push_back(best);
+                continue;
+            const double dd = seg_dist(tri.xy(v), tri.xy(f[jn]), tri.xy(f[jp]));
+            if (best[v] < 0 || dd < best[v])
+                best[v] = dd;
+        }
     }
+    for (std::uint32_t v = 0; v < nv; ++v)
+        if (best[v] > 0 && tri.vertex_triangle(v) != kNone)
+            d.push_back(best[v]);
     if (any_path && !d.empty())
         return median(std::move(d));
     // Fallback: every edge of every star, in the same order (only needed here).

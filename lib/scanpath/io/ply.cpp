@@ -7,6 +7,8 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <string>
+#include <thread>
 
 namespace scanpath::io {
 
@@ -23,6 +25,43 @@ inline char* put_number(char* p, double v) {
         return p;
     }
     return std::to_chars(p, p + 32, v).ptr;
+}
+
+// Rows 0..n-1 of a section, row(i, p) writing row i at p (at most 255 bytes) and returning
+// the end. From kParallelRows rows on, the second half is formatted on another thread into
+// its own string while the first half streams out; the bytes are the same.
+constexpr std::size_t kParallelRows = 100000;
+template <class Row> void write_rows(Output& out, std::size_t n, const Row& row) {
+    auto serial = [&](std::size_t b, std::size_t e, auto&& sink) {
+        char buf[256];
+        for (std::size_t i = b; i < e; ++i)
+            sink(buf, row(i, buf));
+    };
+    const std::size_t half = n >= kParallelRows ? n / 2 : n;
+    std::string second;
+    std::thread t;
+    if (half < n)
+        t = std::thread([&] {
+            second.reserve((n - half) * 48);
+            serial(half, n, [&](const char* b, const char* e) { second.append(b, e); });
+        });
+    try {
+        serial(0, half, [&](const char* b, const char* e) {
+            out.buf().append(b, e);
+            out.maybe_flush();
+        });
+    } catch (...) {
+        if (t.joinable())
+            t.join();
+        throw;
+    }
+    if (!t.joinable())
+        return;
+    t.join();
+    for (std::size_t k = 0; k < second.size(); k += 1u << 20) {
+        out.buf().append(second, k, 1u << 20);
+        out.maybe_flush();
+    }
 }
 
 } // namespace
@@ -44,10 +83,10 @@ void write_ply(Output& out, const MeshData& m) {
     b += "property int vertex1\nproperty int vertex2\nproperty uchar kind\n";
     b += "end_header\n";
     // Each row is formatted into a small local buffer and appended once (the same text as
-    // append_number / append_int, fewer string operations).
-    char row[256];
-    for (const auto& v : m.vertices) {
-        char* p = row;
+    // append_number / append_int, fewer string operations). Big sections are formatted on two
+    // threads: the second half into a string of its own while the first half streams out.
+    auto vertex_row = [&](std::size_t i, char* p) {
+        const auto& v = m.vertices[i];
         p = put_number(p, v.x);
         *p++ = ' ';
         p = put_number(p, v.y);
@@ -62,31 +101,31 @@ void write_ply(Output& out, const MeshData& m) {
         *p++ = ' ';
         *p++ = v.steiner ? '1' : '0';
         *p++ = '\n';
-        b.append(row, p);
-        out.maybe_flush();
-    }
-    for (const auto& f : m.faces) {
-        char* p = row;
+        return p;
+    };
+    auto face_row = [&](std::size_t i, char* p) {
+        const auto& f = m.faces[i];
         *p++ = '3';
         for (int k = 0; k < 3; ++k) {
             *p++ = ' ';
             p = std::to_chars(p, p + 24, f[static_cast<std::size_t>(k)]).ptr;
         }
         *p++ = '\n';
-        b.append(row, p);
-        out.maybe_flush();
-    }
-    for (const auto& e : m.edges) {
-        char* p = row;
+        return p;
+    };
+    auto edge_row = [&](std::size_t i, char* p) {
+        const auto& e = m.edges[i];
         p = std::to_chars(p, p + 24, e.a).ptr;
         *p++ = ' ';
         p = std::to_chars(p, p + 24, e.b).ptr;
         *p++ = ' ';
         p = std::to_chars(p, p + 24, static_cast<int>(e.kind)).ptr;
         *p++ = '\n';
-        b.append(row, p);
-        out.maybe_flush();
-    }
+        return p;
+    };
+    write_rows(out, m.vertices.size(), vertex_row);
+    write_rows(out, m.faces.size(), face_row);
+    write_rows(out, m.edges.size(), edge_row);
     out.flush();
 }
 
