@@ -185,9 +185,11 @@ MeshStage feature_graph_stage() {
                        "spacings, adding feature points between the paths (default 1; 0 "
                        "= no tracing)")
             ->check(CLI::NonNegativeNumber);
-        app.add_option("--max-turn", opt.graph.max_turn_deg,
-                       "Direction test: a connection runs within this many degrees of the "
-                       "fitted crease direction at its ends (default 30)")
+        app.add_option(
+               "--max-turn", opt.graph.max_turn_deg,
+               "Direction test: a connection runs within this many degrees of the "
+               "fitted crease direction at its ends (default 20, the tolerance a crease edge is "
+               "measured with)")
             ->check(CLI::Range(0.0, 90.0));
         app.add_option("--refine-bend", opt.refine_opt.min_bend_deg,
                        "Crease fit: the two planes must bend by this, degrees (default 10)")

@@ -58,7 +58,7 @@ struct FeatureGraphOptions {
     // direction connects only along it — the candidate edge's x–y direction within
     // max_turn_deg of the direction at each end that has one. nullptr: no test.
     const std::vector<std::array<double, 2>>* crease_dir = nullptr;
-    double max_turn_deg = 30;
+    double max_turn_deg = 20;
 };
 
 struct FeatureEdge {
