@@ -225,7 +225,7 @@ MeshStage trim_boundary_stage() {
     struct State {
         TrimOptions opt;
         std::string format = "ply", boundary;
-        bool no_inf = false, no_fill = false, no_half_way = false;
+        bool no_inf = false, no_fill = false, no_half_way = false, no_foot = false;
         std::vector<Path> loops; // the last run's boundary, for write
     };
     auto S = std::make_shared<State>();
@@ -268,6 +268,10 @@ MeshStage trim_boundary_stage() {
         "--half-way-slope (3) are not split: on a steep wall the halfway z is a guess off by up\n"
         "to half the wall. Without it the boundary runs through the last\n"
         "surface points, always inside the outline.\n"
+        "Foot split (with the half-way rule, where the header's precision is at most 1% of\n"
+        "phi, i.e. no measurable noise; --no-foot): the split point is where the surface,\n"
+        "descending from the surface point with its fitted gradient, reaches the ∞-point's\n"
+        "level (at most half-way; none when the point is at that level already).\n"
         "Output: the kept triangles; vertices no kept triangle uses are dropped (the others\n"
         "keep their order); boundary edges are tagged 'boundary' (kind 4) in the PLY edge\n"
         "element unless they are feature edges. --format off|obj|stl writes geometry only:\n"
@@ -282,6 +286,7 @@ MeshStage trim_boundary_stage() {
         auto& no_inf = S->no_inf;
         auto& no_fill = S->no_fill;
         auto& no_half_way = S->no_half_way;
+        auto& no_foot = S->no_foot;
         app.add_option("--format", format, "Output format: ply (mesh stream), off, obj, stl")
             ->check(CLI::IsMember({"ply", "off", "obj", "stl"}));
         app.add_option("--boundary", boundary, "Write the boundary loops to FILE as a path stream");
@@ -299,6 +304,10 @@ MeshStage trim_boundary_stage() {
                        "Half-way split: only where the surface-∞ edges are at most this "
                        "steep (|dz| / x-y length; default 3; 0 = any slope)")
             ->check(CLI::NonNegativeNumber);
+        app.add_flag("--no-foot", no_foot,
+                     "Half-way split even on noise-free scans (default there: split where the "
+                     "surface, extrapolated from the last surface point, reaches the "
+                     "∞-point's level)");
         app.add_option("--half-way-factor", opt.half_way_factor,
                        "Half-way split: longest surface-∞ edge in path spacings (default 2)")
             ->check(CLI::PositiveNumber);
@@ -319,6 +328,7 @@ MeshStage trim_boundary_stage() {
         opt.use_inf = !S->no_inf;
         opt.fill = !S->no_fill;
         opt.half_way = !S->no_half_way;
+        opt.foot = !S->no_foot;
         if (S->no_inf && !(opt.max_edge > 0))
             throw UsageError("--no-inf without --max-edge would trim nothing");
         parse_mesh_format(S->format);

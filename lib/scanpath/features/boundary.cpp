@@ -298,8 +298,10 @@ MeshData keep_faces(const MeshData& m, const std::vector<std::uint8_t>& keep,
 }
 
 MeshData split_half_way(const MeshData& m, std::vector<std::uint8_t>& cls, double max_len,
-                        std::uint64_t* split, double max_slope) {
+                        std::uint64_t* split, double max_slope, const FootSplit& fs) {
     SCANPATH_ASSERT(cls.size() == m.faces.size(), "split_half_way: one flag per face");
+    const bool foot = fs.enabled;
+    const double foot_min_t = fs.min_fraction;
     const std::vector<std::uint8_t> lone = lone_points(m);
     auto out_v = [&](std::uint32_t v) { return m.vertices[v].inf || lone[v]; };
     // ∞-edges: by the first tag of each edge, as the edge list gives them
@@ -315,17 +317,92 @@ MeshData split_half_way(const MeshData& m, std::vector<std::uint8_t>& cls, doubl
     r.header = m.header;
     r.vertices = m.vertices;
     std::vector<std::uint8_t> rcls;
-    std::map<Key, std::uint32_t> mid; // surface–∞ edge → its midpoint vertex
+    // Faces around each vertex (CSR), for the surface's gradient at a surface point.
+    std::vector<std::uint32_t> vfirst(m.vertices.size() + 1, 0), vface;
+    if (foot) {
+        for (const auto& f : m.faces)
+            for (auto v : f)
+                ++vfirst[v + 1];
+        for (std::size_t v = 0; v + 1 < vfirst.size(); ++v)
+            vfirst[v + 1] += vfirst[v];
+        vface.resize(vfirst.back());
+        std::vector<std::uint32_t> fill(vfirst.begin(), vfirst.end() - 1);
+        for (std::uint32_t f = 0; f < m.faces.size(); ++f)
+            for (auto v : m.faces[f])
+                vface[fill[v]++] = f;
+    }
+    // The descent of the surface at sv towards iv: −∇z · (i − s)/|i − s|, ∇z the least-squares
+    // gradient of the plane through s and its surface neighbours (each counted once per face
+    // it shares with s); 0 when not determined or not descending.
+    auto descent = [&](std::uint32_t sv, std::uint32_t iv) {
+        if (!foot)
+            return 0.0;
+        const auto &S = m.vertices[sv], &I = m.vertices[iv];
+        double sxx = 0, sxy = 0, syy = 0, sxz = 0, syz = 0;
+        for (std::uint32_t k = vfirst[sv]; k < vfirst[sv + 1]; ++k)
+            for (auto w : m.faces[vface[k]]) {
+                if (w == sv || out_v(w))
+                    continue;
+                const auto& W = m.vertices[w];
+                const double dx = W.x - S.x, dy = W.y - S.y, dz = W.z - S.z;
+                sxx += dx * dx;
+                sxy += dx * dy;
+                syy += dy * dy;
+                sxz += dx * dz;
+                syz += dy * dz;
+            }
+        const double det = sxx * syy - sxy * sxy;
+        if (!(det > 1e-12 * (sxx + syy) * (sxx + syy)))
+            return 0.0;
+        const double gx = (sxz * syy - syz * sxy) / det, gy = (syz * sxx - sxz * sxy) / det;
+        const double ix = I.x - S.x, iy = I.y - S.y, il = std::hypot(ix, iy);
+        if (!(il > 0))
+            return 0.0;
+        const double g = -(gx * ix + gy * iy) / il;
+        return g > 0 ? g : 0.0;
+    };
+    // The split point on surface–∞ edge sv → iv: half-way, or with a known descent g where the
+    // surface, extrapolated from sv, reaches iv's level (the wall's foot) if that is nearer;
+    // z on that extrapolation. One computation per edge, shared by the orientation test.
+    struct SplitPoint {
+        double x, y, z, t;
+    };
+    std::map<Key, SplitPoint> where;
+    auto split_point = [&](std::uint32_t u, std::uint32_t v) {
+        const std::uint32_t sv = out_v(u) ? v : u, iv = out_v(u) ? u : v;
+        const Key k = ukey(sv, iv);
+        if (auto it = where.find(k); it != where.end())
+            return it->second;
+        const auto &p = m.vertices[sv], &q = m.vertices[iv];
+        SplitPoint c{0.5 * (p.x + q.x), 0.5 * (p.y + q.y), 0.5 * (p.z + q.z), 0.5};
+        if (foot) {
+            // at i's level already: the foot is at s; else h / g along the edge when the
+            // surface descends towards i, half-way when it does not
+            const double g = p.z > q.z ? descent(sv, iv) : 0.0;
+            const double t = !(p.z > q.z) ? 0.0
+                             : g > 0      ? std::min(0.5, (p.z - q.z) / (g * len(sv, iv)))
+                                          : 0.5;
+            if (t < 0.5) {
+                c.x = p.x + t * (q.x - p.x);
+                c.y = p.y + t * (q.y - p.y);
+                c.z = p.z + t * (q.z - p.z);
+                c.t = t;
+            }
+        }
+        where.emplace(k, c);
+        return c;
+    };
+    std::map<Key, std::uint32_t> mid; // surface–∞ edge → its split vertex
     auto midpoint = [&](std::uint32_t sv, std::uint32_t iv) {
         const Key k = ukey(sv, iv);
         auto it = mid.find(k);
         if (it != mid.end())
             return it->second;
-        const auto &p = m.vertices[sv], &q = m.vertices[iv];
+        const SplitPoint sp = split_point(sv, iv);
         PathPoint c;
-        c.x = 0.5 * (p.x + q.x); // the same expressions as in the orientation test
-        c.y = 0.5 * (p.y + q.y);
-        c.z = 0.5 * (p.z + q.z);
+        c.x = sp.x;
+        c.y = sp.y;
+        c.z = sp.z;
         c.steiner = true;
         const auto id = static_cast<std::uint32_t>(r.vertices.size());
         r.vertices.push_back(c);
@@ -372,10 +449,15 @@ MeshData split_half_way(const MeshData& m, std::vector<std::uint8_t>& cls, doubl
                 continue;
             }
         }
+        // the foot at (or next to) the surface point: nothing to gain, no sliver
+        if (foot && (split_point(a, o).t < foot_min_t || split_point(b, o).t < foot_min_t)) {
+            face(t[0], t[1], t[2], c);
+            continue;
+        }
         // the kept pieces must stay ccw after rounding the midpoints (exact test)
         auto half = [&](std::uint32_t u, std::uint32_t v) {
-            return std::make_pair(0.5 * (m.vertices[u].x + m.vertices[v].x),
-                                  0.5 * (m.vertices[u].y + m.vertices[v].y));
+            const SplitPoint sp = split_point(u, v);
+            return std::make_pair(sp.x, sp.y);
         };
         const auto [bx, by] = half(b, o);
         const auto [ax, ay] = half(o, a);

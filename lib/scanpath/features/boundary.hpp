@@ -54,8 +54,20 @@ std::uint64_t peel_bridges(const MeshData& m, std::vector<std::uint8_t>& cls, do
 // (an ∞-edge) or keeps its kind (path, feature). The kept pieces lie in the removed faces' planes.
 // cls is rewritten for the new face list (split faces are replaced). Output:  the refined mesh
 // (faces not canonical; keep_faces sorts them), *split = faces split Cost:    O(F log F).
+// Foot split (beyond the half-way rule; for scans whose noise is not measurable, where the
+// ∞-points are plate points): a surface point s at height h = z_s − z_i above its ∞ neighbour
+// i, on a surface that descends towards i with slope g (the least-squares gradient of s and
+// its surface neighbours, along s → i), reaches i's level after h / g: the edge is split at
+// t = min(½, h / (g |s i|)) of the way (z on the edge) instead of half-way (no descent:
+// half-way), and a face whose t falls below min_fraction on an edge is not split at all (the
+// boundary is already at the foot; no sliver).
+struct FootSplit {
+    bool enabled = false;
+    double min_fraction = 0.1;
+};
 MeshData split_half_way(const MeshData& m, std::vector<std::uint8_t>& cls, double max_len,
-                        std::uint64_t* split = nullptr, double max_slope = 0);
+                        std::uint64_t* split = nullptr, double max_slope = 0,
+                        const FootSplit& foot = {});
 
 // The mesh of the kept faces (keep[f] == 0): vertices no kept face uses are dropped (the
 // others keep their order), tagged edges that are no longer edges of a kept face are dropped,

@@ -57,11 +57,20 @@ TrimResult run_trim_boundary(const MeshData& in, const TrimOptions& opt, io::Jso
     // Half-way boundary: a refined copy of the mesh whose faces at the boundary are split
     // between their surface and ∞ vertices.
     std::uint64_t split = 0;
+    bool R_foot = false;
     MeshData refined;
     const MeshData* base = &in;
     if (opt.half_way && opt.use_inf && has_inf && removed) {
-        refined =
-            features::split_half_way(in, cls, opt.half_way_factor * S, &split, opt.half_way_slope);
+        // Foot split only where the noise is not measurable (noise-free scans: the ∞-points
+        // are plate points; with noise the classification band hides the wall's lowest part
+        // and half-way does better, measured in docs/features.md).
+        features::FootSplit fs;
+        const auto prec = in.header.stat_number("precision");
+        const auto phi = in.header.stat_number("phi");
+        fs.enabled = opt.foot && prec && phi && *phi > 0 && *prec >= 0 && *prec <= 0.01 * *phi;
+        refined = features::split_half_way(in, cls, opt.half_way_factor * S, &split,
+                                           opt.half_way_slope, fs);
+        R_foot = fs.enabled;
         base = &refined;
     }
     TrimResult res;
@@ -111,6 +120,7 @@ TrimResult run_trim_boundary(const MeshData& in, const TrimOptions& opt, io::Jso
     R["removed"]["span"] = by_span;
     R["max_edge_length"] = max_len;
     R["half_way"]["faces_split"] = split;
+    R["half_way"]["foot"] = R_foot;
     R["half_way"]["max_edge"] = split ? opt.half_way_factor * S : 0.0;
     R["filled"]["triangles"] = filled;
     R["filled"]["max_edge"] = fill_len;

@@ -359,3 +359,55 @@ TEST_CASE("split_half_way: gentle surface-to-plate steps are split by default, s
         CHECK((h < 1 ? split > 0 : split == 0));
     }
 }
+
+TEST_CASE("split_half_way with FootSplit: the boundary moves to where a descending wall "
+          "reaches the plate; a point at the foot is left alone",
+          "[features]") {
+    // a cone frustum: flat top r <= 3, a wall descending with slope 1 to the plate at r = 4
+    // (the true outline), ∞ where z = 0; raster spacing 0.25 along the paths, 0.6 across
+    const double R = 4;
+    auto paths = testing::raster_paths(17, -4.8, 0.6, -6, 6, 0.25, [&](double x, double y) {
+        return std::clamp(R - std::hypot(x, y), 0.0, 1.0);
+    });
+    for (auto& p : paths)
+        for (auto& q : p)
+            q.inf = !(q.z > 0);
+    const MeshData m = testing::cdt_mesh(paths);
+    TruthCurve circle;
+    circle.closed = true;
+    for (int k = 0; k < 720; ++k)
+        circle.pts.push_back({R * std::cos(k * M_PI / 360), R * std::sin(k * M_PI / 360), 0});
+    auto inside = [&](double x, double y) { return std::hypot(x, y) <= R; };
+    auto error_of = [&](const FootSplit& fs) {
+        auto cls = classify_faces(m, true, 0);
+        std::uint64_t split = 0;
+        const MeshData r = split_half_way(m, cls, 2 * 0.6, &split, 3.0, fs);
+        for (const auto& f : r.faces) {
+            const auto &a = r.vertices[f[0]], &b = r.vertices[f[1]], &c = r.vertices[f[2]];
+            REQUIRE((b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x) > 0); // ccw
+        }
+        for (std::size_t v = m.vertices.size(); v < r.vertices.size(); ++v) {
+            const auto& q = r.vertices[v];
+            REQUIRE(q.steiner);
+            REQUIRE(q.z >= 0);
+            REQUIRE(q.z <= 1);
+        }
+        const MeshData kept = keep_faces(r, cls);
+        return boundary_error(kept, {circle}, inside, 0.6, 0.02).mean_distance;
+    };
+    FootSplit foot;
+    foot.enabled = true;
+    const double e_half = error_of(FootSplit{}), e_foot = error_of(foot);
+    INFO("mean boundary distance: half-way " << e_half << ", foot " << e_foot);
+    CHECK(e_foot < 0.8 * e_half);
+    // every point exactly at the foot (height 0 above its ∞ neighbour): nothing is split
+    auto flat = testing::raster_paths(9, 0, 1, 0, 10, 1, [](double, double) { return 0.0; });
+    for (int r = 3; r <= 5; ++r)
+        for (auto& q : flat[static_cast<std::size_t>(r)])
+            q.inf = q.x > 3 && q.x < 7;
+    const MeshData fm = testing::cdt_mesh(flat);
+    auto cls = classify_faces(fm, true, 0);
+    std::uint64_t split = 0;
+    split_half_way(fm, cls, 2, &split, 3.0, foot);
+    CHECK(split == 0);
+}
