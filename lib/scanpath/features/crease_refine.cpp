@@ -4,7 +4,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdlib>
 #include <exception>
 #include <limits>
 #include <map>
@@ -325,9 +324,7 @@ Crease find_crease_scales(const std::vector<std::array<double, 3>>& pts,
         return cs.ok ? cs : c;
     };
     Crease c1 = attempt(r1);
-    if (c1.ok)
-        return std::getenv("SP_STRIP1") ? strip(c1) : c1;
-    if (!(r2 > r1))
+    if (c1.ok || !(r2 > r1))
         return c1;
     Crease c2 = attempt(r2);
     if (!c2.ok)
