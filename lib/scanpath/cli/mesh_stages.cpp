@@ -226,6 +226,7 @@ MeshStage trim_boundary_stage() {
         TrimOptions opt;
         std::string format = "ply", boundary;
         bool no_inf = false, no_fill = false, no_half_way = false, no_foot = false;
+        double slope = -1;       // --half-way-slope, when given
         std::vector<Path> loops; // the last run's boundary, for write
     };
     auto S = std::make_shared<State>();
@@ -265,7 +266,8 @@ MeshStage trim_boundary_stage() {
         "both kinds of vertices (surface-∞ edges at most --half-way-factor (2) path spacings)\n"
         "is split at the midpoints of those edges and its surface side kept; the midpoints are\n"
         "new vertices (steiner flag, z halfway). Faces with a surface-∞ edge steeper than\n"
-        "--half-way-slope (3) are not split: on a steep wall the halfway z is a guess off by up\n"
+        "--half-way-slope (3; 4 with measurable noise) are not split: on a steep wall the\n"
+        "halfway z is a guess off by up\n"
         "to half the wall. Without it the boundary runs through the last\n"
         "surface points, always inside the outline.\n"
         "Foot split (with the half-way rule, where the header's precision is at most 1% of\n"
@@ -300,9 +302,10 @@ MeshStage trim_boundary_stage() {
         app.add_flag("--no-half-way", no_half_way,
                      "Keep boundary faces whole: the boundary runs through the last surface "
                      "points");
-        app.add_option("--half-way-slope", opt.half_way_slope,
+        app.add_option("--half-way-slope", S->slope,
                        "Half-way split: only where the surface-∞ edges are at most this "
-                       "steep (|dz| / x-y length; default 3; 0 = any slope)")
+                       "steep (|dz| / x-y length; default 3, 4 on scans with measurable "
+                       "noise; 0 = any slope)")
             ->check(CLI::NonNegativeNumber);
         app.add_flag("--no-foot", no_foot,
                      "Half-way split even on noise-free scans (default there: split where the "
@@ -329,6 +332,8 @@ MeshStage trim_boundary_stage() {
         opt.fill = !S->no_fill;
         opt.half_way = !S->no_half_way;
         opt.foot = !S->no_foot;
+        if (S->slope >= 0)
+            opt.half_way_slope = opt.half_way_slope_noisy = S->slope;
         if (S->no_inf && !(opt.max_edge > 0))
             throw UsageError("--no-inf without --max-edge would trim nothing");
         parse_mesh_format(S->format);

@@ -58,6 +58,7 @@ TrimResult run_trim_boundary(const MeshData& in, const TrimOptions& opt, io::Jso
     // between their surface and ∞ vertices.
     std::uint64_t split = 0;
     bool R_foot = false;
+    double slope = opt.half_way_slope;
     MeshData refined;
     const MeshData* base = &in;
     if (opt.half_way && opt.use_inf && has_inf && removed) {
@@ -67,9 +68,10 @@ TrimResult run_trim_boundary(const MeshData& in, const TrimOptions& opt, io::Jso
         features::FootSplit fs;
         const auto prec = in.header.stat_number("precision");
         const auto phi = in.header.stat_number("phi");
-        fs.enabled = opt.foot && prec && phi && *phi > 0 && *prec >= 0 && *prec <= 0.01 * *phi;
-        refined = features::split_half_way(in, cls, opt.half_way_factor * S, &split,
-                                           opt.half_way_slope, fs);
+        const bool noise_free = prec && phi && *phi > 0 && *prec >= 0 && *prec <= 0.01 * *phi;
+        fs.enabled = opt.foot && noise_free;
+        slope = noise_free || !prec ? opt.half_way_slope : opt.half_way_slope_noisy;
+        refined = features::split_half_way(in, cls, opt.half_way_factor * S, &split, slope, fs);
         R_foot = fs.enabled;
         base = &refined;
     }
@@ -121,6 +123,7 @@ TrimResult run_trim_boundary(const MeshData& in, const TrimOptions& opt, io::Jso
     R["max_edge_length"] = max_len;
     R["half_way"]["faces_split"] = split;
     R["half_way"]["foot"] = R_foot;
+    R["half_way"]["max_slope"] = slope;
     R["half_way"]["max_edge"] = split ? opt.half_way_factor * S : 0.0;
     R["filled"]["triangles"] = filled;
     R["filled"]["max_edge"] = fill_len;

@@ -39,11 +39,13 @@ struct TrimOptions {
     bool half_way = true;   // split boundary faces half-way between surface and ∞ vertices
     double half_way_factor = 2; // ... whose surface–∞ edges are at most this × the path spacing
     double half_way_slope = 3;  // ... and no steeper than this (|dz| / x-y length; 0 = any)
-    bool foot = true;           // ... at the extrapolated wall foot instead when the header's
-                                // precision is at most 1% of phi (features::FootSplit)
-    double path_spacing = 0;    // 0 = header stat path_spacing, else estimated
-    double span_factor = 4;     // > 0: peel faces bridging an ∞ region (features::peel_bridges,
-                                // slack = this × S); 0 = off ([A]'s rule exactly)
+                                // on scans without measurable noise,
+    double half_way_slope_noisy = 4; // ... this one where the header's precision > 1% of phi
+    bool foot = true;                // ... at the extrapolated wall foot instead when the header's
+                                     // precision is at most 1% of phi (features::FootSplit)
+    double path_spacing = 0;         // 0 = header stat path_spacing, else estimated
+    double span_factor = 4; // > 0: peel faces bridging an ∞ region (features::peel_bridges,
+                            // slack = this × S); 0 = off ([A]'s rule exactly)
 };
 
 struct TrimResult {
