@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <optional>
 #include <set>
 #include <tuple>
 
@@ -192,7 +193,8 @@ std::uint64_t peel_bridges(const MeshData& m, std::vector<std::uint8_t>& cls, do
 }
 
 namespace {
-std::vector<std::vector<std::uint32_t>> boundary_loops(const Faces& faces, const HalfEdges& he);
+std::vector<std::vector<std::uint32_t>> boundary_loops(const Faces& faces, const HalfEdges& he,
+                                                       std::optional<std::vector<Key>> given = {});
 } // namespace
 
 MeshData keep_faces(const MeshData& m, const std::vector<std::uint8_t>& keep) {
@@ -266,9 +268,12 @@ MeshData keep_faces(const MeshData& m, const std::vector<std::uint8_t>& keep,
     }
     std::sort(tagged.begin(), tagged.end());
     std::vector<std::pair<Key, EdgeKind>> bnd;
+    std::vector<Key> directed; // the boundary half-edges, sorted (for boundary_loops)
     for (const auto& [a, b, f] : he.h)
-        if (he.face(b, a) == UINT32_MAX)
+        if (he.face(b, a) == UINT32_MAX) {
             bnd.emplace_back(ukey(a, b), EdgeKind::Boundary);
+            directed.emplace_back(a, b);
+        }
     std::sort(bnd.begin(), bnd.end());
     // Merge: a boundary edge becomes Boundary unless it is a feature edge.
     std::size_t i = 0, j = 0;
@@ -293,7 +298,7 @@ MeshData keep_faces(const MeshData& m, const std::vector<std::uint8_t>& keep,
         }
     }
     if (loops)
-        *loops = boundary_loops(out.faces, he);
+        *loops = boundary_loops(out.faces, he, std::move(directed));
     return out;
 }
 
@@ -508,12 +513,18 @@ MeshData split_half_way(const MeshData& m, std::vector<std::uint8_t>& cls, doubl
 
 namespace {
 
-std::vector<std::vector<std::uint32_t>> boundary_loops(const Faces& faces, const HalfEdges& he) {
-    // Boundary half-edges: no twin. Sorted by (source, target).
+// bnd: the boundary half-edges (no twin) sorted by (source, target), when the caller has
+// them; else found here.
+std::vector<std::vector<std::uint32_t>> boundary_loops(const Faces& faces, const HalfEdges& he,
+                                                       std::optional<std::vector<Key>> given) {
     std::vector<Key> bnd;
-    for (const auto& [a, b, f] : he.h)
-        if (he.face(b, a) == UINT32_MAX)
-            bnd.emplace_back(a, b);
+    if (given) {
+        bnd = std::move(*given);
+    } else {
+        for (const auto& [a, b, f] : he.h)
+            if (he.face(b, a) == UINT32_MAX)
+                bnd.emplace_back(a, b);
+    }
     std::vector<std::uint8_t> used(bnd.size(), 0);
     auto index_of = [&](std::uint32_t a, std::uint32_t b) {
         auto it = std::lower_bound(bnd.begin(), bnd.end(), Key{a, b});
@@ -581,11 +592,64 @@ fill_notches(const MeshData& m, const std::vector<std::uint8_t>& keep, double ma
         return std::make_pair(static_cast<long long>(std::floor(x / max_edge)),
                               static_cast<long long>(std::floor(y / max_edge)));
     };
+    // The vertices by cell: a dense cell table (counting sort) when the cells are few enough,
+    // else (a few far-flung vertices) a sorted list; for_cell visits one cell's vertices.
+    const std::size_t nv = m.vertices.size();
+    long long cx0 = 0, cx1 = 0, cy0 = 0, cy1 = 0;
+    for (std::uint32_t v = 0; v < nv; ++v) {
+        const auto c = cell(X(v), Y(v));
+        if (v == 0 || c.first < cx0)
+            cx0 = c.first;
+        if (v == 0 || c.first > cx1)
+            cx1 = c.first;
+        if (v == 0 || c.second < cy0)
+            cy0 = c.second;
+        if (v == 0 || c.second > cy1)
+            cy1 = c.second;
+    }
+    const double ncells =
+        (static_cast<double>(cx1 - cx0) + 1) * (static_cast<double>(cy1 - cy0) + 1);
+    const bool dense = ncells <= 8.0 * static_cast<double>(nv) + 1024;
+    const long long gw = cx1 - cx0 + 1;
+    std::vector<std::uint32_t> cfirst, cverts;
     std::vector<std::pair<Cell, std::uint32_t>> grid; // sorted by cell, then vertex
-    grid.reserve(m.vertices.size());
-    for (std::uint32_t v = 0; v < m.vertices.size(); ++v)
-        grid.emplace_back(cell(X(v), Y(v)), v);
-    std::sort(grid.begin(), grid.end());
+    if (dense) {
+        auto idx = [&](const Cell& c) {
+            return static_cast<std::size_t>((c.second - cy0) * gw + (c.first - cx0));
+        };
+        cfirst.assign(static_cast<std::size_t>(ncells) + 1, 0);
+        for (std::uint32_t v = 0; v < nv; ++v)
+            ++cfirst[idx(cell(X(v), Y(v))) + 1];
+        for (std::size_t k = 0; k + 1 < cfirst.size(); ++k)
+            cfirst[k + 1] += cfirst[k];
+        cverts.resize(nv);
+        std::vector<std::uint32_t> fill(cfirst.begin(), cfirst.end() - 1);
+        for (std::uint32_t v = 0; v < nv; ++v)
+            cverts[fill[idx(cell(X(v), Y(v)))]++] = v;
+    } else {
+        grid.reserve(nv);
+        for (std::uint32_t v = 0; v < nv; ++v)
+            grid.emplace_back(cell(X(v), Y(v)), v);
+        std::sort(grid.begin(), grid.end());
+    }
+    auto for_cell = [&](long long i, long long j, auto&& f) {
+        if (dense) {
+            if (i < cx0 || i > cx1 || j < cy0 || j > cy1)
+                return false;
+            const auto k = static_cast<std::size_t>((j - cy0) * gw + (i - cx0));
+            for (std::uint32_t q = cfirst[k]; q < cfirst[k + 1]; ++q)
+                if (f(cverts[q]))
+                    return true;
+            return false;
+        }
+        const Cell key{i, j};
+        auto lo = std::lower_bound(grid.begin(), grid.end(), key,
+                                   [](const auto& e, const Cell& kk) { return e.first < kk; });
+        for (auto it = lo; it != grid.end() && it->first == key; ++it)
+            if (f(it->second))
+                return true;
+        return false;
+    };
     auto orient = [&](std::uint32_t a, std::uint32_t b, std::uint32_t c) {
         return geom::orient2d(X(a), Y(a), X(b), Y(b), X(c), Y(c));
     };
@@ -594,23 +658,18 @@ fill_notches(const MeshData& m, const std::vector<std::uint8_t>& keep, double ma
         const double x0 = std::min({X(a), X(b), X(c)}), x1 = std::max({X(a), X(b), X(c)});
         const double y0 = std::min({Y(a), Y(b), Y(c)}), y1 = std::max({Y(a), Y(b), Y(c)});
         const auto c0 = cell(x0, y0), c1 = cell(x1, y1);
+        auto blocks = [&](std::uint32_t p) {
+            if (p == a || p == b || p == c)
+                return false;
+            const double px = X(p), py = Y(p);
+            if (px < x0 || px > x1 || py < y0 || py > y1)
+                return false;
+            return orient(a, b, p) >= 0 && orient(b, c, p) >= 0 && orient(c, a, p) >= 0;
+        };
         for (long long i = c0.first; i <= c1.first; ++i)
-            for (long long j = c0.second; j <= c1.second; ++j) {
-                const Cell key{i, j};
-                auto lo =
-                    std::lower_bound(grid.begin(), grid.end(), key,
-                                     [](const auto& e, const Cell& k) { return e.first < k; });
-                for (auto it = lo; it != grid.end() && it->first == key; ++it) {
-                    const std::uint32_t p = it->second;
-                    if (p == a || p == b || p == c)
-                        continue;
-                    const double px = X(p), py = Y(p);
-                    if (px < x0 || px > x1 || py < y0 || py > y1)
-                        continue;
-                    if (orient(a, b, p) >= 0 && orient(b, c, p) >= 0 && orient(c, a, p) >= 0)
-                        return false;
-                }
-            }
+            for (long long j = c0.second; j <= c1.second; ++j)
+                if (for_cell(i, j, blocks))
+                    return false;
         return true;
     };
     const double l2max = max_edge * max_edge;
