@@ -2,6 +2,7 @@
 // stream header (kind, columns, global statistics, history).
 #pragma once
 
+#include <cmath>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -62,5 +63,13 @@ struct StreamHeader {
     void set_stat(std::string_view key, double value);
     void erase_stat(std::string_view key);
 };
+
+// Whether a scan's noise is measurable: scanpath-split's noise estimate (header stat
+// precision) above 1% of the mean point spacing phi. The stages that adapt to the noise
+// (path-filter's slope-adaptive window, trim-boundary's foot split and slope limit) decide
+// with this one rule.
+inline bool noise_measurable(double precision, double phi) {
+    return std::isfinite(precision) && phi > 0 && precision > 0.01 * phi;
+}
 
 } // namespace scanpath

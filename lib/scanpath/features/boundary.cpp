@@ -368,12 +368,14 @@ MeshData split_half_way(const MeshData& m, std::vector<std::uint8_t>& cls, doubl
     };
     // The split point on surface–∞ edge sv → iv: half-way, or with a known descent g where the
     // surface, extrapolated from sv, reaches iv's level (the wall's foot) if that is nearer;
-    // z on that extrapolation. One computation per edge, shared by the orientation test.
+    // z on the edge. One computation per edge, shared by the orientation test and, once the
+    // edge is split, by both faces (vertex: its new vertex).
     struct SplitPoint {
         double x, y, z, t;
+        std::uint32_t vertex = UINT32_MAX;
     };
     std::map<Key, SplitPoint> where;
-    auto split_point = [&](std::uint32_t u, std::uint32_t v) {
+    auto split_point = [&](std::uint32_t u, std::uint32_t v) -> SplitPoint& {
         const std::uint32_t sv = out_v(u) ? v : u, iv = out_v(u) ? u : v;
         const Key k = ukey(sv, iv);
         if (auto it = where.find(k); it != where.end())
@@ -394,25 +396,20 @@ MeshData split_half_way(const MeshData& m, std::vector<std::uint8_t>& cls, doubl
                 c.t = t;
             }
         }
-        where.emplace(k, c);
-        return c;
+        return where.emplace(k, c).first->second;
     };
-    std::map<Key, std::uint32_t> mid; // surface–∞ edge → its split vertex
     auto midpoint = [&](std::uint32_t sv, std::uint32_t iv) {
-        const Key k = ukey(sv, iv);
-        auto it = mid.find(k);
-        if (it != mid.end())
-            return it->second;
-        const SplitPoint sp = split_point(sv, iv);
-        PathPoint c;
-        c.x = sp.x;
-        c.y = sp.y;
-        c.z = sp.z;
-        c.steiner = true;
-        const auto id = static_cast<std::uint32_t>(r.vertices.size());
-        r.vertices.push_back(c);
-        mid.emplace(k, id);
-        return id;
+        SplitPoint& sp = split_point(sv, iv);
+        if (sp.vertex == UINT32_MAX) {
+            PathPoint c;
+            c.x = sp.x;
+            c.y = sp.y;
+            c.z = sp.z;
+            c.steiner = true;
+            sp.vertex = static_cast<std::uint32_t>(r.vertices.size());
+            r.vertices.push_back(c);
+        }
+        return sp.vertex;
     };
     auto face = [&](std::uint32_t a, std::uint32_t b, std::uint32_t c, std::uint8_t k) {
         r.faces.push_back({a, b, c});
@@ -492,15 +489,16 @@ MeshData split_half_way(const MeshData& m, std::vector<std::uint8_t>& cls, doubl
     }
     // Edges: a tagged surface–∞ edge that was split becomes two.
     for (const auto& e : m.edges) {
-        auto it = mid.find(ukey(e.a, e.b));
-        if (it == mid.end()) {
+        auto it = where.find(ukey(e.a, e.b));
+        if (it == where.end() || it->second.vertex == UINT32_MAX) {
             r.edges.push_back(e);
             continue;
         }
         const std::uint32_t sv = out_v(e.a) ? e.b : e.a, iv = out_v(e.a) ? e.a : e.b;
-        r.edges.push_back({std::min(sv, it->second), std::max(sv, it->second),
+        const std::uint32_t mv = it->second.vertex;
+        r.edges.push_back({std::min(sv, mv), std::max(sv, mv),
                            e.kind == EdgeKind::Inf ? EdgeKind::Path : e.kind});
-        r.edges.push_back({std::min(iv, it->second), std::max(iv, it->second), e.kind});
+        r.edges.push_back({std::min(iv, mv), std::max(iv, mv), e.kind});
     }
     std::sort(r.edges.begin(), r.edges.end(), [](const MeshEdge& x, const MeshEdge& y) {
         return std::tie(x.a, x.b) < std::tie(y.a, y.b);

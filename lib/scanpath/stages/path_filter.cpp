@@ -37,8 +37,8 @@ PathFilterParams make_path_filter_params(const PathFilterOptions& opt, const geo
         throw UsageError("--slope-window must be in (0, 1]");
     // Slope-adaptive window only where the noise is measurable (noise-free scans keep [A]'s
     // window, which the shift limit then keeps from moving anything).
-    if (opt.slope_window < 1 && !opt.plain && precision > 0.01 * st.phi && sigma_xy > 0 &&
-        std::isfinite(precision) && std::isfinite(sigma_xy)) {
+    if (opt.slope_window < 1 && !opt.plain && noise_measurable(precision, st.phi) && sigma_xy > 0 &&
+        std::isfinite(sigma_xy)) {
         p.lpm.min_fraction = opt.slope_window;
         p.lpm.xy_over_z = sigma_xy / precision;
     }

@@ -57,7 +57,7 @@ TrimResult run_trim_boundary(const MeshData& in, const TrimOptions& opt, io::Jso
     // Half-way boundary: a refined copy of the mesh whose faces at the boundary are split
     // between their surface and ∞ vertices.
     std::uint64_t split = 0;
-    bool R_foot = false;
+    bool foot_used = false;
     double slope = opt.half_way_slope;
     MeshData refined;
     const MeshData* base = &in;
@@ -68,11 +68,12 @@ TrimResult run_trim_boundary(const MeshData& in, const TrimOptions& opt, io::Jso
         features::FootSplit fs;
         const auto prec = in.header.stat_number("precision");
         const auto phi = in.header.stat_number("phi");
-        const bool noise_free = prec && phi && *phi > 0 && *prec >= 0 && *prec <= 0.01 * *phi;
+        const bool noise_free = prec && phi && *phi > 0 && *prec >= 0 && std::isfinite(*prec) &&
+                                !noise_measurable(*prec, *phi);
         fs.enabled = opt.foot && noise_free;
         slope = noise_free || !prec ? opt.half_way_slope : opt.half_way_slope_noisy;
         refined = features::split_half_way(in, cls, opt.half_way_factor * S, &split, slope, fs);
-        R_foot = fs.enabled;
+        foot_used = fs.enabled;
         base = &refined;
     }
     TrimResult res;
@@ -122,7 +123,7 @@ TrimResult run_trim_boundary(const MeshData& in, const TrimOptions& opt, io::Jso
     R["removed"]["span"] = by_span;
     R["max_edge_length"] = max_len;
     R["half_way"]["faces_split"] = split;
-    R["half_way"]["foot"] = R_foot;
+    R["half_way"]["foot"] = foot_used;
     R["half_way"]["max_slope"] = slope;
     R["half_way"]["max_edge"] = split ? opt.half_way_factor * S : 0.0;
     R["filled"]["triangles"] = filled;

@@ -35,6 +35,17 @@ MeshData disk_mesh(double h) {
     return testing::cdt_mesh(paths);
 }
 
+// The boundary error of m against the circle of radius R about the origin (the outline of
+// disk_mesh and the frustum below), x–y, spacing 0.6.
+BoundaryError disk_boundary_error(const MeshData& m, double R) {
+    TruthCurve circle;
+    circle.closed = true;
+    for (int k = 0; k < 720; ++k)
+        circle.pts.push_back({R * std::cos(k * M_PI / 360), R * std::sin(k * M_PI / 360), 0});
+    auto inside = [&](double x, double y) { return std::hypot(x, y) <= R; };
+    return boundary_error(m, {circle}, inside, 0.6, 0.02);
+}
+
 double signed_area(const MeshData& m, const std::vector<std::uint32_t>& loop) {
     double a = 0;
     for (std::size_t i = 0; i < loop.size(); ++i) {
@@ -194,13 +205,8 @@ TEST_CASE("fill_notches: the staircase around a disk is filled, nothing crosses 
     REQUIRE(a.mesh.faces.size() == b.mesh.faces.size() + extra.size());
     // Still a valid height-field triangulation (manifold, ccw, one fan per vertex).
     REQUIRE_NOTHROW(EditableTriangulation(a.mesh));
-    TruthCurve circle;
-    circle.closed = true;
-    for (int k = 0; k < 720; ++k)
-        circle.pts.push_back({R * std::cos(k * M_PI / 360), R * std::sin(k * M_PI / 360), 0});
-    auto inside = [&](double x, double y) { return std::hypot(x, y) <= R; };
-    const auto ea = boundary_error(a.mesh, {circle}, inside, 0.6, 0.02);
-    const auto eb = boundary_error(b.mesh, {circle}, inside, 0.6, 0.02);
+    const auto ea = disk_boundary_error(a.mesh, R);
+    const auto eb = disk_boundary_error(b.mesh, R);
     INFO("mean distance with fill " << ea.mean_distance << ", without " << eb.mean_distance);
     REQUIRE(ea.mean_distance < eb.mean_distance);
     REQUIRE(ea.outside_max <= 0.6);
@@ -335,13 +341,8 @@ TEST_CASE("split_half_way: the boundary moves half-way to the ∞-points, still 
     REQUIRE(c.mesh.vertices.size() == b.mesh.vertices.size());
     REQUIRE(c.mesh.faces == b.mesh.faces);
     REQUIRE_NOTHROW(EditableTriangulation(a.mesh));
-    TruthCurve circle;
-    circle.closed = true;
-    for (int k = 0; k < 720; ++k)
-        circle.pts.push_back({R * std::cos(k * M_PI / 360), R * std::sin(k * M_PI / 360), 0});
-    auto inside = [&](double x, double y) { return std::hypot(x, y) <= R; };
-    const auto ea = boundary_error(a.mesh, {circle}, inside, 0.6, 0.02);
-    const auto eb = boundary_error(b.mesh, {circle}, inside, 0.6, 0.02);
+    const auto ea = disk_boundary_error(a.mesh, R);
+    const auto eb = disk_boundary_error(b.mesh, R);
     INFO("mean distance half-way " << ea.mean_distance << ", plain " << eb.mean_distance);
     REQUIRE(ea.mean_distance < 0.8 * eb.mean_distance);
     REQUIRE(ea.outside_max <= 0.6);
@@ -373,11 +374,6 @@ TEST_CASE("split_half_way with FootSplit: the boundary moves to where a descendi
         for (auto& q : p)
             q.inf = !(q.z > 0);
     const MeshData m = testing::cdt_mesh(paths);
-    TruthCurve circle;
-    circle.closed = true;
-    for (int k = 0; k < 720; ++k)
-        circle.pts.push_back({R * std::cos(k * M_PI / 360), R * std::sin(k * M_PI / 360), 0});
-    auto inside = [&](double x, double y) { return std::hypot(x, y) <= R; };
     auto error_of = [&](const FootSplit& fs) {
         auto cls = classify_faces(m, true, 0);
         std::uint64_t split = 0;
@@ -393,7 +389,7 @@ TEST_CASE("split_half_way with FootSplit: the boundary moves to where a descendi
             REQUIRE(q.z <= 1);
         }
         const MeshData kept = keep_faces(r, cls);
-        return boundary_error(kept, {circle}, inside, 0.6, 0.02).mean_distance;
+        return disk_boundary_error(kept, R).mean_distance;
     };
     FootSplit foot;
     foot.enabled = true;
