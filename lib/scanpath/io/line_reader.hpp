@@ -9,6 +9,8 @@
 #include "scanpath/io/format_number.hpp"
 
 #include <atomic>
+#include <charconv>
+#include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <string>
@@ -85,5 +87,44 @@ inline bool parse_number_field(std::string_view s, double& v) {
 
 // Remove a trailing "#..." or "%..." comment and surrounding blanks.
 std::string_view strip_comment(std::string_view line);
+
+// Fast path for the data lines our own writers emit: exactly n fields separated by blanks,
+// each a finite number that parse_number_field accepts. Then it stores them in v[0..n) and
+// returns true; on any other line (separators, comments, other field counts, bad or infinite
+// numbers) it returns false and the caller takes the general path (strip_comment,
+// split_fields, parse_number_field), which reports the error.
+// Same values: a field that parses as a whole holds none of ", ; # %", so on a line accepted
+// here the general path sees the same fields; from_chars stops at the blank after a field as
+// it stops at the end of the field alone.
+// Cost: one pass over the line, no field list.
+inline bool parse_plain_fields(std::string_view line, std::size_t n, double* v) {
+    const char* p = line.data();
+    const char* const end = p + line.size();
+    auto blank = [](char ch) { return ch == ' ' || ch == '\t'; };
+    for (std::size_t c = 0; c < n; ++c) {
+        while (p != end && blank(*p))
+            ++p;
+        if (p == end)
+            return false;
+        // short plain integers (flags, indices) convert exactly, as in parse_number_field
+        const char* q = p + (*p == '-');
+        std::uint64_t x = 0;
+        const char* d = q;
+        while (d != end && d - q < 16 && static_cast<unsigned>(*d - '0') <= 9)
+            x = x * 10 + static_cast<unsigned>(*d++ - '0');
+        if (d != q && d - q <= 15 && (d == end || blank(*d))) {
+            v[c] = q != p ? -static_cast<double>(x) : static_cast<double>(x);
+            p = d;
+            continue;
+        }
+        const auto res = std::from_chars(p, end, v[c]);
+        if (res.ec != std::errc() || (res.ptr != end && !blank(*res.ptr)) || !std::isfinite(v[c]))
+            return false;
+        p = res.ptr;
+    }
+    while (p != end && blank(*p))
+        ++p;
+    return p == end;
+}
 
 } // namespace scanpath::io

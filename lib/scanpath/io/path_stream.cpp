@@ -150,6 +150,63 @@ void PathReader::setup_columns() {
         slot_.push_back(s);
     }
     need_ = header_.columns.size();
+    vals_.assign(need_, 0.0);
+}
+
+bool PathReader::store_field(std::size_t c, double v, PathPoint& p, double* extra) const {
+    switch (slot_[c]) {
+    case kX:
+        p.x = v;
+        break;
+    case kY:
+        p.y = v;
+        break;
+    case kZ:
+        p.z = v;
+        break;
+    case kInf:
+        p.inf = v != 0;
+        break;
+    case kFeature:
+        if (v != 0 && v != 1 && v != -1)
+            return false;
+        p.feature = static_cast<FeatureKind>(static_cast<int>(v));
+        break;
+    case kValue:
+        p.value = v;
+        break;
+    case kSteiner:
+        p.steiner = v != 0;
+        break;
+    default:
+        extra[static_cast<std::size_t>(slot_[c] - kExtra)] = v;
+        break;
+    }
+    return true;
+}
+
+void PathReader::parse_point(std::string_view t, PathPoint& p, double* extra) {
+    t = strip_comment(t);
+    const std::size_t nf = split_fields(t, f_);
+    if (nf < need_ || (header_.ours && nf > need_)) {
+        std::string names;
+        for (const auto& c : header_.columns)
+            names += (names.empty() ? "" : " ") + c;
+        throw InputError(in_.name(), in_.line_number(),
+                         "expected " + std::to_string(need_) + " columns (" + names + "), found " +
+                             std::to_string(nf));
+    }
+    for (std::size_t c = 0; c < need_; ++c) {
+        double v = 0;
+        if (!parse_number_field(f_[c], v) || !std::isfinite(v))
+            throw InputError(in_.name(), in_.line_number(),
+                             "column " + std::to_string(c + 1) + " (" + header_.columns[c] +
+                                 "): not a " + (parse_double(f_[c], v) ? "finite " : "") +
+                                 "number: '" + shorten(f_[c]) + "'");
+        if (!store_field(c, v, p, extra))
+            throw InputError(in_.name(), in_.line_number(),
+                             "feature must be -1, 0 or 1, found '" + shorten(f_[c]) + "'");
+    }
 }
 
 bool PathReader::next(Path& path) {
@@ -188,55 +245,18 @@ bool PathReader::next(Path& path) {
         }
         if (path.line == 0)
             path.line = in_.line_number();
-        t = strip_comment(t);
-        const std::size_t nf = split_fields(t, f_);
-        if (nf < need_ || (header_.ours && nf > need_)) {
-            std::string names;
-            for (const auto& c : header_.columns)
-                names += (names.empty() ? "" : " ") + c;
-            throw InputError(in_.name(), in_.line_number(),
-                             "expected " + std::to_string(need_) + " columns (" + names +
-                                 "), found " + std::to_string(nf));
-        }
         PathPoint p;
         const std::size_t base = path.extra.size();
         path.extra.resize(base + n_extra_);
-        for (std::size_t c = 0; c < need_; ++c) {
-            double v = 0;
-            if (!parse_number_field(f_[c], v) || !std::isfinite(v))
-                throw InputError(in_.name(), in_.line_number(),
-                                 "column " + std::to_string(c + 1) + " (" + header_.columns[c] +
-                                     "): not a " + (parse_double(f_[c], v) ? "finite " : "") +
-                                     "number: '" + shorten(f_[c]) + "'");
-            switch (slot_[c]) {
-            case kX:
-                p.x = v;
-                break;
-            case kY:
-                p.y = v;
-                break;
-            case kZ:
-                p.z = v;
-                break;
-            case kInf:
-                p.inf = v != 0;
-                break;
-            case kFeature:
-                if (v != 0 && v != 1 && v != -1)
-                    throw InputError(in_.name(), in_.line_number(),
-                                     "feature must be -1, 0 or 1, found '" + shorten(f_[c]) + "'");
-                p.feature = static_cast<FeatureKind>(static_cast<int>(v));
-                break;
-            case kValue:
-                p.value = v;
-                break;
-            case kSteiner:
-                p.steiner = v != 0;
-                break;
-            default:
-                path.extra[base + static_cast<std::size_t>(slot_[c] - kExtra)] = v;
-                break;
-            }
+        double* extra = path.extra.data() + base;
+        // Our own streams: one pass over the line (parse_plain_fields); anything else, or a
+        // value store_field refuses, takes the general path below, which names the error.
+        bool fast = parse_plain_fields(t, need_, vals_.data());
+        for (std::size_t c = 0; fast && c < need_; ++c)
+            fast = store_field(c, vals_[c], p, extra);
+        if (!fast) {
+            p = PathPoint{};
+            parse_point(t, p, extra);
         }
         path.points.push_back(p);
     }

@@ -39,6 +39,11 @@ public:
 private:
     void parse_header_line(std::string_view line);
     void setup_columns();
+    // Store the value of input column c in p or extra (the point's extra columns); false when
+    // the value is not allowed there (a feature other than -1, 0, 1).
+    bool store_field(std::size_t c, double v, PathPoint& p, double* extra) const;
+    // The general data line parser (separators, comments, extra columns); throws on a bad line.
+    void parse_point(std::string_view line, PathPoint& p, double* extra);
     LineReader& in_;
     StreamHeader header_;
     std::vector<int> slot_; // per input column: 0..6 known field, 7+k extra k, -1 ignore
@@ -50,6 +55,7 @@ private:
     std::uint64_t empty_paths_ = 0;
     bool done_ = false;
     std::vector<std::string_view> f_;
+    std::vector<double> vals_; // one data line's values (fast path)
 };
 
 // Parse the text after '>' into attributes (key=value tokens; bare tokens kept with "").

@@ -3,6 +3,7 @@
 #include "scanpath/core/errors.hpp"
 #include "scanpath/io/format_number.hpp"
 
+#include <array>
 #include <cmath>
 
 namespace scanpath::io {
@@ -39,6 +40,8 @@ PointsReadResult read_points(LineReader& in, const PointsReadOptions& opt) {
     if (in.size())
         r.points.reserve(in.size() / 24);
     std::vector<std::string_view> f;
+    constexpr std::size_t kFastColumns = 16;
+    std::array<double, kFastColumns> v{};
     std::string_view line;
     bool seen_data = false;
     while (in.next(line)) {
@@ -58,6 +61,18 @@ PointsReadResult read_points(LineReader& in, const PointsReadOptions& opt) {
         if (s[b] == '>') {
             ++r.segment_lines;
             continue;
+        }
+        // Plain "x y z" lines: one pass (parse_plain_fields); anything else, or a value out of
+        // range, takes the general path below, which names the error.
+        if (need <= kFastColumns && parse_plain_fields(s, need, v.data())) {
+            const Vec3 p{v[static_cast<std::size_t>(ix)], v[static_cast<std::size_t>(iy)],
+                         v[static_cast<std::size_t>(iz)]};
+            if (std::fabs(p[0]) <= kMaxCoordinate && std::fabs(p[1]) <= kMaxCoordinate &&
+                std::fabs(p[2]) <= kMaxCoordinate) {
+                seen_data = true;
+                r.points.push_back(p);
+                continue;
+            }
         }
         s = strip_comment(s);
         const std::size_t nf = split_fields(s, f);

@@ -3,6 +3,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <string>
@@ -76,4 +77,36 @@ TEST_CASE("split_fields: separators", "[io]") {
     CHECK(split_fields("1,,3", f) == 3);
     CHECK(f[1].empty());
     CHECK(strip_comment("  1 2 3 # note") == "1 2 3");
+}
+
+TEST_CASE("parse_plain_fields: same values as the general path, or refuses", "[io]") {
+    // The general path: strip_comment, split_fields, parse_number_field, finite values.
+    auto general = [](std::string_view line, std::size_t n, std::vector<double>& v) {
+        std::vector<std::string_view> f;
+        if (split_fields(strip_comment(line), f) != n)
+            return false;
+        v.assign(n, 0.0);
+        for (std::size_t c = 0; c < n; ++c)
+            if (!parse_number_field(f[c], v[c]) || !std::isfinite(v[c]))
+                return false;
+        return true;
+    };
+    const std::string line =
+        GENERATE(as<std::string>{}, "1 2 3", "  -0.5\t2e-3 7  ", "-0 0 1", "0.1 0.2 1e+20",
+                 "123456789012345 1 2", "1234567890123456 -1234567890123456 3", "1 2", "1 2 3 4",
+                 "1,2,3", "1 2 3 # c", "+1 2 3", "1 2 3e", "1 2 nan", "1 2 inf", "1 2 1e400",
+                 "1 2 x", "- 1 2", "1 2 3;", "0x1 2 3", "", "1.5 .5 5.");
+    std::vector<double> g;
+    double v[3] = {};
+    const bool fast = parse_plain_fields(line, 3, v);
+    if (fast) { // every line it accepts, the general path reads the same
+        REQUIRE(general(line, 3, g));
+        for (int c = 0; c < 3; ++c) {
+            CHECK(v[c] == g[static_cast<std::size_t>(c)]);
+            CHECK(std::signbit(v[c]) == std::signbit(g[static_cast<std::size_t>(c)]));
+        }
+    }
+    const bool plain = line.find_first_of(",;#%+") == std::string::npos;
+    if (plain && general(line, 3, g)) // plain lines the general path accepts are fast
+        CHECK(fast);
 }
