@@ -3,6 +3,7 @@
 #include "scanpath/geom/segment_crossings.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <map>
 #include <numeric>
@@ -34,8 +35,8 @@ double seg_dist(const std::array<double, 2>& p, const std::array<double, 2>& a,
     return std::sqrt(dx * dx + dy * dy);
 }
 
-double dist3(const PathPoint& p, const PathPoint& q) {
-    const double dx = p.x - q.x, dy = p.y - q.y, dz = p.z - q.z;
+double dist3(const PathPoint& p, const std::array<double, 3>& q) {
+    const double dx = p.x - q[0], dy = p.y - q[1], dz = p.z - q[2];
     return std::sqrt(dx * dx + dy * dy + dz * dz);
 }
 
@@ -64,35 +65,52 @@ struct UnionFind {
 class CellIndex {
 public:
     using Cell = std::pair<long long, long long>;
-    void add(Cell c, std::uint32_t v) { items_.emplace_back(c, v); }
+    using Xyz = std::array<double, 3>;
+    void add(Cell c, std::uint32_t v, const PathPoint& p) {
+        items_.push_back({c, v, {p.x, p.y, p.z}});
+    }
     void build() {
         std::stable_sort(items_.begin(), items_.end(),
-                         [](const auto& x, const auto& y) { return x.first < y.first; });
+                         [](const auto& x, const auto& y) { return x.cell < y.cell; });
         pts_.resize(items_.size());
+        xyz_.resize(items_.size());
         for (std::size_t k = 0; k < items_.size(); ++k) {
-            if (k == 0 || items_[k].first != items_[k - 1].first) {
-                cells_.push_back(items_[k].first);
+            if (k == 0 || items_[k].cell != items_[k - 1].cell) {
+                cells_.push_back(items_[k].cell);
                 begin_.push_back(static_cast<std::uint32_t>(k));
             }
-            pts_[k] = items_[k].second;
+            pts_[k] = items_[k].v;
+            xyz_[k] = items_[k].xyz;
         }
         begin_.push_back(static_cast<std::uint32_t>(items_.size()));
         items_.clear();
         items_.shrink_to_fit();
     }
-    // The points of cell c as [first, last).
-    std::pair<const std::uint32_t*, const std::uint32_t*> find(Cell c) const {
-        auto it = std::lower_bound(cells_.begin(), cells_.end(), c);
-        if (it == cells_.end() || *it != c)
-            return {nullptr, nullptr};
-        const std::size_t k = static_cast<std::size_t>(it - cells_.begin());
-        return {pts_.data() + begin_[k], pts_.data() + begin_[k + 1]};
+    // The items of the cells (cx, cy) with cy_lo <= cy <= cy_hi, as item positions [first,
+    // last): cells sort by (x, y), so one row's cells and their points are consecutive.
+    std::pair<std::size_t, std::size_t> find_row(long long cx, long long cy_lo,
+                                                 long long cy_hi) const {
+        auto it = std::lower_bound(cells_.begin(), cells_.end(), Cell{cx, cy_lo});
+        auto last = it;
+        while (last != cells_.end() && *last <= Cell{cx, cy_hi})
+            ++last;
+        return {begin_[static_cast<std::size_t>(it - cells_.begin())],
+                begin_[static_cast<std::size_t>(last - cells_.begin())]};
     }
+    std::uint32_t point(std::size_t k) const { return pts_[k]; }
+    // x, y, z of item k (a copy kept in cell order: the scans read memory in order)
+    const Xyz& xyz(std::size_t k) const { return xyz_[k]; }
 
 private:
-    std::vector<std::pair<Cell, std::uint32_t>> items_;
+    struct Item {
+        Cell cell;
+        std::uint32_t v;
+        Xyz xyz;
+    };
+    std::vector<Item> items_;
     std::vector<Cell> cells_;
     std::vector<std::uint32_t> begin_, pts_;
+    std::vector<Xyz> xyz_;
 };
 
 // Vertex pair → verdict, open addressing with linear probing (one cache line per lookup, no
@@ -365,25 +383,29 @@ FeatureGraphs build_feature_graphs(const EditableTriangulation& tri,
                                   static_cast<long long>(std::floor(q[1] / dmax)));
         };
         for (std::uint32_t v : P)
-            grid.add(cell(v), v);
+            grid.add(cell(v), v, tri.point(v));
         grid.build();
-        auto candidates = [&](std::uint32_t v) {
-            std::vector<std::pair<double, std::uint32_t>> out;
+        // The points within d_max of v, by (distance, index): the 3 x 3 cells around v's, one
+        // row of 3 cells at a time. The result lives until the next call.
+        std::vector<std::pair<double, std::uint32_t>> cand;
+        auto candidates =
+            [&](std::uint32_t v) -> const std::vector<std::pair<double, std::uint32_t>>& {
+            cand.clear();
             const auto c = cell(v);
-            for (long long dx = -1; dx <= 1; ++dx)
-                for (long long dy = -1; dy <= 1; ++dy) {
-                    const auto [first, last] = grid.find({c.first + dx, c.second + dy});
-                    for (const std::uint32_t* it = first; it != last; ++it) {
-                        const std::uint32_t w = *it;
-                        if (w == v)
-                            continue;
-                        const double d = dist3(tri.point(v), tri.point(w));
-                        if (d <= dmax)
-                            out.emplace_back(d, w);
-                    }
+            const PathPoint& p = tri.point(v);
+            for (long long dx = -1; dx <= 1; ++dx) {
+                const auto [first, last] = grid.find_row(c.first + dx, c.second - 1, c.second + 1);
+                for (std::size_t k = first; k != last; ++k) {
+                    const std::uint32_t w = grid.point(k);
+                    if (w == v)
+                        continue;
+                    const double d = dist3(p, grid.xyz(k));
+                    if (d <= dmax)
+                        cand.emplace_back(d, w);
                 }
-            std::sort(out.begin(), out.end());
-            return out;
+            }
+            std::sort(cand.begin(), cand.end());
+            return cand;
         };
         // Step 1: modified Prim.
         std::vector<std::int32_t> tree_of(nv, -1);
