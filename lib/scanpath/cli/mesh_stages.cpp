@@ -178,8 +178,8 @@ MeshStage feature_graph_stage() {
                        "--refine-radius: one scale only)")
             ->check(CLI::NonNegativeNumber);
         app.add_option("--threads", opt.threads,
-                       "Threads for the crease fit (default 0 = all cores; the output is "
-                       "the same for any number)");
+                       "Threads for the crease fit and the feature graphs (default 0 = all "
+                       "cores; the output is the same for any number)");
         app.add_option("--trace-step", opt.trace_step,
                        "Crease fit: trace each fitted crease in steps of this many path "
                        "spacings, adding feature points between the paths (default 1; 0 "

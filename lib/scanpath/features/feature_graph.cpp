@@ -5,9 +5,11 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <exception>
 #include <map>
 #include <numeric>
 #include <queue>
+#include <thread>
 #include <tuple>
 #include <unordered_set>
 
@@ -340,41 +342,50 @@ FeatureGraphs build_feature_graphs(const EditableTriangulation& tri,
         }
         return true;
     };
-    // Candidate test with a cache (pairs are tested once).
-    PairCache cache;
-    auto allowed = [&](std::uint32_t i, std::uint32_t j, FeatureKind k) {
-        const auto key = std::make_pair(std::min(i, j), std::max(i, j));
-        if (const std::uint8_t* hit = cache.find(pair_key(i, j)))
-            return *hit != 0;
-        if (!along(key.first, key.second)) {
-            ++G.rejected_direction;
-            cache.insert(pair_key(i, j), false);
-            return false;
-        }
-        bool ok = connection_allowed(tri, key.first, key.second);
-        if (!ok) {
-            ++G.rejected_connection;
-        } else if (opt.crease_test) {
-            const auto verdict =
-                crease_test(tri, key.first, key.second, k, G.path_spacing, opt.crease_angle_deg);
-            if (verdict == CreaseVerdict::NoCrease) {
-                ok = false;
-                ++G.rejected_crease;
-            } else if (verdict == CreaseVerdict::Undecided) {
-                ++G.crease_undecided;
-            }
-        }
-        cache.insert(pair_key(i, j), ok);
-        return ok;
+    // Steps 1 and 2, per kind. The two kinds share nothing (a point has one kind, degree[]
+    // is per point), so with threads > 1 they run side by side, each with its own pair cache
+    // and counts; the results are merged in kind order (the same for any thread count).
+    struct KindResult {
+        std::vector<FeatureEdge> tree_edges, leaf_edges;
+        FeatureGraphs counts; // the rejected_* and per-kind counts of this kind
     };
-
-    std::vector<FeatureEdge> tree_edges, leaf_edges;
+    KindResult per_kind[2];
     std::vector<std::uint32_t> degree(nv, 0);
-    for (int ki = 0; ki < 2; ++ki) {
+    auto build_kind = [&](int ki) {
         const FeatureKind kind = ki == 0 ? FeatureKind::Upper : FeatureKind::Lower;
         const auto& P = fp[ki];
         if (P.empty())
-            continue;
+            return;
+        FeatureGraphs& C = per_kind[ki].counts;
+        std::vector<FeatureEdge>& tree_edges = per_kind[ki].tree_edges;
+        std::vector<FeatureEdge>& leaf_edges = per_kind[ki].leaf_edges;
+        // Candidate test with a cache (pairs are tested once).
+        PairCache cache;
+        auto allowed = [&](std::uint32_t i, std::uint32_t j, FeatureKind k) {
+            const auto key = std::make_pair(std::min(i, j), std::max(i, j));
+            if (const std::uint8_t* hit = cache.find(pair_key(i, j)))
+                return *hit != 0;
+            if (!along(key.first, key.second)) {
+                ++C.rejected_direction;
+                cache.insert(pair_key(i, j), false);
+                return false;
+            }
+            bool ok = connection_allowed(tri, key.first, key.second);
+            if (!ok) {
+                ++C.rejected_connection;
+            } else if (opt.crease_test) {
+                const auto verdict = crease_test(tri, key.first, key.second, k, G.path_spacing,
+                                                 opt.crease_angle_deg);
+                if (verdict == CreaseVerdict::NoCrease) {
+                    ok = false;
+                    ++C.rejected_crease;
+                } else if (verdict == CreaseVerdict::Undecided) {
+                    ++C.crease_undecided;
+                }
+            }
+            cache.insert(pair_key(i, j), ok);
+            return ok;
+        };
         // Uniform grid of cell size d_max over the x–y positions.
         CellIndex grid;
         auto cell = [&](std::uint32_t v) {
@@ -437,9 +448,9 @@ FeatureGraphs build_feature_graphs(const EditableTriangulation& tri,
                         heap.emplace(d2, j, w);
             }
             if (added)
-                ++G.trees[ki];
+                ++C.trees[ki];
             else
-                ++G.singletons[ki];
+                ++C.singletons[ki];
         }
         // Step 2: connect leaves (degree 1; a root with one child is one too).
         if (opt.connect_leaves) {
@@ -465,9 +476,44 @@ FeatureGraphs build_feature_graphs(const EditableTriangulation& tri,
                     continue;
                 used[i] = used[j] = 1;
                 leaf_edges.push_back({i, j, kind, d, true});
-                ++G.leaf_edges[ki];
+                ++C.leaf_edges[ki];
             }
         }
+    };
+    if (opt.threads > 1 && !fp[0].empty() && !fp[1].empty()) {
+        std::exception_ptr error;
+        std::thread lower([&] {
+            try {
+                build_kind(1);
+            } catch (...) {
+                error = std::current_exception();
+            }
+        });
+        try {
+            build_kind(0);
+        } catch (...) {
+            lower.join();
+            throw;
+        }
+        lower.join();
+        if (error)
+            std::rethrow_exception(error);
+    } else {
+        build_kind(0);
+        build_kind(1);
+    }
+    std::vector<FeatureEdge> tree_edges, leaf_edges;
+    for (int ki = 0; ki < 2; ++ki) {
+        const KindResult& K = per_kind[ki];
+        tree_edges.insert(tree_edges.end(), K.tree_edges.begin(), K.tree_edges.end());
+        leaf_edges.insert(leaf_edges.end(), K.leaf_edges.begin(), K.leaf_edges.end());
+        G.trees[ki] = K.counts.trees[ki];
+        G.singletons[ki] = K.counts.singletons[ki];
+        G.leaf_edges[ki] = K.counts.leaf_edges[ki];
+        G.rejected_connection += K.counts.rejected_connection;
+        G.rejected_crease += K.counts.rejected_crease;
+        G.rejected_direction += K.counts.rejected_direction;
+        G.crease_undecided += K.counts.crease_undecided;
     }
 
     // Step 3: crossings. Upper and lower edges that cross are both removed; of two crossing

@@ -59,6 +59,7 @@ struct FeatureGraphOptions {
     // max_turn_deg of the direction at each end that has one. nullptr: no test.
     const std::vector<std::array<double, 2>>* crease_dir = nullptr;
     double max_turn_deg = 20;
+    unsigned threads = 1; // > 1: the upper and the lower graphs side by side (same result)
 };
 
 struct FeatureEdge {

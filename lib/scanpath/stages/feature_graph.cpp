@@ -32,14 +32,16 @@ MeshData run_feature_graph(const MeshData& in, const FeatureGraphStageOptions& o
     if (!(gopt.path_spacing > 0))
         gopt.path_spacing = features::estimate_path_spacing(tri);
     const double t2 = now_s();
+    const unsigned threads =
+        opt.threads > 0 ? opt.threads : std::max(1u, std::thread::hardware_concurrency());
+    gopt.threads = threads;
     // Step 0 (beyond [A]): fit the crease at each feature point.
     features::CreaseRefineResult fit;
     if (opt.refine && gopt.path_spacing > 0) {
         features::CreaseRefineOptions ro = opt.refine_opt;
         ro.radius = opt.refine_radius * gopt.path_spacing;
         ro.trace_step = opt.trace_step * gopt.path_spacing;
-        ro.threads =
-            opt.threads > 0 ? opt.threads : std::max(1u, std::thread::hardware_concurrency());
+        ro.threads = threads;
         ro.radius_max = opt.refine_radius_max * gopt.path_spacing;
         if (auto pr = in.header.stat_number("precision"); pr && *pr > 0 && std::isfinite(*pr))
             ro.noise = *pr;

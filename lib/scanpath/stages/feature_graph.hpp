@@ -32,7 +32,7 @@ struct FeatureGraphStageOptions {
                                     // (features/crease_refine.hpp); false = [A]
     double refine_radius = 1.5;     // its neighbourhood radius, in path spacings
     double refine_radius_max = 2.5; // the larger one where the first shows no crease
-    unsigned threads = 0;           // crease fit threads; 0 = the machine's cores
+    unsigned threads = 0;           // crease fit and graph threads; 0 = the machine's cores
     double trace_step = 1.0;        // crease tracing step, in path spacings (0 = no tracing)
     features::CreaseRefineOptions refine_opt; // radius is set from refine_radius
 };

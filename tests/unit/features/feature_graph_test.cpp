@@ -195,3 +195,49 @@ TEST_CASE("build_feature_graphs: crossing upper and lower edges are removed", "[
     REQUIRE(g.removed_crossing_kinds == 2);
     REQUIRE(g.edges.empty());
 }
+
+TEST_CASE("build_feature_graphs: the same graphs on one thread and on two", "[features]") {
+    // A ridge (upper) and a valley (lower) three units apart, both oblique.
+    auto height = [](double x, double y) {
+        const double r = ridge_x(y);
+        return x <= r + 3 ? 2 - 0.8 * std::fabs(x - r) : -0.4 + 0.8 * (x - r - 3);
+    };
+    auto paths = testing::raster_paths(12, 0, 1, 0, 14, 0.25, height, [](int r) {
+        return std::vector<double>{ridge_x(r), ridge_x(r) + 3};
+    });
+    for (auto& p : paths)
+        for (auto& q : p) {
+            if (std::fabs(q.x - ridge_x(q.y)) < 1e-12)
+                q.feature = FeatureKind::Upper;
+            else if (std::fabs(q.x - ridge_x(q.y) - 3) < 1e-12)
+                q.feature = FeatureKind::Lower;
+        }
+    EditableTriangulation t(testing::cdt_mesh(paths));
+    FeatureGraphOptions opt;
+    opt.crease_test = GENERATE(false, true);
+    const auto one = build_feature_graphs(t, opt);
+    opt.threads = 2;
+    const auto two = build_feature_graphs(t, opt);
+    REQUIRE(one.points[0] == 12);
+    REQUIRE(one.points[1] == 12);
+    REQUIRE(one.edges.size() == two.edges.size());
+    for (std::size_t k = 0; k < one.edges.size(); ++k) {
+        CHECK(one.edges[k].a == two.edges[k].a);
+        CHECK(one.edges[k].b == two.edges[k].b);
+        CHECK(one.edges[k].kind == two.edges[k].kind);
+        CHECK(one.edges[k].length == two.edges[k].length);
+        CHECK(one.edges[k].from_leaves == two.edges[k].from_leaves);
+    }
+    for (int ki = 0; ki < 2; ++ki) {
+        CHECK(one.trees[ki] == two.trees[ki]);
+        CHECK(one.singletons[ki] == two.singletons[ki]);
+        CHECK(one.leaf_edges[ki] == two.leaf_edges[ki]);
+        CHECK(one.graphs[ki] == two.graphs[ki]);
+    }
+    CHECK(one.rejected_connection == two.rejected_connection);
+    CHECK(one.rejected_crease == two.rejected_crease);
+    CHECK(one.rejected_direction == two.rejected_direction);
+    CHECK(one.crease_undecided == two.crease_undecided);
+    CHECK(one.graphs[0] >= 1);
+    CHECK(one.graphs[1] >= 1);
+}
