@@ -302,6 +302,40 @@ MeshData keep_faces(const MeshData& m, const std::vector<std::uint8_t>& keep,
     return out;
 }
 
+namespace {
+
+// Sort edges by (a, b), the order std::sort by (a, b) gives. Usually the edges that touch no
+// vertex >= nv_old (the input's own, sorted) are already in order and the few others (pieces
+// ending at new vertices) are sorted apart and merged in: when the result has no two equal
+// (a, b) it is the one sorted order, the same as the full sort's. Otherwise (repeated pairs,
+// an unsorted input) the full sort as before.
+void sort_edges_by_ends(std::vector<MeshEdge>& edges, std::uint32_t nv_old) {
+    auto less = [](const MeshEdge& x, const MeshEdge& y) {
+        return std::tie(x.a, x.b) < std::tie(y.a, y.b);
+    };
+    std::vector<MeshEdge> old_edges, new_edges;
+    old_edges.reserve(edges.size());
+    for (const auto& e : edges)
+        (e.a < nv_old && e.b < nv_old ? old_edges : new_edges).push_back(e);
+    if (!std::is_sorted(old_edges.begin(), old_edges.end(), less)) {
+        std::sort(edges.begin(), edges.end(), less);
+        return;
+    }
+    std::sort(new_edges.begin(), new_edges.end(), less);
+    std::vector<MeshEdge> merged(edges.size());
+    std::merge(old_edges.begin(), old_edges.end(), new_edges.begin(), new_edges.end(),
+               merged.begin(), less);
+    bool strict = true;
+    for (std::size_t k = 1; k < merged.size() && strict; ++k)
+        strict = less(merged[k - 1], merged[k]);
+    if (strict)
+        edges = std::move(merged);
+    else
+        std::sort(edges.begin(), edges.end(), less);
+}
+
+} // namespace
+
 MeshData split_half_way(const MeshData& m, std::vector<std::uint8_t>& cls, double max_len,
                         std::uint64_t* split, double max_slope, const FootSplit& fs) {
     SCANPATH_ASSERT(cls.size() == m.faces.size(), "split_half_way: one flag per face");
@@ -500,9 +534,7 @@ MeshData split_half_way(const MeshData& m, std::vector<std::uint8_t>& cls, doubl
                            e.kind == EdgeKind::Inf ? EdgeKind::Path : e.kind});
         r.edges.push_back({std::min(iv, mv), std::max(iv, mv), e.kind});
     }
-    std::sort(r.edges.begin(), r.edges.end(), [](const MeshEdge& x, const MeshEdge& y) {
-        return std::tie(x.a, x.b) < std::tie(y.a, y.b);
-    });
+    sort_edges_by_ends(r.edges, static_cast<std::uint32_t>(m.vertices.size()));
     cls = std::move(rcls);
     if (split)
         *split = nsplit;
