@@ -53,7 +53,7 @@ for n in ${BENCH_SIZES:-1000000}; do
         --feature-opt --no-refine
     [ -z "$cgal" ] || ratio "scan2mesh-norefine-$tag" "cgal-delaunay-$tag" "scan2mesh --no-refine / CGAL Delaunay" "<= 2x time"
     # Stage by stage (sequential, files in between), with the malloc settings scan2mesh uses.
-    tun="glibc.malloc.hugetlb=1:glibc.malloc.mmap_max=0:glibc.malloc.trim_threshold=68719476736"
+    tun="glibc.malloc.hugetlb=1:glibc.malloc.mmap_max=0:glibc.malloc.trim_threshold=68719476736:glibc.malloc.arena_max=1"
     measure "stage-split-plate-$tag" env GLIBC_TUNABLES="$tun" "$bin/scanpath-split" "$scan" --plate auto -o "$work/1.paths"
     measure "stage-tds-reduce-$tag" env GLIBC_TUNABLES="$tun" "$bin/tds-reduce" "$work/1.paths" -o "$work/2.paths"
     measure "stage-path-filter-$tag" env GLIBC_TUNABLES="$tun" "$bin/path-filter" "$work/2.paths" -o "$work/3.paths"
