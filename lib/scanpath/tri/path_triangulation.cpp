@@ -5,8 +5,10 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <exception>
 #include <limits>
 #include <random>
+#include <thread>
 
 namespace scanpath::tri {
 
@@ -438,10 +440,27 @@ TriangulationResult PathTriangulator::finish(TriangulationWork* keep) {
     steiner_orig = {};
     steiner_slot = {};
     if (!res.degenerate) {
-        extract_edges(T, W.out_id, next, res.edges);
+        // Both only read the finished triangulation (no adjacency): the edges on a second
+        // thread while this one extracts the faces.
         if (!keep)
             T.drop_adjacency();
-        extract_faces(T, W.out_id, next, res.faces);
+        std::exception_ptr error;
+        std::thread edges([&] {
+            try {
+                extract_edges(T, W.out_id, next, res.edges);
+            } catch (...) {
+                error = std::current_exception();
+            }
+        });
+        try {
+            extract_faces(T, W.out_id, next, res.faces);
+        } catch (...) {
+            edges.join();
+            throw;
+        }
+        edges.join();
+        if (error)
+            std::rethrow_exception(error);
         if (!keep)
             W = TriangulationWork{};
     } else {
