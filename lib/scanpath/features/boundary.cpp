@@ -31,6 +31,9 @@ using Faces = std::vector<std::array<std::uint32_t, 3>>;
 struct HalfEdges {
     std::vector<HalfEdge3> h;
     std::vector<std::uint32_t> first; // h[first[a] .. first[a+1]) leave a
+    // Every directed edge in at most one face (then face(b, a) is the one neighbour across
+    // a → b, and neighbourhood is symmetric).
+    bool single = true;
     explicit HalfEdges(const MeshData& m) : HalfEdges(m.faces, m.vertices.size()) {}
     // The faces f of `faces` with keep[f] == kKeep (all without keep); face ids index `faces`.
     HalfEdges(const Faces& faces, std::size_t nv, const std::vector<std::uint8_t>* keep = nullptr)
@@ -49,8 +52,11 @@ struct HalfEdges {
                 for (int i = 0; i < 3; ++i)
                     h[fill[faces[f][i]]++] = {faces[f][i], faces[f][(i + 1) % 3], f};
         for (std::size_t v = 0; v + 1 < first.size(); ++v)
-            if (first[v + 1] - first[v] > 1)
+            if (first[v + 1] - first[v] > 1) {
                 std::sort(h.begin() + first[v], h.begin() + first[v + 1]);
+                for (std::uint32_t k = first[v] + 1; k < first[v + 1]; ++k)
+                    single = single && h[k].b != h[k - 1].b;
+            }
     }
     // Face holding the directed edge a → b, or UINT32_MAX.
     std::uint32_t face(std::uint32_t a, std::uint32_t b) const {
@@ -169,11 +175,26 @@ std::uint64_t peel_bridges(const MeshData& m, std::vector<std::uint8_t>& cls, do
         }
         return false;
     };
-    // Worklist of kept faces next to removed ones; a peeled face queues its kept neighbours.
+    // Worklist of kept faces; a peeled face queues its kept neighbours. When every directed
+    // edge is in one face only, it starts with the kept neighbours of removed faces alone:
+    // only they can qualify (the test looks at removed neighbours), and since peeling only
+    // makes more faces qualify, the peeled set is the same as from all kept faces.
     std::vector<std::uint32_t> work;
-    for (std::uint32_t f = 0; f < m.faces.size(); ++f)
-        if (cls[f] == kKeep)
-            work.push_back(f);
+    if (he.single) {
+        for (std::uint32_t g = 0; g < m.faces.size(); ++g)
+            if (cls[g] != kKeep) {
+                const auto& t = m.faces[g];
+                for (int i = 0; i < 3; ++i) {
+                    const std::uint32_t f = he.face(t[(i + 1) % 3], t[i]);
+                    if (f != UINT32_MAX && cls[f] == kKeep)
+                        work.push_back(f);
+                }
+            }
+    } else {
+        for (std::uint32_t f = 0; f < m.faces.size(); ++f)
+            if (cls[f] == kKeep)
+                work.push_back(f);
+    }
     std::uint64_t peeled = 0;
     while (!work.empty()) {
         const std::uint32_t f = work.back();
