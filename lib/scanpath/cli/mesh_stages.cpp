@@ -212,8 +212,10 @@ MeshStage feature_graph_stage() {
         MeshData read;
         if (!in)
             read = io::read_ply(ctx.input());
-        MeshData out =
-            run_feature_graph(in ? *in : read, opt, ctx.report["feature_graph"], &ctx.log);
+        // The input is not needed afterwards (the chain's carry or the file's mesh): handed
+        // over, so its memory is reused.
+        MeshData out = run_feature_graph(std::move(in ? *in : read), opt,
+                                         ctx.report["feature_graph"], &ctx.log);
         out.header.history.push_back(ctx.history);
         return out;
     };

@@ -20,14 +20,16 @@ double now_s() {
 }
 } // namespace
 
-MeshData run_feature_graph(const MeshData& in, const FeatureGraphStageOptions& opt,
-                           io::Json& report, spdlog::logger* log) {
-    const double t0 = now_s();
-    EditableTriangulation tri(in);
+namespace {
+
+// Steps 0–5 on `tri`, built from a mesh with this header in t_build seconds.
+MeshData feature_graph_steps(EditableTriangulation& tri, const StreamHeader& header, double t_build,
+                             const FeatureGraphStageOptions& opt, io::Json& report,
+                             spdlog::logger* log) {
     const double t1 = now_s();
     features::FeatureGraphOptions gopt = opt.graph;
     if (!(gopt.path_spacing > 0))
-        if (auto s = in.header.stat_number("path_spacing"); s && *s > 0)
+        if (auto s = header.stat_number("path_spacing"); s && *s > 0)
             gopt.path_spacing = *s;
     if (!(gopt.path_spacing > 0))
         gopt.path_spacing = features::estimate_path_spacing(tri);
@@ -43,9 +45,9 @@ MeshData run_feature_graph(const MeshData& in, const FeatureGraphStageOptions& o
         ro.trace_step = opt.trace_step * gopt.path_spacing;
         ro.threads = threads;
         ro.radius_max = opt.refine_radius_max * gopt.path_spacing;
-        if (auto pr = in.header.stat_number("precision"); pr && *pr > 0 && std::isfinite(*pr))
+        if (auto pr = header.stat_number("precision"); pr && *pr > 0 && std::isfinite(*pr))
             ro.noise = *pr;
-        if (auto sx = in.header.stat_number("sigma_xy"); sx && *sx > 0 && std::isfinite(*sx))
+        if (auto sx = header.stat_number("sigma_xy"); sx && *sx > 0 && std::isfinite(*sx))
             ro.noise_xy = *sx;
         fit = features::refine_creases(tri, ro);
         gopt.crease_dir = &fit.dir;
@@ -103,7 +105,7 @@ MeshData run_feature_graph(const MeshData& in, const FeatureGraphStageOptions& o
     out.header.set_stat("feature_dmax", G.max_distance);
 
     auto& R = report;
-    R["seconds"]["build"] = t1 - t0;
+    R["seconds"]["build"] = t_build;
     R["seconds"]["path_spacing"] = t2 - t1;
     R["seconds"]["crease_fit"] = t3 - t2;
     R["seconds"]["graphs"] = t4 - t3;
@@ -152,6 +154,24 @@ MeshData run_feature_graph(const MeshData& in, const FeatureGraphStageOptions& o
     R["vertices"] = static_cast<unsigned long long>(out.vertices.size());
     R["faces"] = static_cast<unsigned long long>(out.faces.size());
     return out;
+}
+
+} // namespace
+
+MeshData run_feature_graph(const MeshData& in, const FeatureGraphStageOptions& opt,
+                           io::Json& report, spdlog::logger* log) {
+    const double t0 = now_s();
+    EditableTriangulation tri(in);
+    return feature_graph_steps(tri, in.header, now_s() - t0, opt, report, log);
+}
+
+MeshData run_feature_graph(MeshData&& in, const FeatureGraphStageOptions& opt, io::Json& report,
+                           spdlog::logger* log) {
+    const double t0 = now_s();
+    EditableTriangulation tri(in);
+    const StreamHeader header = in.header;
+    in = MeshData{}; // its memory is reused by the steps below (no fresh pages to clear)
+    return feature_graph_steps(tri, header, now_s() - t0, opt, report, log);
 }
 
 } // namespace scanpath

@@ -41,5 +41,9 @@ struct FeatureGraphStageOptions {
 // kind, rejected candidates, insertion figures, not-Delaunay fraction).
 MeshData run_feature_graph(const MeshData& in, const FeatureGraphStageOptions& opt,
                            io::Json& report, spdlog::logger* log = nullptr);
+// The same, freeing `in` (left empty) as soon as the triangulation is built from it, so that
+// the later steps reuse its memory.
+MeshData run_feature_graph(MeshData&& in, const FeatureGraphStageOptions& opt, io::Json& report,
+                           spdlog::logger* log = nullptr);
 
 } // namespace scanpath
