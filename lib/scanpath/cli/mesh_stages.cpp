@@ -342,8 +342,9 @@ MeshStage trim_boundary_stage() {
         MeshData read;
         if (!in)
             read = io::read_ply(ctx.input());
-        TrimResult res =
-            run_trim_boundary(in ? *in : read, opt, ctx.report["trim_boundary"], &ctx.log);
+        // The input is not needed afterwards: handed over, so its memory is reused.
+        TrimResult res = run_trim_boundary(std::move(in ? *in : read), opt,
+                                           ctx.report["trim_boundary"], &ctx.log);
         // The boundary file name is I/O, not processing: keep it out of the history so the
         // same options give the same bytes whatever the file is called.
         std::string hist = ctx.history;

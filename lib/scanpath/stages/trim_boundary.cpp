@@ -14,8 +14,13 @@
 
 namespace scanpath {
 
-TrimResult run_trim_boundary(const MeshData& in, const TrimOptions& opt, io::Json& report,
-                             spdlog::logger* log) {
+namespace {
+
+// run_trim_boundary; `release` (null, or the input itself) is emptied once the half-way copy
+// replaces the input, so that the later steps reuse its memory.
+TrimResult trim(const MeshData& in, MeshData* release, const TrimOptions& opt, io::Json& report,
+                spdlog::logger* log) {
+    const std::size_t faces_in = in.faces.size();
     bool has_inf = false;
     for (const auto& v : in.vertices)
         has_inf = has_inf || v.inf;
@@ -75,6 +80,8 @@ TrimResult run_trim_boundary(const MeshData& in, const TrimOptions& opt, io::Jso
         refined = features::split_half_way(in, cls, opt.half_way_factor * S, &split, slope, fs);
         foot_used = fs.enabled;
         base = &refined;
+        if (release)
+            *release = MeshData{}; // `in` is not used below
     }
     TrimResult res;
     std::uint64_t filled = 0;
@@ -111,10 +118,10 @@ TrimResult run_trim_boundary(const MeshData& in, const TrimOptions& opt, io::Jso
     if (log)
         log->info("removed {} of {} triangles ({} at ∞-points, {} at ∞-edges, {} long edges, "
                   "{} bridges), split {} half-way, filled {} notch triangles; {} boundary loops",
-                  removed, in.faces.size(), by_inf_point, by_inf_edge, by_length, by_span, split,
-                  filled, loops.size());
+                  removed, faces_in, by_inf_point, by_inf_edge, by_length, by_span, split, filled,
+                  loops.size());
     auto& R = report;
-    R["faces_in"] = static_cast<unsigned long long>(in.faces.size());
+    R["faces_in"] = static_cast<unsigned long long>(faces_in);
     R["faces_out"] = static_cast<unsigned long long>(res.mesh.faces.size());
     R["removed"]["total"] = removed;
     R["removed"]["inf_point"] = by_inf_point;
@@ -132,6 +139,18 @@ TrimResult run_trim_boundary(const MeshData& in, const TrimOptions& opt, io::Jso
     R["boundary"]["loops"] = static_cast<unsigned long long>(loops.size());
     R["boundary"]["length"] = total;
     return res;
+}
+
+} // namespace
+
+TrimResult run_trim_boundary(const MeshData& in, const TrimOptions& opt, io::Json& report,
+                             spdlog::logger* log) {
+    return trim(in, nullptr, opt, report, log);
+}
+
+TrimResult run_trim_boundary(MeshData&& in, const TrimOptions& opt, io::Json& report,
+                             spdlog::logger* log) {
+    return trim(in, &in, opt, report, log);
 }
 
 MeshFormat parse_mesh_format(const std::string& name) {

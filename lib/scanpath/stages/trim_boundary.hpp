@@ -55,6 +55,10 @@ struct TrimResult {
 
 TrimResult run_trim_boundary(const MeshData& in, const TrimOptions& opt, io::Json& report,
                              spdlog::logger* log = nullptr);
+// The same, freeing `in` (left empty) once the half-way copy of it is made, so that the later
+// steps reuse its memory.
+TrimResult run_trim_boundary(MeshData&& in, const TrimOptions& opt, io::Json& report,
+                             spdlog::logger* log = nullptr);
 
 enum class MeshFormat { Ply, Off, Obj, Stl };
 MeshFormat parse_mesh_format(const std::string& name); // ply|off|obj|stl, else UsageError
