@@ -121,6 +121,10 @@ void bend_valuations(const std::vector<PathPoint>& pts, const BendParams& P, Ben
         return;
     const std::vector<double>& w = o.w;
     auto seg = [&](std::size_t a, std::size_t b) { return V2{w[b] - w[a], pts[b].z - pts[a].z}; };
+    // projected step lengths, step[j] = |p_j p_j+1| in x-y (each used up to 2 max_points times)
+    std::vector<double> step(n - 1);
+    for (std::size_t j = 0; j + 1 < n; ++j)
+        step[j] = projected_distance(pts[j], pts[j + 1]);
 
     // --- 1. angle valuation (per channel) ---
     std::vector<double> alpha(n, 0.0);
@@ -145,7 +149,7 @@ void bend_valuations(const std::vector<PathPoint>& pts, const BendParams& P, Ben
             std::min(P.angle_limit, f_bigangle(alpha[i], P.angle_low_deg, P.angle_high_deg)));
     const double max_step = P.second_max_step_mm / P.mm_per_unit;
     for (std::size_t i = 1; i + 2 < n; ++i) {
-        if (projected_distance(pts[i], pts[i + 1]) > max_step)
+        if (step[i] > max_step)
             continue;
         const double g = signed_angle_deg(seg(i - 1, i), seg(i + 1, i + 2));
         const double r2 = std::min(P.angle_limit, f_bigangle(g, P.angle_low_deg, P.angle_high_deg));
@@ -168,7 +172,7 @@ void bend_valuations(const std::vector<PathPoint>& pts, const BendParams& P, Ben
             double acc = 0;
             int cnt = 1;
             for (std::size_t j = i; j-- > 0;) {
-                if (cnt >= maxp || projected_distance(pts[j], pts[j + 1]) > P.max_gap)
+                if (cnt >= maxp || step[j] > P.max_gap)
                     break;
                 acc += std::fabs(pts[j + 1].z - pts[j].z);
                 if (cnt > 1 && acc > P.max_dz)
@@ -182,7 +186,7 @@ void bend_valuations(const std::vector<PathPoint>& pts, const BendParams& P, Ben
             double acc = 0;
             int cnt = 1;
             for (std::size_t j = i + 1; j < n; ++j) {
-                if (cnt >= maxp || projected_distance(pts[j - 1], pts[j]) > P.max_gap)
+                if (cnt >= maxp || step[j - 1] > P.max_gap)
                     break;
                 acc += std::fabs(pts[j].z - pts[j - 1].z);
                 if (cnt > 1 && acc > P.max_dz)
