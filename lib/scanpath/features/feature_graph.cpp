@@ -152,6 +152,29 @@ double estimate_path_spacing(const EditableTriangulation& tri) {
     const std::size_t nv = tri.vertex_count();
     // Per vertex v, the smallest distance to a path (or ∞) edge p-q of a triangle (v, p, q)
     // whose edges at v are free: one pass over the triangles (the minimum over v's star).
+    // Paths as components of the path and ∞-edges (union-find): on dense noisy data a path's
+    // samples zig-zag, and a triangle (v, p, q) with p–q a few samples along v's own path
+    // would count the jitter, not the spacing.
+    std::vector<std::uint32_t> comp(nv);
+    std::iota(comp.begin(), comp.end(), 0u);
+    auto find = [&](std::uint32_t a) {
+        while (comp[a] != a) {
+            comp[a] = comp[comp[a]];
+            a = comp[a];
+        }
+        return a;
+    };
+    for (std::uint32_t t = 0; t < tri.triangle_count(); ++t) {
+        const auto& f = tri.tri(t);
+        for (int j = 0; j < 3; ++j) {
+            const EdgeKind k = tri.edge_kind(t, j); // the edge opposite f[j]
+            if (k != EdgeKind::Path && k != EdgeKind::Inf)
+                continue;
+            const std::uint32_t a = find(f[(j + 1) % 3]), b = find(f[(j + 2) % 3]);
+            if (a != b)
+                comp[std::max(a, b)] = std::min(a, b);
+        }
+    }
     std::vector<double> best(nv, -1);
     for (std::uint32_t t = 0; t < tri.triangle_count(); ++t) {
         const auto& f = tri.tri(t);
@@ -167,7 +190,7 @@ double estimate_path_spacing(const EditableTriangulation& tri) {
             const EdgeKind kqv = tri.edge_kind(t, jn); // q → v
             const EdgeKind kvp = tri.edge_kind(t, jp); // v → p
             if (kqv == EdgeKind::Path || kvp == EdgeKind::Path || kqv == EdgeKind::Inf ||
-                kvp == EdgeKind::Inf)
+                kvp == EdgeKind::Inf || find(v) == find(f[jn]))
                 continue;
             const double dd = seg_dist(tri.xy(v), tri.xy(f[jn]), tri.xy(f[jp]));
             if (best[v] < 0 || dd < best[v])

@@ -15,10 +15,10 @@ namespace scanpath::features {
 
 // Typical distance between neighbouring scan paths, estimated from the triangulation: for each
 // surface vertex v, the x–y distance to the nearest path (or ∞) edge opposite v in one of its
-// triangles that is not an edge of v's own path (no path edge joins v to either end); the
-// median over all vertices. Falls back to the median length of all edges when the mesh has no
-// path edges (e.g. MLREG output), 0 for an empty mesh.
-// Cost: O(n) (plus the median).
+// triangles that is not an edge of v's own path (p–q on another path, paths being the
+// components of the path and ∞-edges); the median over all vertices. Falls back to the median
+// length of all edges when the mesh has no path edges (e.g. MLREG output), 0 for an empty mesh.
+// Cost: O(n α(n)) (plus the median).
 double estimate_path_spacing(const EditableTriangulation& tri);
 
 // True when the triangle is outside the object: one of its vertices is an ∞-point or one of

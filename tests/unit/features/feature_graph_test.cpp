@@ -48,6 +48,23 @@ TEST_CASE("estimate_path_spacing: raster rows one unit apart", "[features]") {
     REQUIRE(estimate_path_spacing(t) == Approx(1).epsilon(0.05));
 }
 
+TEST_CASE("estimate_path_spacing: dense rows with x-y jitter", "[features]") {
+    // rows 1 apart, samples 0.02 apart along them, each moved across its row by up to +-0.06
+    // (as x-y noise does where a dense scan climbs a steep wall): triangles whose far edge
+    // lies a few samples along the vertex's own row must not count
+    auto paths = testing::raster_paths(8, 0, 1, 0, 6, 0.02, [](double, double) { return 1.0; });
+    std::uint32_t seed = 12345;
+    auto jitter = [&] {
+        seed = seed * 1664525u + 1013904223u;
+        return 0.12 * (static_cast<double>(seed >> 8) / 16777216.0 - 0.5);
+    };
+    for (auto& p : paths)
+        for (auto& q : p)
+            q.y += jitter();
+    EditableTriangulation t(testing::cdt_mesh(paths));
+    REQUIRE(estimate_path_spacing(t) == Approx(1).epsilon(0.1));
+}
+
 TEST_CASE("build_feature_graphs: an oblique ridge becomes one chain", "[features]") {
     const bool crease = GENERATE(true, false);
     EditableTriangulation t(roof());
