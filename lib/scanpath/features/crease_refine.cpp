@@ -3,7 +3,6 @@
 #include "scanpath/features/feature_graph.hpp"
 
 #include <algorithm>
-#include <cmath>
 #include <exception>
 #include <limits>
 #include <map>
@@ -65,12 +64,12 @@ struct Scan {
     Moments total;                                      // of all points (any direction)
 };
 
-// Best split for one direction of the normal (angle phi); updates best when better. Points
-// farther than max_offset from the centre along the normal are on the same side for every
-// split tried, so only the band |s| <= max_offset is sorted.
+// Best split for one direction of the normal (angle phi) at offsets in [lo, hi]; updates best
+// when better. Points below lo (above hi) along the normal are on side 0 (1) for every split
+// tried, so only the band [lo, hi] is sorted. spread2[k]: the squared spread side k needs.
 void scan_direction(const std::vector<std::array<double, 3>>& pts, double phi,
-                    const CreaseRefineOptions& opt, double max_offset, double min_spread2, Scan& w,
-                    TwoPlaneFit& best) {
+                    const CreaseRefineOptions& opt, double lo, double hi, double min_step,
+                    const double (&spread2)[2], Scan& w, TwoPlaneFit& best) {
     const std::size_t m = pts.size();
     const double nx = std::cos(phi), ny = std::sin(phi);
     Moments A; // side 0: s < split
@@ -78,10 +77,10 @@ void scan_direction(const std::vector<std::array<double, 3>>& pts, double phi,
     w.band.clear();
     for (std::uint32_t i = 0; i < m; ++i) {
         const double si = pts[i][0] * nx + pts[i][1] * ny;
-        if (si < -max_offset) {
+        if (si < lo) {
             A.add(pts[i]);
             max_low = std::max(max_low, si);
-        } else if (si > max_offset) {
+        } else if (si > hi) {
             min_high = std::min(min_high, si);
         } else {
             w.band.emplace_back(si, i);
@@ -89,8 +88,7 @@ void scan_direction(const std::vector<std::array<double, 3>>& pts, double phi,
     }
     std::sort(w.band.begin(), w.band.end());
     const double ms = std::max(1, opt.min_side);
-    // split positions at least max_offset / 16 apart (a finer offset changes little)
-    const double min_step = max_offset / 16;
+    // split positions at least min_step apart (a finer offset changes little)
     double last_off = -1e300;
     const std::size_t nb = w.band.size();
     for (std::size_t k = 0; k <= nb; ++k) {
@@ -101,14 +99,14 @@ void scan_direction(const std::vector<std::array<double, 3>>& pts, double phi,
         if (!(s1 > s0) || A.n < ms || static_cast<double>(m) - A.n < ms)
             continue;
         const double off = 0.5 * (s0 + s1);
-        if (std::fabs(off) > max_offset || off - last_off < min_step)
+        if (!(off >= lo && off <= hi) || off - last_off < min_step)
             continue;
         last_off = off;
         double e0 = 0, e1 = 0;
-        const PlaneFit f0 = fit_plane(A, opt.min_side, min_spread2, e0);
+        const PlaneFit f0 = fit_plane(A, opt.min_side, spread2[0], e0);
         if (!f0.ok || (best.ok && e0 >= best.sse))
             continue;
-        const PlaneFit f1 = fit_plane(w.total.minus(A), opt.min_side, min_spread2, e1);
+        const PlaneFit f1 = fit_plane(w.total.minus(A), opt.min_side, spread2[1], e1);
         if (!f1.ok || (best.ok && e0 + e1 >= best.sse))
             continue;
         best.ok = true;
@@ -118,6 +116,8 @@ void scan_direction(const std::vector<std::array<double, 3>>& pts, double phi,
         best.ny = ny;
         best.offset = off;
         best.sse = e0 + e1;
+        best.side_sse[0] = e0;
+        best.side_sse[1] = e1;
         best.count[0] = static_cast<std::size_t>(A.n);
         best.count[1] = m - best.count[0];
     }
@@ -141,8 +141,9 @@ bool is_surface(const EditableTriangulation& tri, std::uint32_t u) {
 struct Neighbourhood {
     std::vector<std::uint32_t> stamp, queue;
     std::uint32_t gen = 0;
-    std::vector<std::array<double, 3>> pts, sub; // relative to the centre; sub: a subset
-    std::vector<double> dist;                    // x–y distance of each of pts from the centre
+    std::vector<std::array<double, 3>> pts, sub, kept; // relative to the centre; sub, kept:
+                                                       // subsets
+    std::vector<double> dist; // x–y distance of each of pts from the centre
 };
 
 // The surface vertices within R (x–y) of centre c reached over triangulation edges from the
@@ -232,27 +233,114 @@ double quadric_sse(const std::vector<std::array<double, 3>>& pts, double* slope2
     return sse;
 }
 
+// A nearer crease inside one side of a two-plane fit, roughly parallel to the first. Where
+// two creases run close together (the piston's crown edge 1 mm inside the chamfer edge, and
+// beyond that a steep wall), the best split of a neighbourhood around a point of the one can
+// be the other: the wall's points misfit any plane through the chamfer so badly that the
+// split that isolates them wins, and the crown edge point is moved onto the chamfer edge. So
+// each side whose plane misfits its points (squared residual above 4x the noise: z noise plus
+// x-y noise times its slope) is split once more, along lines within 30 degrees of the first
+// split line and at least R / 8 inside it. When that split bends by at least the minimum, leaves
+// at most half of the side's squared residual and lies nearer the centre than the first one,
+// the points beyond the first split line are dropped: kept, the rest, holds the nearer crease
+// and the surfaces on both sides of it. Returns whether it did; line: the nearer split's unit
+// normal (x-y).
+bool peel_nearer_crease(const std::vector<std::array<double, 3>>& pts, const TwoPlaneFit& fit,
+                        const CreaseRefineOptions& opt, double R, double cos_bend,
+                        std::vector<std::array<double, 3>>& kept, std::array<double, 2>& line) {
+    const double spread = opt.min_spread > 0 ? opt.min_spread : R / 8;
+    const double step = std::clamp(opt.angle_step_deg, 0.5, 90.0) * kPi / 180;
+    const int reach = static_cast<int>(std::floor(30 * kPi / 180 / step + 1e-9));
+    const double gap = R / 8;
+    const double phi1 = std::atan2(fit.ny, fit.nx);
+    const double p0x = fit.offset * fit.nx, p0y = fit.offset * fit.ny;
+    std::vector<std::array<double, 3>>& side = kept; // work space until the end
+    for (int s = 0; s < 2; ++s) {
+        const PlaneFit& P = fit.side[s];
+        const double n2 =
+            opt.noise * opt.noise + (P.a * P.a + P.b * P.b) * opt.noise_xy * opt.noise_xy;
+        if (!(fit.side_sse[s] > 4 * static_cast<double>(fit.count[s]) * n2) ||
+            fit.count[s] < 2 * static_cast<std::size_t>(std::max(1, opt.min_side)))
+            continue;
+        side.clear();
+        Scan w;
+        for (const auto& p : pts)
+            if ((p[0] * fit.nx + p[1] * fit.ny > fit.offset) == (s == 1)) {
+                side.push_back(p);
+                w.total.add(p);
+            }
+        // Between the first split line and the new one lies a full surface (spread as any
+        // side's); beyond the new one, towards the centre, possibly a thin band. Side 0 lies
+        // below the first line along its normal, so there the far part is the new split's
+        // side 0; for side 1 it is its side 1. (p0: the centre's foot on the first line.)
+        const double thin2 = (spread / 8) * (spread / 8);
+        const double spread2[2] = {s == 0 ? thin2 : spread * spread,
+                                   s == 0 ? spread * spread : thin2};
+        TwoPlaneFit best;
+        auto search = [&](double phi) {
+            const double t0 = p0x * std::cos(phi) + p0y * std::sin(phi);
+            if (s == 0)
+                scan_direction(side, phi, opt, -R, t0 - gap, R / 32, spread2, w, best);
+            else
+                scan_direction(side, phi, opt, t0 + gap, R, R / 32, spread2, w, best);
+        };
+        for (int i = -reach; i <= reach; ++i)
+            search(phi1 + i * step);
+        if (!best.ok)
+            continue;
+        const double phi0 = std::atan2(best.ny, best.nx);
+        for (int j = -3; j <= 3; ++j)
+            if (j != 0)
+                search(phi0 + j * step / 4);
+        if (!(normals_cos(best.side[0], best.side[1]) <= cos_bend) ||
+            !(best.sse <= 0.5 * fit.side_sse[s]) ||
+            !(std::fabs(best.offset) < std::fabs(fit.offset)))
+            continue;
+        kept.clear();
+        for (const auto& p : pts)
+            if ((p[0] * fit.nx + p[1] * fit.ny > fit.offset) == (s == 1))
+                kept.push_back(p);
+        line = {best.nx, best.ny};
+        return true;
+    }
+    return false;
+}
+
 // A crease of the given kind in points relative to a centre, or !ok.
 struct Crease {
     bool ok = false;
     double ga = 0, gb = 0, gc = 0; // crease line: ga x + gb y + gc = 0 (zA − zB)
     std::array<double, 2> dir{0, 0};
     PlaneFit A;
+    bool nearer = false; // found by peel_nearer_crease
+    bool smooth = false; // a quadric explains the points to within the noise
 };
-Crease find_crease(const std::vector<std::array<double, 3>>& pts, FeatureKind kind,
-                   const CreaseRefineOptions& opt, double max_offset, double cos_bend, double R) {
+
+// Whether a smooth quadric explains the points to within the noise (no crease to find). The
+// noise in z that a point shows is the z noise plus the x–y noise times the slope (on a steep
+// wall x–y noise dominates). quad: the quadric's squared residual.
+bool smooth_within_noise(const std::vector<std::array<double, 3>>& pts,
+                         const CreaseRefineOptions& opt, double& quad) {
+    double slope2 = 0;
+    quad = quadric_sse(pts, &slope2);
+    const double dof = static_cast<double>(pts.size()) - 6;
+    const double noise2 = opt.noise * opt.noise + slope2 * opt.noise_xy * opt.noise_xy;
+    return noise2 > 0 && dof > 0 && quad <= 1.5 * dof * noise2;
+}
+Crease find_crease_in(const std::vector<std::array<double, 3>>& pts, FeatureKind kind,
+                      const CreaseRefineOptions& opt, double max_offset, double cos_bend, double R,
+                      TwoPlaneFit* fit_out) {
     Crease cr;
     // a smooth quadric that explains the points to within the noise leaves no crease to find
     // (cheap: one 6 x 6 solve; most feature points on noisy data stop here)
-    // The noise in z that a point shows is the z noise plus the x–y noise times the slope (on
-    // a steep wall x–y noise dominates).
-    double slope2 = 0;
-    const double quad = quadric_sse(pts, &slope2);
-    const double dof = static_cast<double>(pts.size()) - 6;
-    const double noise2 = opt.noise * opt.noise + slope2 * opt.noise_xy * opt.noise_xy;
-    if (noise2 > 0 && dof > 0 && quad <= 1.5 * dof * noise2)
+    double quad = 0;
+    if (smooth_within_noise(pts, opt, quad)) {
+        cr.smooth = true;
         return cr;
+    }
     const TwoPlaneFit fit = fit_two_planes(pts, opt);
+    if (fit_out)
+        *fit_out = fit;
     if (!fit.ok)
         return cr;
     const PlaneFit &A = fit.side[0], &B = fit.side[1];
@@ -282,13 +370,39 @@ Crease find_crease(const std::vector<std::array<double, 3>>& pts, FeatureKind ki
     return cr;
 }
 
+// find_crease_in, and where a nearer crease shows inside one side of its fit
+// (peel_nearer_crease), the crease fitted without the points beyond the first split instead,
+// when that one lies nearer the centre and runs within 30 degrees of the nearer split line.
+// kept: work space.
+Crease find_crease(const std::vector<std::array<double, 3>>& pts, FeatureKind kind,
+                   const CreaseRefineOptions& opt, double max_offset, double cos_bend, double R,
+                   std::vector<std::array<double, 3>>& kept) {
+    TwoPlaneFit fit;
+    const Crease first = find_crease_in(pts, kind, opt, max_offset, cos_bend, R, &fit);
+    std::array<double, 2> line{0, 0};
+    if (!fit.ok || !peel_nearer_crease(pts, fit, opt, R, cos_bend, kept, line))
+        return first;
+    const Crease near = find_crease_in(kept, kind, opt, max_offset, cos_bend, R, nullptr);
+    if (!near.ok)
+        return first;
+    auto dist = [](const Crease& c) { return std::fabs(c.gc) / std::hypot(c.ga, c.gb); };
+    // the crease direction is perpendicular to the split normal
+    const double along = std::fabs(near.dir[0] * line[1] - near.dir[1] * line[0]);
+    if ((first.ok && !(dist(near) < dist(first))) || along < std::cos(30 * kPi / 180))
+        return first;
+    Crease c = near;
+    c.nearer = true;
+    return c;
+}
+
 // find_crease at the radius opt.radius, then (if that finds none) at opt.radius_max: the
 // smallest neighbourhood that shows the crease (close creases stay apart; noisy data gets
 // the points it needs). `dist` holds each point's x–y distance from the centre.
 Crease find_crease_scales(const std::vector<std::array<double, 3>>& pts,
                           const std::vector<double>& dist, FeatureKind kind,
                           const CreaseRefineOptions& opt, double cos_bend,
-                          std::vector<std::array<double, 3>>& sub) {
+                          std::vector<std::array<double, 3>>& sub,
+                          std::vector<std::array<double, 3>>& kept) {
     auto scaled = [&](double r) {
         CreaseRefineOptions o = opt;
         o.radius = r;
@@ -304,7 +418,8 @@ Crease find_crease_scales(const std::vector<std::array<double, 3>>& pts,
         for (std::size_t i = 0; i < pts.size(); ++i)
             if (dist[i] <= r)
                 sub.push_back(pts[i]);
-        return find_crease(sub, kind, o, o.max_offset > 0 ? o.max_offset : r / 2, cos_bend, r);
+        return find_crease(sub, kind, o, o.max_offset > 0 ? o.max_offset : r / 2, cos_bend, r,
+                           kept);
     };
     const double r1 = opt.radius, r2 = opt.radius_max;
     // Refit in a strip along a found crease (half-width r1 / 2, half-length r2): as many
@@ -320,11 +435,21 @@ Crease find_crease_scales(const std::vector<std::array<double, 3>>& pts,
                 sub.push_back(p);
         }
         const Crease cs =
-            find_crease(sub, kind, o, o.max_offset > 0 ? o.max_offset : r1 / 2, cos_bend, r1);
+            find_crease(sub, kind, o, o.max_offset > 0 ? o.max_offset : r1 / 2, cos_bend, r1, kept);
         return cs.ok ? cs : c;
     };
+    if (!(r2 > r1))
+        return attempt(r1);
+    // Smooth to within the noise at r2 (pts holds the points within r2): smooth at r1 as
+    // well; one test instead of two for most feature points of noisy data.
+    double quad = 0;
+    if (smooth_within_noise(pts, opt, quad)) {
+        Crease c;
+        c.smooth = true;
+        return c;
+    }
     Crease c1 = attempt(r1);
-    if (c1.ok || !(r2 > r1))
+    if (c1.ok)
         return c1;
     Crease c2 = attempt(r2);
     if (!c2.ok)
@@ -388,7 +513,8 @@ void trace(EditableTriangulation& tri, const CreaseRefineOptions& opt, double R,
                 if (tq == kNone || is_outside_triangle(tri, tq))
                     break;
                 gather(tri, tri.tri(tq), q, zc, Rg, N);
-                const Crease cr = find_crease_scales(N.pts, N.dist, kind, opt, cos_bend, N.sub);
+                const Crease cr =
+                    find_crease_scales(N.pts, N.dist, kind, opt, cos_bend, N.sub, N.kept);
                 if (!cr.ok)
                     break;
                 std::array<double, 2> d = cr.dir;
@@ -463,8 +589,10 @@ TwoPlaneFit fit_two_planes(const std::vector<std::array<double, 3>>& pts,
     for (const auto& p : pts)
         w.total.add(p);
     const int n = static_cast<int>(std::ceil(kPi / step - 1e-9));
+    const double spread2[2] = {spread * spread, spread * spread};
     for (int i = 0; i < n; ++i)
-        scan_direction(pts, i * step, opt, max_offset, spread * spread, w, best);
+        scan_direction(pts, i * step, opt, -max_offset, max_offset, max_offset / 16, spread2, w,
+                       best);
     if (!best.ok)
         return best;
     // no refinement when the coarse best bends by less than half the minimum
@@ -474,7 +602,8 @@ TwoPlaneFit fit_two_planes(const std::vector<std::array<double, 3>>& pts,
     const double phi0 = std::atan2(best.ny, best.nx);
     for (int j = -3; j <= 3; ++j)
         if (j != 0)
-            scan_direction(pts, phi0 + j * step / 4, opt, max_offset, spread * spread, w, best);
+            scan_direction(pts, phi0 + j * step / 4, opt, -max_offset, max_offset, max_offset / 16,
+                           spread2, w, best);
     return best;
 }
 
@@ -510,7 +639,7 @@ CreaseRefineResult refine_creases(EditableTriangulation& tri, const CreaseRefine
         double value = 0;
     };
     struct Outcome {
-        bool fitted = false, target = false, capped = false;
+        bool fitted = false, target = false, capped = false, nearer = false, smooth = false;
         std::array<double, 2> dir{0, 0};
         Target tg;
     };
@@ -524,12 +653,16 @@ CreaseRefineResult refine_creases(EditableTriangulation& tri, const CreaseRefine
         const std::uint32_t seed[1] = {v};
         gather(tri, seed, xv, pv.z, Rg, L);
         // 2.-3. fit and verdict
-        const Crease cr = find_crease_scales(L.pts, L.dist, pv.feature, opt, cos_bend, L.sub);
-        if (!cr.ok)
+        const Crease cr =
+            find_crease_scales(L.pts, L.dist, pv.feature, opt, cos_bend, L.sub, L.kept);
+        if (!cr.ok) {
+            O.smooth = cr.smooth;
             return;
+        }
         const PlaneFit& A = cr.A;
         const double ga = cr.ga, gb = cr.gb, gc = cr.gc;
         O.fitted = true;
+        O.nearer = cr.nearer;
         const std::array<double, 2> dir = cr.dir;
         O.dir = dir;
         if (!opt.relocate)
@@ -650,18 +783,28 @@ CreaseRefineResult refine_creases(EditableTriangulation& tri, const CreaseRefine
                 std::rethrow_exception(e);
     }
     std::vector<Target> targets;
+    std::vector<std::uint32_t> smooth;
     for (std::size_t k = 0; k < feats.size(); ++k) {
         const Outcome& O = outcome[k];
         if (O.fitted) {
             ++res.fitted;
+            res.nearer += O.nearer;
             res.dir[feats[k]] = O.dir;
         }
         res.capped += O.capped;
+        if (O.smooth && opt.drop_smooth)
+            smooth.push_back(feats[k]);
         if (O.target)
             targets.push_back(O.tg);
     }
 
-    // 5. apply: clear the sources, then mark the targets in (edge, position) order
+    // 5. apply: clear the smooth ones and the sources, then mark the targets in (edge,
+    // position) order
+    for (std::uint32_t v : smooth) {
+        tri.point(v).feature = FeatureKind::None;
+        tri.point(v).value = 0;
+    }
+    res.dropped = smooth.size();
     for (const auto& t : targets) {
         tri.point(t.src).feature = FeatureKind::None;
         tri.point(t.src).value = 0;

@@ -19,6 +19,13 @@
 //     in the feature's sense (upper: each plane lies above the other side, a ridge = the
 //     lower envelope; lower: a valley), and their intersection line must pass within
 //     `max_offset` of v. Otherwise v stays as it is (no direction).
+//     Smooth points: when a quadric explains the neighbourhood (at radius_max, else radius)
+//     to within the noise, v is no feature point any more (`drop_smooth`): on noisy scans
+//     bend-detect marks many such points, and nothing connects to them.
+//     Nearer crease: where two creases run close together (a narrow chamfer beside a crown
+//     edge, then a steep wall), the best split of the disc can be the other crease. A side
+//     whose plane misfits its points is split once more, roughly parallel; when that split
+//     is a crease nearer v, the fit is redone without the points beyond the first split.
 //  4. Relocation: where the crease line (the planes' intersection, projected) crosses v's
 //     own path within `max_shift` (arc length along the path's edges) of v, the feature moves
 //     there: onto the nearest path vertex when the crossing is within `snap` of it, else onto
@@ -52,30 +59,35 @@ struct CreaseRefineOptions {
     double max_dz = 0;        // apex z within this of the path edge's z; 0 = radius / 2
     double min_bend_deg = 10; // planes must bend by this
     double angle_step_deg = 15;
-    int min_side = 5;      // points per side
-    double min_spread = 0; // per side: sqrt of the smaller covariance eigenvalue; 0 =
-                           // radius / 8
-    double noise = 0;      // z noise of the data (the header's precision), input units
-    double noise_xy = 0;   // x–y noise (the header's sigma_xy): points a quadric fits to
-                           // within 1.5 x (noise² + slope² noise_xy²)^½ show no crease
-    double min_gain = 0.5; // two planes must leave at most this share of a quadric's
-                           // squared residual (a crease, not a smooth bend); 0 = no test
-    bool relocate = true;  // false: directions only
-    unsigned threads = 1;  // fits on this many threads (same result for any number)
-    double trace_step = 0; // > 0: trace each fitted crease in steps of this (x–y)
-    int trace_max = 200;   // steps per direction of one trace
+    int min_side = 5;        // points per side
+    double min_spread = 0;   // per side: sqrt of the smaller covariance eigenvalue; 0 =
+                             // radius / 8
+    double noise = 0;        // z noise of the data (the header's precision), input units
+    double noise_xy = 0;     // x–y noise (the header's sigma_xy): points a quadric fits to
+                             // within 1.5 x (noise² + slope² noise_xy²)^½ show no crease
+    double min_gain = 0.5;   // two planes must leave at most this share of a quadric's
+                             // squared residual (a crease, not a smooth bend); 0 = no test
+    bool relocate = true;    // false: directions only
+    bool drop_smooth = true; // a feature point whose neighbourhood (at radius_max, or radius)
+                             // a smooth quadric explains to within the noise is no feature
+    unsigned threads = 1;    // fits on this many threads (same result for any number)
+    double trace_step = 0;   // > 0: trace each fitted crease in steps of this (x–y)
+    int trace_max = 200;     // steps per direction of one trace
 };
 
 struct CreaseRefineResult {
     std::vector<std::array<double, 2>> dir; // per vertex (after insertion); {0, 0}: none
     std::uint64_t features = 0;             // feature points looked at
     std::uint64_t fitted = 0;               // with a crease of their kind (have a direction)
-    std::uint64_t moved = 0;                // relocated onto another path vertex
-    std::uint64_t inserted = 0;             // relocated onto a new Steiner vertex
-    std::uint64_t merged = 0;               // landed where a feature of the same kind already was
-    std::uint64_t capped = 0;               // apex z capped by max_dz
-    std::uint64_t traced = 0;               // feature points added by tracing (new vertices)
-    std::uint64_t traced_onto = 0;          // tracing steps that marked an existing vertex
+    std::uint64_t nearer = 0;      // of these: fitted to a nearer crease found inside one side
+    std::uint64_t dropped = 0;     // no feature any more: a quadric explains the neighbourhood to
+                                   // within the noise (drop_smooth)
+    std::uint64_t moved = 0;       // relocated onto another path vertex
+    std::uint64_t inserted = 0;    // relocated onto a new Steiner vertex
+    std::uint64_t merged = 0;      // landed where a feature of the same kind already was
+    std::uint64_t capped = 0;      // apex z capped by max_dz
+    std::uint64_t traced = 0;      // feature points added by tracing (new vertices)
+    std::uint64_t traced_onto = 0; // tracing steps that marked an existing vertex
 };
 
 struct PlaneFit {
@@ -88,6 +100,7 @@ struct TwoPlaneFit {
     double nx = 0, ny = 0; // unit normal of the split line (x–y)
     double offset = 0;     // split line: (p − centre) · n = offset
     double sse = 0;        // total squared residual
+    double side_sse[2] = {0, 0};
     std::size_t count[2] = {0, 0};
 };
 

@@ -29,7 +29,8 @@ MeshData run_feature_graph(const MeshData& in, const FeatureGraphStageOptions& o
     if (!(gopt.path_spacing > 0))
         if (auto s = in.header.stat_number("path_spacing"); s && *s > 0)
             gopt.path_spacing = *s;
-    if (!(gopt.path_spacing > 0))
+    const bool estimated = !(gopt.path_spacing > 0);
+    if (estimated)
         gopt.path_spacing = features::estimate_path_spacing(tri);
     const double t2 = now_s();
     // Step 0 (beyond [A]): fit the crease at each feature point.
@@ -48,17 +49,18 @@ MeshData run_feature_graph(const MeshData& in, const FeatureGraphStageOptions& o
         fit = features::refine_creases(tri, ro);
         gopt.crease_dir = &fit.dir;
         if (log)
-            log->info("crease fit: {} of {} feature points fitted; {} moved to a path vertex, "
-                      "{} to a new Steiner vertex, {} merged; tracing added {} (+{} on vertices)",
-                      fit.fitted, fit.features, fit.moved, fit.inserted, fit.merged, fit.traced,
-                      fit.traced_onto);
+            log->info("crease fit: {} of {} feature points fitted ({} to a nearer crease), {} "
+                      "dropped (smooth within the noise); {} moved to a path vertex, {} to a "
+                      "new Steiner vertex, {} merged; tracing added {} (+{} on vertices)",
+                      fit.fitted, fit.features, fit.nearer, fit.dropped, fit.moved, fit.inserted,
+                      fit.merged, fit.traced, fit.traced_onto);
     }
     const double t3 = now_s();
     const auto G = features::build_feature_graphs(tri, gopt);
     const double t4 = now_s();
     if (log) {
         log->info("path spacing {} (estimated: {}), d_max {}", G.path_spacing,
-                  gopt.path_spacing > 0 ? "no" : "yes", G.max_distance);
+                  estimated ? "yes" : "no", G.max_distance);
         log->info("feature points: {} upper, {} lower; {} feature edges", G.points[0], G.points[1],
                   G.edges.size());
     }
@@ -116,6 +118,8 @@ MeshData run_feature_graph(const MeshData& in, const FeatureGraphStageOptions& o
     R["refine"]["enabled"] = opt.refine;
     R["refine"]["features"] = fit.features;
     R["refine"]["fitted"] = fit.fitted;
+    R["refine"]["nearer_crease"] = fit.nearer;
+    R["refine"]["dropped_smooth"] = fit.dropped;
     R["refine"]["moved"] = fit.moved;
     R["refine"]["inserted"] = fit.inserted;
     R["refine"]["merged"] = fit.merged;

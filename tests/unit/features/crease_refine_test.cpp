@@ -117,3 +117,104 @@ TEST_CASE("refine_creases: a valley is not taken for a ridge", "[features]") {
     CHECK(r.fitted == 0);
     CHECK(r.inserted + r.moved == 0);
 }
+
+TEST_CASE("refine_creases: a crown edge beside a narrow chamfer stays on the crown edge",
+          "[features]") {
+    // Rows along x, 0.8 apart: a crown (z = 10, x <= 3), a 0.6 wide 45 degree chamfer, a steep
+    // wall (slope 9.5, sampled densely as a probe climbing it is) and the plate. Feature points
+    // on the sample at the crown edge x = 3. The disc around the crown edge reaches the wall,
+    // whose points misfit any plane through the chamfer, so the best split of the whole disc is
+    // the chamfer edge x = 3.6; the nearer crease found inside its crown side must win.
+    auto z = [](double x, double) {
+        if (x <= 3)
+            return 10.0;
+        if (x <= 3 + 0.6)
+            return 10 - (x - 3);
+        return std::max(0.0, 10 - 0.6 - 9.5 * (x - 3 - 0.6));
+    };
+    std::vector<double> wall;
+    for (double x = 3.01 + 0.6; x < 3.95 + 0.6; x += 0.02)
+        wall.push_back(x);
+    auto paths = testing::raster_paths(10, 0, 0.8, 0, 8, 0.2, z, [&](int) { return wall; });
+    // noise 0.025 in z and in x-y; x-y noise shows in z times the slope
+    std::uint32_t seed = 777;
+    auto gauss = [&] {
+        double sum = 0;
+        for (int i = 0; i < 12; ++i) {
+            seed = seed * 1664525u + 1013904223u;
+            sum += static_cast<double>(seed >> 8) / 16777216.0;
+        }
+        return sum - 6;
+    };
+    for (auto& p : paths)
+        for (auto& q : p) {
+            const double slope = q.x <= 3 ? 0 : q.x <= 3 + 0.6 ? 1 : q.z > 0 ? 9.5 : 0;
+            q.z += 0.025 * std::sqrt(1 + slope * slope) * gauss();
+            if (std::fabs(q.x - 3) < 1e-9)
+                q.feature = FeatureKind::Upper;
+        }
+    EditableTriangulation tri(testing::cdt_mesh(paths));
+    CreaseRefineOptions opt;
+    opt.radius = 1.2;
+    opt.radius_max = 2.0;
+    opt.noise = 0.025;
+    opt.noise_xy = 0.025;
+    const auto r = refine_creases(tri, opt);
+    tri.check();
+    REQUIRE(r.features == 10);
+    CHECK(r.fitted >= 8);
+    CHECK(r.nearer >= 1);
+    std::size_t on_crown = 0, on_chamfer = 0;
+    for (std::uint32_t v = 0; v < tri.vertex_count(); ++v) {
+        const auto& p = tri.point(v);
+        if (p.feature == FeatureKind::None)
+            continue;
+        on_crown += std::fabs(p.x - 3) < 0.1;
+        on_chamfer += std::fabs(p.x - 3 - 0.6) < 0.3;
+    }
+    CHECK(on_crown >= 8);
+    CHECK(on_chamfer == 0);
+}
+
+TEST_CASE("refine_creases: feature points on a smooth noisy surface are dropped", "[features]") {
+    // a gently curved surface with z noise 0.025; every fifth sample marked (bend-detect marks
+    // noise on noisy data); a quadric explains every neighbourhood to within the noise
+    std::uint32_t seed = 99;
+    auto gauss = [&] {
+        double sum = 0;
+        for (int i = 0; i < 12; ++i) {
+            seed = seed * 1664525u + 1013904223u;
+            sum += static_cast<double>(seed >> 8) / 16777216.0;
+        }
+        return sum - 6;
+    };
+    auto paths = testing::raster_paths(12, 0, 0.8, 0, 10, 0.25,
+                                       [](double x, double y) { return 0.02 * x * x + 0.1 * y; });
+    int k = 0;
+    for (auto& p : paths)
+        for (auto& q : p) {
+            q.z += 0.025 * gauss();
+            if (++k % 5 == 0)
+                q.feature = k % 10 == 0 ? FeatureKind::Upper : FeatureKind::Lower;
+        }
+    const bool drop = GENERATE(true, false);
+    EditableTriangulation tri(testing::cdt_mesh(paths));
+    CreaseRefineOptions opt;
+    opt.radius = 1.2;
+    opt.radius_max = 2.0;
+    opt.noise = 0.025;
+    opt.drop_smooth = drop;
+    const auto r = refine_creases(tri, opt);
+    REQUIRE(r.features > 50);
+    CHECK(r.fitted == 0);
+    std::size_t left = 0;
+    for (std::uint32_t v = 0; v < tri.vertex_count(); ++v)
+        left += tri.point(v).feature != FeatureKind::None;
+    if (drop) {
+        CHECK(r.dropped > r.features * 9 / 10);
+        CHECK(left == r.features - r.dropped);
+    } else {
+        CHECK(r.dropped == 0);
+        CHECK(left == r.features);
+    }
+}
