@@ -143,45 +143,123 @@ struct Neighbourhood {
     std::uint32_t gen = 0;
     std::vector<std::array<double, 3>> pts, sub, kept; // relative to the centre; sub, kept:
                                                        // subsets
-    std::vector<double> dist; // x–y distance of each of pts from the centre
+    std::vector<double> dist2; // squared x–y distance of each of pts from the centre
 };
 
+// Whether a point at (dx, dy) from the centre, d2 = dx² + dy², lies within r: decided on
+// squares where that is safe (hypot is slow), by hypot near the circle, so the answer is
+// exactly hypot(dx, dy) <= r.
+bool within(double d2, double dx, double dy, double r) {
+    const double r2 = r * r;
+    return d2 <= r2 * (1 - 1e-12) || (d2 <= r2 * (1 + 1e-12) && std::hypot(dx, dy) <= r);
+}
+
+// The surface neighbours of every surface vertex (CSR), in the order its star walk meets
+// them first: a gather over this table visits the same vertices in the same order as one over
+// the triangulation, without walking stars (each vertex lies in some thirty neighbourhoods on
+// a dense scan). Valid while the triangulation does not change.
+struct Adjacency {
+    std::vector<std::uint32_t> start, nb;
+    template <class F> void for_each(std::uint32_t u, F&& f) const {
+        for (std::uint32_t k = start[u]; k < start[u + 1]; ++k)
+            f(nb[k]);
+    }
+};
+
+Adjacency surface_adjacency(const EditableTriangulation& tri, unsigned nthreads) {
+    const std::uint32_t nv = static_cast<std::uint32_t>(tri.vertex_count());
+    Adjacency A;
+    A.start.assign(nv + 1, 0);
+    // the neighbours of u (first meetings, surface vertices only) into out; returns the count
+    auto list = [&](std::uint32_t u, std::uint32_t* out, std::size_t cap) {
+        std::size_t n = 0;
+        if (!is_surface(tri, u))
+            return n;
+        tri.for_each_star(u, [&](std::uint32_t t) {
+            for (std::uint32_t w : tri.tri(t)) {
+                if (w == u || !is_surface(tri, w))
+                    continue;
+                bool seen = false;
+                for (std::size_t k = 0; k < n && !seen; ++k)
+                    seen = out[k] == w;
+                if (!seen && n < cap)
+                    out[n++] = w;
+            }
+        });
+        return n;
+    };
+    auto parallel = [&](auto&& body) {
+        if (nthreads <= 1 || nv < 65536) {
+            body(0u, nv);
+            return;
+        }
+        std::vector<std::thread> pool;
+        const std::uint32_t chunk = (nv + nthreads - 1) / nthreads;
+        for (unsigned id = 0; id < nthreads; ++id) {
+            const std::uint32_t lo = std::min(nv, id * chunk), hi = std::min(nv, lo + chunk);
+            pool.emplace_back([&body, lo, hi] { body(lo, hi); });
+        }
+        for (auto& t : pool)
+            t.join();
+    };
+    // Degrees first (a star has at most as many vertices as triangles plus one; 4096 is far
+    // beyond any real star), then the lists into their places.
+    constexpr std::size_t kCap = 4096;
+    parallel([&](std::uint32_t lo, std::uint32_t hi) {
+        std::vector<std::uint32_t> buf(kCap);
+        for (std::uint32_t u = lo; u < hi; ++u)
+            A.start[u + 1] = static_cast<std::uint32_t>(list(u, buf.data(), kCap));
+    });
+    for (std::uint32_t u = 0; u < nv; ++u)
+        A.start[u + 1] += A.start[u];
+    A.nb.resize(A.start[nv]);
+    parallel([&](std::uint32_t lo, std::uint32_t hi) {
+        for (std::uint32_t u = lo; u < hi; ++u)
+            list(u, A.nb.data() + A.start[u], A.start[u + 1] - A.start[u]);
+    });
+    return A;
+}
+
 // The surface vertices within R (x–y) of centre c reached over triangulation edges from the
-// qualifying `seeds`, breadth first, as points relative to (c, z0) with their distances.
+// qualifying `seeds`, breadth first, as points relative to (c, z0) with their squared
+// distances. adj: the triangulation's surface adjacency, or null to walk its stars (while it
+// changes).
 template <class Seeds>
-void gather(const EditableTriangulation& tri, const Seeds& seeds, const std::array<double, 2>& c,
-            double z0, double R, Neighbourhood& N) {
+void gather(const EditableTriangulation& tri, const Adjacency* adj, const Seeds& seeds,
+            const std::array<double, 2>& c, double z0, double R, Neighbourhood& N) {
     if (N.stamp.size() < tri.vertex_count())
         N.stamp.resize(tri.vertex_count(), 0);
     const std::uint32_t gen = ++N.gen;
     N.queue.clear();
     N.pts.clear();
-    N.dist.clear();
-    // dist_xy(w, c) <= R, decided on squares where that is safe (hypot is slow; near the
-    // circle it decides, so the set is exactly the one hypot gives).
-    const double R2 = R * R, R2lo = R2 * (1 - 1e-12), R2hi = R2 * (1 + 1e-12);
+    N.dist2.clear();
     auto visit = [&](std::uint32_t w) {
         if (N.stamp[w] == gen)
             return;
         N.stamp[w] = gen;
-        if (!is_surface(tri, w))
+        if (!adj && !is_surface(tri, w))
             return;
         const auto& xw = tri.xy(w);
         const double dx = xw[0] - c[0], dy = xw[1] - c[1], d2 = dx * dx + dy * dy;
-        if (d2 <= R2lo || (d2 <= R2hi && dist_xy(xw, c) <= R))
+        if (within(d2, dx, dy, R)) {
             N.queue.push_back(w);
+            N.pts.push_back({dx, dy, tri.point(w).z - z0});
+            N.dist2.push_back(d2);
+        }
     };
     for (std::uint32_t s : seeds)
-        visit(s);
+        if (!adj || is_surface(tri, s))
+            visit(s);
     for (std::size_t k = 0; k < N.queue.size(); ++k) {
         const std::uint32_t u = N.queue[k];
-        const auto& xu = tri.xy(u);
-        N.pts.push_back({xu[0] - c[0], xu[1] - c[1], tri.point(u).z - z0});
-        N.dist.push_back(dist_xy(xu, c));
-        tri.for_each_star(u, [&](std::uint32_t t) {
-            for (std::uint32_t w : tri.tri(t))
-                visit(w);
-        });
+        if (adj) {
+            adj->for_each(u, visit);
+        } else {
+            tri.for_each_star(u, [&](std::uint32_t t) {
+                for (std::uint32_t w : tri.tri(t))
+                    visit(w);
+            });
+        }
     }
 }
 
@@ -399,7 +477,7 @@ Crease find_crease(const std::vector<std::array<double, 3>>& pts, FeatureKind ki
 // smallest neighbourhood that shows the crease (close creases stay apart; noisy data gets
 // the points it needs). `dist` holds each point's x–y distance from the centre.
 Crease find_crease_scales(const std::vector<std::array<double, 3>>& pts,
-                          const std::vector<double>& dist, FeatureKind kind,
+                          const std::vector<double>& dist2, FeatureKind kind,
                           const CreaseRefineOptions& opt, double cos_bend,
                           std::vector<std::array<double, 3>>& sub,
                           std::vector<std::array<double, 3>>& kept) {
@@ -416,7 +494,7 @@ Crease find_crease_scales(const std::vector<std::array<double, 3>>& pts,
         const CreaseRefineOptions o = scaled(r);
         sub.clear();
         for (std::size_t i = 0; i < pts.size(); ++i)
-            if (dist[i] <= r)
+            if (within(dist2[i], pts[i][0], pts[i][1], r))
                 sub.push_back(pts[i]);
         return find_crease(sub, kind, o, o.max_offset > 0 ? o.max_offset : r / 2, cos_bend, r,
                            kept);
@@ -512,9 +590,9 @@ void trace(EditableTriangulation& tri, const CreaseRefineOptions& opt, double R,
                 const std::uint32_t tq = tri.locate(cur, q);
                 if (tq == kNone || is_outside_triangle(tri, tq))
                     break;
-                gather(tri, tri.tri(tq), q, zc, Rg, N);
+                gather(tri, nullptr, tri.tri(tq), q, zc, Rg, N);
                 const Crease cr =
-                    find_crease_scales(N.pts, N.dist, kind, opt, cos_bend, N.sub, N.kept);
+                    find_crease_scales(N.pts, N.dist2, kind, opt, cos_bend, N.sub, N.kept);
                 if (!cr.ok)
                     break;
                 std::array<double, 2> d = cr.dir;
@@ -644,6 +722,7 @@ CreaseRefineResult refine_creases(EditableTriangulation& tri, const CreaseRefine
         Target tg;
     };
     const double Rg = std::max(R, opt.radius_max);
+    Adjacency adj; // steps 1-4 only read the triangulation
     // Steps 1-4 only read the triangulation: each feature point on its own, on up to
     // opt.threads threads (the results do not depend on their number), applied in order below.
     auto work = [&](std::uint32_t v, Neighbourhood& L, Outcome& O) {
@@ -651,10 +730,10 @@ CreaseRefineResult refine_creases(EditableTriangulation& tri, const CreaseRefine
         const auto& xv = tri.xy(v);
         // 1. neighbourhood
         const std::uint32_t seed[1] = {v};
-        gather(tri, seed, xv, pv.z, Rg, L);
+        gather(tri, &adj, seed, xv, pv.z, Rg, L);
         // 2.-3. fit and verdict
         const Crease cr =
-            find_crease_scales(L.pts, L.dist, pv.feature, opt, cos_bend, L.sub, L.kept);
+            find_crease_scales(L.pts, L.dist2, pv.feature, opt, cos_bend, L.sub, L.kept);
         if (!cr.ok) {
             O.smooth = cr.smooth;
             return;
@@ -758,6 +837,8 @@ CreaseRefineResult refine_creases(EditableTriangulation& tri, const CreaseRefine
     res.features = feats.size();
     std::vector<Outcome> outcome(feats.size());
     const unsigned nthreads = static_cast<unsigned>(std::clamp<std::size_t>(opt.threads, 1, 64));
+    if (!feats.empty())
+        adj = surface_adjacency(tri, nthreads);
     auto run = [&](unsigned id) {
         Neighbourhood L;
         for (std::size_t k = id; k < feats.size(); k += nthreads)
