@@ -718,6 +718,7 @@ CreaseRefineResult refine_creases(EditableTriangulation& tri, const CreaseRefine
     };
     struct Outcome {
         bool fitted = false, target = false, capped = false, nearer = false, smooth = false;
+        int shared = 0; // smooth by its representative
         std::array<double, 2> dir{0, 0};
         Target tg;
     };
@@ -839,20 +840,67 @@ CreaseRefineResult refine_creases(EditableTriangulation& tri, const CreaseRefine
     const unsigned nthreads = static_cast<unsigned>(std::clamp<std::size_t>(opt.threads, 1, 64));
     if (!feats.empty())
         adj = surface_adjacency(tri, nthreads);
-    auto run = [&](unsigned id) {
+    // Shared smoothness: a feature point within Rg / 2 of a representative whose Rg disc is
+    // smooth to within the noise has no crease within Rg / 2 of itself either (any crease
+    // lies at least Rg from the representative), and a crease the fit accepts lies within
+    // half the radius: so it is smooth too, without a neighbourhood of its own. On noisy data
+    // bend-detect marks clusters of points on smooth ground; about one in ten is looked at.
+    // Representatives are picked in vertex order (a point is one unless an earlier one lies
+    // within Rg / 2; else it refers to the nearest, the lower index on ties): deterministic.
+    const double share = opt.drop_smooth ? Rg / 2 : 0;
+    std::vector<std::uint32_t> rep(feats.size(), kNone); // index into feats; kNone: itself
+    if (share > 0) {
+        std::map<std::pair<long long, long long>, std::vector<std::uint32_t>> grid;
+        auto key = [&](const std::array<double, 2>& q) {
+            return std::make_pair(static_cast<long long>(std::floor(q[0] / share)),
+                                  static_cast<long long>(std::floor(q[1] / share)));
+        };
+        for (std::uint32_t k = 0; k < feats.size(); ++k) {
+            const auto& q = tri.xy(feats[k]);
+            const auto c = key(q);
+            double best = share;
+            for (long long dx = -1; dx <= 1; ++dx)
+                for (long long dy = -1; dy <= 1; ++dy) {
+                    auto it = grid.find({c.first + dx, c.second + dy});
+                    if (it == grid.end())
+                        continue;
+                    for (std::uint32_t r : it->second) {
+                        const double d = dist_xy(tri.xy(feats[r]), q);
+                        if (d < best || (d == best && rep[k] != kNone && r < rep[k])) {
+                            best = d;
+                            rep[k] = r;
+                        }
+                    }
+                }
+            if (rep[k] == kNone)
+                grid[c].push_back(k);
+        }
+    }
+    // pass 0: the representatives; pass 1: the others, unless their representative is smooth
+    auto run = [&](unsigned id, int pass) {
         Neighbourhood L;
-        for (std::size_t k = id; k < feats.size(); k += nthreads)
+        for (std::size_t k = id; k < feats.size(); k += nthreads) {
+            if ((rep[k] == kNone) != (pass == 0))
+                continue;
+            if (pass == 1 && outcome[rep[k]].smooth) {
+                outcome[k].smooth = true;
+                ++outcome[k].shared;
+                continue;
+            }
             work(feats[k], L, outcome[k]);
+        }
     };
-    if (nthreads <= 1 || feats.size() < 256) {
-        run(0);
-    } else {
+    for (int pass = 0; pass < 2; ++pass) {
+        if (nthreads <= 1 || feats.size() < 256) {
+            run(0, pass);
+            continue;
+        }
         std::vector<std::thread> pool;
         std::vector<std::exception_ptr> errors(nthreads);
         for (unsigned id = 0; id < nthreads; ++id)
             pool.emplace_back([&, id] {
                 try {
-                    run(id);
+                    run(id, pass);
                 } catch (...) {
                     errors[id] = std::current_exception();
                 }
@@ -875,6 +923,7 @@ CreaseRefineResult refine_creases(EditableTriangulation& tri, const CreaseRefine
         res.capped += O.capped;
         if (O.smooth && opt.drop_smooth)
             smooth.push_back(feats[k]);
+        res.shared += O.shared;
         if (O.target)
             targets.push_back(O.tg);
     }

@@ -80,6 +80,7 @@ struct CreaseRefineResult {
     std::uint64_t features = 0;             // feature points looked at
     std::uint64_t fitted = 0;               // with a crease of their kind (have a direction)
     std::uint64_t nearer = 0;      // of these: fitted to a nearer crease found inside one side
+    std::uint64_t shared = 0;      // of these: smooth by a representative within radius_max / 2
     std::uint64_t dropped = 0;     // no feature any more: a quadric explains the neighbourhood to
                                    // within the noise (drop_smooth)
     std::uint64_t moved = 0;       // relocated onto another path vertex

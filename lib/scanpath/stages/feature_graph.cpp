@@ -120,6 +120,7 @@ MeshData run_feature_graph(const MeshData& in, const FeatureGraphStageOptions& o
     R["refine"]["fitted"] = fit.fitted;
     R["refine"]["nearer_crease"] = fit.nearer;
     R["refine"]["dropped_smooth"] = fit.dropped;
+    R["refine"]["smooth_by_neighbour"] = fit.shared;
     R["refine"]["moved"] = fit.moved;
     R["refine"]["inserted"] = fit.inserted;
     R["refine"]["merged"] = fit.merged;

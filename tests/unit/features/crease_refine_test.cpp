@@ -177,8 +177,9 @@ TEST_CASE("refine_creases: a crown edge beside a narrow chamfer stays on the cro
 }
 
 TEST_CASE("refine_creases: feature points on a smooth noisy surface are dropped", "[features]") {
-    // a gently curved surface with z noise 0.025; every fifth sample marked (bend-detect marks
-    // noise on noisy data); a quadric explains every neighbourhood to within the noise
+    // a gently curved surface with z noise 0.025; every second sample marked (bend-detect marks
+    // noise on noisy data); a quadric explains every neighbourhood to within the noise. The
+    // outcome is the same on one thread and on three.
     std::uint32_t seed = 99;
     auto gauss = [&] {
         double sum = 0;
@@ -188,33 +189,42 @@ TEST_CASE("refine_creases: feature points on a smooth noisy surface are dropped"
         }
         return sum - 6;
     };
-    auto paths = testing::raster_paths(12, 0, 0.8, 0, 10, 0.25,
+    auto paths = testing::raster_paths(16, 0, 0.8, 0, 10, 0.25,
                                        [](double x, double y) { return 0.02 * x * x + 0.1 * y; });
     int k = 0;
     for (auto& p : paths)
         for (auto& q : p) {
             q.z += 0.025 * gauss();
-            if (++k % 5 == 0)
-                q.feature = k % 10 == 0 ? FeatureKind::Upper : FeatureKind::Lower;
+            if (++k % 2 == 0)
+                q.feature = k % 4 == 0 ? FeatureKind::Upper : FeatureKind::Lower;
         }
     const bool drop = GENERATE(true, false);
-    EditableTriangulation tri(testing::cdt_mesh(paths));
+    EditableTriangulation tri(testing::cdt_mesh(paths)), tri3 = tri;
     CreaseRefineOptions opt;
     opt.radius = 1.2;
     opt.radius_max = 2.0;
     opt.noise = 0.025;
     opt.drop_smooth = drop;
     const auto r = refine_creases(tri, opt);
-    REQUIRE(r.features > 50);
+    opt.threads = 3;
+    const auto r3 = refine_creases(tri3, opt);
+    REQUIRE(r.features > 256); // more than one thread takes
+    CHECK(r3.dropped == r.dropped);
+    CHECK(r3.shared == r.shared);
+    REQUIRE(tri3.vertex_count() == tri.vertex_count());
+    for (std::uint32_t v = 0; v < tri.vertex_count(); ++v)
+        REQUIRE(tri3.point(v).feature == tri.point(v).feature);
     CHECK(r.fitted == 0);
     std::size_t left = 0;
     for (std::uint32_t v = 0; v < tri.vertex_count(); ++v)
         left += tri.point(v).feature != FeatureKind::None;
     if (drop) {
         CHECK(r.dropped > r.features * 9 / 10);
+        CHECK(r.shared > r.dropped / 2); // most without a fit of their own
         CHECK(left == r.features - r.dropped);
     } else {
         CHECK(r.dropped == 0);
+        CHECK(r.shared == 0);
         CHECK(left == r.features);
     }
 }
