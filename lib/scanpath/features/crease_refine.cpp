@@ -61,8 +61,39 @@ PlaneFit fit_plane(const Moments& m, int min_side, double min_spread2, double& s
 
 struct Scan {
     std::vector<std::pair<double, std::uint32_t>> band; // (s, index) of the points near the line
+    std::vector<std::pair<double, std::uint32_t>> tmp;  // bucket sort work space
     Moments total;                                      // of all points (any direction)
 };
+
+// Sorts w.band (values in [lo, hi]) by a bucket pass and small sorts within the buckets: the
+// same order as one std::sort (the buckets are monotone in s), in about linear time.
+void sort_band(Scan& w, double lo, double hi) {
+    constexpr int kBuckets = 64;
+    const std::size_t n = w.band.size();
+    const double width = (hi - lo) / kBuckets;
+    if (n < 32 || !(width > 0) || !std::isfinite(width)) {
+        std::sort(w.band.begin(), w.band.end());
+        return;
+    }
+    std::uint32_t count[kBuckets + 1] = {};
+    auto bucket = [&](double v) {
+        const double b = std::floor((v - lo) / width);
+        return b <= 0 ? 0 : b >= kBuckets - 1 ? kBuckets - 1 : static_cast<int>(b);
+    };
+    for (const auto& e : w.band)
+        ++count[bucket(e.first) + 1];
+    for (int b = 0; b < kBuckets; ++b)
+        count[b + 1] += count[b];
+    w.tmp.resize(n);
+    std::uint32_t at[kBuckets];
+    std::copy(count, count + kBuckets, at);
+    for (const auto& e : w.band)
+        w.tmp[at[bucket(e.first)]++] = e;
+    for (int b = 0; b < kBuckets; ++b)
+        if (count[b + 1] - count[b] > 1)
+            std::sort(w.tmp.begin() + count[b], w.tmp.begin() + count[b + 1]);
+    w.band.swap(w.tmp);
+}
 
 // Best split for one direction of the normal (angle phi) at offsets in [lo, hi]; updates best
 // when better. Points below lo (above hi) along the normal are on side 0 (1) for every split
@@ -86,7 +117,7 @@ void scan_direction(const std::vector<std::array<double, 3>>& pts, double phi,
             w.band.emplace_back(si, i);
         }
     }
-    std::sort(w.band.begin(), w.band.end());
+    sort_band(w, lo, hi);
     const double ms = std::max(1, opt.min_side);
     // split positions at least min_step apart (a finer offset changes little)
     double last_off = -1e300;
