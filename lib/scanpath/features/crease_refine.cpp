@@ -296,8 +296,9 @@ void gather(const EditableTriangulation& tri, const Adjacency* adj, const Seeds&
 
 // Squared residual of the least-squares quadric z = c0 + c1 x + c2 y + c3 x² + c4 xy + c5 y²
 // (a smooth surface); +inf when the points do not determine it. *slope2: its squared gradient
-// at the centre.
-double quadric_sse(const std::vector<std::array<double, 3>>& pts, double* slope2 = nullptr) {
+// at the centre; *hess: c3, c4, c5 (the Hessian is [[2 c3, c4], [c4, 2 c5]]).
+double quadric_sse(const std::vector<std::array<double, 3>>& pts, double* slope2 = nullptr,
+                   std::array<double, 3>* hess = nullptr) {
     double M[6][7] = {};
     for (const auto& p : pts) {
         const double b[6] = {1, p[0], p[1], p[0] * p[0], p[0] * p[1], p[1] * p[1]};
@@ -333,6 +334,8 @@ double quadric_sse(const std::vector<std::array<double, 3>>& pts, double* slope2
         c[i] = M[i][6] / M[i][i];
     if (slope2)
         *slope2 = c[1] * c[1] + c[2] * c[2];
+    if (hess)
+        *hess = {c[3], c[4], c[5]};
     double sse = 0;
     for (const auto& p : pts) {
         const double z = c[0] + c[1] * p[0] + c[2] * p[1] + c[3] * p[0] * p[0] +
@@ -429,9 +432,10 @@ struct Crease {
 // noise in z that a point shows is the z noise plus the x–y noise times the slope (on a steep
 // wall x–y noise dominates). quad: the quadric's squared residual.
 bool smooth_within_noise(const std::vector<std::array<double, 3>>& pts,
-                         const CreaseRefineOptions& opt, double& quad) {
+                         const CreaseRefineOptions& opt, double& quad,
+                         std::array<double, 3>* hess = nullptr) {
     double slope2 = 0;
-    quad = quadric_sse(pts, &slope2);
+    quad = quadric_sse(pts, &slope2, hess);
     const double dof = static_cast<double>(pts.size()) - 6;
     const double noise2 = opt.noise * opt.noise + slope2 * opt.noise_xy * opt.noise_xy;
     return noise2 > 0 && dof > 0 && quad <= 1.5 * dof * noise2;
@@ -552,11 +556,20 @@ Crease find_crease_scales(const std::vector<std::array<double, 3>>& pts,
     // Smooth to within the noise at r2 (pts holds the points within r2): smooth at r1 as
     // well; one test instead of two for most feature points of noisy data.
     double quad = 0;
-    if (smooth_within_noise(pts, opt, quad)) {
+    std::array<double, 3> h{0, 0, 0};
+    if (smooth_within_noise(pts, opt, quad, &h)) {
         Crease c;
         c.smooth = true;
         return c;
     }
+    // A ridge (the lower envelope of two planes) bends the quadric down across it, a valley
+    // up: a neighbourhood whose quadric is convex (concave) everywhere holds no ridge (valley)
+    // to fit. Saddles pass. (On the 1M bench scan a third of the points left here are of the
+    // wrong kind for their neighbourhood; one of 2890 would have been fitted.)
+    const bool convex = h[0] >= 0 && h[2] >= 0 && 4 * h[0] * h[2] >= h[1] * h[1];
+    const bool concave = h[0] <= 0 && h[2] <= 0 && 4 * h[0] * h[2] >= h[1] * h[1];
+    if (kind == FeatureKind::Upper ? convex : concave)
+        return {};
     Crease c1 = attempt(r1);
     if (c1.ok)
         return c1;
