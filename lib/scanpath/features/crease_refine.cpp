@@ -191,9 +191,10 @@ bool within(double d2, double dx, double dy, double r) {
 // a dense scan). Valid while the triangulation does not change.
 struct Adjacency {
     std::vector<std::uint32_t> start, nb;
+    std::vector<std::uint8_t> path; // per entry: u–nb is a path edge
     template <class F> void for_each(std::uint32_t u, F&& f) const {
         for (std::uint32_t k = start[u]; k < start[u + 1]; ++k)
-            f(nb[k]);
+            f(nb[k], path[k] != 0);
     }
 };
 
@@ -244,9 +245,13 @@ Adjacency surface_adjacency(const EditableTriangulation& tri, unsigned nthreads)
     for (std::uint32_t u = 0; u < nv; ++u)
         A.start[u + 1] += A.start[u];
     A.nb.resize(A.start[nv]);
+    A.path.resize(A.start[nv]);
     parallel([&](std::uint32_t lo, std::uint32_t hi) {
-        for (std::uint32_t u = lo; u < hi; ++u)
+        for (std::uint32_t u = lo; u < hi; ++u) {
             list(u, A.nb.data() + A.start[u], A.start[u + 1] - A.start[u]);
+            for (std::uint32_t k = A.start[u]; k < A.start[u + 1]; ++k)
+                A.path[k] = tri.kind(u, A.nb[k]) == EdgeKind::Path;
+        }
     });
     return A;
 }
@@ -254,10 +259,14 @@ Adjacency surface_adjacency(const EditableTriangulation& tri, unsigned nthreads)
 // The surface vertices within R (x–y) of centre c reached over triangulation edges from the
 // qualifying `seeds`, breadth first, as points relative to (c, z0) with their squared
 // distances. adj: the triangulation's surface adjacency, or null to walk its stars (while it
-// changes).
+// changes). chord > 0: a path edge longer than chord_min (>= 2 chord) from a vertex found (TDS∞
+// reduced it to a chord within ε of the measured profile) also gives points every `chord` along it,
+// those within R: where a reduction left a flat top as a few long chords, the plane beside a
+// crease has points to be fitted to.
 template <class Seeds>
 void gather(const EditableTriangulation& tri, const Adjacency* adj, const Seeds& seeds,
-            const std::array<double, 2>& c, double z0, double R, Neighbourhood& N) {
+            const std::array<double, 2>& c, double z0, double R, double chord, double chord_min,
+            Neighbourhood& N) {
     if (N.stamp.size() < tri.vertex_count())
         N.stamp.resize(tri.vertex_count(), 0);
     const std::uint32_t gen = ++N.gen;
@@ -281,15 +290,58 @@ void gather(const EditableTriangulation& tri, const Adjacency* adj, const Seeds&
     for (std::uint32_t s : seeds)
         if (!adj || is_surface(tri, s))
             visit(s);
+    // points along the path edge u–w (u found), unless w is found too and holds the lower
+    // index (each edge once)
+    auto along = [&](std::uint32_t u, std::uint32_t w) {
+        const auto &xu = tri.xy(u), &xw = tri.xy(w);
+        const double ex = xw[0] - xu[0], ey = xw[1] - xu[1], len = std::hypot(ex, ey);
+        if (!(len > chord_min))
+            return;
+        const double wx = xw[0] - c[0], wy = xw[1] - c[1];
+        if (w < u && within(wx * wx + wy * wy, wx, wy, R))
+            return;
+        const double zu = tri.point(u).z, zw = tri.point(w).z;
+        const int n = static_cast<int>(std::ceil(len / chord)) - 1;
+        for (int i = 1; i <= n; ++i) {
+            const double t = static_cast<double>(i) / (n + 1);
+            const double dx = xu[0] + t * ex - c[0], dy = xu[1] + t * ey - c[1];
+            const double d2 = dx * dx + dy * dy;
+            if (within(d2, dx, dy, R)) {
+                N.pts.push_back({dx, dy, zu + t * (zw - zu) - z0});
+                N.dist2.push_back(d2);
+            }
+        }
+    };
     for (std::size_t k = 0; k < N.queue.size(); ++k) {
         const std::uint32_t u = N.queue[k];
         if (adj) {
-            adj->for_each(u, visit);
+            adj->for_each(u, [&](std::uint32_t w, bool path) {
+                visit(w);
+                if (path && chord > 0)
+                    along(u, w);
+            });
         } else {
             tri.for_each_star(u, [&](std::uint32_t t) {
                 for (std::uint32_t w : tri.tri(t))
                     visit(w);
             });
+            if (chord > 0) {
+                std::uint32_t done[64];
+                std::size_t nd = 0;
+                tri.for_each_star(u, [&](std::uint32_t t) {
+                    for (std::uint32_t w : tri.tri(t)) {
+                        if (w == u || !is_surface(tri, w) || tri.kind(u, w) != EdgeKind::Path)
+                            continue;
+                        bool seen = false;
+                        for (std::size_t q = 0; q < nd && !seen; ++q)
+                            seen = done[q] == w;
+                        if (seen || nd == 64)
+                            continue;
+                        done[nd++] = w;
+                        along(u, w);
+                    }
+                });
+            }
         }
     }
 }
@@ -585,7 +637,7 @@ Crease find_crease_scales(const std::vector<std::array<double, 3>>& pts,
 // A trace stops at a feature point of its kind within 0.6 steps, where the fit fails or turns
 // by more than 30 degrees, or at the outside.
 void trace(EditableTriangulation& tri, const CreaseRefineOptions& opt, double R, double cos_bend,
-           double snap, CreaseRefineResult& res) {
+           double snap, double chord, double chord_min, CreaseRefineResult& res) {
     const double h = opt.trace_step;
     const double cos_turn = std::cos(30 * kPi / 180);
     // feature points per kind in a grid of cell h (lookups only: no iteration order matters)
@@ -634,7 +686,7 @@ void trace(EditableTriangulation& tri, const CreaseRefineOptions& opt, double R,
                 const std::uint32_t tq = tri.locate(cur, q);
                 if (tq == kNone || is_outside_triangle(tri, tq))
                     break;
-                gather(tri, nullptr, tri.tri(tq), q, zc, Rg, N);
+                gather(tri, nullptr, tri.tri(tq), q, zc, Rg, chord, chord_min, N);
                 const Crease cr =
                     find_crease_scales(N.pts, N.dist2, kind, opt, cos_bend, N.sub, N.kept);
                 if (!cr.ok)
@@ -768,6 +820,8 @@ CreaseRefineResult refine_creases(EditableTriangulation& tri, const CreaseRefine
     };
     const double Rg = std::max(R, opt.radius_max);
     Adjacency adj; // steps 1-4 only read the triangulation
+    const double chord = opt.chord_step > 0 ? opt.chord_step * R : 0;
+    const double chord_min = std::max(2 * chord, opt.chord_min_length);
     // Steps 1-4 only read the triangulation: each feature point on its own, on up to
     // opt.threads threads (the results do not depend on their number), applied in order below.
     auto work = [&](std::uint32_t v, Neighbourhood& L, Outcome& O) {
@@ -775,7 +829,7 @@ CreaseRefineResult refine_creases(EditableTriangulation& tri, const CreaseRefine
         const auto& xv = tri.xy(v);
         // 1. neighbourhood
         const std::uint32_t seed[1] = {v};
-        gather(tri, &adj, seed, xv, pv.z, Rg, L);
+        gather(tri, &adj, seed, xv, pv.z, Rg, chord, chord_min, L);
         // 2.-3. fit and verdict
         const Crease cr =
             find_crease_scales(L.pts, L.dist2, pv.feature, opt, cos_bend, L.sub, L.kept);
@@ -1052,7 +1106,7 @@ CreaseRefineResult refine_creases(EditableTriangulation& tri, const CreaseRefine
     }
     res.dir.resize(tri.vertex_count(), {0.0, 0.0});
     if (opt.trace_step > 0)
-        trace(tri, opt, R, cos_bend, snap, res);
+        trace(tri, opt, R, cos_bend, snap, chord, chord_min, res);
     return res;
 }
 

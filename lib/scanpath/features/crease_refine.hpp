@@ -8,7 +8,8 @@
 // surface around each feature point v instead of one profile:
 //
 //  1. Neighbourhood: the surface vertices within `radius` (x–y) of v, reached over the
-//     triangulation's edges (∞-points and vertices of no triangle left out).
+//     triangulation's edges (∞-points and vertices of no triangle left out), and points every
+//     `chord_step` x radius along path edges longer than twice that (reduced data's chords).
 //  2. Two-plane fit: for split lines through the neighbourhood (directions every
 //     `angle_step_deg`, then refined around the best one; every split position whose offset
 //     from v is at most `max_offset`), least-squares planes z = a x + b y + c on both sides;
@@ -59,20 +60,24 @@ struct CreaseRefineOptions {
     double max_dz = 0;        // apex z within this of the path edge's z; 0 = radius / 2
     double min_bend_deg = 10; // planes must bend by this
     double angle_step_deg = 15;
-    int min_side = 5;        // points per side
-    double min_spread = 0;   // per side: sqrt of the smaller covariance eigenvalue; 0 =
-                             // radius / 8
-    double noise = 0;        // z noise of the data (the header's precision), input units
-    double noise_xy = 0;     // x–y noise (the header's sigma_xy): points a quadric fits to
-                             // within 1.5 x (noise² + slope² noise_xy²)^½ show no crease
-    double min_gain = 0.5;   // two planes must leave at most this share of a quadric's
-                             // squared residual (a crease, not a smooth bend); 0 = no test
-    bool relocate = true;    // false: directions only
-    bool drop_smooth = true; // a feature point whose neighbourhood (at radius_max, or radius)
-                             // a smooth quadric explains to within the noise is no feature
-    unsigned threads = 1;    // fits on this many threads (same result for any number)
-    double trace_step = 0;   // > 0: trace each fitted crease in steps of this (x–y)
-    int trace_max = 200;     // steps per direction of one trace
+    int min_side = 5;            // points per side
+    double min_spread = 0;       // per side: sqrt of the smaller covariance eigenvalue; 0 =
+                                 // radius / 8
+    double noise = 0;            // z noise of the data (the header's precision), input units
+    double noise_xy = 0;         // x–y noise (the header's sigma_xy): points a quadric fits to
+                                 // within 1.5 x (noise² + slope² noise_xy²)^½ show no crease
+    double min_gain = 0.5;       // two planes must leave at most this share of a quadric's
+                                 // squared residual (a crease, not a smooth bend); 0 = no test
+    bool relocate = true;        // false: directions only
+    double chord_step = 0.25;    // points along path edges longer than 2 x this x radius (reduced
+                                 // data's chords); 0 = vertices only
+    double chord_min_length = 0; // and longer than this (input units; the stage: 3 x phi, so
+                                 // that measured steps, which may cross a crease, give none)
+    bool drop_smooth = true;     // a feature point whose neighbourhood (at radius_max, or radius)
+                                 // a smooth quadric explains to within the noise is no feature
+    unsigned threads = 1;        // fits on this many threads (same result for any number)
+    double trace_step = 0;       // > 0: trace each fitted crease in steps of this (x–y)
+    int trace_max = 200;         // steps per direction of one trace
 };
 
 struct CreaseRefineResult {

@@ -46,6 +46,8 @@ MeshData run_feature_graph(const MeshData& in, const FeatureGraphStageOptions& o
             ro.noise = *pr;
         if (auto sx = in.header.stat_number("sigma_xy"); sx && *sx > 0 && std::isfinite(*sx))
             ro.noise_xy = *sx;
+        if (auto phi = in.header.stat_number("phi"); phi && *phi > 0 && std::isfinite(*phi))
+            ro.chord_min_length = 3 * *phi;
         fit = features::refine_creases(tri, ro);
         gopt.crease_dir = &fit.dir;
         if (log)

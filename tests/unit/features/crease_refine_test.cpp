@@ -228,3 +228,33 @@ TEST_CASE("refine_creases: feature points on a smooth noisy surface are dropped"
         CHECK(left == r.features);
     }
 }
+
+TEST_CASE("refine_creases: on reduced data the points along long path edges carry the plane",
+          "[features]") {
+    // Rows along x, 0.8 apart, across a flat top (z = 10) that ends at x = 5 in a wall of
+    // slope 2. TDS left the top as one chord per row (x = 0 to the edge sample at x = 5); the
+    // wall keeps its samples. Around the crease the top has vertices only on the line x = 5:
+    // no plane without the points along the chords.
+    auto z = [](double x, double) { return x <= 5 ? 10.0 : std::max(0.0, 10 - 2 * (x - 5)); };
+    auto paths = testing::raster_paths(10, 0, 0.8, 5, 10, 0.25, z,
+                                       [](int) { return std::vector<double>{0.0}; });
+    for (auto& p : paths)
+        for (auto& q : p)
+            if (std::fabs(q.x - 5) < 1e-9)
+                q.feature = FeatureKind::Upper;
+    const double chord = GENERATE(0.25, 0.0);
+    EditableTriangulation tri(testing::cdt_mesh(paths));
+    CreaseRefineOptions opt;
+    opt.radius = 1.2;
+    opt.chord_step = chord;
+    const auto r = refine_creases(tri, opt);
+    REQUIRE(r.features == 10);
+    if (chord > 0) {
+        CHECK(r.fitted >= 8);
+        for (std::uint32_t v = 0; v < tri.vertex_count(); ++v)
+            if (r.dir[v][0] != 0 || r.dir[v][1] != 0)
+                CHECK(std::fabs(r.dir[v][1]) > std::cos(5 * kPi / 180)); // along y
+    } else {
+        CHECK(r.fitted <= 2);
+    }
+}
