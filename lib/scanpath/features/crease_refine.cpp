@@ -174,7 +174,8 @@ struct Neighbourhood {
     std::uint32_t gen = 0;
     std::vector<std::array<double, 3>> pts, sub, kept; // relative to the centre; sub, kept:
                                                        // subsets
-    std::vector<double> dist2; // squared x–y distance of each of pts from the centre
+    std::vector<double> dist2;         // squared x–y distance of each of pts from the centre
+    std::vector<std::uint64_t> chords; // long path edges sampled (a << 32 | b)
 };
 
 // Whether a point at (dx, dy) from the centre, d2 = dx² + dy², lies within r: decided on
@@ -191,14 +192,33 @@ bool within(double d2, double dx, double dy, double r) {
 // a dense scan). Valid while the triangulation does not change.
 struct Adjacency {
     std::vector<std::uint32_t> start, nb;
-    std::vector<std::uint8_t> path; // per entry: u–nb is a path edge
+    // per vertex: the path edges longer than the chord threshold among the edges of its
+    // triangles (its own and the opposite ones), as (a, b), a < b
+    std::vector<std::uint32_t> cstart;
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> chords;
     template <class F> void for_each(std::uint32_t u, F&& f) const {
         for (std::uint32_t k = start[u]; k < start[u + 1]; ++k)
-            f(nb[k], path[k] != 0);
+            f(nb[k]);
     }
 };
 
-Adjacency surface_adjacency(const EditableTriangulation& tri, unsigned nthreads) {
+// The path edges of triangle t longer than chord_min (x–y) between surface vertices, to f(a, b)
+// with a < b.
+template <class F>
+void long_path_edges(const EditableTriangulation& tri, std::uint32_t t, double chord_min, F&& f) {
+    const auto& v = tri.tri(t);
+    for (int j = 0; j < 3; ++j) {
+        if (tri.edge_kind(t, j) != EdgeKind::Path)
+            continue;
+        const std::uint32_t a = v[(j + 1) % 3], b = v[(j + 2) % 3];
+        if (!is_surface(tri, a) || !is_surface(tri, b) ||
+            !(dist_xy(tri.xy(a), tri.xy(b)) > chord_min))
+            continue;
+        f(std::min(a, b), std::max(a, b));
+    }
+}
+
+Adjacency surface_adjacency(const EditableTriangulation& tri, unsigned nthreads, double chord_min) {
     const std::uint32_t nv = static_cast<std::uint32_t>(tri.vertex_count());
     Adjacency A;
     A.start.assign(nv + 1, 0);
@@ -245,14 +265,42 @@ Adjacency surface_adjacency(const EditableTriangulation& tri, unsigned nthreads)
     for (std::uint32_t u = 0; u < nv; ++u)
         A.start[u + 1] += A.start[u];
     A.nb.resize(A.start[nv]);
-    A.path.resize(A.start[nv]);
     parallel([&](std::uint32_t lo, std::uint32_t hi) {
-        for (std::uint32_t u = lo; u < hi; ++u) {
+        for (std::uint32_t u = lo; u < hi; ++u)
             list(u, A.nb.data() + A.start[u], A.start[u + 1] - A.start[u]);
-            for (std::uint32_t k = A.start[u]; k < A.start[u + 1]; ++k)
-                A.path[k] = tri.kind(u, A.nb[k]) == EdgeKind::Path;
-        }
     });
+    // the long path edges around each vertex, likewise (none without a threshold)
+    A.cstart.assign(nv + 1, 0);
+    if (chord_min > 0) {
+        auto chords = [&](std::uint32_t u, std::pair<std::uint32_t, std::uint32_t>* out,
+                          std::size_t cap) {
+            std::size_t n = 0;
+            if (!is_surface(tri, u))
+                return n;
+            tri.for_each_star(u, [&](std::uint32_t t) {
+                long_path_edges(tri, t, chord_min, [&](std::uint32_t a, std::uint32_t b) {
+                    bool seen = false;
+                    for (std::size_t k = 0; k < n && !seen; ++k)
+                        seen = out[k].first == a && out[k].second == b;
+                    if (!seen && n < cap)
+                        out[n++] = {a, b};
+                });
+            });
+            return n;
+        };
+        parallel([&](std::uint32_t lo, std::uint32_t hi) {
+            std::vector<std::pair<std::uint32_t, std::uint32_t>> buf(kCap);
+            for (std::uint32_t u = lo; u < hi; ++u)
+                A.cstart[u + 1] = static_cast<std::uint32_t>(chords(u, buf.data(), kCap));
+        });
+        for (std::uint32_t u = 0; u < nv; ++u)
+            A.cstart[u + 1] += A.cstart[u];
+        A.chords.resize(A.cstart[nv]);
+        parallel([&](std::uint32_t lo, std::uint32_t hi) {
+            for (std::uint32_t u = lo; u < hi; ++u)
+                chords(u, A.chords.data() + A.cstart[u], A.cstart[u + 1] - A.cstart[u]);
+        });
+    }
     return A;
 }
 
@@ -290,24 +338,24 @@ void gather(const EditableTriangulation& tri, const Adjacency* adj, const Seeds&
     for (std::uint32_t s : seeds)
         if (!adj || is_surface(tri, s))
             visit(s);
-    // points along the path edge u–w (u found), unless w is found too and holds the lower
-    // index (each edge once)
-    auto along = [&](std::uint32_t u, std::uint32_t w) {
-        const auto &xu = tri.xy(u), &xw = tri.xy(w);
-        const double ex = xw[0] - xu[0], ey = xw[1] - xu[1], len = std::hypot(ex, ey);
-        if (!(len > chord_min))
-            return;
-        const double wx = xw[0] - c[0], wy = xw[1] - c[1];
-        if (w < u && within(wx * wx + wy * wy, wx, wy, R))
-            return;
-        const double zu = tri.point(u).z, zw = tri.point(w).z;
+    // points along the long path edge a–b (each edge once per neighbourhood)
+    N.chords.clear();
+    auto along = [&](std::uint32_t a, std::uint32_t b) {
+        const std::uint64_t key = (static_cast<std::uint64_t>(a) << 32) | b;
+        for (std::uint64_t k : N.chords)
+            if (k == key)
+                return;
+        N.chords.push_back(key);
+        const auto &xa = tri.xy(a), &xb = tri.xy(b);
+        const double ex = xb[0] - xa[0], ey = xb[1] - xa[1], len = std::hypot(ex, ey);
+        const double za = tri.point(a).z, zb = tri.point(b).z;
         const int n = static_cast<int>(std::ceil(len / chord)) - 1;
         for (int i = 1; i <= n; ++i) {
             const double t = static_cast<double>(i) / (n + 1);
-            const double dx = xu[0] + t * ex - c[0], dy = xu[1] + t * ey - c[1];
+            const double dx = xa[0] + t * ex - c[0], dy = xa[1] + t * ey - c[1];
             const double d2 = dx * dx + dy * dy;
             if (within(d2, dx, dy, R)) {
-                N.pts.push_back({dx, dy, zu + t * (zw - zu) - z0});
+                N.pts.push_back({dx, dy, za + t * (zb - za) - z0});
                 N.dist2.push_back(d2);
             }
         }
@@ -315,33 +363,17 @@ void gather(const EditableTriangulation& tri, const Adjacency* adj, const Seeds&
     for (std::size_t k = 0; k < N.queue.size(); ++k) {
         const std::uint32_t u = N.queue[k];
         if (adj) {
-            adj->for_each(u, [&](std::uint32_t w, bool path) {
-                visit(w);
-                if (path && chord > 0)
-                    along(u, w);
-            });
+            adj->for_each(u, visit);
+            if (chord > 0)
+                for (std::uint32_t q = adj->cstart[u]; q < adj->cstart[u + 1]; ++q)
+                    along(adj->chords[q].first, adj->chords[q].second);
         } else {
             tri.for_each_star(u, [&](std::uint32_t t) {
                 for (std::uint32_t w : tri.tri(t))
                     visit(w);
+                if (chord > 0)
+                    long_path_edges(tri, t, chord_min, along);
             });
-            if (chord > 0) {
-                std::uint32_t done[64];
-                std::size_t nd = 0;
-                tri.for_each_star(u, [&](std::uint32_t t) {
-                    for (std::uint32_t w : tri.tri(t)) {
-                        if (w == u || !is_surface(tri, w) || tri.kind(u, w) != EdgeKind::Path)
-                            continue;
-                        bool seen = false;
-                        for (std::size_t q = 0; q < nd && !seen; ++q)
-                            seen = done[q] == w;
-                        if (seen || nd == 64)
-                            continue;
-                        done[nd++] = w;
-                        along(u, w);
-                    }
-                });
-            }
         }
     }
 }
@@ -937,7 +969,7 @@ CreaseRefineResult refine_creases(EditableTriangulation& tri, const CreaseRefine
     std::vector<Outcome> outcome(feats.size());
     const unsigned nthreads = static_cast<unsigned>(std::clamp<std::size_t>(opt.threads, 1, 64));
     if (!feats.empty())
-        adj = surface_adjacency(tri, nthreads);
+        adj = surface_adjacency(tri, nthreads, chord > 0 ? chord_min : 0);
     // Shared smoothness: a feature point within Rg / 2 of a representative whose Rg disc is
     // smooth to within the noise has no crease within Rg / 2 of itself either (any crease
     // lies at least Rg from the representative), and a crease the fit accepts lies within

@@ -9,7 +9,8 @@
 //
 //  1. Neighbourhood: the surface vertices within `radius` (x–y) of v, reached over the
 //     triangulation's edges (∞-points and vertices of no triangle left out), and points every
-//     `chord_step` x radius along path edges longer than twice that (reduced data's chords).
+//     `chord_step` x radius along the long path edges (reduced data's chords) of the triangles
+//     around them — a chord whose ends both lie far outside still crosses the disc.
 //  2. Two-plane fit: for split lines through the neighbourhood (directions every
 //     `angle_step_deg`, then refined around the best one; every split position whose offset
 //     from v is at most `max_offset`), least-squares planes z = a x + b y + c on both sides;

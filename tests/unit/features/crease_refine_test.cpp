@@ -258,3 +258,45 @@ TEST_CASE("refine_creases: on reduced data the points along long path edges carr
         CHECK(r.fitted <= 2);
     }
 }
+
+TEST_CASE("refine_creases: a chord that only crosses the neighbourhood carries the plane too",
+          "[features]") {
+    // Rows along x, 0.8 apart; a flat top (z = 10) for y <= 4.4 and a wall of slope 2 beyond:
+    // a crease parallel to the rows, between the rows y = 4.0 and 4.8. TDS left each flat
+    // row as one chord from x = 0 to x = 20, both ends far outside the neighbourhood of a
+    // feature point on the row y = 4.8; the chords must still be found (they are edges of the
+    // triangles around the points found).
+    auto z = [](double, double y) { return y <= 4.4 ? 10.0 : 10 - 2 * (y - 4.4); };
+    std::vector<std::vector<PathPoint>> paths;
+    for (int r = 0; r < 10; ++r) {
+        const double y = 0.8 * r;
+        std::vector<PathPoint> row;
+        for (double x = 0; x <= 20.001; x += y <= 4.4 ? 20 : 0.25) {
+            PathPoint p;
+            p.x = x;
+            p.y = y;
+            p.z = z(x, y);
+            row.push_back(p);
+        }
+        paths.push_back(row);
+    }
+    for (auto& q : paths[6])
+        if (std::fabs(q.x - 10) < 1e-9)
+            q.feature = FeatureKind::Upper;
+    const double chord = GENERATE(0.25, 0.0);
+    EditableTriangulation tri(testing::cdt_mesh(paths));
+    CreaseRefineOptions opt;
+    opt.radius = 2.0;
+    opt.chord_step = chord;
+    opt.trace_step = 0;
+    const auto r = refine_creases(tri, opt);
+    REQUIRE(r.features == 1);
+    if (chord > 0) {
+        REQUIRE(r.fitted == 1);
+        for (std::uint32_t v = 0; v < tri.vertex_count(); ++v)
+            if (r.dir[v][0] != 0 || r.dir[v][1] != 0)
+                CHECK(std::fabs(r.dir[v][0]) > std::cos(5 * kPi / 180)); // along x
+    } else {
+        CHECK(r.fitted == 0);
+    }
+}
