@@ -3,7 +3,6 @@
 #include "scanpath/features/feature_graph.hpp"
 
 #include <algorithm>
-#include <cmath>
 #include <exception>
 #include <limits>
 #include <map>
@@ -62,15 +61,46 @@ PlaneFit fit_plane(const Moments& m, int min_side, double min_spread2, double& s
 
 struct Scan {
     std::vector<std::pair<double, std::uint32_t>> band; // (s, index) of the points near the line
+    std::vector<std::pair<double, std::uint32_t>> tmp;  // bucket sort work space
     Moments total;                                      // of all points (any direction)
 };
 
-// Best split for one direction of the normal (angle phi); updates best when better. Points
-// farther than max_offset from the centre along the normal are on the same side for every
-// split tried, so only the band |s| <= max_offset is sorted.
+// Sorts w.band (values in [lo, hi]) by a bucket pass and small sorts within the buckets: the
+// same order as one std::sort (the buckets are monotone in s), in about linear time.
+void sort_band(Scan& w, double lo, double hi) {
+    constexpr int kBuckets = 64;
+    const std::size_t n = w.band.size();
+    const double width = (hi - lo) / kBuckets;
+    if (n < 32 || !(width > 0) || !std::isfinite(width)) {
+        std::sort(w.band.begin(), w.band.end());
+        return;
+    }
+    std::uint32_t count[kBuckets + 1] = {};
+    auto bucket = [&](double v) {
+        const double b = std::floor((v - lo) / width);
+        return b <= 0 ? 0 : b >= kBuckets - 1 ? kBuckets - 1 : static_cast<int>(b);
+    };
+    for (const auto& e : w.band)
+        ++count[bucket(e.first) + 1];
+    for (int b = 0; b < kBuckets; ++b)
+        count[b + 1] += count[b];
+    w.tmp.resize(n);
+    std::uint32_t at[kBuckets];
+    std::copy(count, count + kBuckets, at);
+    for (const auto& e : w.band)
+        w.tmp[at[bucket(e.first)]++] = e;
+    for (int b = 0; b < kBuckets; ++b)
+        if (count[b + 1] - count[b] > 1)
+            std::sort(w.tmp.begin() + count[b], w.tmp.begin() + count[b + 1]);
+    w.band.swap(w.tmp);
+}
+
+// Best split for one direction of the normal (angle phi) at offsets in [lo, hi]; updates best
+// when better. Points below lo (above hi) along the normal are on side 0 (1) for every split
+// tried, so only the band [lo, hi] is sorted. spread2[k]: the squared spread side k needs.
 void scan_direction(const std::vector<std::array<double, 3>>& pts, double phi,
-                    const CreaseRefineOptions& opt, double max_offset, double min_spread2, Scan& w,
-                    TwoPlaneFit& best) {
+                    const CreaseRefineOptions& opt, double lo, double hi, double min_step,
+                    const double (&spread2)[2], Scan& w, TwoPlaneFit& best) {
     const std::size_t m = pts.size();
     const double nx = std::cos(phi), ny = std::sin(phi);
     Moments A; // side 0: s < split
@@ -78,19 +108,18 @@ void scan_direction(const std::vector<std::array<double, 3>>& pts, double phi,
     w.band.clear();
     for (std::uint32_t i = 0; i < m; ++i) {
         const double si = pts[i][0] * nx + pts[i][1] * ny;
-        if (si < -max_offset) {
+        if (si < lo) {
             A.add(pts[i]);
             max_low = std::max(max_low, si);
-        } else if (si > max_offset) {
+        } else if (si > hi) {
             min_high = std::min(min_high, si);
         } else {
             w.band.emplace_back(si, i);
         }
     }
-    std::sort(w.band.begin(), w.band.end());
+    sort_band(w, lo, hi);
     const double ms = std::max(1, opt.min_side);
-    // split positions at least max_offset / 16 apart (a finer offset changes little)
-    const double min_step = max_offset / 16;
+    // split positions at least min_step apart (a finer offset changes little)
     double last_off = -1e300;
     const std::size_t nb = w.band.size();
     for (std::size_t k = 0; k <= nb; ++k) {
@@ -101,14 +130,14 @@ void scan_direction(const std::vector<std::array<double, 3>>& pts, double phi,
         if (!(s1 > s0) || A.n < ms || static_cast<double>(m) - A.n < ms)
             continue;
         const double off = 0.5 * (s0 + s1);
-        if (std::fabs(off) > max_offset || off - last_off < min_step)
+        if (!(off >= lo && off <= hi) || off - last_off < min_step)
             continue;
         last_off = off;
         double e0 = 0, e1 = 0;
-        const PlaneFit f0 = fit_plane(A, opt.min_side, min_spread2, e0);
+        const PlaneFit f0 = fit_plane(A, opt.min_side, spread2[0], e0);
         if (!f0.ok || (best.ok && e0 >= best.sse))
             continue;
-        const PlaneFit f1 = fit_plane(w.total.minus(A), opt.min_side, min_spread2, e1);
+        const PlaneFit f1 = fit_plane(w.total.minus(A), opt.min_side, spread2[1], e1);
         if (!f1.ok || (best.ok && e0 + e1 >= best.sse))
             continue;
         best.ok = true;
@@ -118,6 +147,8 @@ void scan_direction(const std::vector<std::array<double, 3>>& pts, double phi,
         best.ny = ny;
         best.offset = off;
         best.sse = e0 + e1;
+        best.side_sse[0] = e0;
+        best.side_sse[1] = e1;
         best.count[0] = static_cast<std::size_t>(A.n);
         best.count[1] = m - best.count[0];
     }
@@ -141,53 +172,217 @@ bool is_surface(const EditableTriangulation& tri, std::uint32_t u) {
 struct Neighbourhood {
     std::vector<std::uint32_t> stamp, queue;
     std::uint32_t gen = 0;
-    std::vector<std::array<double, 3>> pts, sub; // relative to the centre; sub: a subset
-    std::vector<double> dist;                    // x–y distance of each of pts from the centre
+    std::vector<std::array<double, 3>> pts, sub, kept; // relative to the centre; sub, kept:
+                                                       // subsets
+    std::vector<double> dist2;         // squared x–y distance of each of pts from the centre
+    std::vector<std::uint64_t> chords; // long path edges sampled (a << 32 | b)
 };
 
+// Whether a point at (dx, dy) from the centre, d2 = dx² + dy², lies within r: decided on
+// squares where that is safe (hypot is slow), by hypot near the circle, so the answer is
+// exactly hypot(dx, dy) <= r.
+bool within(double d2, double dx, double dy, double r) {
+    const double r2 = r * r;
+    return d2 <= r2 * (1 - 1e-12) || (d2 <= r2 * (1 + 1e-12) && std::hypot(dx, dy) <= r);
+}
+
+// The surface neighbours of every surface vertex (CSR), in the order its star walk meets
+// them first: a gather over this table visits the same vertices in the same order as one over
+// the triangulation, without walking stars (each vertex lies in some thirty neighbourhoods on
+// a dense scan). Valid while the triangulation does not change.
+struct Adjacency {
+    std::vector<std::uint32_t> start, nb;
+    // per vertex: the path edges longer than the chord threshold among the edges of its
+    // triangles (its own and the opposite ones), as (a, b), a < b
+    std::vector<std::uint32_t> cstart;
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> chords;
+    template <class F> void for_each(std::uint32_t u, F&& f) const {
+        for (std::uint32_t k = start[u]; k < start[u + 1]; ++k)
+            f(nb[k]);
+    }
+};
+
+// The path edges of triangle t longer than chord_min (x–y) between surface vertices, to f(a, b)
+// with a < b.
+template <class F>
+void long_path_edges(const EditableTriangulation& tri, std::uint32_t t, double chord_min, F&& f) {
+    const auto& v = tri.tri(t);
+    for (int j = 0; j < 3; ++j) {
+        if (tri.edge_kind(t, j) != EdgeKind::Path)
+            continue;
+        const std::uint32_t a = v[(j + 1) % 3], b = v[(j + 2) % 3];
+        if (!is_surface(tri, a) || !is_surface(tri, b) ||
+            !(dist_xy(tri.xy(a), tri.xy(b)) > chord_min))
+            continue;
+        f(std::min(a, b), std::max(a, b));
+    }
+}
+
+Adjacency surface_adjacency(const EditableTriangulation& tri, unsigned nthreads, double chord_min) {
+    const std::uint32_t nv = static_cast<std::uint32_t>(tri.vertex_count());
+    Adjacency A;
+    A.start.assign(nv + 1, 0);
+    // the neighbours of u (first meetings, surface vertices only) into out; returns the count
+    auto list = [&](std::uint32_t u, std::uint32_t* out, std::size_t cap) {
+        std::size_t n = 0;
+        if (!is_surface(tri, u))
+            return n;
+        tri.for_each_star(u, [&](std::uint32_t t) {
+            for (std::uint32_t w : tri.tri(t)) {
+                if (w == u || !is_surface(tri, w))
+                    continue;
+                bool seen = false;
+                for (std::size_t k = 0; k < n && !seen; ++k)
+                    seen = out[k] == w;
+                if (!seen && n < cap)
+                    out[n++] = w;
+            }
+        });
+        return n;
+    };
+    auto parallel = [&](auto&& body) {
+        if (nthreads <= 1 || nv < 65536) {
+            body(0u, nv);
+            return;
+        }
+        std::vector<std::thread> pool;
+        const std::uint32_t chunk = (nv + nthreads - 1) / nthreads;
+        for (unsigned id = 0; id < nthreads; ++id) {
+            const std::uint32_t lo = std::min(nv, id * chunk), hi = std::min(nv, lo + chunk);
+            pool.emplace_back([&body, lo, hi] { body(lo, hi); });
+        }
+        for (auto& t : pool)
+            t.join();
+    };
+    // Degrees first (a star has at most as many vertices as triangles plus one; 4096 is far
+    // beyond any real star), then the lists into their places.
+    constexpr std::size_t kCap = 4096;
+    parallel([&](std::uint32_t lo, std::uint32_t hi) {
+        std::vector<std::uint32_t> buf(kCap);
+        for (std::uint32_t u = lo; u < hi; ++u)
+            A.start[u + 1] = static_cast<std::uint32_t>(list(u, buf.data(), kCap));
+    });
+    for (std::uint32_t u = 0; u < nv; ++u)
+        A.start[u + 1] += A.start[u];
+    A.nb.resize(A.start[nv]);
+    parallel([&](std::uint32_t lo, std::uint32_t hi) {
+        for (std::uint32_t u = lo; u < hi; ++u)
+            list(u, A.nb.data() + A.start[u], A.start[u + 1] - A.start[u]);
+    });
+    // the long path edges around each vertex, likewise (none without a threshold)
+    A.cstart.assign(nv + 1, 0);
+    if (chord_min > 0) {
+        auto chords = [&](std::uint32_t u, std::pair<std::uint32_t, std::uint32_t>* out,
+                          std::size_t cap) {
+            std::size_t n = 0;
+            if (!is_surface(tri, u))
+                return n;
+            tri.for_each_star(u, [&](std::uint32_t t) {
+                long_path_edges(tri, t, chord_min, [&](std::uint32_t a, std::uint32_t b) {
+                    bool seen = false;
+                    for (std::size_t k = 0; k < n && !seen; ++k)
+                        seen = out[k].first == a && out[k].second == b;
+                    if (!seen && n < cap)
+                        out[n++] = {a, b};
+                });
+            });
+            return n;
+        };
+        parallel([&](std::uint32_t lo, std::uint32_t hi) {
+            std::vector<std::pair<std::uint32_t, std::uint32_t>> buf(kCap);
+            for (std::uint32_t u = lo; u < hi; ++u)
+                A.cstart[u + 1] = static_cast<std::uint32_t>(chords(u, buf.data(), kCap));
+        });
+        for (std::uint32_t u = 0; u < nv; ++u)
+            A.cstart[u + 1] += A.cstart[u];
+        A.chords.resize(A.cstart[nv]);
+        parallel([&](std::uint32_t lo, std::uint32_t hi) {
+            for (std::uint32_t u = lo; u < hi; ++u)
+                chords(u, A.chords.data() + A.cstart[u], A.cstart[u + 1] - A.cstart[u]);
+        });
+    }
+    return A;
+}
+
 // The surface vertices within R (x–y) of centre c reached over triangulation edges from the
-// qualifying `seeds`, breadth first, as points relative to (c, z0) with their distances.
+// qualifying `seeds`, breadth first, as points relative to (c, z0) with their squared
+// distances. adj: the triangulation's surface adjacency, or null to walk its stars (while it
+// changes). chord > 0: a path edge longer than chord_min (>= 2 chord) from a vertex found (TDS∞
+// reduced it to a chord within ε of the measured profile) also gives points every `chord` along it,
+// those within R: where a reduction left a flat top as a few long chords, the plane beside a
+// crease has points to be fitted to.
 template <class Seeds>
-void gather(const EditableTriangulation& tri, const Seeds& seeds, const std::array<double, 2>& c,
-            double z0, double R, Neighbourhood& N) {
+void gather(const EditableTriangulation& tri, const Adjacency* adj, const Seeds& seeds,
+            const std::array<double, 2>& c, double z0, double R, double chord, double chord_min,
+            Neighbourhood& N) {
     if (N.stamp.size() < tri.vertex_count())
         N.stamp.resize(tri.vertex_count(), 0);
     const std::uint32_t gen = ++N.gen;
     N.queue.clear();
     N.pts.clear();
-    N.dist.clear();
-    // dist_xy(w, c) <= R, decided on squares where that is safe (hypot is slow; near the
-    // circle it decides, so the set is exactly the one hypot gives).
-    const double R2 = R * R, R2lo = R2 * (1 - 1e-12), R2hi = R2 * (1 + 1e-12);
+    N.dist2.clear();
     auto visit = [&](std::uint32_t w) {
         if (N.stamp[w] == gen)
             return;
         N.stamp[w] = gen;
-        if (!is_surface(tri, w))
+        if (!adj && !is_surface(tri, w))
             return;
         const auto& xw = tri.xy(w);
         const double dx = xw[0] - c[0], dy = xw[1] - c[1], d2 = dx * dx + dy * dy;
-        if (d2 <= R2lo || (d2 <= R2hi && dist_xy(xw, c) <= R))
+        if (within(d2, dx, dy, R)) {
             N.queue.push_back(w);
+            N.pts.push_back({dx, dy, tri.point(w).z - z0});
+            N.dist2.push_back(d2);
+        }
     };
     for (std::uint32_t s : seeds)
-        visit(s);
+        if (!adj || is_surface(tri, s))
+            visit(s);
+    // points along the long path edge a–b (each edge once per neighbourhood)
+    N.chords.clear();
+    auto along = [&](std::uint32_t a, std::uint32_t b) {
+        const std::uint64_t key = (static_cast<std::uint64_t>(a) << 32) | b;
+        for (std::uint64_t k : N.chords)
+            if (k == key)
+                return;
+        N.chords.push_back(key);
+        const auto &xa = tri.xy(a), &xb = tri.xy(b);
+        const double ex = xb[0] - xa[0], ey = xb[1] - xa[1], len = std::hypot(ex, ey);
+        const double za = tri.point(a).z, zb = tri.point(b).z;
+        const int n = static_cast<int>(std::ceil(len / chord)) - 1;
+        for (int i = 1; i <= n; ++i) {
+            const double t = static_cast<double>(i) / (n + 1);
+            const double dx = xa[0] + t * ex - c[0], dy = xa[1] + t * ey - c[1];
+            const double d2 = dx * dx + dy * dy;
+            if (within(d2, dx, dy, R)) {
+                N.pts.push_back({dx, dy, za + t * (zb - za) - z0});
+                N.dist2.push_back(d2);
+            }
+        }
+    };
     for (std::size_t k = 0; k < N.queue.size(); ++k) {
         const std::uint32_t u = N.queue[k];
-        const auto& xu = tri.xy(u);
-        N.pts.push_back({xu[0] - c[0], xu[1] - c[1], tri.point(u).z - z0});
-        N.dist.push_back(dist_xy(xu, c));
-        tri.for_each_star(u, [&](std::uint32_t t) {
-            for (std::uint32_t w : tri.tri(t))
-                visit(w);
-        });
+        if (adj) {
+            adj->for_each(u, visit);
+            if (chord > 0)
+                for (std::uint32_t q = adj->cstart[u]; q < adj->cstart[u + 1]; ++q)
+                    along(adj->chords[q].first, adj->chords[q].second);
+        } else {
+            tri.for_each_star(u, [&](std::uint32_t t) {
+                for (std::uint32_t w : tri.tri(t))
+                    visit(w);
+                if (chord > 0)
+                    long_path_edges(tri, t, chord_min, along);
+            });
+        }
     }
 }
 
 // Squared residual of the least-squares quadric z = c0 + c1 x + c2 y + c3 x² + c4 xy + c5 y²
 // (a smooth surface); +inf when the points do not determine it. *slope2: its squared gradient
-// at the centre.
-double quadric_sse(const std::vector<std::array<double, 3>>& pts, double* slope2 = nullptr) {
+// at the centre; *hess: c3, c4, c5 (the Hessian is [[2 c3, c4], [c4, 2 c5]]).
+double quadric_sse(const std::vector<std::array<double, 3>>& pts, double* slope2 = nullptr,
+                   std::array<double, 3>* hess = nullptr) {
     double M[6][7] = {};
     for (const auto& p : pts) {
         const double b[6] = {1, p[0], p[1], p[0] * p[0], p[0] * p[1], p[1] * p[1]};
@@ -223,6 +418,8 @@ double quadric_sse(const std::vector<std::array<double, 3>>& pts, double* slope2
         c[i] = M[i][6] / M[i][i];
     if (slope2)
         *slope2 = c[1] * c[1] + c[2] * c[2];
+    if (hess)
+        *hess = {c[3], c[4], c[5]};
     double sse = 0;
     for (const auto& p : pts) {
         const double z = c[0] + c[1] * p[0] + c[2] * p[1] + c[3] * p[0] * p[0] +
@@ -232,27 +429,115 @@ double quadric_sse(const std::vector<std::array<double, 3>>& pts, double* slope2
     return sse;
 }
 
+// A nearer crease inside one side of a two-plane fit, roughly parallel to the first. Where
+// two creases run close together (the piston's crown edge 1 mm inside the chamfer edge, and
+// beyond that a steep wall), the best split of a neighbourhood around a point of the one can
+// be the other: the wall's points misfit any plane through the chamfer so badly that the
+// split that isolates them wins, and the crown edge point is moved onto the chamfer edge. So
+// each side whose plane misfits its points (squared residual above 4x the noise: z noise plus
+// x-y noise times its slope) is split once more, along lines within 30 degrees of the first
+// split line and at least R / 8 inside it. When that split bends by at least the minimum, leaves
+// at most half of the side's squared residual and lies nearer the centre than the first one,
+// the points beyond the first split line are dropped: kept, the rest, holds the nearer crease
+// and the surfaces on both sides of it. Returns whether it did; line: the nearer split's unit
+// normal (x-y).
+bool peel_nearer_crease(const std::vector<std::array<double, 3>>& pts, const TwoPlaneFit& fit,
+                        const CreaseRefineOptions& opt, double R, double cos_bend,
+                        std::vector<std::array<double, 3>>& kept, std::array<double, 2>& line) {
+    const double spread = opt.min_spread > 0 ? opt.min_spread : R / 8;
+    const double step = std::clamp(opt.angle_step_deg, 0.5, 90.0) * kPi / 180;
+    const int reach = static_cast<int>(std::floor(30 * kPi / 180 / step + 1e-9));
+    const double gap = R / 8;
+    const double phi1 = std::atan2(fit.ny, fit.nx);
+    const double p0x = fit.offset * fit.nx, p0y = fit.offset * fit.ny;
+    std::vector<std::array<double, 3>>& side = kept; // work space until the end
+    for (int s = 0; s < 2; ++s) {
+        const PlaneFit& P = fit.side[s];
+        const double n2 =
+            opt.noise * opt.noise + (P.a * P.a + P.b * P.b) * opt.noise_xy * opt.noise_xy;
+        if (!(fit.side_sse[s] > 4 * static_cast<double>(fit.count[s]) * n2) ||
+            fit.count[s] < 2 * static_cast<std::size_t>(std::max(1, opt.min_side)))
+            continue;
+        side.clear();
+        Scan w;
+        for (const auto& p : pts)
+            if ((p[0] * fit.nx + p[1] * fit.ny > fit.offset) == (s == 1)) {
+                side.push_back(p);
+                w.total.add(p);
+            }
+        // Between the first split line and the new one lies a full surface (spread as any
+        // side's); beyond the new one, towards the centre, possibly a thin band. Side 0 lies
+        // below the first line along its normal, so there the far part is the new split's
+        // side 0; for side 1 it is its side 1. (p0: the centre's foot on the first line.)
+        const double thin2 = (spread / 8) * (spread / 8);
+        const double spread2[2] = {s == 0 ? thin2 : spread * spread,
+                                   s == 0 ? spread * spread : thin2};
+        TwoPlaneFit best;
+        auto search = [&](double phi) {
+            const double t0 = p0x * std::cos(phi) + p0y * std::sin(phi);
+            if (s == 0)
+                scan_direction(side, phi, opt, -R, t0 - gap, R / 32, spread2, w, best);
+            else
+                scan_direction(side, phi, opt, t0 + gap, R, R / 32, spread2, w, best);
+        };
+        for (int i = -reach; i <= reach; ++i)
+            search(phi1 + i * step);
+        if (!best.ok)
+            continue;
+        const double phi0 = std::atan2(best.ny, best.nx);
+        for (int j = -3; j <= 3; ++j)
+            if (j != 0)
+                search(phi0 + j * step / 4);
+        if (!(normals_cos(best.side[0], best.side[1]) <= cos_bend) ||
+            !(best.sse <= 0.5 * fit.side_sse[s]) ||
+            !(std::fabs(best.offset) < std::fabs(fit.offset)))
+            continue;
+        kept.clear();
+        for (const auto& p : pts)
+            if ((p[0] * fit.nx + p[1] * fit.ny > fit.offset) == (s == 1))
+                kept.push_back(p);
+        line = {best.nx, best.ny};
+        return true;
+    }
+    return false;
+}
+
 // A crease of the given kind in points relative to a centre, or !ok.
 struct Crease {
     bool ok = false;
     double ga = 0, gb = 0, gc = 0; // crease line: ga x + gb y + gc = 0 (zA − zB)
     std::array<double, 2> dir{0, 0};
     PlaneFit A;
+    bool nearer = false; // found by peel_nearer_crease
+    bool smooth = false; // a quadric explains the points to within the noise
 };
-Crease find_crease(const std::vector<std::array<double, 3>>& pts, FeatureKind kind,
-                   const CreaseRefineOptions& opt, double max_offset, double cos_bend, double R) {
+
+// Whether a smooth quadric explains the points to within the noise (no crease to find). The
+// noise in z that a point shows is the z noise plus the x–y noise times the slope (on a steep
+// wall x–y noise dominates). quad: the quadric's squared residual.
+bool smooth_within_noise(const std::vector<std::array<double, 3>>& pts,
+                         const CreaseRefineOptions& opt, double& quad,
+                         std::array<double, 3>* hess = nullptr) {
+    double slope2 = 0;
+    quad = quadric_sse(pts, &slope2, hess);
+    const double dof = static_cast<double>(pts.size()) - 6;
+    const double noise2 = opt.noise * opt.noise + slope2 * opt.noise_xy * opt.noise_xy;
+    return noise2 > 0 && dof > 0 && quad <= 1.5 * dof * noise2;
+}
+Crease find_crease_in(const std::vector<std::array<double, 3>>& pts, FeatureKind kind,
+                      const CreaseRefineOptions& opt, double max_offset, double cos_bend, double R,
+                      TwoPlaneFit* fit_out) {
     Crease cr;
     // a smooth quadric that explains the points to within the noise leaves no crease to find
     // (cheap: one 6 x 6 solve; most feature points on noisy data stop here)
-    // The noise in z that a point shows is the z noise plus the x–y noise times the slope (on
-    // a steep wall x–y noise dominates).
-    double slope2 = 0;
-    const double quad = quadric_sse(pts, &slope2);
-    const double dof = static_cast<double>(pts.size()) - 6;
-    const double noise2 = opt.noise * opt.noise + slope2 * opt.noise_xy * opt.noise_xy;
-    if (noise2 > 0 && dof > 0 && quad <= 1.5 * dof * noise2)
+    double quad = 0;
+    if (smooth_within_noise(pts, opt, quad)) {
+        cr.smooth = true;
         return cr;
+    }
     const TwoPlaneFit fit = fit_two_planes(pts, opt);
+    if (fit_out)
+        *fit_out = fit;
     if (!fit.ok)
         return cr;
     const PlaneFit &A = fit.side[0], &B = fit.side[1];
@@ -282,13 +567,39 @@ Crease find_crease(const std::vector<std::array<double, 3>>& pts, FeatureKind ki
     return cr;
 }
 
+// find_crease_in, and where a nearer crease shows inside one side of its fit
+// (peel_nearer_crease), the crease fitted without the points beyond the first split instead,
+// when that one lies nearer the centre and runs within 30 degrees of the nearer split line.
+// kept: work space.
+Crease find_crease(const std::vector<std::array<double, 3>>& pts, FeatureKind kind,
+                   const CreaseRefineOptions& opt, double max_offset, double cos_bend, double R,
+                   std::vector<std::array<double, 3>>& kept) {
+    TwoPlaneFit fit;
+    const Crease first = find_crease_in(pts, kind, opt, max_offset, cos_bend, R, &fit);
+    std::array<double, 2> line{0, 0};
+    if (!fit.ok || !peel_nearer_crease(pts, fit, opt, R, cos_bend, kept, line))
+        return first;
+    const Crease near = find_crease_in(kept, kind, opt, max_offset, cos_bend, R, nullptr);
+    if (!near.ok)
+        return first;
+    auto dist = [](const Crease& c) { return std::fabs(c.gc) / std::hypot(c.ga, c.gb); };
+    // the crease direction is perpendicular to the split normal
+    const double along = std::fabs(near.dir[0] * line[1] - near.dir[1] * line[0]);
+    if ((first.ok && !(dist(near) < dist(first))) || along < std::cos(30 * kPi / 180))
+        return first;
+    Crease c = near;
+    c.nearer = true;
+    return c;
+}
+
 // find_crease at the radius opt.radius, then (if that finds none) at opt.radius_max: the
 // smallest neighbourhood that shows the crease (close creases stay apart; noisy data gets
 // the points it needs). `dist` holds each point's x–y distance from the centre.
 Crease find_crease_scales(const std::vector<std::array<double, 3>>& pts,
-                          const std::vector<double>& dist, FeatureKind kind,
+                          const std::vector<double>& dist2, FeatureKind kind,
                           const CreaseRefineOptions& opt, double cos_bend,
-                          std::vector<std::array<double, 3>>& sub) {
+                          std::vector<std::array<double, 3>>& sub,
+                          std::vector<std::array<double, 3>>& kept) {
     auto scaled = [&](double r) {
         CreaseRefineOptions o = opt;
         o.radius = r;
@@ -302,9 +613,10 @@ Crease find_crease_scales(const std::vector<std::array<double, 3>>& pts,
         const CreaseRefineOptions o = scaled(r);
         sub.clear();
         for (std::size_t i = 0; i < pts.size(); ++i)
-            if (dist[i] <= r)
+            if (within(dist2[i], pts[i][0], pts[i][1], r))
                 sub.push_back(pts[i]);
-        return find_crease(sub, kind, o, o.max_offset > 0 ? o.max_offset : r / 2, cos_bend, r);
+        return find_crease(sub, kind, o, o.max_offset > 0 ? o.max_offset : r / 2, cos_bend, r,
+                           kept);
     };
     const double r1 = opt.radius, r2 = opt.radius_max;
     // Refit in a strip along a found crease (half-width r1 / 2, half-length r2): as many
@@ -320,11 +632,30 @@ Crease find_crease_scales(const std::vector<std::array<double, 3>>& pts,
                 sub.push_back(p);
         }
         const Crease cs =
-            find_crease(sub, kind, o, o.max_offset > 0 ? o.max_offset : r1 / 2, cos_bend, r1);
+            find_crease(sub, kind, o, o.max_offset > 0 ? o.max_offset : r1 / 2, cos_bend, r1, kept);
         return cs.ok ? cs : c;
     };
+    if (!(r2 > r1))
+        return attempt(r1);
+    // Smooth to within the noise at r2 (pts holds the points within r2): smooth at r1 as
+    // well; one test instead of two for most feature points of noisy data.
+    double quad = 0;
+    std::array<double, 3> h{0, 0, 0};
+    if (smooth_within_noise(pts, opt, quad, &h)) {
+        Crease c;
+        c.smooth = true;
+        return c;
+    }
+    // A ridge (the lower envelope of two planes) bends the quadric down across it, a valley
+    // up: a neighbourhood whose quadric is convex (concave) everywhere holds no ridge (valley)
+    // to fit. Saddles pass. (On the 1M bench scan a third of the points left here are of the
+    // wrong kind for their neighbourhood; one of 2890 would have been fitted.)
+    const bool convex = h[0] >= 0 && h[2] >= 0 && 4 * h[0] * h[2] >= h[1] * h[1];
+    const bool concave = h[0] <= 0 && h[2] <= 0 && 4 * h[0] * h[2] >= h[1] * h[1];
+    if (kind == FeatureKind::Upper ? convex : concave)
+        return {};
     Crease c1 = attempt(r1);
-    if (c1.ok || !(r2 > r1))
+    if (c1.ok)
         return c1;
     Crease c2 = attempt(r2);
     if (!c2.ok)
@@ -338,7 +669,7 @@ Crease find_crease_scales(const std::vector<std::array<double, 3>>& pts,
 // A trace stops at a feature point of its kind within 0.6 steps, where the fit fails or turns
 // by more than 30 degrees, or at the outside.
 void trace(EditableTriangulation& tri, const CreaseRefineOptions& opt, double R, double cos_bend,
-           double snap, CreaseRefineResult& res) {
+           double snap, double chord, double chord_min, CreaseRefineResult& res) {
     const double h = opt.trace_step;
     const double cos_turn = std::cos(30 * kPi / 180);
     // feature points per kind in a grid of cell h (lookups only: no iteration order matters)
@@ -387,8 +718,9 @@ void trace(EditableTriangulation& tri, const CreaseRefineOptions& opt, double R,
                 const std::uint32_t tq = tri.locate(cur, q);
                 if (tq == kNone || is_outside_triangle(tri, tq))
                     break;
-                gather(tri, tri.tri(tq), q, zc, Rg, N);
-                const Crease cr = find_crease_scales(N.pts, N.dist, kind, opt, cos_bend, N.sub);
+                gather(tri, nullptr, tri.tri(tq), q, zc, Rg, chord, chord_min, N);
+                const Crease cr =
+                    find_crease_scales(N.pts, N.dist2, kind, opt, cos_bend, N.sub, N.kept);
                 if (!cr.ok)
                     break;
                 std::array<double, 2> d = cr.dir;
@@ -463,8 +795,10 @@ TwoPlaneFit fit_two_planes(const std::vector<std::array<double, 3>>& pts,
     for (const auto& p : pts)
         w.total.add(p);
     const int n = static_cast<int>(std::ceil(kPi / step - 1e-9));
+    const double spread2[2] = {spread * spread, spread * spread};
     for (int i = 0; i < n; ++i)
-        scan_direction(pts, i * step, opt, max_offset, spread * spread, w, best);
+        scan_direction(pts, i * step, opt, -max_offset, max_offset, max_offset / 16, spread2, w,
+                       best);
     if (!best.ok)
         return best;
     // no refinement when the coarse best bends by less than half the minimum
@@ -474,7 +808,8 @@ TwoPlaneFit fit_two_planes(const std::vector<std::array<double, 3>>& pts,
     const double phi0 = std::atan2(best.ny, best.nx);
     for (int j = -3; j <= 3; ++j)
         if (j != 0)
-            scan_direction(pts, phi0 + j * step / 4, opt, max_offset, spread * spread, w, best);
+            scan_direction(pts, phi0 + j * step / 4, opt, -max_offset, max_offset, max_offset / 16,
+                           spread2, w, best);
     return best;
 }
 
@@ -510,11 +845,15 @@ CreaseRefineResult refine_creases(EditableTriangulation& tri, const CreaseRefine
         double value = 0;
     };
     struct Outcome {
-        bool fitted = false, target = false, capped = false;
+        bool fitted = false, target = false, capped = false, nearer = false, smooth = false;
+        int shared = 0; // smooth by its representative
         std::array<double, 2> dir{0, 0};
         Target tg;
     };
     const double Rg = std::max(R, opt.radius_max);
+    Adjacency adj; // steps 1-4 only read the triangulation
+    const double chord = opt.chord_step > 0 ? opt.chord_step * R : 0;
+    const double chord_min = std::max(2 * chord, opt.chord_min_length);
     // Steps 1-4 only read the triangulation: each feature point on its own, on up to
     // opt.threads threads (the results do not depend on their number), applied in order below.
     auto work = [&](std::uint32_t v, Neighbourhood& L, Outcome& O) {
@@ -522,14 +861,18 @@ CreaseRefineResult refine_creases(EditableTriangulation& tri, const CreaseRefine
         const auto& xv = tri.xy(v);
         // 1. neighbourhood
         const std::uint32_t seed[1] = {v};
-        gather(tri, seed, xv, pv.z, Rg, L);
+        gather(tri, &adj, seed, xv, pv.z, Rg, chord, chord_min, L);
         // 2.-3. fit and verdict
-        const Crease cr = find_crease_scales(L.pts, L.dist, pv.feature, opt, cos_bend, L.sub);
-        if (!cr.ok)
+        const Crease cr =
+            find_crease_scales(L.pts, L.dist2, pv.feature, opt, cos_bend, L.sub, L.kept);
+        if (!cr.ok) {
+            O.smooth = cr.smooth;
             return;
+        }
         const PlaneFit& A = cr.A;
         const double ga = cr.ga, gb = cr.gb, gc = cr.gc;
         O.fitted = true;
+        O.nearer = cr.nearer;
         const std::array<double, 2> dir = cr.dir;
         O.dir = dir;
         if (!opt.relocate)
@@ -625,20 +968,69 @@ CreaseRefineResult refine_creases(EditableTriangulation& tri, const CreaseRefine
     res.features = feats.size();
     std::vector<Outcome> outcome(feats.size());
     const unsigned nthreads = static_cast<unsigned>(std::clamp<std::size_t>(opt.threads, 1, 64));
-    auto run = [&](unsigned id) {
+    if (!feats.empty())
+        adj = surface_adjacency(tri, nthreads, chord > 0 ? chord_min : 0);
+    // Shared smoothness: a feature point within Rg / 2 of a representative whose Rg disc is
+    // smooth to within the noise has no crease within Rg / 2 of itself either (any crease
+    // lies at least Rg from the representative), and a crease the fit accepts lies within
+    // half the radius: so it is smooth too, without a neighbourhood of its own. On noisy data
+    // bend-detect marks clusters of points on smooth ground; about one in ten is looked at.
+    // Representatives are picked in vertex order (a point is one unless an earlier one lies
+    // within Rg / 2; else it refers to the nearest, the lower index on ties): deterministic.
+    const double share = opt.drop_smooth ? Rg / 2 : 0;
+    std::vector<std::uint32_t> rep(feats.size(), kNone); // index into feats; kNone: itself
+    if (share > 0) {
+        std::map<std::pair<long long, long long>, std::vector<std::uint32_t>> grid;
+        auto key = [&](const std::array<double, 2>& q) {
+            return std::make_pair(static_cast<long long>(std::floor(q[0] / share)),
+                                  static_cast<long long>(std::floor(q[1] / share)));
+        };
+        for (std::uint32_t k = 0; k < feats.size(); ++k) {
+            const auto& q = tri.xy(feats[k]);
+            const auto c = key(q);
+            double best = share;
+            for (long long dx = -1; dx <= 1; ++dx)
+                for (long long dy = -1; dy <= 1; ++dy) {
+                    auto it = grid.find({c.first + dx, c.second + dy});
+                    if (it == grid.end())
+                        continue;
+                    for (std::uint32_t r : it->second) {
+                        const double d = dist_xy(tri.xy(feats[r]), q);
+                        if (d < best || (d == best && rep[k] != kNone && r < rep[k])) {
+                            best = d;
+                            rep[k] = r;
+                        }
+                    }
+                }
+            if (rep[k] == kNone)
+                grid[c].push_back(k);
+        }
+    }
+    // pass 0: the representatives; pass 1: the others, unless their representative is smooth
+    auto run = [&](unsigned id, int pass) {
         Neighbourhood L;
-        for (std::size_t k = id; k < feats.size(); k += nthreads)
+        for (std::size_t k = id; k < feats.size(); k += nthreads) {
+            if ((rep[k] == kNone) != (pass == 0))
+                continue;
+            if (pass == 1 && outcome[rep[k]].smooth) {
+                outcome[k].smooth = true;
+                ++outcome[k].shared;
+                continue;
+            }
             work(feats[k], L, outcome[k]);
+        }
     };
-    if (nthreads <= 1 || feats.size() < 256) {
-        run(0);
-    } else {
+    for (int pass = 0; pass < 2; ++pass) {
+        if (nthreads <= 1 || feats.size() < 256) {
+            run(0, pass);
+            continue;
+        }
         std::vector<std::thread> pool;
         std::vector<std::exception_ptr> errors(nthreads);
         for (unsigned id = 0; id < nthreads; ++id)
             pool.emplace_back([&, id] {
                 try {
-                    run(id);
+                    run(id, pass);
                 } catch (...) {
                     errors[id] = std::current_exception();
                 }
@@ -650,18 +1042,29 @@ CreaseRefineResult refine_creases(EditableTriangulation& tri, const CreaseRefine
                 std::rethrow_exception(e);
     }
     std::vector<Target> targets;
+    std::vector<std::uint32_t> smooth;
     for (std::size_t k = 0; k < feats.size(); ++k) {
         const Outcome& O = outcome[k];
         if (O.fitted) {
             ++res.fitted;
+            res.nearer += O.nearer;
             res.dir[feats[k]] = O.dir;
         }
         res.capped += O.capped;
+        if (O.smooth && opt.drop_smooth)
+            smooth.push_back(feats[k]);
+        res.shared += O.shared;
         if (O.target)
             targets.push_back(O.tg);
     }
 
-    // 5. apply: clear the sources, then mark the targets in (edge, position) order
+    // 5. apply: clear the smooth ones and the sources, then mark the targets in (edge,
+    // position) order
+    for (std::uint32_t v : smooth) {
+        tri.point(v).feature = FeatureKind::None;
+        tri.point(v).value = 0;
+    }
+    res.dropped = smooth.size();
     for (const auto& t : targets) {
         tri.point(t.src).feature = FeatureKind::None;
         tri.point(t.src).value = 0;
@@ -735,7 +1138,7 @@ CreaseRefineResult refine_creases(EditableTriangulation& tri, const CreaseRefine
     }
     res.dir.resize(tri.vertex_count(), {0.0, 0.0});
     if (opt.trace_step > 0)
-        trace(tri, opt, R, cos_bend, snap, res);
+        trace(tri, opt, R, cos_bend, snap, chord, chord_min, res);
     return res;
 }
 

@@ -117,3 +117,186 @@ TEST_CASE("refine_creases: a valley is not taken for a ridge", "[features]") {
     CHECK(r.fitted == 0);
     CHECK(r.inserted + r.moved == 0);
 }
+
+TEST_CASE("refine_creases: a crown edge beside a narrow chamfer stays on the crown edge",
+          "[features]") {
+    // Rows along x, 0.8 apart: a crown (z = 10, x <= 3), a 0.6 wide 45 degree chamfer, a steep
+    // wall (slope 9.5, sampled densely as a probe climbing it is) and the plate. Feature points
+    // on the sample at the crown edge x = 3. The disc around the crown edge reaches the wall,
+    // whose points misfit any plane through the chamfer, so the best split of the whole disc is
+    // the chamfer edge x = 3.6; the nearer crease found inside its crown side must win.
+    auto z = [](double x, double) {
+        if (x <= 3)
+            return 10.0;
+        if (x <= 3 + 0.6)
+            return 10 - (x - 3);
+        return std::max(0.0, 10 - 0.6 - 9.5 * (x - 3 - 0.6));
+    };
+    std::vector<double> wall;
+    for (double x = 3.01 + 0.6; x < 3.95 + 0.6; x += 0.02)
+        wall.push_back(x);
+    auto paths = testing::raster_paths(10, 0, 0.8, 0, 8, 0.2, z, [&](int) { return wall; });
+    // noise 0.025 in z and in x-y; x-y noise shows in z times the slope
+    std::uint32_t seed = 777;
+    auto gauss = [&] {
+        double sum = 0;
+        for (int i = 0; i < 12; ++i) {
+            seed = seed * 1664525u + 1013904223u;
+            sum += static_cast<double>(seed >> 8) / 16777216.0;
+        }
+        return sum - 6;
+    };
+    for (auto& p : paths)
+        for (auto& q : p) {
+            const double slope = q.x <= 3 ? 0 : q.x <= 3 + 0.6 ? 1 : q.z > 0 ? 9.5 : 0;
+            q.z += 0.025 * std::sqrt(1 + slope * slope) * gauss();
+            if (std::fabs(q.x - 3) < 1e-9)
+                q.feature = FeatureKind::Upper;
+        }
+    EditableTriangulation tri(testing::cdt_mesh(paths));
+    CreaseRefineOptions opt;
+    opt.radius = 1.2;
+    opt.radius_max = 2.0;
+    opt.noise = 0.025;
+    opt.noise_xy = 0.025;
+    const auto r = refine_creases(tri, opt);
+    tri.check();
+    REQUIRE(r.features == 10);
+    CHECK(r.fitted >= 8);
+    CHECK(r.nearer >= 1);
+    std::size_t on_crown = 0, on_chamfer = 0;
+    for (std::uint32_t v = 0; v < tri.vertex_count(); ++v) {
+        const auto& p = tri.point(v);
+        if (p.feature == FeatureKind::None)
+            continue;
+        on_crown += std::fabs(p.x - 3) < 0.1;
+        on_chamfer += std::fabs(p.x - 3 - 0.6) < 0.3;
+    }
+    CHECK(on_crown >= 8);
+    CHECK(on_chamfer == 0);
+}
+
+TEST_CASE("refine_creases: feature points on a smooth noisy surface are dropped", "[features]") {
+    // a gently curved surface with z noise 0.025; every second sample marked (bend-detect marks
+    // noise on noisy data); a quadric explains every neighbourhood to within the noise. The
+    // outcome is the same on one thread and on three.
+    std::uint32_t seed = 99;
+    auto gauss = [&] {
+        double sum = 0;
+        for (int i = 0; i < 12; ++i) {
+            seed = seed * 1664525u + 1013904223u;
+            sum += static_cast<double>(seed >> 8) / 16777216.0;
+        }
+        return sum - 6;
+    };
+    auto paths = testing::raster_paths(16, 0, 0.8, 0, 10, 0.25,
+                                       [](double x, double y) { return 0.02 * x * x + 0.1 * y; });
+    int k = 0;
+    for (auto& p : paths)
+        for (auto& q : p) {
+            q.z += 0.025 * gauss();
+            if (++k % 2 == 0)
+                q.feature = k % 4 == 0 ? FeatureKind::Upper : FeatureKind::Lower;
+        }
+    const bool drop = GENERATE(true, false);
+    EditableTriangulation tri(testing::cdt_mesh(paths)), tri3 = tri;
+    CreaseRefineOptions opt;
+    opt.radius = 1.2;
+    opt.radius_max = 2.0;
+    opt.noise = 0.025;
+    opt.drop_smooth = drop;
+    const auto r = refine_creases(tri, opt);
+    opt.threads = 3;
+    const auto r3 = refine_creases(tri3, opt);
+    REQUIRE(r.features > 256); // more than one thread takes
+    CHECK(r3.dropped == r.dropped);
+    CHECK(r3.shared == r.shared);
+    REQUIRE(tri3.vertex_count() == tri.vertex_count());
+    for (std::uint32_t v = 0; v < tri.vertex_count(); ++v)
+        REQUIRE(tri3.point(v).feature == tri.point(v).feature);
+    CHECK(r.fitted == 0);
+    std::size_t left = 0;
+    for (std::uint32_t v = 0; v < tri.vertex_count(); ++v)
+        left += tri.point(v).feature != FeatureKind::None;
+    if (drop) {
+        CHECK(r.dropped > r.features * 9 / 10);
+        CHECK(r.shared > r.dropped / 2); // most without a fit of their own
+        CHECK(left == r.features - r.dropped);
+    } else {
+        CHECK(r.dropped == 0);
+        CHECK(r.shared == 0);
+        CHECK(left == r.features);
+    }
+}
+
+TEST_CASE("refine_creases: on reduced data the points along long path edges carry the plane",
+          "[features]") {
+    // Rows along x, 0.8 apart, across a flat top (z = 10) that ends at x = 5 in a wall of
+    // slope 2. TDS left the top as one chord per row (x = 0 to the edge sample at x = 5); the
+    // wall keeps its samples. Around the crease the top has vertices only on the line x = 5:
+    // no plane without the points along the chords.
+    auto z = [](double x, double) { return x <= 5 ? 10.0 : std::max(0.0, 10 - 2 * (x - 5)); };
+    auto paths = testing::raster_paths(10, 0, 0.8, 5, 10, 0.25, z,
+                                       [](int) { return std::vector<double>{0.0}; });
+    for (auto& p : paths)
+        for (auto& q : p)
+            if (std::fabs(q.x - 5) < 1e-9)
+                q.feature = FeatureKind::Upper;
+    const double chord = GENERATE(0.25, 0.0);
+    EditableTriangulation tri(testing::cdt_mesh(paths));
+    CreaseRefineOptions opt;
+    opt.radius = 1.2;
+    opt.chord_step = chord;
+    const auto r = refine_creases(tri, opt);
+    REQUIRE(r.features == 10);
+    if (chord > 0) {
+        CHECK(r.fitted >= 8);
+        for (std::uint32_t v = 0; v < tri.vertex_count(); ++v)
+            if (r.dir[v][0] != 0 || r.dir[v][1] != 0)
+                CHECK(std::fabs(r.dir[v][1]) > std::cos(5 * kPi / 180)); // along y
+    } else {
+        CHECK(r.fitted <= 2);
+    }
+}
+
+TEST_CASE("refine_creases: a chord that only crosses the neighbourhood carries the plane too",
+          "[features]") {
+    // Rows along x, 0.8 apart; a flat top (z = 10) for y <= 4.4 and a wall of slope 2 beyond:
+    // a crease parallel to the rows, between the rows y = 4.0 and 4.8. TDS left each flat
+    // row as one chord from x = 0 to x = 20, both ends far outside the neighbourhood of a
+    // feature point on the row y = 4.8; the chords must still be found (they are edges of the
+    // triangles around the points found).
+    auto z = [](double, double y) { return y <= 4.4 ? 10.0 : 10 - 2 * (y - 4.4); };
+    std::vector<std::vector<PathPoint>> paths;
+    for (int r = 0; r < 10; ++r) {
+        const double y = 0.8 * r;
+        std::vector<PathPoint> row;
+        for (double x = 0; x <= 20.001; x += y <= 4.4 ? 20 : 0.25) {
+            PathPoint p;
+            p.x = x;
+            p.y = y;
+            p.z = z(x, y);
+            row.push_back(p);
+        }
+        paths.push_back(row);
+    }
+    for (auto& q : paths[6])
+        if (std::fabs(q.x - 10) < 1e-9)
+            q.feature = FeatureKind::Upper;
+    const double chord = GENERATE(0.25, 0.0);
+    EditableTriangulation tri(testing::cdt_mesh(paths));
+    CreaseRefineOptions opt;
+    opt.radius = 2.0;
+    opt.chord_step = chord;
+    opt.trace_step = 0;
+    const auto r = refine_creases(tri, opt);
+    REQUIRE(r.features == 1);
+    if (chord > 0) {
+        REQUIRE(r.fitted == 1);
+        for (std::uint32_t v = 0; v < tri.vertex_count(); ++v)
+            if (r.dir[v][0] != 0 || r.dir[v][1] != 0)
+                CHECK(std::fabs(r.dir[v][0]) > std::cos(5 * kPi / 180)); // along x
+    } else {
+        CHECK(r.fitted == 0);
+    }
+}
