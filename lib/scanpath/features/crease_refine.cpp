@@ -211,8 +211,10 @@ void long_path_edges(const EditableTriangulation& tri, std::uint32_t t, double c
         if (tri.edge_kind(t, j) != EdgeKind::Path)
             continue;
         const std::uint32_t a = v[(j + 1) % 3], b = v[(j + 2) % 3];
-        if (!is_surface(tri, a) || !is_surface(tri, b) ||
-            !(dist_xy(tri.xy(a), tri.xy(b)) > chord_min))
+        const auto &xa = tri.xy(a), &xb = tri.xy(b);
+        const double dx = xb[0] - xa[0], dy = xb[1] - xa[1];
+        if (!(dx * dx + dy * dy > chord_min * chord_min) || !is_surface(tri, a) ||
+            !is_surface(tri, b))
             continue;
         f(std::min(a, b), std::max(a, b));
     }
