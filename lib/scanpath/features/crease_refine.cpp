@@ -9,6 +9,7 @@
 #include <numeric>
 #include <thread>
 #include <tuple>
+#include <unordered_map>
 
 namespace scanpath::features {
 
@@ -982,22 +983,35 @@ CreaseRefineResult refine_creases(EditableTriangulation& tri, const CreaseRefine
     const double share = opt.drop_smooth ? Rg / 2 : 0;
     std::vector<std::uint32_t> rep(feats.size(), kNone); // index into feats; kNone: itself
     if (share > 0) {
-        std::map<std::pair<long long, long long>, std::vector<std::uint32_t>> grid;
+        // cells of side Rg / 2 (lookups only: no iteration order matters)
+        struct CellHash {
+            std::size_t operator()(const std::pair<long long, long long>& c) const {
+                return static_cast<std::size_t>(
+                    (static_cast<std::uint64_t>(c.first) * 0x9E3779B97F4A7C15ull) ^
+                    static_cast<std::uint64_t>(c.second));
+            }
+        };
+        std::unordered_map<std::pair<long long, long long>, std::vector<std::uint32_t>, CellHash>
+            grid;
+        grid.reserve(feats.size() / 4 + 16);
         auto key = [&](const std::array<double, 2>& q) {
             return std::make_pair(static_cast<long long>(std::floor(q[0] / share)),
                                   static_cast<long long>(std::floor(q[1] / share)));
         };
+        const double share2 = share * share;
         for (std::uint32_t k = 0; k < feats.size(); ++k) {
             const auto& q = tri.xy(feats[k]);
             const auto c = key(q);
-            double best = share;
+            double best = share2; // squared distances
             for (long long dx = -1; dx <= 1; ++dx)
                 for (long long dy = -1; dy <= 1; ++dy) {
                     auto it = grid.find({c.first + dx, c.second + dy});
                     if (it == grid.end())
                         continue;
                     for (std::uint32_t r : it->second) {
-                        const double d = dist_xy(tri.xy(feats[r]), q);
+                        const auto& xr = tri.xy(feats[r]);
+                        const double ex = xr[0] - q[0], ey = xr[1] - q[1];
+                        const double d = ex * ex + ey * ey;
                         if (d < best || (d == best && rep[k] != kNone && r < rep[k])) {
                             best = d;
                             rep[k] = r;
