@@ -970,7 +970,10 @@ CreaseRefineResult refine_creases(EditableTriangulation& tri, const CreaseRefine
             feats.push_back(v);
     res.features = feats.size();
     std::vector<Outcome> outcome(feats.size());
-    const unsigned nthreads = static_cast<unsigned>(std::clamp<std::size_t>(opt.threads, 1, 64));
+    // (few feature points: one thread, which then takes every one of them)
+    const unsigned nthreads =
+        feats.size() < 256 ? 1u
+                           : static_cast<unsigned>(std::clamp<std::size_t>(opt.threads, 1, 64));
     if (!feats.empty())
         adj = surface_adjacency(tri, nthreads, chord > 0 ? chord_min : 0);
     // Shared smoothness: a feature point within Rg / 2 of a representative whose Rg disc is
@@ -1037,7 +1040,7 @@ CreaseRefineResult refine_creases(EditableTriangulation& tri, const CreaseRefine
         }
     };
     for (int pass = 0; pass < 2; ++pass) {
-        if (nthreads <= 1 || feats.size() < 256) {
+        if (nthreads <= 1) {
             run(0, pass);
             continue;
         }

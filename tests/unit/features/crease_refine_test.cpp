@@ -300,3 +300,24 @@ TEST_CASE("refine_creases: a chord that only crosses the neighbourhood carries t
         CHECK(r.fitted == 0);
     }
 }
+
+TEST_CASE("refine_creases: with few feature points every one is fitted on any thread count",
+          "[features]") {
+    // 10 feature points (fewer than the parallel threshold): two threads must not leave every
+    // other one unlooked-at
+    auto paths = testing::raster_paths(10, 0, 1, 0, 10, 0.25, roof_z);
+    for (auto& p : paths)
+        for (std::size_t i = 0; i + 1 < p.size(); ++i)
+            if (p[i].x < ridge_x(p[i].y) && p[i + 1].x > ridge_x(p[i].y) && i + 2 < p.size())
+                p[i + 2].feature = FeatureKind::Upper;
+    for (unsigned threads : {1u, 2u, 4u}) {
+        EditableTriangulation tri(testing::cdt_mesh(paths));
+        CreaseRefineOptions opt;
+        opt.radius = 1.5;
+        opt.threads = threads;
+        const auto r = refine_creases(tri, opt);
+        INFO("threads " << threads);
+        CHECK(r.features == 10);
+        CHECK(r.fitted == 10);
+    }
+}
