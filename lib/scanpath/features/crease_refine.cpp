@@ -1,14 +1,15 @@
 #include "scanpath/features/crease_refine.hpp"
 
+#include "scanpath/core/parallel.hpp"
 #include "scanpath/features/feature_graph.hpp"
 
 #include <algorithm>
-#include <exception>
+#include <cmath>
 #include <limits>
 #include <map>
 #include <numeric>
-#include <thread>
 #include <tuple>
+#include <type_traits>
 #include <unordered_map>
 
 namespace scanpath::features {
@@ -224,7 +225,6 @@ void long_path_edges(const EditableTriangulation& tri, std::uint32_t t, double c
 Adjacency surface_adjacency(const EditableTriangulation& tri, unsigned nthreads, double chord_min) {
     const std::uint32_t nv = static_cast<std::uint32_t>(tri.vertex_count());
     Adjacency A;
-    A.start.assign(nv + 1, 0);
     // the neighbours of u (first meetings, surface vertices only) into out; returns the count
     auto list = [&](std::uint32_t u, std::uint32_t* out, std::size_t cap) {
         std::size_t n = 0;
@@ -243,67 +243,58 @@ Adjacency surface_adjacency(const EditableTriangulation& tri, unsigned nthreads,
         });
         return n;
     };
+    // over contiguous vertex ranges, one per thread
     auto parallel = [&](auto&& body) {
-        if (nthreads <= 1 || nv < 65536) {
-            body(0u, nv);
-            return;
-        }
-        std::vector<std::thread> pool;
-        const std::uint32_t chunk = (nv + nthreads - 1) / nthreads;
-        for (unsigned id = 0; id < nthreads; ++id) {
+        const unsigned n = nv < 65536 ? 1u : nthreads;
+        const std::uint32_t chunk = (nv + n - 1) / n;
+        run_threads(n, [&](unsigned id) {
             const std::uint32_t lo = std::min(nv, id * chunk), hi = std::min(nv, lo + chunk);
-            pool.emplace_back([&body, lo, hi] { body(lo, hi); });
-        }
-        for (auto& t : pool)
-            t.join();
+            body(lo, hi);
+        });
     };
-    // Degrees first (a star has at most as many vertices as triangles plus one; 4096 is far
-    // beyond any real star), then the lists into their places.
+    // A table of per-vertex lists (CSR): the counts first, then the lists into their places.
+    // fill(u, out, cap) writes u's list (at most cap entries) and returns its length. A star
+    // has at most as many vertices and edges as twice its triangles; 4096 is far beyond any
+    // real one.
     constexpr std::size_t kCap = 4096;
-    parallel([&](std::uint32_t lo, std::uint32_t hi) {
-        std::vector<std::uint32_t> buf(kCap);
-        for (std::uint32_t u = lo; u < hi; ++u)
-            A.start[u + 1] = static_cast<std::uint32_t>(list(u, buf.data(), kCap));
-    });
-    for (std::uint32_t u = 0; u < nv; ++u)
-        A.start[u + 1] += A.start[u];
-    A.nb.resize(A.start[nv]);
-    parallel([&](std::uint32_t lo, std::uint32_t hi) {
-        for (std::uint32_t u = lo; u < hi; ++u)
-            list(u, A.nb.data() + A.start[u], A.start[u + 1] - A.start[u]);
-    });
-    // the long path edges around each vertex, likewise (none without a threshold)
-    A.cstart.assign(nv + 1, 0);
-    if (chord_min > 0) {
-        auto chords = [&](std::uint32_t u, std::pair<std::uint32_t, std::uint32_t>* out,
-                          std::size_t cap) {
-            std::size_t n = 0;
-            if (!is_surface(tri, u))
-                return n;
-            tri.for_each_star(u, [&](std::uint32_t t) {
-                long_path_edges(tri, t, chord_min, [&](std::uint32_t a, std::uint32_t b) {
-                    bool seen = false;
-                    for (std::size_t k = 0; k < n && !seen; ++k)
-                        seen = out[k].first == a && out[k].second == b;
-                    if (!seen && n < cap)
-                        out[n++] = {a, b};
-                });
-            });
-            return n;
-        };
+    auto csr = [&](auto&& fill, std::vector<std::uint32_t>& start, auto& data) {
+        using T = typename std::decay_t<decltype(data)>::value_type;
+        start.assign(nv + 1, 0);
         parallel([&](std::uint32_t lo, std::uint32_t hi) {
-            std::vector<std::pair<std::uint32_t, std::uint32_t>> buf(kCap);
+            std::vector<T> buf(kCap);
             for (std::uint32_t u = lo; u < hi; ++u)
-                A.cstart[u + 1] = static_cast<std::uint32_t>(chords(u, buf.data(), kCap));
+                start[u + 1] = static_cast<std::uint32_t>(fill(u, buf.data(), kCap));
         });
         for (std::uint32_t u = 0; u < nv; ++u)
-            A.cstart[u + 1] += A.cstart[u];
-        A.chords.resize(A.cstart[nv]);
+            start[u + 1] += start[u];
+        data.resize(start[nv]);
         parallel([&](std::uint32_t lo, std::uint32_t hi) {
             for (std::uint32_t u = lo; u < hi; ++u)
-                chords(u, A.chords.data() + A.cstart[u], A.cstart[u + 1] - A.cstart[u]);
+                fill(u, data.data() + start[u], start[u + 1] - start[u]);
         });
-    }
+    };
+    csr(list, A.start, A.nb);
+    // the long path edges around each vertex (none without a threshold)
+    auto chords = [&](std::uint32_t u, std::pair<std::uint32_t, std::uint32_t>* out,
+                      std::size_t cap) {
+        std::size_t n = 0;
+        if (!is_surface(tri, u))
+            return n;
+        tri.for_each_star(u, [&](std::uint32_t t) {
+            long_path_edges(tri, t, chord_min, [&](std::uint32_t a, std::uint32_t b) {
+                bool seen = false;
+                for (std::size_t k = 0; k < n && !seen; ++k)
+                    seen = out[k].first == a && out[k].second == b;
+                if (!seen && n < cap)
+                    out[n++] = {a, b};
+            });
+        });
+        return n;
+    };
+    if (chord_min > 0)
+        csr(chords, A.cstart, A.chords);
+    else
+        A.cstart.assign(nv + 1, 0);
     return A;
 }
 
@@ -1040,25 +1031,7 @@ CreaseRefineResult refine_creases(EditableTriangulation& tri, const CreaseRefine
         }
     };
     for (int pass = 0; pass < 2; ++pass) {
-        if (nthreads <= 1) {
-            run(0, pass);
-            continue;
-        }
-        std::vector<std::thread> pool;
-        std::vector<std::exception_ptr> errors(nthreads);
-        for (unsigned id = 0; id < nthreads; ++id)
-            pool.emplace_back([&, id] {
-                try {
-                    run(id, pass);
-                } catch (...) {
-                    errors[id] = std::current_exception();
-                }
-            });
-        for (auto& t : pool)
-            t.join();
-        for (auto& e : errors)
-            if (e)
-                std::rethrow_exception(e);
+        run_threads(nthreads, [&](unsigned id) { run(id, pass); });
     }
     std::vector<Target> targets;
     std::vector<std::uint32_t> smooth;

@@ -1,15 +1,14 @@
 #include "scanpath/features/feature_graph.hpp"
 
+#include "scanpath/core/parallel.hpp"
 #include "scanpath/geom/segment_crossings.hpp"
 
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <exception>
 #include <map>
 #include <numeric>
 #include <queue>
-#include <thread>
 #include <tuple>
 #include <unordered_set>
 
@@ -504,23 +503,7 @@ FeatureGraphs build_feature_graphs(const EditableTriangulation& tri,
         }
     };
     if (opt.threads > 1 && !fp[0].empty() && !fp[1].empty()) {
-        std::exception_ptr error;
-        std::thread lower([&] {
-            try {
-                build_kind(1);
-            } catch (...) {
-                error = std::current_exception();
-            }
-        });
-        try {
-            build_kind(0);
-        } catch (...) {
-            lower.join();
-            throw;
-        }
-        lower.join();
-        if (error)
-            std::rethrow_exception(error);
+        run_side_by_side([&] { build_kind(0); }, [&] { build_kind(1); });
     } else {
         build_kind(0);
         build_kind(1);

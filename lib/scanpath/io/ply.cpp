@@ -1,6 +1,7 @@
 #include "scanpath/io/ply.hpp"
 
 #include "scanpath/core/errors.hpp"
+#include "scanpath/core/parallel.hpp"
 #include "scanpath/io/format_number.hpp"
 #include "scanpath/io/path_stream.hpp"
 
@@ -8,7 +9,6 @@
 #include <charconv>
 #include <cmath>
 #include <string>
-#include <thread>
 
 namespace scanpath::io {
 
@@ -37,27 +37,24 @@ template <class Row> void write_rows(Output& out, std::size_t n, const Row& row)
         for (std::size_t i = b; i < e; ++i)
             sink(buf, row(i, buf));
     };
-    const std::size_t half = n >= kParallelRows ? n / 2 : n;
-    std::string second;
-    std::thread t;
-    if (half < n)
-        t = std::thread([&] {
-            second.reserve((n - half) * 48);
-            serial(half, n, [&](const char* b, const char* e) { second.append(b, e); });
-        });
-    try {
-        serial(0, half, [&](const char* b, const char* e) {
-            out.buf().append(b, e);
+    auto stream = [&](std::size_t b, std::size_t e) {
+        serial(b, e, [&](const char* p, const char* q) {
+            out.buf().append(p, q);
             out.maybe_flush();
         });
-    } catch (...) {
-        if (t.joinable())
-            t.join();
-        throw;
-    }
-    if (!t.joinable())
+    };
+    if (n < kParallelRows) {
+        stream(0, n);
         return;
-    t.join();
+    }
+    const std::size_t half = n / 2;
+    std::string second;
+    run_side_by_side([&] { stream(0, half); },
+                     [&] {
+                         second.reserve((n - half) * 48);
+                         serial(half, n,
+                                [&](const char* p, const char* q) { second.append(p, q); });
+                     });
     for (std::size_t k = 0; k < second.size(); k += 1u << 20) {
         out.buf().append(second, k, 1u << 20);
         out.maybe_flush();

@@ -1,14 +1,13 @@
 #include "scanpath/tri/path_triangulation.hpp"
 
 #include "scanpath/core/errors.hpp"
+#include "scanpath/core/parallel.hpp"
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <exception>
 #include <limits>
 #include <random>
-#include <thread>
 
 namespace scanpath::tri {
 
@@ -444,23 +443,8 @@ TriangulationResult PathTriangulator::finish(TriangulationWork* keep) {
         // thread while this one extracts the faces.
         if (!keep)
             T.drop_adjacency();
-        std::exception_ptr error;
-        std::thread edges([&] {
-            try {
-                extract_edges(T, W.out_id, next, res.edges);
-            } catch (...) {
-                error = std::current_exception();
-            }
-        });
-        try {
-            extract_faces(T, W.out_id, next, res.faces);
-        } catch (...) {
-            edges.join();
-            throw;
-        }
-        edges.join();
-        if (error)
-            std::rethrow_exception(error);
+        run_side_by_side([&] { extract_faces(T, W.out_id, next, res.faces); },
+                         [&] { extract_edges(T, W.out_id, next, res.edges); });
         if (!keep)
             W = TriangulationWork{};
     } else {

@@ -1,5 +1,6 @@
 #include "scanpath/features/crease_refine.hpp"
 #include "scanpath/features/editable_triangulation.hpp"
+#include "scanpath/synth/rng.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -137,15 +138,8 @@ TEST_CASE("refine_creases: a crown edge beside a narrow chamfer stays on the cro
         wall.push_back(x);
     auto paths = testing::raster_paths(10, 0, 0.8, 0, 8, 0.2, z, [&](int) { return wall; });
     // noise 0.025 in z and in x-y; x-y noise shows in z times the slope
-    std::uint32_t seed = 777;
-    auto gauss = [&] {
-        double sum = 0;
-        for (int i = 0; i < 12; ++i) {
-            seed = seed * 1664525u + 1013904223u;
-            sum += static_cast<double>(seed >> 8) / 16777216.0;
-        }
-        return sum - 6;
-    };
+    synth::Rng rng(777);
+    auto gauss = [&] { return rng.gaussian(); };
     for (auto& p : paths)
         for (auto& q : p) {
             const double slope = q.x <= 3 ? 0 : q.x <= 3 + 0.6 ? 1 : q.z > 0 ? 9.5 : 0;
@@ -180,15 +174,8 @@ TEST_CASE("refine_creases: feature points on a smooth noisy surface are dropped"
     // a gently curved surface with z noise 0.025; every second sample marked (bend-detect marks
     // noise on noisy data); a quadric explains every neighbourhood to within the noise. The
     // outcome is the same on one thread and on three.
-    std::uint32_t seed = 99;
-    auto gauss = [&] {
-        double sum = 0;
-        for (int i = 0; i < 12; ++i) {
-            seed = seed * 1664525u + 1013904223u;
-            sum += static_cast<double>(seed >> 8) / 16777216.0;
-        }
-        return sum - 6;
-    };
+    synth::Rng rng(99);
+    auto gauss = [&] { return rng.gaussian(); };
     auto paths = testing::raster_paths(16, 0, 0.8, 0, 10, 0.25,
                                        [](double x, double y) { return 0.02 * x * x + 0.1 * y; });
     int k = 0;

@@ -1,4 +1,5 @@
 #include "scanpath/features/feature_graph.hpp"
+#include "scanpath/synth/rng.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -53,11 +54,8 @@ TEST_CASE("estimate_path_spacing: dense rows with x-y jitter", "[features]") {
     // (as x-y noise does where a dense scan climbs a steep wall): triangles whose far edge
     // lies a few samples along the vertex's own row must not count
     auto paths = testing::raster_paths(8, 0, 1, 0, 6, 0.02, [](double, double) { return 1.0; });
-    std::uint32_t seed = 12345;
-    auto jitter = [&] {
-        seed = seed * 1664525u + 1013904223u;
-        return 0.12 * (static_cast<double>(seed >> 8) / 16777216.0 - 0.5);
-    };
+    synth::Rng rng(12345);
+    auto jitter = [&] { return 0.12 * (rng.uniform01() - 0.5); };
     for (auto& p : paths)
         for (auto& q : p)
             q.y += jitter();
