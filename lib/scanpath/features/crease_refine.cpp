@@ -32,6 +32,19 @@ struct Moments {
         sz += p[2];
         szz += p[2] * p[2];
     }
+    Moments& operator+=(const Moments& o) {
+        sxx += o.sxx;
+        sxy += o.sxy;
+        sx += o.sx;
+        syy += o.syy;
+        sy += o.sy;
+        n += o.n;
+        sxz += o.sxz;
+        syz += o.syz;
+        sz += o.sz;
+        szz += o.szz;
+        return *this;
+    }
     Moments minus(const Moments& o) const {
         return {sxx - o.sxx, sxy - o.sxy, sx - o.sx,   syy - o.syy, sy - o.sy,
                 n - o.n,     sxz - o.sxz, syz - o.syz, sz - o.sz,   szz - o.szz};
@@ -64,6 +77,7 @@ PlaneFit fit_plane(const Moments& m, int min_side, double min_spread2, double& s
 struct Scan {
     std::vector<std::pair<double, std::uint32_t>> band; // (s, index) of the points near the line
     std::vector<std::pair<double, std::uint32_t>> tmp;  // bucket sort work space
+    std::vector<Moments> bins;                          // scan_bins' work space
     Moments total;                                      // of all points (any direction)
 };
 
@@ -135,6 +149,63 @@ void scan_direction(const std::vector<std::array<double, 3>>& pts, double phi,
         if (!(off >= lo && off <= hi) || off - last_off < min_step)
             continue;
         last_off = off;
+        double e0 = 0, e1 = 0;
+        const PlaneFit f0 = fit_plane(A, opt.min_side, spread2[0], e0);
+        if (!f0.ok || (best.ok && e0 >= best.sse))
+            continue;
+        const PlaneFit f1 = fit_plane(w.total.minus(A), opt.min_side, spread2[1], e1);
+        if (!f1.ok || (best.ok && e0 + e1 >= best.sse))
+            continue;
+        best.ok = true;
+        best.side[0] = f0;
+        best.side[1] = f1;
+        best.nx = nx;
+        best.ny = ny;
+        best.offset = off;
+        best.sse = e0 + e1;
+        best.side_sse[0] = e0;
+        best.side_sse[1] = e1;
+        best.count[0] = static_cast<std::size_t>(A.n);
+        best.count[1] = m - best.count[0];
+    }
+}
+
+// The coarse form of scan_direction: the band [lo, hi] cut into `bins` equal bins, the points
+// summed per bin (no sort), and the splits tried at the bin edges only; where empty bins lie
+// between two points, once, at the middle of the gap. Linear in the points; the split found
+// is within one bin width of the best one scan_direction finds at that direction.
+void scan_bins(const std::vector<std::array<double, 3>>& pts, double phi,
+               const CreaseRefineOptions& opt, double lo, double hi, int bins,
+               const double (&spread2)[2], Scan& w, TwoPlaneFit& best) {
+    const std::size_t m = pts.size();
+    const double nx = std::cos(phi), ny = std::sin(phi);
+    const double width = (hi - lo) / bins;
+    w.bins.assign(static_cast<std::size_t>(bins) + 2, Moments{});
+    for (const auto& p : pts) {
+        const double si = p[0] * nx + p[1] * ny;
+        int b;
+        if (si < lo)
+            b = 0;
+        else if (si >= hi)
+            b = bins + 1;
+        else
+            b = 1 + std::min(bins - 1, static_cast<int>((si - lo) / width));
+        w.bins[static_cast<std::size_t>(b)].add(p);
+    }
+    const double ms = std::max(1, opt.min_side);
+    Moments A = w.bins[0];
+    int last_full = 0; // the last non-empty bin so far (bin 0: below lo)
+    // edge e (0..bins) lies between bin e and bin e + 1, at lo + e width
+    for (int e = 0; e <= bins; ++e) {
+        if (e > 0 && w.bins[static_cast<std::size_t>(e)].n > 0) {
+            A += w.bins[static_cast<std::size_t>(e)];
+            last_full = e;
+        }
+        if (e < bins && w.bins[static_cast<std::size_t>(e) + 1].n == 0)
+            continue; // the same split as at the next edge
+        if (A.n < ms || static_cast<double>(m) - A.n < ms)
+            continue;
+        const double off = lo + width * 0.5 * (std::max(last_full, 0) + e);
         double e0 = 0, e1 = 0;
         const PlaneFit f0 = fit_plane(A, opt.min_side, spread2[0], e0);
         if (!f0.ok || (best.ok && e0 >= best.sse))
@@ -790,9 +861,12 @@ TwoPlaneFit fit_two_planes(const std::vector<std::array<double, 3>>& pts,
         w.total.add(p);
     const int n = static_cast<int>(std::ceil(kPi / step - 1e-9));
     const double spread2[2] = {spread * spread, spread * spread};
+    // Directions and offsets on a grid first (bins of max_offset / 16), then the exact split
+    // positions within a bin of the best one.
+    constexpr int kBins = 32;
+    const double width = 2 * max_offset / kBins;
     for (int i = 0; i < n; ++i)
-        scan_direction(pts, i * step, opt, -max_offset, max_offset, max_offset / 16, spread2, w,
-                       best);
+        scan_bins(pts, i * step, opt, -max_offset, max_offset, kBins, spread2, w, best);
     if (!best.ok)
         return best;
     // no refinement when the coarse best bends by less than half the minimum
@@ -802,8 +876,11 @@ TwoPlaneFit fit_two_planes(const std::vector<std::array<double, 3>>& pts,
     const double phi0 = std::atan2(best.ny, best.nx);
     for (int j = -3; j <= 3; ++j)
         if (j != 0)
-            scan_direction(pts, phi0 + j * step / 4, opt, -max_offset, max_offset, max_offset / 16,
-                           spread2, w, best);
+            scan_bins(pts, phi0 + j * step / 4, opt, -max_offset, max_offset, kBins, spread2, w,
+                      best);
+    const double phi1 = std::atan2(best.ny, best.nx);
+    scan_direction(pts, phi1, opt, std::max(-max_offset, best.offset - width),
+                   std::min(max_offset, best.offset + width), 0, spread2, w, best);
     return best;
 }
 

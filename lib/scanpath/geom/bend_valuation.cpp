@@ -1,5 +1,6 @@
 #include "scanpath/geom/bend_valuation.hpp"
 
+#include "scanpath/core/exp_table.hpp"
 #include "scanpath/geom/profile_stats.hpp"
 
 #include <algorithm>
@@ -245,28 +246,36 @@ void bend_valuations(const std::vector<PathPoint>& pts, const BendParams& P, Ben
             arc[i] = arc[i - 1] + std::hypot(w[i] - w[i - 1], pts[i].z - pts[i - 1].z);
     }
     const std::vector<double>& sd = P.nbhd_distance == NbhdDistance::Arc ? arc : w;
-    std::vector<std::size_t> nz;
-    for (int ch = 0; ch < 2; ++ch) {
-        const std::vector<double>& v = ch == 0 ? o.v_up : o.v_low;
-        std::vector<double>& nv = ch == 0 ? o.nv_up : o.nv_low;
-        nz.clear();
-        for (std::size_t i = 0; i < n; ++i)
-            if (v[i] > 0)
-                nz.push_back(i);
-        std::size_t lo = 0;
-        for (std::size_t i = 0; i < n; ++i) {
-            while (lo < nz.size() && sd[nz[lo]] < sd[i] - cut)
-                ++lo;
-            double keep = 1.0; // Π (1 − x_j) over the neighbours
-            for (std::size_t k = lo; k < nz.size() && sd[nz[k]] <= sd[i] + cut; ++k) {
-                const std::size_t j = nz[k];
-                if (j == i)
-                    continue;
-                const double d = sd[j] - sd[i];
-                keep *= 1.0 - v[j] * gain * std::exp(-rate * d * d);
-            }
-            nv[i] = fuzzy_or(v[i], 1.0 - keep);
+    // Each pair (i, j), i < j, once: its weight exp(-rate d²) serves both points and both
+    // channels. keep[i] = Π (1 − x_j) over the neighbours j of i, multiplied in ascending j as
+    // the formula's loop would (the contributions of j < i arrive from their rows first).
+    // j is i's neighbour when sd[j] lies within [sd[i] − cut, sd[i] + cut] and i is j's when
+    // sd[i] lies within [sd[j] − cut, sd[j] + cut]: both tested as written (rounding).
+    std::vector<double> keep_up(n, 1.0), keep_low(n, 1.0);
+    const std::vector<double>&vu = o.v_up, &vl = o.v_low;
+    for (std::size_t i = 0; i < n; ++i) {
+        const bool ui = vu[i] > 0, li = vl[i] > 0;
+        for (std::size_t j = i + 1; j < n; ++j) {
+            const bool j_of_i = sd[j] <= sd[i] + cut, i_of_j = sd[j] - cut <= sd[i];
+            if (!j_of_i && !i_of_j)
+                break; // sd grows along the path
+            const bool uj = vu[j] > 0 && j_of_i, lj = vl[j] > 0 && j_of_i;
+            const bool ui_j = ui && i_of_j, li_j = li && i_of_j;
+            if (!(uj || lj || ui_j || li_j))
+                continue;
+            const double d = sd[j] - sd[i];
+            const double e = scanpath::exp_table(-rate * d * d);
+            if (uj)
+                keep_up[i] *= 1.0 - vu[j] * gain * e;
+            if (lj)
+                keep_low[i] *= 1.0 - vl[j] * gain * e;
+            if (ui_j)
+                keep_up[j] *= 1.0 - vu[i] * gain * e;
+            if (li_j)
+                keep_low[j] *= 1.0 - vl[i] * gain * e;
         }
+        o.nv_up[i] = fuzzy_or(vu[i], 1.0 - keep_up[i]);
+        o.nv_low[i] = fuzzy_or(vl[i], 1.0 - keep_low[i]);
     }
 }
 
