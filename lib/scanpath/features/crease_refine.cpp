@@ -78,6 +78,7 @@ struct Scan {
     std::vector<std::pair<double, std::uint32_t>> band; // (s, index) of the points near the line
     std::vector<std::pair<double, std::uint32_t>> tmp;  // bucket sort work space
     std::vector<Moments> bins;                          // scan_bins' work space
+    std::vector<Moments> one;                           // scan_bins: each point's own moments
     Moments total;                                      // of all points (any direction)
 };
 
@@ -174,6 +175,7 @@ void scan_direction(const std::vector<std::array<double, 3>>& pts, double phi,
 // summed per bin (no sort), and the splits tried at the bin edges only; where empty bins lie
 // between two points, once, at the middle of the gap. Linear in the points; the split found
 // is within one bin width of the best one scan_direction finds at that direction.
+// w.one: the moments of each point alone.
 void scan_bins(const std::vector<std::array<double, 3>>& pts, double phi,
                const CreaseRefineOptions& opt, double lo, double hi, int bins,
                const double (&spread2)[2], Scan& w, TwoPlaneFit& best) {
@@ -181,7 +183,8 @@ void scan_bins(const std::vector<std::array<double, 3>>& pts, double phi,
     const double nx = std::cos(phi), ny = std::sin(phi);
     const double width = (hi - lo) / bins;
     w.bins.assign(static_cast<std::size_t>(bins) + 2, Moments{});
-    for (const auto& p : pts) {
+    for (std::size_t i = 0; i < m; ++i) {
+        const auto& p = pts[i];
         const double si = p[0] * nx + p[1] * ny;
         int b;
         if (si < lo)
@@ -190,7 +193,7 @@ void scan_bins(const std::vector<std::array<double, 3>>& pts, double phi,
             b = bins + 1;
         else
             b = 1 + std::min(bins - 1, static_cast<int>((si - lo) / width));
-        w.bins[static_cast<std::size_t>(b)].add(p);
+        w.bins[static_cast<std::size_t>(b)] += w.one[i];
     }
     const double ms = std::max(1, opt.min_side);
     Moments A = w.bins[0];
@@ -857,8 +860,11 @@ TwoPlaneFit fit_two_planes(const std::vector<std::array<double, 3>>& pts,
     const double spread = opt.min_spread > 0 ? opt.min_spread : opt.radius / 8;
     const double step = std::clamp(opt.angle_step_deg, 0.5, 90.0) * kPi / 180;
     Scan w;
-    for (const auto& p : pts)
-        w.total.add(p);
+    w.one.resize(pts.size());
+    for (std::size_t i = 0; i < pts.size(); ++i) {
+        w.total.add(pts[i]);
+        w.one[i].add(pts[i]); // the products once (the same sums as add() per direction)
+    }
     const int n = static_cast<int>(std::ceil(kPi / step - 1e-9));
     const double spread2[2] = {spread * spread, spread * spread};
     // Directions and offsets on a grid first (bins of max_offset / 16), then the exact split

@@ -43,6 +43,102 @@ bool segments_intersect(const std::array<double, 2>& a, const std::array<double,
     return false;
 }
 
+namespace {
+
+// Few query segments among many: a grid over the query segments only (cells about twice their
+// mean length, some four cells per query), every segment looked up in it; the pairs whose
+// bounding boxes overlap are tested exactly in (query, segment) order: the visits of the full
+// grid, without a grid over every segment.
+void crossings_of_few(
+    const std::vector<std::array<double, 2>>& xy, const std::vector<Seg>& segs,
+    const std::vector<std::uint32_t>& query,
+    const std::function<void(std::uint32_t, std::uint32_t, CrossingKind)>& visit) {
+    const std::size_t q = query.size();
+    double minx = std::numeric_limits<double>::infinity(), miny = minx;
+    double maxx = -minx, maxy = -minx, total_len = 0;
+    for (std::uint32_t i : query) {
+        const auto &A = xy[segs[i][0]], &B = xy[segs[i][1]];
+        minx = std::min({minx, A[0], B[0]});
+        maxx = std::max({maxx, A[0], B[0]});
+        miny = std::min({miny, A[1], B[1]});
+        maxy = std::max({maxy, A[1], B[1]});
+        total_len += std::hypot(B[0] - A[0], B[1] - A[1]);
+    }
+    const double w = std::max(maxx - minx, 1e-300), h = std::max(maxy - miny, 1e-300);
+    double cell = 2.0 * total_len / static_cast<double>(q);
+    const double min_cell = std::sqrt(w * h / (4.0 * static_cast<double>(q)));
+    if (!(cell >= min_cell))
+        cell = min_cell;
+    if (!(cell > 0))
+        cell = std::max(w, h);
+    const auto nx = static_cast<std::int64_t>(std::min(w / cell + 1.0, 4096.0));
+    const auto ny = static_cast<std::int64_t>(std::min(h / cell + 1.0, 4096.0));
+    const double sx = static_cast<double>(nx) / w, sy = static_cast<double>(ny) / h;
+    auto cx = [&](double x) {
+        return std::clamp<std::int64_t>(static_cast<std::int64_t>((x - minx) * sx), 0, nx - 1);
+    };
+    auto cy = [&](double y) {
+        return std::clamp<std::int64_t>(static_cast<std::int64_t>((y - miny) * sy), 0, ny - 1);
+    };
+    // a query segment goes into every cell of its bounding box (they are few)
+    const std::size_t ncell = static_cast<std::size_t>(nx * ny);
+    std::vector<std::uint32_t> start(ncell + 1, 0);
+    auto box_cells = [&](const std::array<double, 2>& A, const std::array<double, 2>& B,
+                         auto&& fn) {
+        const std::int64_t r0 = cy(std::min(A[1], B[1])), r1 = cy(std::max(A[1], B[1]));
+        const std::int64_t c0 = cx(std::min(A[0], B[0])), c1 = cx(std::max(A[0], B[0]));
+        for (std::int64_t r = r0; r <= r1; ++r)
+            for (std::int64_t c = c0; c <= c1; ++c)
+                fn(static_cast<std::size_t>(r * nx + c));
+    };
+    for (std::uint32_t k = 0; k < q; ++k)
+        box_cells(xy[segs[query[k]][0]], xy[segs[query[k]][1]],
+                  [&](std::size_t c) { ++start[c + 1]; });
+    for (std::size_t c = 0; c < ncell; ++c)
+        start[c + 1] += start[c];
+    std::vector<std::uint32_t> items(start[ncell]);
+    {
+        std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
+        for (std::uint32_t k = 0; k < q; ++k)
+            box_cells(xy[segs[query[k]][0]], xy[segs[query[k]][1]],
+                      [&](std::size_t c) { items[fill[c]++] = k; });
+    }
+    // (query position, segment) pairs with overlapping boxes
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> pairs;
+    for (std::uint32_t j = 0; j < segs.size(); ++j) {
+        const auto &A = xy[segs[j][0]], &B = xy[segs[j][1]];
+        const double lx = std::min(A[0], B[0]), hx = std::max(A[0], B[0]);
+        const double ly = std::min(A[1], B[1]), hy = std::max(A[1], B[1]);
+        if (hx < minx || lx > maxx || hy < miny || ly > maxy)
+            continue;
+        box_cells(A, B, [&](std::size_t c) {
+            for (std::uint32_t t = start[c]; t < start[c + 1]; ++t) {
+                const std::uint32_t i = query[items[t]];
+                if (i == j)
+                    continue;
+                const auto &C = xy[segs[i][0]], &D = xy[segs[i][1]];
+                if (std::max(C[0], D[0]) < lx || std::min(C[0], D[0]) > hx ||
+                    std::max(C[1], D[1]) < ly || std::min(C[1], D[1]) > hy)
+                    continue;
+                pairs.emplace_back(items[t], j);
+            }
+        });
+    }
+    std::sort(pairs.begin(), pairs.end());
+    pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
+    for (const auto& [k, j] : pairs) {
+        const std::uint32_t i = query[k];
+        const auto &s = segs[i], &t = segs[j];
+        if (s[0] == t[0] || s[0] == t[1] || s[1] == t[0] || s[1] == t[1])
+            continue;
+        CrossingKind kind{};
+        if (segments_intersect(xy[s[0]], xy[s[1]], xy[t[0]], xy[t[1]], kind))
+            visit(i, j, kind);
+    }
+}
+
+} // namespace
+
 void find_segment_crossings(
     const std::vector<std::array<double, 2>>& xy, const std::vector<Seg>& segs,
     const std::vector<std::uint32_t>& query,
@@ -50,6 +146,10 @@ void find_segment_crossings(
     const std::size_t m = segs.size();
     if (m < 2)
         return;
+    if (!query.empty() && query.size() * 16 < m) {
+        crossings_of_few(xy, segs, query, visit);
+        return;
+    }
     double minx = std::numeric_limits<double>::infinity(), miny = minx;
     double maxx = -minx, maxy = -minx;
     double total_len = 0;

@@ -4,12 +4,14 @@
 //          segs   segments as pairs of point indices (a != b)
 //          query  indices into segs to test against all segments; empty = test all pairs
 // Output:  calls visit(i, j, kind) once per intersecting pair, i < j when query is empty
-//          (i = the query segment otherwise), in ascending (i, j) order.
+//          (i = the query segment otherwise), in ascending (i, j) order (with a query: in
+//          query order, then ascending j).
 //          kind: Proper (interiors cross at one point), Touch (an endpoint lies on the other
 //          segment, or collinear overlap). Pairs sharing an endpoint index are skipped.
 // Exactness: decisions use the exact orient2d.
 // Cost:    O(n + m + k) expected for roughly uniform data, m = grid cells visited by segments
-//          (Σ length / cell size); memory O(n + m).
+//          (Σ length / cell size); memory O(n + m). With fewer than one query per 16
+//          segments, the grid holds only the queries (each segment is looked up in it).
 // Determinism: output order depends only on the input.
 #pragma once
 

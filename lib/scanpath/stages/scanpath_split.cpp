@@ -152,6 +152,8 @@ SplitResult split_paths(const std::vector<P3>& pts, const SplitOptions& opt, spd
     double sigma_xy = 0, precision = 0;
     {
         std::vector<float> off, rz;
+        off.reserve(n / stride + 1);
+        rz.reserve(n / stride + 1);
         for (std::size_t i = 1; i + 1 < n; i += stride) {
             const P3 &a = pts[i - 1], &b = pts[i], &c = pts[i + 1];
             const double l1 = dist2d(a, b), l2 = dist2d(b, c);
@@ -324,6 +326,7 @@ SplitResult split_paths(const std::vector<P3>& pts, const SplitOptions& opt, spd
             return m;
         };
         std::vector<geom::Seg> segs;
+        segs.reserve(n - 1);
         std::vector<std::uint32_t> query;
         // Provisional path id per point, to skip crossings of nearby edges of one path (a
         // noisy path on a steep wall, with x-y steps below the noise, crosses itself).
@@ -422,6 +425,7 @@ SplitResult split_paths(const std::vector<P3>& pts, const SplitOptions& opt, spd
     double spacing = 0;
     {
         std::vector<double> st;
+        st.reserve(n / stride + 1);
         for (std::size_t i = 0; i + 1 < n; i += stride)
             if (reason[i] == kJoin)
                 st.push_back(dist2d(pts[i], pts[i + 1]));
