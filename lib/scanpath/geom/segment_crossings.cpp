@@ -45,10 +45,60 @@ bool segments_intersect(const std::array<double, 2>& a, const std::array<double,
 
 namespace {
 
+// A uniform grid over [minx, minx + w] x [miny, miny + h] with cells of about `cell`.
+struct Grid {
+    double minx, miny, sx, sy;
+    std::int64_t nx, ny;
+    Grid(double minx_, double miny_, double w, double h, double cell, double max_side)
+        : minx(minx_), miny(miny_) {
+        nx = static_cast<std::int64_t>(std::min(w / cell + 1.0, max_side));
+        ny = static_cast<std::int64_t>(std::min(h / cell + 1.0, max_side));
+        sx = static_cast<double>(nx) / w;
+        sy = static_cast<double>(ny) / h;
+    }
+    std::size_t cells() const { return static_cast<std::size_t>(nx * ny); }
+    std::int64_t cx(double x) const {
+        return std::clamp<std::int64_t>(static_cast<std::int64_t>((x - minx) * sx), 0, nx - 1);
+    }
+    std::int64_t cy(double y) const {
+        return std::clamp<std::int64_t>(static_cast<std::int64_t>((y - miny) * sy), 0, ny - 1);
+    }
+    // The cells of segment A–B: for each cell row it spans, the x-range of the segment in that
+    // row (widened by one cell for rounding safety at row boundaries).
+    template <class F>
+    void for_cells(const std::array<double, 2>& A, const std::array<double, 2>& B, F&& fn) const {
+        const std::int64_t r0 = cy(std::min(A[1], B[1])), r1 = cy(std::max(A[1], B[1]));
+        const std::int64_t c0 = cx(std::min(A[0], B[0])), c1 = cx(std::max(A[0], B[0]));
+        if (r0 == r1 || c0 == c1 || (r1 - r0 + 1) * (c1 - c0 + 1) <= 4) {
+            for (std::int64_t r = r0; r <= r1; ++r)
+                for (std::int64_t c = c0; c <= c1; ++c)
+                    fn(static_cast<std::size_t>(r * nx + c));
+            return;
+        }
+        const double dy = B[1] - A[1], dx = B[0] - A[0];
+        for (std::int64_t r = r0; r <= r1; ++r) {
+            const double ylo = miny + static_cast<double>(r) / sy;
+            const double yhi = miny + static_cast<double>(r + 1) / sy;
+            double t0 = (ylo - A[1]) / dy, t1 = (yhi - A[1]) / dy;
+            if (t0 > t1)
+                std::swap(t0, t1);
+            t0 = std::clamp(t0, 0.0, 1.0);
+            t1 = std::clamp(t1, 0.0, 1.0);
+            const double xa = A[0] + t0 * dx, xb = A[0] + t1 * dx;
+            std::int64_t ca = cx(std::min(xa, xb)) - 1, cb = cx(std::max(xa, xb)) + 1;
+            ca = std::max(ca, c0);
+            cb = std::min(cb, c1);
+            for (std::int64_t c = ca; c <= cb; ++c)
+                fn(static_cast<std::size_t>(r * nx + c));
+        }
+    }
+};
+
 // Few query segments among many: a grid over the query segments only (cells about twice their
-// mean length, some four cells per query), every segment looked up in it; the pairs whose
-// bounding boxes overlap are tested exactly in (query, segment) order: the visits of the full
-// grid, without a grid over every segment.
+// mean length, at least a quarter of the area per query), each query in the cells it passes
+// through, every segment looked up in the cells it passes through; the pairs whose bounding
+// boxes overlap are tested exactly in (query, segment) order: the visits of the full grid,
+// without a grid over every segment.
 void crossings_of_few(
     const std::vector<std::array<double, 2>>& xy, const std::vector<Seg>& segs,
     const std::vector<std::uint32_t>& query,
@@ -71,37 +121,21 @@ void crossings_of_few(
         cell = min_cell;
     if (!(cell > 0))
         cell = std::max(w, h);
-    const auto nx = static_cast<std::int64_t>(std::min(w / cell + 1.0, 4096.0));
-    const auto ny = static_cast<std::int64_t>(std::min(h / cell + 1.0, 4096.0));
-    const double sx = static_cast<double>(nx) / w, sy = static_cast<double>(ny) / h;
-    auto cx = [&](double x) {
-        return std::clamp<std::int64_t>(static_cast<std::int64_t>((x - minx) * sx), 0, nx - 1);
-    };
-    auto cy = [&](double y) {
-        return std::clamp<std::int64_t>(static_cast<std::int64_t>((y - miny) * sy), 0, ny - 1);
-    };
-    // a query segment goes into every cell of its bounding box (they are few)
-    const std::size_t ncell = static_cast<std::size_t>(nx * ny);
+    const Grid g(minx, miny, w, h, cell, 4096.0);
+    // each query segment in the cells it passes through
+    const std::size_t ncell = g.cells();
     std::vector<std::uint32_t> start(ncell + 1, 0);
-    auto box_cells = [&](const std::array<double, 2>& A, const std::array<double, 2>& B,
-                         auto&& fn) {
-        const std::int64_t r0 = cy(std::min(A[1], B[1])), r1 = cy(std::max(A[1], B[1]));
-        const std::int64_t c0 = cx(std::min(A[0], B[0])), c1 = cx(std::max(A[0], B[0]));
-        for (std::int64_t r = r0; r <= r1; ++r)
-            for (std::int64_t c = c0; c <= c1; ++c)
-                fn(static_cast<std::size_t>(r * nx + c));
-    };
     for (std::uint32_t k = 0; k < q; ++k)
-        box_cells(xy[segs[query[k]][0]], xy[segs[query[k]][1]],
-                  [&](std::size_t c) { ++start[c + 1]; });
+        g.for_cells(xy[segs[query[k]][0]], xy[segs[query[k]][1]],
+                    [&](std::size_t c) { ++start[c + 1]; });
     for (std::size_t c = 0; c < ncell; ++c)
         start[c + 1] += start[c];
     std::vector<std::uint32_t> items(start[ncell]);
     {
         std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
         for (std::uint32_t k = 0; k < q; ++k)
-            box_cells(xy[segs[query[k]][0]], xy[segs[query[k]][1]],
-                      [&](std::size_t c) { items[fill[c]++] = k; });
+            g.for_cells(xy[segs[query[k]][0]], xy[segs[query[k]][1]],
+                        [&](std::size_t c) { items[fill[c]++] = k; });
     }
     // (query position, segment) pairs with overlapping boxes
     std::vector<std::pair<std::uint32_t, std::uint32_t>> pairs;
@@ -111,7 +145,7 @@ void crossings_of_few(
         const double ly = std::min(A[1], B[1]), hy = std::max(A[1], B[1]);
         if (hx < minx || lx > maxx || hy < miny || ly > maxy)
             continue;
-        box_cells(A, B, [&](std::size_t c) {
+        g.for_cells(A, B, [&](std::size_t c) {
             for (std::uint32_t t = start[c]; t < start[c + 1]; ++t) {
                 const std::uint32_t i = query[items[t]];
                 if (i == j)
@@ -170,63 +204,27 @@ void find_segment_crossings(
         cell = min_cell;
     if (!(cell > 0))
         cell = std::max(w, h);
-    const auto nx = static_cast<std::int64_t>(std::min(w / cell + 1.0, 65535.0));
-    const auto ny = static_cast<std::int64_t>(std::min(h / cell + 1.0, 65535.0));
-    const double sx = static_cast<double>(nx) / w, sy = static_cast<double>(ny) / h;
-    auto cx = [&](double x) {
-        return std::clamp<std::int64_t>(static_cast<std::int64_t>((x - minx) * sx), 0, nx - 1);
-    };
-    auto cy = [&](double y) {
-        return std::clamp<std::int64_t>(static_cast<std::int64_t>((y - miny) * sy), 0, ny - 1);
-    };
-    // Cells of a segment: for each cell row it spans, the x-range of the segment in that row
-    // (widened by one cell for rounding safety at row boundaries).
+    const Grid g(minx, miny, w, h, cell, 65535.0);
     auto for_cells = [&](std::uint32_t si, auto&& fn) {
-        const auto& A = xy[segs[si][0]];
-        const auto& B = xy[segs[si][1]];
-        const std::int64_t r0 = cy(std::min(A[1], B[1])), r1 = cy(std::max(A[1], B[1]));
-        const std::int64_t c0 = cx(std::min(A[0], B[0])), c1 = cx(std::max(A[0], B[0]));
-        if (r0 == r1 || c0 == c1 || (r1 - r0 + 1) * (c1 - c0 + 1) <= 4) {
-            for (std::int64_t r = r0; r <= r1; ++r)
-                for (std::int64_t c = c0; c <= c1; ++c)
-                    fn(r * nx + c);
-            return;
-        }
-        const double dy = B[1] - A[1], dx = B[0] - A[0];
-        for (std::int64_t r = r0; r <= r1; ++r) {
-            const double ylo = miny + static_cast<double>(r) / sy;
-            const double yhi = miny + static_cast<double>(r + 1) / sy;
-            double t0 = (ylo - A[1]) / dy, t1 = (yhi - A[1]) / dy;
-            if (t0 > t1)
-                std::swap(t0, t1);
-            t0 = std::clamp(t0, 0.0, 1.0);
-            t1 = std::clamp(t1, 0.0, 1.0);
-            const double xa = A[0] + t0 * dx, xb = A[0] + t1 * dx;
-            std::int64_t ca = cx(std::min(xa, xb)) - 1, cb = cx(std::max(xa, xb)) + 1;
-            ca = std::max(ca, c0);
-            cb = std::min(cb, c1);
-            for (std::int64_t c = ca; c <= cb; ++c)
-                fn(r * nx + c);
-        }
+        g.for_cells(xy[segs[si][0]], xy[segs[si][1]], fn);
     };
-    const std::size_t ncell = static_cast<std::size_t>(nx * ny);
+    const std::size_t ncell = g.cells();
     std::vector<std::uint32_t> start(ncell + 1, 0);
     for (std::uint32_t i = 0; i < m; ++i)
-        for_cells(i, [&](std::int64_t c) { ++start[static_cast<std::size_t>(c) + 1]; });
+        for_cells(i, [&](std::size_t c) { ++start[c + 1]; });
     for (std::size_t c = 0; c < ncell; ++c)
         start[c + 1] += start[c];
     std::vector<std::uint32_t> items(start[ncell]);
     {
         std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
         for (std::uint32_t i = 0; i < m; ++i)
-            for_cells(i, [&](std::int64_t c) { items[fill[static_cast<std::size_t>(c)]++] = i; });
+            for_cells(i, [&](std::size_t c) { items[fill[c]++] = i; });
     }
     std::vector<std::uint32_t> cand;
     auto test_one = [&](std::uint32_t i, bool only_greater) {
         cand.clear();
-        for_cells(i, [&](std::int64_t c) {
-            for (std::uint32_t k = start[static_cast<std::size_t>(c)];
-                 k < start[static_cast<std::size_t>(c) + 1]; ++k) {
+        for_cells(i, [&](std::size_t c) {
+            for (std::uint32_t k = start[c]; k < start[c + 1]; ++k) {
                 const std::uint32_t j = items[k];
                 if (j == i || (only_greater && j < i))
                     continue;
