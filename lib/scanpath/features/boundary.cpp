@@ -287,7 +287,8 @@ MeshData keep_faces(const MeshData& m, const std::vector<std::uint8_t>& keep,
             continue;
         tagged.emplace_back(ukey(a, b), e.kind);
     }
-    std::sort(tagged.begin(), tagged.end());
+    if (!std::is_sorted(tagged.begin(), tagged.end())) // a sorted mesh's edges stay sorted
+        std::sort(tagged.begin(), tagged.end());
     std::vector<std::pair<Key, EdgeKind>> bnd;
     std::vector<Key> directed; // the boundary half-edges, sorted (for boundary_loops)
     for (const auto& [a, b, f] : he.h)
