@@ -108,7 +108,7 @@ int main(int argc, char** argv) {
                     cur += c;
                 }
             }
-            auto read = io::read_points(ctx.input(), ropt);
+            auto read = io::read_points_parallel(ctx.input(), ropt);
             if (read.title_lines)
                 ctx.log.info("skipped a title line");
             if (read.extra_column_rows)

@@ -32,6 +32,59 @@ LineReader::LineReader(const std::string& name, std::size_t max_line)
     }
 }
 
+LineReader::LineReader(LineReader&& o) noexcept
+    : f_(o.f_), own_(o.own_), display_(std::move(o.display_)), buf_(std::move(o.buf_)),
+      pos_(o.pos_), end_(o.end_), eof_(o.eof_), long_(std::move(o.long_)), last_(o.last_),
+      unread_(o.unread_), line_no_(o.line_no_), max_line_(o.max_line_), bytes_(o.bytes_.load()),
+      size_(o.size_), limit_(o.limit_), taken_(o.taken_), also_(o.also_) {
+    o.f_ = nullptr;
+    o.own_ = false;
+}
+
+std::uint64_t LineReader::split_point(std::uint64_t at) {
+    SCANPATH_ASSERT(own_ && size_ > 0 && line_no_ == 0 && taken_ == 0,
+                    "split_point: a regular file before the first line");
+    if (at >= size_)
+        return size_;
+    std::FILE* g = std::fopen(display_.c_str(), "rb");
+    if (!g)
+        return size_;
+    std::uint64_t off = at;
+    char chunk[4096];
+    std::uint64_t result = size_;
+    if (std::fseek(g, static_cast<long>(at), SEEK_SET) == 0) {
+        for (;;) {
+            const std::size_t got = std::fread(chunk, 1, sizeof chunk, g);
+            if (got == 0)
+                break;
+            if (const void* nl = std::memchr(chunk, '\n', got)) {
+                result = off + static_cast<std::uint64_t>(static_cast<const char*>(nl) - chunk) + 1;
+                break;
+            }
+            off += got;
+        }
+    }
+    std::fclose(g);
+    return result;
+}
+
+LineReader LineReader::part(LineReader& whole, std::uint64_t begin, std::uint64_t end) {
+    LineReader r;
+    r.display_ = whole.display_;
+    r.max_line_ = whole.max_line_;
+    r.buf_.resize(whole.buf_.size());
+    r.f_ = std::fopen(whole.display_.c_str(), "rb");
+    if (!r.f_)
+        throw InputError(whole.display_, 0, std::string("cannot open: ") + std::strerror(errno));
+    r.own_ = true;
+    r.size_ = whole.size_;
+    if (std::fseek(r.f_, static_cast<long>(begin), SEEK_SET) != 0)
+        throw InputError(whole.display_, 0, std::string("cannot seek: ") + std::strerror(errno));
+    r.limit_ = end - begin;
+    r.also_ = &whole.bytes_;
+    return r;
+}
+
 LineReader::~LineReader() {
     if (own_ && f_)
         std::fclose(f_);
@@ -40,7 +93,9 @@ LineReader::~LineReader() {
 bool LineReader::fill() {
     if (eof_)
         return false;
-    end_ = std::fread(buf_.data(), 1, buf_.size(), f_);
+    const std::uint64_t room = limit_ - taken_;
+    end_ = room ? std::fread(buf_.data(), 1, room < buf_.size() ? room : buf_.size(), f_) : 0;
+    taken_ += end_;
     pos_ = 0;
     if (end_ == 0) {
         if (std::ferror(f_))
@@ -50,6 +105,8 @@ bool LineReader::fill() {
         return false;
     }
     bytes_.fetch_add(end_, std::memory_order_relaxed);
+    if (also_)
+        also_->fetch_add(end_, std::memory_order_relaxed);
     return true;
 }
 

@@ -41,6 +41,17 @@ public:
     // Total size when known (regular file), else 0.
     std::uint64_t size() const { return size_; }
 
+    // Splitting a regular file for parallel parsing. split_point(): the offset just after the
+    // first '\n' at or after `at` (size() when there is none); only before the first next().
+    // limit(end): this reader stops at byte `end`. The part reader reads [begin, end) of the
+    // same file as a reader of its own, its line numbers counted from 1 (add the lines
+    // before begin to report them).
+    std::uint64_t split_point(std::uint64_t at);
+    void limit(std::uint64_t end) { limit_ = end; }
+    // (its bytes count in whole's bytes_read() too, for the progress display)
+    static LineReader part(LineReader& whole, std::uint64_t begin, std::uint64_t end);
+    LineReader(LineReader&& o) noexcept;
+
 private:
     bool fill();
     std::FILE* f_ = nullptr;
@@ -56,6 +67,10 @@ private:
     std::size_t max_line_;
     std::atomic<std::uint64_t> bytes_{0};
     std::uint64_t size_ = 0;
+    std::uint64_t limit_ = UINT64_MAX;           // bytes this reader may read from its start
+    std::uint64_t taken_ = 0;                    // bytes read so far
+    std::atomic<std::uint64_t>* also_ = nullptr; // a part's: the whole reader's counter
+    LineReader() = default;
 };
 
 // Split a line into fields on space, tab, comma or semicolon (runs of blanks are one separator;

@@ -1,10 +1,14 @@
 #include "scanpath/io/points_reader.hpp"
 
 #include "scanpath/core/errors.hpp"
+#include "scanpath/core/parallel.hpp"
 #include "scanpath/io/format_number.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
+#include <exception>
+#include <thread>
 
 namespace scanpath::io {
 
@@ -18,32 +22,44 @@ std::string shorten(std::string_view s) {
 
 } // namespace
 
-PointsReadResult read_points(LineReader& in, const PointsReadOptions& opt) {
+namespace {
+
+struct Columns {
     int ix = -1, iy = -1, iz = -1;
-    for (std::size_t c = 0; c < opt.columns.size(); ++c) {
-        const auto& n = opt.columns[c];
-        int* slot = n == "x" ? &ix : n == "y" ? &iy : n == "z" ? &iz : nullptr;
+    std::size_t need = 0;
+    std::string names;
+};
+
+Columns columns_of(const PointsReadOptions& opt) {
+    Columns c;
+    for (std::size_t k = 0; k < opt.columns.size(); ++k) {
+        const auto& n = opt.columns[k];
+        int* slot = n == "x" ? &c.ix : n == "y" ? &c.iy : n == "z" ? &c.iz : nullptr;
         if (slot) {
             if (*slot >= 0)
                 throw UsageError("--columns: '" + n + "' named twice");
-            *slot = static_cast<int>(c);
+            *slot = static_cast<int>(k);
         }
     }
-    if (ix < 0 || iy < 0 || iz < 0)
+    if (c.ix < 0 || c.iy < 0 || c.iz < 0)
         throw UsageError("--columns must name x, y and z");
-    const std::size_t need = opt.columns.size();
-    std::string names;
-    for (const auto& c : opt.columns)
-        names += (names.empty() ? "" : " ") + c;
+    c.need = opt.columns.size();
+    for (const auto& n : opt.columns)
+        c.names += (c.names.empty() ? "" : " ") + n;
+    return c;
+}
 
-    PointsReadResult r;
-    if (in.size())
-        r.points.reserve(in.size() / 24);
+// The lines of `in` into r (appending). seen_data: whether a data line came before (a title
+// line can only be the first data line); updated.
+void read_into(LineReader& in, const PointsReadOptions& opt, const Columns& C, bool& seen_data,
+               PointsReadResult& r) {
+    const int ix = C.ix, iy = C.iy, iz = C.iz;
+    const std::size_t need = C.need;
+    const std::string& names = C.names;
     std::vector<std::string_view> f;
     constexpr std::size_t kFastColumns = 16;
     std::array<double, kFastColumns> v{};
     std::string_view line;
-    bool seen_data = false;
     while (in.next(line)) {
         ++r.lines;
         std::string_view s = line;
@@ -125,6 +141,75 @@ PointsReadResult read_points(LineReader& in, const PointsReadOptions& opt) {
         seen_data = true;
         r.points.push_back(p);
     }
+}
+
+void add_counts(PointsReadResult& r, const PointsReadResult& o) {
+    r.lines += o.lines;
+    r.comment_lines += o.comment_lines;
+    r.blank_lines += o.blank_lines;
+    r.title_lines += o.title_lines;
+    r.segment_lines += o.segment_lines;
+    r.extra_column_rows += o.extra_column_rows;
+}
+
+} // namespace
+
+PointsReadResult read_points(LineReader& in, const PointsReadOptions& opt) {
+    const Columns C = columns_of(opt);
+    PointsReadResult r;
+    if (in.size())
+        r.points.reserve(in.size() / 24);
+    bool seen_data = false;
+    read_into(in, opt, C, seen_data, r);
+    return r;
+}
+
+PointsReadResult read_points_parallel(LineReader& in, const PointsReadOptions& opt,
+                                      std::uint64_t min_bytes) {
+    const std::uint64_t size = in.size();
+    if (size < std::max<std::uint64_t>(min_bytes, 2) || in.line_number() != 0 ||
+        std::thread::hardware_concurrency() < 2)
+        return read_points(in, opt);
+    const std::uint64_t mid = in.split_point(size / 2);
+    if (mid >= size)
+        return read_points(in, opt);
+    const Columns C = columns_of(opt);
+    LineReader tail = LineReader::part(in, mid, size);
+    in.limit(mid);
+    PointsReadResult r, t;
+    r.points.reserve(size / 24);
+    t.points.reserve((size - mid) / 24);
+    bool seen_head = false, seen_tail = true; // the tail's first data line is no title line
+    std::exception_ptr tail_error;            // …unless the head holds no data (redone below)
+    run_side_by_side([&] { read_into(in, opt, C, seen_head, r); },
+                     [&] {
+                         try {
+                             read_into(tail, opt, C, seen_tail, t);
+                         } catch (const InputError&) {
+                             tail_error = std::current_exception();
+                         }
+                     });
+    // the head's errors came first (run_side_by_side rethrows them); then the tail's
+    const std::uint64_t head_lines = in.line_number();
+    if (!seen_head) { // no data line in the head: the tail again, as the sequential read would
+        LineReader again = LineReader::part(in, mid, size);
+        t = PointsReadResult{};
+        tail_error = nullptr;
+        try {
+            read_into(again, opt, C, seen_head, t);
+        } catch (const InputError&) {
+            tail_error = std::current_exception();
+        }
+    }
+    if (tail_error) {
+        try {
+            std::rethrow_exception(tail_error);
+        } catch (const InputError& e) {
+            throw InputError(e.file(), e.line() ? e.line() + head_lines : 0, e.what());
+        }
+    }
+    add_counts(r, t);
+    r.points.insert(r.points.end(), t.points.begin(), t.points.end());
     return r;
 }
 

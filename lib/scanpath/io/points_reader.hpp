@@ -43,4 +43,10 @@ struct PointsReadResult {
 // Throws UsageError when the column list is invalid.
 PointsReadResult read_points(LineReader& in, const PointsReadOptions& opt);
 
+// The same result and the same errors as read_points; a regular file of at least min_bytes,
+// read from its start, is parsed in two halves side by side (split at a line end; the second
+// half's line numbers offset by the first's lines) when the machine has two or more threads.
+PointsReadResult read_points_parallel(LineReader& in, const PointsReadOptions& opt,
+                                      std::uint64_t min_bytes = 8u << 20);
+
 } // namespace scanpath::io

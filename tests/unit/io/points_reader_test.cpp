@@ -64,3 +64,53 @@ TEST_CASE("read_points: located errors", "[io]") {
     CHECK(error_of("").empty());
     CHECK(read_str("").points.empty());
 }
+
+namespace {
+// read_points and read_points_parallel (forced: min_bytes 1) on the same text: the points,
+// the counts, or the error with its file:line.
+std::string outcome(const std::string& s, bool parallel) {
+    const auto f = temp_file(s);
+    std::string out;
+    try {
+        LineReader r(f);
+        const auto res = parallel ? read_points_parallel(r, {}, 1) : read_points(r, {});
+        out = std::to_string(res.lines) + " " + std::to_string(res.comment_lines) + " " +
+              std::to_string(res.blank_lines) + " " + std::to_string(res.title_lines) + " " +
+              std::to_string(res.segment_lines) + " " + std::to_string(res.extra_column_rows);
+        for (const auto& p : res.points)
+            out += "|" + std::to_string(p[0]) + "," + std::to_string(p[1]) + "," +
+                   std::to_string(p[2]);
+    } catch (const InputError& e) {
+        out = e.where() + ": " + e.what();
+        const auto at = out.find(f);
+        if (at != std::string::npos)
+            out.replace(at, f.size(), "F");
+    }
+    std::remove(f.c_str());
+    return out;
+}
+} // namespace
+
+TEST_CASE("read_points_parallel: the same points, counts and errors as read_points", "[io]") {
+    std::string body;
+    for (int i = 0; i < 200; ++i)
+        body += std::to_string(i) + " " + std::to_string(2 * i) + " 0.5\n";
+    const std::vector<std::string> cases = {
+        body,
+        "x y z\n" + body + "# c\n\n> seg\n" + body + "1 2 3 4\r\n7 8 9", // title, CRLF, no \n
+        body + "oops 1 2\n" + body,                                      // error in the 1st half
+        body + body + "1 2\n" + body,                                    // error in the 2nd half
+        "1 2\n" + body + body + "a b c\n",                               // errors in both halves
+        std::string(6000, '#') + "\n" + "x y z\n" + body, // head all comment: title in the tail
+        "x y z\n" + std::string(6000, '#') + "\nx y z\n" + body, // a title line only once
+        "\n\n\n",
+        "",
+    };
+    for (const auto& c : cases) {
+        INFO(c.substr(0, 60));
+        const std::string seq = outcome(c, false);
+        CHECK(outcome(c, true) == seq);
+    }
+    CHECK(outcome(body + body + "1 2\n" + body, true) ==
+          "F:401: expected 3 columns (x y z), found 2");
+}
