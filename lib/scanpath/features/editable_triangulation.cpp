@@ -1,6 +1,7 @@
 #include "scanpath/features/editable_triangulation.hpp"
 
 #include "scanpath/core/errors.hpp"
+#include "scanpath/core/parallel.hpp"
 #include "scanpath/geom/predicates.hpp"
 
 #include <algorithm>
@@ -33,48 +34,7 @@ std::string edge_name(EdgeKind k) {
 
 } // namespace
 
-EditableTriangulation::EditableTriangulation(const MeshData& m) : header_(m.header) {
-    // Headroom for the vertices and triangles that edge splits add, so that the first Steiner
-    // points do not copy every array (capacity only: untouched pages cost nothing).
-    const std::size_t nv = m.vertices.size();
-    const std::size_t nt = m.faces.size();
-    pts_.reserve(nv + nv / 8 + 16);
-    xy_.reserve(nv + nv / 8 + 16);
-    vt_.reserve(nv + nv / 8 + 16);
-    tv_.reserve(nt + nt / 8 + 32);
-    tn_.reserve(nt + nt / 8 + 32);
-    tk_.reserve(nt + nt / 8 + 32);
-    pts_.assign(m.vertices.begin(), m.vertices.end());
-    if (nv) {
-        ox_ = pts_[0].x;
-        oy_ = pts_[0].y;
-    }
-    xy_.resize(nv);
-    for (std::size_t v = 0; v < nv; ++v)
-        xy_[v] = {pts_[v].x - ox_, pts_[v].y - oy_};
-    tv_.resize(nt);
-    tn_.assign(nt, {kNone, kNone, kNone});
-    tk_.assign(nt, {EdgeKind::Other, EdgeKind::Other, EdgeKind::Other});
-    vt_.assign(nv, kNone);
-    std::vector<std::uint32_t> deg(nv, 0);
-    for (std::size_t t = 0; t < nt; ++t) {
-        const auto& f = m.faces[t];
-        for (int q = 0; q < 3; ++q)
-            if (f[q] >= nv)
-                throw InputError("", 0, "face " + std::to_string(t) + ": vertex out of range");
-        if (f[0] == f[1] || f[1] == f[2] || f[0] == f[2])
-            throw InputError("", 0, "face " + std::to_string(t) + " repeats a vertex");
-        if (orient(f[0], f[1], f[2]) <= 0)
-            throw InputError("", 0,
-                             "face " + std::to_string(t) +
-                                 " is not counter-clockwise in x-y (the mesh must be a height "
-                                 "field triangulation seen from +z)");
-        tv_[t] = f;
-        for (int q = 0; q < 3; ++q) {
-            vt_[f[q]] = static_cast<std::uint32_t>(t);
-            ++deg[f[q]];
-        }
-    }
+void EditableTriangulation::match_halfedges(std::size_t nv, std::size_t nt) {
     // Match half-edges: key (min, max), then direction. Bucket by lo = min (counting sort),
     // each entry (hi << 32 | 3t + i), each small bucket sorted: the order of a full sort by
     // (lo, hi, t, i), in O(n) plus tiny sorts, 8 bytes per half-edge.
@@ -127,6 +87,57 @@ EditableTriangulation::EditableTriangulation(const MeshData& m) : header_(m.head
             k = e;
         }
     }
+}
+
+EditableTriangulation::EditableTriangulation(const MeshData& m) : header_(m.header) {
+    // Headroom for the vertices and triangles that edge splits add, so that the first Steiner
+    // points do not copy every array (capacity only: untouched pages cost nothing).
+    const std::size_t nv = m.vertices.size();
+    const std::size_t nt = m.faces.size();
+    pts_.reserve(nv + nv / 8 + 16);
+    xy_.reserve(nv + nv / 8 + 16);
+    vt_.reserve(nv + nv / 8 + 16);
+    tv_.reserve(nt + nt / 8 + 32);
+    tn_.reserve(nt + nt / 8 + 32);
+    tk_.reserve(nt + nt / 8 + 32);
+    pts_.assign(m.vertices.begin(), m.vertices.end());
+    if (nv) {
+        ox_ = pts_[0].x;
+        oy_ = pts_[0].y;
+    }
+    xy_.resize(nv);
+    for (std::size_t v = 0; v < nv; ++v)
+        xy_[v] = {pts_[v].x - ox_, pts_[v].y - oy_};
+    tv_.resize(nt);
+    tn_.assign(nt, {kNone, kNone, kNone});
+    tk_.assign(nt, {EdgeKind::Other, EdgeKind::Other, EdgeKind::Other});
+    vt_.assign(nv, kNone);
+    std::vector<std::uint32_t> deg(nv, 0);
+    for (std::size_t t = 0; t < nt; ++t) {
+        const auto& f = m.faces[t];
+        for (int q = 0; q < 3; ++q)
+            if (f[q] >= nv)
+                throw InputError("", 0, "face " + std::to_string(t) + ": vertex out of range");
+        if (f[0] == f[1] || f[1] == f[2] || f[0] == f[2])
+            throw InputError("", 0, "face " + std::to_string(t) + " repeats a vertex");
+        tv_[t] = f;
+        for (int q = 0; q < 3; ++q) {
+            vt_[f[q]] = static_cast<std::uint32_t>(t);
+            ++deg[f[q]];
+        }
+    }
+    // The orientation of every face (the first bad one is the error, as in a loop over the
+    // faces before anything else) side by side with the half-edge matching (topology only).
+    run_side_by_side(
+        [&] {
+            for (std::size_t t = 0; t < nt; ++t)
+                if (orient(tv_[t][0], tv_[t][1], tv_[t][2]) <= 0)
+                    throw InputError("", 0,
+                                     "face " + std::to_string(t) +
+                                         " is not counter-clockwise in x-y (the mesh must be a "
+                                         "height field triangulation seen from +z)");
+        },
+        [&] { match_halfedges(nv, nt); });
     // One fan per vertex.
     for (std::uint32_t v = 0; v < nv; ++v)
         if (vt_[v] != kNone && fan_size(v) != deg[v])
@@ -141,12 +152,8 @@ EditableTriangulation::EditableTriangulation(const MeshData& m) : header_(m.head
     }
 }
 
-MeshData EditableTriangulation::to_mesh() const {
-    MeshData m;
-    m.header = header_;
-    m.vertices = pts_;
+void EditableTriangulation::canonical_faces(MeshData& m, std::size_t nv) const {
     // Canonical faces sorted: bucket by the first (smallest) vertex, then sort each bucket.
-    const std::size_t nv = pts_.size();
     std::vector<std::uint32_t> first(nv + 1, 0);
     auto rotated = [](const std::array<std::uint32_t, 3>& f) {
         int k = 0;
@@ -171,9 +178,12 @@ MeshData EditableTriangulation::to_mesh() const {
     for (std::size_t v = 0; v < nv; ++v)
         if (first[v + 1] - first[v] > 1)
             std::sort(m.faces.begin() + first[v], m.faces.begin() + first[v + 1]);
+}
+
+void EditableTriangulation::tagged_edges(MeshData& m, std::size_t nv) const {
     // Tagged edges (a < b, kind), sorted the same way.
     using ETuple = std::tuple<std::uint32_t, std::uint32_t, std::uint8_t>;
-    std::fill(first.begin(), first.end(), 0u);
+    std::vector<std::uint32_t> first(nv + 1, 0);
     std::size_t ne = loose_.size();
     for (std::uint32_t t = 0; t < tv_.size(); ++t)
         for (int i = 0; i < 3; ++i)
@@ -212,6 +222,15 @@ MeshData EditableTriangulation::to_mesh() const {
         m.edges.push_back(
             {std::get<0>(es[k]), std::get<1>(es[k]), static_cast<EdgeKind>(std::get<2>(es[k]))});
     }
+}
+
+MeshData EditableTriangulation::to_mesh() const {
+    MeshData m;
+    m.header = header_;
+    m.vertices = pts_;
+    const std::size_t nv = pts_.size();
+    // The faces and the tagged edges side by side (they share nothing but the input).
+    run_side_by_side([&] { canonical_faces(m, nv); }, [&] { tagged_edges(m, nv); });
     return m;
 }
 

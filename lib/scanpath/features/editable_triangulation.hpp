@@ -196,6 +196,11 @@ public:
     void check() const;
 
 private:
+    // the constructor's neighbour links from tv_ (throws on a non-manifold or inconsistent mesh)
+    void match_halfedges(std::size_t nv, std::size_t nt);
+    // to_mesh's halves: the canonical sorted faces, the sorted tagged edges (into m)
+    void canonical_faces(MeshData& m, std::size_t nv) const;
+    void tagged_edges(MeshData& m, std::size_t nv) const;
     // Calls f(t) for the triangles around v (ccw from vt_[v], then cw after a hull gap) until
     // f returns true; returns whether it did. No allocation.
     template <class F> bool around(std::uint32_t v, F&& f) const {
