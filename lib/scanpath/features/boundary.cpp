@@ -378,6 +378,10 @@ MeshData split_half_way(const MeshData& m, std::vector<std::uint8_t>& cls, doubl
     r.header = m.header;
     r.vertices = m.vertices;
     std::vector<std::uint8_t> rcls;
+    // (room for a few split faces: a boundary face becomes three)
+    r.faces.reserve(m.faces.size() + m.faces.size() / 16 + 16);
+    rcls.reserve(r.faces.capacity());
+    r.edges.reserve(m.edges.size() + m.edges.size() / 16 + 16);
     // Faces around each vertex (CSR), for the surface's gradient at a surface point.
     std::vector<std::uint32_t> vfirst(m.vertices.size() + 1, 0), vface;
     if (foot) {
