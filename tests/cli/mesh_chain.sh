@@ -90,4 +90,15 @@ check "scan2mesh --keep: same intermediate meshes" 'cmp -s "$tmp/k1/5-triangulat
 SCANPATH_BIN=$bin "$s2m" "$tmp/scan.xyz" -o "$tmp/m3.ply" --feature-opt '--crease-angle 500' \
     2> "$tmp/err"; rc=$?
 check "scan2mesh names the failing stage inside scanpath-mesh" '[ $rc = 1 ] && grep -q "stage feature-graph failed (exit 2)" "$tmp/err" && [ ! -e "$tmp/m3.ply" ]'
+
+# 5. bend-detect: the same paths with one thread, one worker beside the reader, three
+# (the history line names the option), also with its per-path batch (--recompute-stats)
+scanpath-split "$tmp/scan.xyz" --plate auto | tds-reduce | path-filter > "$tmp/filtered.txt" || exit 1
+for t in 1 2 4; do
+    bend-detect --threads "$t" --all-valuations "$tmp/filtered.txt" | grep -v '^# history' > "$tmp/b$t.txt"
+    bend-detect --threads "$t" --recompute-stats "$tmp/filtered.txt" | grep -v '^# history' > "$tmp/r$t.txt"
+done
+check "bend-detect: 2 threads as 1" 'cmp -s "$tmp/b1.txt" "$tmp/b2.txt" && cmp -s "$tmp/r1.txt" "$tmp/r2.txt"'
+check "bend-detect: 4 threads as 1" 'cmp -s "$tmp/b1.txt" "$tmp/b4.txt" && cmp -s "$tmp/r1.txt" "$tmp/r4.txt"'
+check "bend-detect: feature points found" '[ "$(awk "!/^[#>]/ && \$5 != 0" "$tmp/b1.txt" | wc -l)" -gt 10 ]'
 exit $fail

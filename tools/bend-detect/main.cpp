@@ -112,6 +112,12 @@ int main(int argc, char** argv) {
             app.add_flag("--recompute-stats", opt.recompute_stats,
                          "Compute phi, sigma, phi_z, sigma_z from this input's within-path "
                          "steps instead of the header's (whole input in memory)");
+            app.add_option("--threads", opt.threads,
+                           "Threads: 1 = all work on one; N = N - 1 working on paths beside "
+                           "the one that reads and writes (default 0 = one beside it on a "
+                           "machine with two or more cores; the output is the same for any "
+                           "number)")
+                ->check(CLI::Range(0, 64));
         },
         [&](cli::Context& ctx) {
             P.curvature =

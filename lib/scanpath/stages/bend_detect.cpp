@@ -1,6 +1,7 @@
 #include "scanpath/stages/bend_detect.hpp"
 
 #include "scanpath/core/errors.hpp"
+#include "scanpath/core/parallel.hpp"
 #include "scanpath/stages/path_filter.hpp"
 #include "scanpath/stages/profile_input.hpp"
 
@@ -8,6 +9,7 @@
 
 #include <algorithm>
 #include <array>
+#include <thread>
 
 namespace scanpath {
 
@@ -73,8 +75,6 @@ BendDetectSummary run_bend_detect(io::PathReader& in, io::Output& out, const Ben
     io::PathWriter writer(out, h);
 
     BendDetectSummary sum;
-    geom::BendValuations vals;
-    std::vector<double> extra;
     // --filter-z: the valuations see path-filter's z filter, the output keeps the input's z
     PathFilterOptions fopt;
     fopt.xy = false;
@@ -82,28 +82,36 @@ BendDetectSummary run_bend_detect(io::PathReader& in, io::Output& out, const Ben
     const PathFilterParams fprm =
         make_path_filter_params(fopt, st, h.stat_number("precision").value_or(0.0),
                                 h.stat_number("sigma_xy").value_or(0.0));
-    PathFilterScratch fscratch;
-    Path filtered;
-    auto process = [&](Path& p) {
+    // Paths are independent: worked on by other threads while this one reads and writes (in
+    // order: the output does not depend on the number of threads). One by default: in a pipe
+    // the other stages keep the cores busy, and on the 1M bench scan a second worker only
+    // adds CPU time.
+    struct Scratch {
+        geom::BendValuations vals;
+        std::vector<double> extra;
+        PathFilterScratch fscratch;
+        Path filtered;
+    };
+    const unsigned workers =
+        opt.threads > 0 ? opt.threads - 1 : std::min(1u, std::thread::hardware_concurrency() / 2);
+    std::vector<Scratch> scratch(std::max(1u, workers));
+    auto work = [&](Path& p, unsigned id) {
+        Scratch& S = scratch[id];
+        geom::BendValuations& vals = S.vals;
         if (opt.filter_z) {
-            filtered.points = p.points;
-            filter_path(filtered, fprm, fscratch);
-            geom::detect_bends(filtered.points, prm, vals);
+            S.filtered.points = p.points;
+            filter_path(S.filtered, fprm, S.fscratch);
+            geom::detect_bends(S.filtered.points, prm, vals);
             for (std::size_t i = 0; i < p.points.size(); ++i) {
-                p.points[i].feature = filtered.points[i].feature;
-                p.points[i].value = filtered.points[i].value;
+                p.points[i].feature = S.filtered.points[i].feature;
+                p.points[i].value = S.filtered.points[i].value;
             }
         } else {
             geom::detect_bends(p.points, prm, vals);
         }
         const std::size_t n = p.points.size();
-        for (const auto& q : p.points) {
-            if (q.feature == FeatureKind::Upper)
-                ++sum.upper;
-            else if (q.feature == FeatureKind::Lower)
-                ++sum.lower;
-        }
         if (!same_extra) {
+            std::vector<double>& extra = S.extra;
             const std::size_t ni = in_extra.size(), no = out_extra.size();
             extra.assign(n * no, 0.0);
             for (std::size_t i = 0; i < n; ++i)
@@ -124,18 +132,29 @@ BendDetectSummary run_bend_detect(io::PathReader& in, io::Output& out, const Ben
                 }
             p.extra.swap(extra);
         }
+    };
+    auto write = [&](Path& p) {
+        for (const auto& q : p.points) {
+            if (q.feature == FeatureKind::Upper)
+                ++sum.upper;
+            else if (q.feature == FeatureKind::Lower)
+                ++sum.lower;
+        }
         ++sum.paths;
-        sum.points += n;
+        sum.points += p.points.size();
         writer.write(p);
     };
-    if (batch) {
-        for (auto& p : all)
-            process(p);
-    } else {
-        Path p;
-        while (in.next(p))
-            process(p);
-    }
+    std::size_t next_batch = 0;
+    auto read = [&](Path& p) {
+        if (batch) {
+            if (next_batch >= all.size())
+                return false;
+            p = std::move(all[next_batch++]);
+            return true;
+        }
+        return in.next(p);
+    };
+    ordered_pipeline<Path>(workers, 2 * std::max(1u, workers) + 2, read, work, write);
     writer.finish();
     log.info("{} paths, {} points: {} upper and {} lower feature points", sum.paths, sum.points,
              sum.upper, sum.lower);

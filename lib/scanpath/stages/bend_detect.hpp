@@ -40,7 +40,8 @@ struct BendDetectOptions {
     bool filter_z = false; // detect on a z-filtered copy (path-filter's z filter,
                            // default options), write the unfiltered z
     double mm_per_unit = 1.0;
-    std::string units; // written to the header's units stat when not empty
+    std::string units;    // written to the header's units stat when not empty
+    unsigned threads = 0; // 1: one thread; N: N - 1 workers beside the reader/writer; 0: 2
 };
 
 // The per-path parameters for the given raw-data statistics.

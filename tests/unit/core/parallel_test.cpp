@@ -4,6 +4,7 @@
 #include <catch2/catch.hpp>
 
 #include <atomic>
+#include <chrono>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -37,4 +38,82 @@ TEST_CASE("run_threads: every id once; the lowest failing id's exception", "[cor
                                           throw std::runtime_error(std::to_string(id));
                                   }),
                       "2");
+}
+
+TEST_CASE("ordered_pipeline: every item worked once, written in reading order", "[core]") {
+    for (unsigned workers : {0u, 1u, 3u})
+        for (std::size_t depth : {std::size_t{1}, std::size_t{4}}) {
+            int next = 0;
+            std::vector<int> written;
+            std::atomic<int> worked{0};
+            ordered_pipeline<int>(
+                workers, depth,
+                [&](int& v) {
+                    if (next == 200)
+                        return false;
+                    v = next++;
+                    return true;
+                },
+                [&](int& v, unsigned id) {
+                    CHECK(id < std::max(1u, workers));
+                    if (v % 7 == 0) // uneven work: later items finish first
+                        std::this_thread::sleep_for(std::chrono::microseconds(200));
+                    v = v * 3;
+                    ++worked;
+                },
+                [&](int& v) { written.push_back(v); });
+            REQUIRE(written.size() == 200);
+            CHECK(worked == 200);
+            for (int k = 0; k < 200; ++k)
+                CHECK(written[static_cast<std::size_t>(k)] == 3 * k);
+        }
+}
+
+TEST_CASE("ordered_pipeline: a worker's exception stops the stream after the items before it",
+          "[core]") {
+    for (unsigned workers : {0u, 1u, 2u}) {
+        int next = 0;
+        std::vector<int> written;
+        CHECK_THROWS_WITH(ordered_pipeline<int>(
+                              workers, 3,
+                              [&](int& v) {
+                                  if (next == 50)
+                                      return false;
+                                  v = next++;
+                                  return true;
+                              },
+                              [&](int& v, unsigned) {
+                                  if (v == 17)
+                                      throw std::runtime_error("item 17");
+                              },
+                              [&](int& v) { written.push_back(v); }),
+                          "item 17");
+        REQUIRE(written.size() == 17);
+        CHECK(written.back() == 16);
+    }
+    // read's and write's exceptions too
+    int n = 0;
+    CHECK_THROWS_WITH(ordered_pipeline<int>(
+                          2, 4,
+                          [&](int& v) {
+                              if (n == 5)
+                                  throw std::runtime_error("read");
+                              v = n++;
+                              return true;
+                          },
+                          [](int&, unsigned) {}, [](int&) {}),
+                      "read");
+    n = 0;
+    CHECK_THROWS_WITH(ordered_pipeline<int>(
+                          2, 4,
+                          [&](int& v) {
+                              v = n++;
+                              return n <= 100;
+                          },
+                          [](int&, unsigned) {},
+                          [](int& v) {
+                              if (v == 3)
+                                  throw std::runtime_error("write");
+                          }),
+                      "write");
 }
