@@ -13,6 +13,7 @@
 #include "scanpath/stages/scanpath_split.hpp"
 
 #include "scanpath/core/errors.hpp"
+#include "scanpath/core/parallel.hpp"
 #include "scanpath/geom/segment_crossings.hpp"
 
 #include <spdlog/spdlog.h>
@@ -20,6 +21,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <thread>
 
 namespace scanpath {
 
@@ -213,9 +215,10 @@ SplitResult split_paths(const std::vector<P3>& pts, const SplitOptions& opt, spd
     const double resolved = opt.resolve_factor * sigma_xy;
     const int k = std::max(1, opt.reference_points);
     std::vector<std::uint8_t> reason(n ? n - 1 : 0, kJoin);
-    std::size_t s = 0; // current path start
     std::uint64_t counts[6] = {0, 0, 0, 0, 0, 0};
-    for (std::size_t i = 0; i + 1 < n; ++i) {
+    // The decision for the step i -> i + 1, given the start s of the current path (s enters
+    // only through the reference chord's window [max(s, i - k), i)).
+    auto decide = [&](std::size_t i, std::size_t s) -> int {
         const P3& a = pts[i];
         const P3& b = pts[i + 1];
         const double l = dist2d(a, b);
@@ -298,12 +301,67 @@ SplitResult split_paths(const std::vector<P3>& pts, const SplitOptions& opt, spd
                 }
             }
         }
-        reason[i] = static_cast<std::uint8_t>(r);
-        if (r != kJoin) {
-            s = i + 1;
-            if (log && log->should_log(spdlog::level::debug))
-                log->debug("break before point {} (line of data {}): {}, step {:.6g}", i + 2, i + 2,
-                           kReasonName[r], l);
+        return r;
+    };
+    auto log_break = [&](std::size_t i, int r) {
+        if (log && log->should_log(spdlog::level::debug))
+            log->debug("break before point {} (line of data {}): {}, step {:.6g}", i + 2, i + 2,
+                       kReasonName[r], dist2d(pts[i], pts[i + 1]));
+    };
+    const std::size_t steps = n ? n - 1 : 0;
+    const bool debug = log && log->should_log(spdlog::level::debug);
+    if (steps < 200000 || debug || std::thread::hardware_concurrency() < 2) {
+        std::size_t s = 0; // current path start
+        for (std::size_t i = 0; i < steps; ++i) {
+            const int r = decide(i, s);
+            reason[i] = static_cast<std::uint8_t>(r);
+            if (r != kJoin) {
+                s = i + 1;
+                log_break(i, r);
+            }
+        }
+    } else {
+        // Two halves side by side; the second assumes no break within k steps before its
+        // first (s = 0). Then from its first step on, with the true s, until its assumption
+        // and the truth give the same window: from there on every decision is the same.
+        const std::size_t mid = steps / 2;
+        run_side_by_side(
+            [&] {
+                std::size_t s = 0;
+                for (std::size_t i = 0; i < mid; ++i) {
+                    const int r = decide(i, s);
+                    reason[i] = static_cast<std::uint8_t>(r);
+                    if (r != kJoin)
+                        s = i + 1;
+                }
+            },
+            [&] {
+                std::size_t s = 0;
+                for (std::size_t i = mid; i < steps; ++i) {
+                    const int r = decide(i, s);
+                    reason[i] = static_cast<std::uint8_t>(r);
+                    if (r != kJoin)
+                        s = i + 1;
+                }
+            });
+        std::size_t s = 0; // the true start at mid
+        for (std::size_t i = mid; i-- > 0;)
+            if (reason[i] != kJoin) {
+                s = i + 1;
+                break;
+            }
+        const std::size_t kk = static_cast<std::size_t>(k);
+        std::size_t s_assumed = 0; // the second half's start at i
+        for (std::size_t i = mid; i < steps; ++i) {
+            const bool same_window = s == s_assumed || (s + kk <= i && s_assumed + kk <= i);
+            if (same_window)
+                break;
+            if (reason[i] != kJoin)
+                s_assumed = i + 1;
+            const int r = decide(i, s);
+            reason[i] = static_cast<std::uint8_t>(r);
+            if (r != kJoin)
+                s = i + 1;
         }
     }
 

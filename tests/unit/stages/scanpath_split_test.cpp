@@ -1,7 +1,10 @@
 #include "scanpath/stages/scanpath_split.hpp"
+#include "scanpath/synth/rng.hpp"
 #include "scanpath/synth/synth.hpp"
 
 #include <catch2/catch.hpp>
+#include <spdlog/sinks/null_sink.h>
+#include <spdlog/spdlog.h>
 
 #include <cmath>
 #include <set>
@@ -216,4 +219,37 @@ TEST_CASE("estimate_plate: a plate spread over two histogram bins is found", "[s
     REQUIRE(zp);
     CHECK(*zp > 0.0); // above the plate's middle
     CHECK(*zp < 0.3);
+}
+
+TEST_CASE("split_paths: the two-thread decision pass gives the sequential breaks",
+          "[stages][split]") {
+    // Short raster lines (a break every few points), so that breaks fall within the
+    // reference window before the half-way point and the second half must be redone from
+    // there; a debug logger makes split_paths decide everything on one thread.
+    auto null_log = std::make_shared<spdlog::logger>(
+        "split-test", std::make_shared<spdlog::sinks::null_sink_mt>());
+    null_log->set_level(spdlog::level::debug);
+    for (int line_len : {3, 7, 12})
+        for (int shift : {0, 1, 2, 5})
+            for (int refs : {1, 4, 40}) {
+                std::vector<P3> pts;
+                synth::Rng rng(static_cast<std::uint64_t>(line_len * 100 + shift));
+                const std::size_t n = 200000 + static_cast<std::size_t>(shift);
+                for (std::size_t i = 0; i < n; ++i) {
+                    const std::size_t line =
+                        (i + static_cast<std::size_t>(shift)) / static_cast<std::size_t>(line_len);
+                    const std::size_t at =
+                        (i + static_cast<std::size_t>(shift)) % static_cast<std::size_t>(line_len);
+                    const double x = (line % 2 ? line_len - 1.0 - double(at) : double(at)) * 0.1;
+                    pts.push_back(
+                        {x + 0.002 * rng.gaussian(), double(line) * 0.3, 0.01 * rng.gaussian()});
+                }
+                SplitOptions opt;
+                opt.reference_points = refs;
+                const auto two = split_paths(pts, opt).path_start;
+                const auto one = split_paths(pts, opt, null_log.get()).path_start;
+                INFO("line " << line_len << " shift " << shift << " refs " << refs);
+                CHECK(two.size() > n / static_cast<std::size_t>(2 * line_len));
+                CHECK(two == one);
+            }
 }
