@@ -20,9 +20,9 @@ Key ukey(std::uint32_t a, std::uint32_t b) {
     return {std::min(a, b), std::max(a, b)};
 }
 
-// Sorted directed half-edges (a, b) → face. Built by a counting sort on a (each vertex's
-// few half-edges then sorted): the order of a full sort, in linear time; face() scans a's
-// bucket.
+// Directed half-edges (a, b) → face, by a (a counting sort on a; within a's bucket in face
+// order, so the first match face() finds is the smallest face). Iterating h gives a
+// ascending, not (a, b): sort what needs that order.
 struct HalfEdge3 {
     std::uint32_t a, b, f; // a → b in face f
     bool operator<(const HalfEdge3& o) const { return std::tie(a, b, f) < std::tie(o.a, o.b, o.f); }
@@ -51,12 +51,10 @@ struct HalfEdges {
             if (used(f))
                 for (int i = 0; i < 3; ++i)
                     h[fill[faces[f][i]]++] = {faces[f][i], faces[f][(i + 1) % 3], f};
-        for (std::size_t v = 0; v + 1 < first.size(); ++v)
-            if (first[v + 1] - first[v] > 1) {
-                std::sort(h.begin() + first[v], h.begin() + first[v + 1]);
-                for (std::uint32_t k = first[v] + 1; k < first[v + 1]; ++k)
-                    single = single && h[k].b != h[k - 1].b;
-            }
+        for (std::size_t v = 0; v + 1 < first.size() && single; ++v)
+            for (std::uint32_t k = first[v] + 1; k < first[v + 1]; ++k)
+                for (std::uint32_t j = first[v]; j < k; ++j)
+                    single = single && h[k].b != h[j].b;
     }
     // Face holding the directed edge a → b, or UINT32_MAX.
     std::uint32_t face(std::uint32_t a, std::uint32_t b) const {
@@ -297,6 +295,7 @@ MeshData keep_faces(const MeshData& m, const std::vector<std::uint8_t>& keep,
             directed.emplace_back(a, b);
         }
     std::sort(bnd.begin(), bnd.end());
+    std::sort(directed.begin(), directed.end());
     // Merge: a boundary edge becomes Boundary unless it is a feature edge.
     std::size_t i = 0, j = 0;
     while (i < tagged.size() || j < bnd.size()) {
@@ -580,6 +579,7 @@ std::vector<std::vector<std::uint32_t>> boundary_loops(const Faces& faces, const
         for (const auto& [a, b, f] : he.h)
             if (he.face(b, a) == UINT32_MAX)
                 bnd.emplace_back(a, b);
+        std::sort(bnd.begin(), bnd.end());
     }
     std::vector<std::uint8_t> used(bnd.size(), 0);
     auto index_of = [&](std::uint32_t a, std::uint32_t b) {
