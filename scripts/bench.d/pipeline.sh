@@ -5,7 +5,7 @@
 # stage alone, one after the other, to see where the time goes.
 # Note: /usr/bin/time's peak memory of scan2mesh is the largest single process of the pipe
 # (the stages run side by side, so the machine holds up to their sum).
-# The headline pair (CGAL, scan2mesh) is the fastest of PIPELINE_REPEAT (3) interleaved runs.
+# The headline pair (CGAL, scan2mesh) is the fastest of PIPELINE_REPEAT (5) interleaved runs.
 # Env: SCANPATH_BIN, BENCH_DIR (scan-<tag>.xyz, split-<tag>.paths from the main script),
 #      BENCH_SIZES, PIPELINE_REPEAT; measure/ratio from scripts/bench (a local fallback is defined here).
 set -euo pipefail
@@ -31,18 +31,18 @@ for n in ${BENCH_SIZES:-1000000}; do
     # tool's fastest run kept: a shared VM's noise comes in spells and only slows runs down.
     # scan2mesh is the user's command as it is: no --report-dir (feature-graph's report
     # computes the not-Delaunay fraction, a Delaunay triangulation of the whole mesh).
-    for ((r = 1; r <= ${PIPELINE_REPEAT:-3}; ++r)); do
+    for ((r = 1; r <= ${PIPELINE_REPEAT:-5}; ++r)); do
         [ -z "$cgal" ] || measure "cgal-delaunay-$tag-run$r" "$cgal" --dt "$paths"
         measure "scan2mesh-$tag-run$r" env SCANPATH_BIN="$bin" "$s2m" "$scan" -o "$work/mesh.ply"
     done
     best() { # NAME: the fastest of NAME-run1.. (this bench run's lines) as NAME
-        tail -n $((2 * ${PIPELINE_REPEAT:-3})) "$dir/times.txt" |
+        tail -n $((2 * ${PIPELINE_REPEAT:-5})) "$dir/times.txt" |
             awk -v n="$1" 'index($1, n "-run") == 1 && (best == "" || $2 < bw) {best = $0; bw = $2}
                            END {sub(/-run[0-9]+/, "", best); print best}' > "$dir/.best.$$"
         cat "$dir/.best.$$" >> "$dir/times.txt"
         read -r _ w c m < "$dir/.best.$$"; rm -f "$dir/.best.$$"
         printf '%-34s wall %7.2f s   cpu %7.2f s   peak %8.1f MB   (best of %d)\n' "$1" "$w" "$c" \
-            "$(awk -v r="$m" 'BEGIN{print r/1024}')" "${PIPELINE_REPEAT:-3}"
+            "$(awk -v r="$m" 'BEGIN{print r/1024}')" "${PIPELINE_REPEAT:-5}"
     }
     [ -z "$cgal" ] || best "cgal-delaunay-$tag"
     [ -n "$cgal" ] || echo "  (bench/cgal_cdt not built: no CGAL reference)"
