@@ -47,6 +47,10 @@ foreach(_dir ${_tool_dirs})
     list(APPEND SCANPATH_TOOLS ${_name})
   endif()
 endforeach()
+# scanpath-paths: the four streaming path stages in one process (their main.cpp without main())
+target_sources(scanpath-paths PRIVATE tools/scanpath-paths/scanpath_split.cpp
+  tools/scanpath-paths/tds_reduce.cpp tools/scanpath-paths/path_filter.cpp
+  tools/scanpath-paths/bend_detect.cpp)
 message(STATUS "scanpath: tools ${SCANPATH_TOOLS}")
 install(PROGRAMS scripts/scan2mesh DESTINATION bin OPTIONAL)
 

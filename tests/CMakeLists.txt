@@ -51,6 +51,9 @@ endif()
 
 add_test(NAME cli/common_behaviour COMMAND ${PROJECT_SOURCE_DIR}/tests/cli/common_behaviour.sh)
 set_tests_properties(cli/common_behaviour PROPERTIES LABELS cli ENVIRONMENT "SCANPATH_BIN=${PROJECT_BINARY_DIR}")
+add_test(NAME cli/path_chain COMMAND ${PROJECT_SOURCE_DIR}/tests/cli/path_chain.sh)
+set_tests_properties(cli/path_chain PROPERTIES LABELS cli
+  ENVIRONMENT "SCANPATH_BIN=${PROJECT_BINARY_DIR};SCANPATH_SOURCE=${PROJECT_SOURCE_DIR}")
 add_test(NAME cli/mesh_chain COMMAND ${PROJECT_SOURCE_DIR}/tests/cli/mesh_chain.sh)
 set_tests_properties(cli/mesh_chain PROPERTIES LABELS cli
   ENVIRONMENT "SCANPATH_BIN=${PROJECT_BINARY_DIR};SCANPATH_SOURCE=${PROJECT_SOURCE_DIR}")

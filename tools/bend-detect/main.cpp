@@ -1,9 +1,10 @@
 // bend-detect: fuzzy detection of sharp bends (feature points) along scan paths (SPEC §4).
+#include "scanpath/cli/path_tools.hpp"
 #include "scanpath/cli/tool_main.hpp"
 #include "scanpath/io/path_stream.hpp"
 #include "scanpath/stages/bend_detect.hpp"
 
-int main(int argc, char** argv) {
+int scanpath::cli::bend_detect_main(int argc, char** argv) {
     using namespace scanpath;
     BendDetectOptions opt;
     auto& P = opt.params;
@@ -136,3 +137,9 @@ int main(int argc, char** argv) {
             run_bend_detect(in, ctx.output(), opt, ctx.history, ctx.log, &ctx.report);
         });
 }
+
+#ifndef SCANPATH_IN_CHAIN // (scanpath-paths compiles this file without its own main)
+int main(int argc, char** argv) {
+    return scanpath::cli::bend_detect_main(argc, argv);
+}
+#endif

@@ -1,10 +1,11 @@
 // path-filter: smooth scan paths without flattening sharp bends (SPEC §3, [A] §3).
+#include "scanpath/cli/path_tools.hpp"
 #include "scanpath/cli/tool_main.hpp"
 #include "scanpath/core/errors.hpp"
 #include "scanpath/io/path_stream.hpp"
 #include "scanpath/stages/path_filter.hpp"
 
-int main(int argc, char** argv) {
+int scanpath::cli::path_filter_main(int argc, char** argv) {
     using namespace scanpath;
     PathFilterOptions opt;
     bool only_xy = false, only_z = false;
@@ -89,3 +90,9 @@ int main(int argc, char** argv) {
             run_path_filter(in, ctx.output(), opt, ctx.history, ctx.log, &ctx.report);
         });
 }
+
+#ifndef SCANPATH_IN_CHAIN // (scanpath-paths compiles this file without its own main)
+int main(int argc, char** argv) {
+    return scanpath::cli::path_filter_main(argc, argv);
+}
+#endif

@@ -1,4 +1,5 @@
 // scanpath-split: cut an unmarked digitizer point sequence into scan paths (SPEC §1).
+#include "scanpath/cli/path_tools.hpp"
 #include "scanpath/cli/tool_main.hpp"
 #include "scanpath/core/errors.hpp"
 #include "scanpath/io/format_number.hpp"
@@ -6,7 +7,7 @@
 #include "scanpath/io/points_reader.hpp"
 #include "scanpath/stages/scanpath_split.hpp"
 
-int main(int argc, char** argv) {
+int scanpath::cli::scanpath_split_main(int argc, char** argv) {
     using namespace scanpath;
     SplitOptions opt;
     std::string plate, columns = "x,y,z";
@@ -157,3 +158,9 @@ int main(int argc, char** argv) {
             R["split"] = res.report;
         });
 }
+
+#ifndef SCANPATH_IN_CHAIN // (scanpath-paths compiles this file without its own main)
+int main(int argc, char** argv) {
+    return scanpath::cli::scanpath_split_main(argc, argv);
+}
+#endif

@@ -1,4 +1,5 @@
 // tds-reduce: keep the relevant points of each scan path (SPEC §2, [A] §2.2, [W]).
+#include "scanpath/cli/path_tools.hpp"
 #include "scanpath/cli/tool_main.hpp"
 #include "scanpath/core/errors.hpp"
 #include "scanpath/io/path_stream.hpp"
@@ -6,7 +7,7 @@
 
 #include <cmath>
 
-int main(int argc, char** argv) {
+int scanpath::cli::tds_reduce_main(int argc, char** argv) {
     using namespace scanpath;
     ReduceOptions opt;
     std::string method = "tds";
@@ -142,3 +143,9 @@ int main(int argc, char** argv) {
             ctx.report["reduction"] = summary_json(s, opt);
         });
 }
+
+#ifndef SCANPATH_IN_CHAIN // (scanpath-paths compiles this file without its own main)
+int main(int argc, char** argv) {
+    return scanpath::cli::tds_reduce_main(argc, argv);
+}
+#endif

@@ -40,7 +40,9 @@ protected:
     void flush_() override {}
 };
 
-std::shared_ptr<CountingSink> g_counter;
+// per thread: the stages of scanpath-paths run side by side on threads of one process
+thread_local std::shared_ptr<CountingSink> g_counter;
+thread_local ChainLinks g_links;
 
 double now_s() {
     using namespace std::chrono;
@@ -91,15 +93,22 @@ Context::Context(const ToolInfo& info, const CommonOptions& c, spdlog::logger& l
 
 io::LineReader& Context::input() {
     if (!in_) {
-        in_ = std::make_unique<io::LineReader>(common.input);
+        if (g_links.in && (common.input.empty() || common.input == "-"))
+            in_ = std::make_unique<io::LineReader>(*g_links.in, "<stdin>");
+        else
+            in_ = std::make_unique<io::LineReader>(common.input);
         reader_.store(in_.get());
     }
     return *in_;
 }
 
 io::Output& Context::output() {
-    if (!out_)
-        out_ = std::make_unique<io::Output>(common.output);
+    if (!out_) {
+        if (g_links.out && (common.output.empty() || common.output == "-"))
+            out_ = std::make_unique<io::Output>(*g_links.out, "<stdout>");
+        else
+            out_ = std::make_unique<io::Output>(common.output);
+    }
     return *out_;
 }
 
@@ -125,6 +134,10 @@ std::uint64_t Context::warnings() const {
 void Context::commit() {
     if (out_)
         out_->commit();
+}
+
+void set_chain_links(ChainLinks links) {
+    g_links = links;
 }
 
 std::string history_line(const CLI::App& app, const std::string& name) {

@@ -13,6 +13,7 @@
 #include "scanpath/io/json.hpp"
 #include "scanpath/io/line_reader.hpp"
 #include "scanpath/io/output.hpp"
+#include "scanpath/io/path_channel.hpp"
 
 #include <CLI/CLI.hpp>
 #include <spdlog/spdlog.h>
@@ -102,6 +103,14 @@ public:
     std::unique_ptr<io::Output> out_;
     const ToolInfo& info_;
 };
+
+// scanpath-paths: a stage running on this thread reads stdin from `in` and writes stdout to
+// `out` (the paths handed on in memory, see io/path_channel.hpp); null: the real ones.
+struct ChainLinks {
+    io::PathChannel* in = nullptr;
+    io::PathChannel* out = nullptr;
+};
+void set_chain_links(ChainLinks links); // for the calling thread
 
 int tool_main(int argc, char** argv, const ToolInfo& info,
               const std::function<void(CLI::App&, CommonOptions&)>& setup,

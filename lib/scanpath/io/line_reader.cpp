@@ -1,6 +1,7 @@
 #include "scanpath/io/line_reader.hpp"
 
 #include "scanpath/core/errors.hpp"
+#include "scanpath/io/path_channel.hpp"
 
 #include <cerrno>
 #include <cstring>
@@ -36,9 +37,10 @@ LineReader::LineReader(LineReader&& o) noexcept
     : f_(o.f_), own_(o.own_), display_(std::move(o.display_)), buf_(std::move(o.buf_)),
       pos_(o.pos_), end_(o.end_), eof_(o.eof_), long_(std::move(o.long_)), last_(o.last_),
       unread_(o.unread_), line_no_(o.line_no_), max_line_(o.max_line_), bytes_(o.bytes_.load()),
-      size_(o.size_), limit_(o.limit_), taken_(o.taken_), also_(o.also_) {
+      size_(o.size_), limit_(o.limit_), taken_(o.taken_), also_(o.also_), channel_(o.channel_) {
     o.f_ = nullptr;
     o.own_ = false;
+    o.channel_ = nullptr;
 }
 
 std::uint64_t LineReader::split_point(std::uint64_t at) {
@@ -85,13 +87,18 @@ LineReader LineReader::part(LineReader& whole, std::uint64_t begin, std::uint64_
     return r;
 }
 
+LineReader::LineReader(PathChannel& channel, std::string display)
+    : display_(std::move(display)), eof_(true), max_line_(0), channel_(&channel) {}
+
 LineReader::~LineReader() {
+    if (channel_)
+        channel_->abandon();
     if (own_ && f_)
         std::fclose(f_);
 }
 
 bool LineReader::fill() {
-    if (eof_)
+    if (eof_ || channel_)
         return false;
     const std::uint64_t room = limit_ - taken_;
     end_ = room ? std::fread(buf_.data(), 1, room < buf_.size() ? room : buf_.size(), f_) : 0;

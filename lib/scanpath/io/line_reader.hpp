@@ -19,10 +19,16 @@
 
 namespace scanpath::io {
 
+class PathChannel;
+
 class LineReader {
 public:
     // name "-" or "" reads stdin (reported as "<stdin>").
     explicit LineReader(const std::string& name, std::size_t max_line = 1u << 20);
+    // No text: a PathReader on this reader takes its paths from `channel` (scanpath-paths);
+    // next() returns false. Abandons the channel when destroyed (the reader is gone).
+    LineReader(PathChannel& channel, std::string display);
+    PathChannel* channel() const { return channel_; }
     ~LineReader();
     LineReader(const LineReader&) = delete;
     LineReader& operator=(const LineReader&) = delete;
@@ -70,6 +76,7 @@ private:
     std::uint64_t limit_ = UINT64_MAX;           // bytes this reader may read from its start
     std::uint64_t taken_ = 0;                    // bytes read so far
     std::atomic<std::uint64_t>* also_ = nullptr; // a part's: the whole reader's counter
+    PathChannel* channel_ = nullptr;
     LineReader() = default;
 };
 

@@ -1,6 +1,7 @@
 #include "scanpath/io/output.hpp"
 
 #include "scanpath/core/errors.hpp"
+#include "scanpath/io/path_channel.hpp"
 
 #include <cerrno>
 #include <cstdio>
@@ -23,7 +24,12 @@ Output::Output(std::string name) : name_(std::move(name)) {
         throw OutputError("cannot create " + name_ + ": " + std::strerror(errno), false);
 }
 
+Output::Output(PathChannel& channel, std::string display)
+    : name_(std::move(display)), channel_(&channel) {}
+
 Output::~Output() {
+    if (channel_)
+        channel_->close(); // the stream ends here, complete or not (as a pipe's would)
     if (fd_ > 1) {
         ::close(fd_);
         ::unlink(tmp_.c_str());
@@ -31,6 +37,10 @@ Output::~Output() {
 }
 
 void Output::flush() {
+    if (channel_) {
+        buf_.clear();
+        return;
+    }
     std::size_t off = 0;
     while (off < buf_.size()) {
         const ssize_t w = ::write(fd_, buf_.data() + off, buf_.size() - off);
@@ -51,6 +61,8 @@ void Output::commit() {
         return;
     flush();
     committed_ = true;
+    if (channel_)
+        channel_->close();
     if (fd_ > 1) {
         if (::close(fd_) != 0) {
             fd_ = -1;

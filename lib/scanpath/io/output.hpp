@@ -11,10 +11,16 @@
 
 namespace scanpath::io {
 
+class PathChannel;
+
 class Output {
 public:
     // name "-" or "" = stdout.
     explicit Output(std::string name);
+    // No text: a PathWriter on this output hands its paths to `channel` (scanpath-paths);
+    // commit() or destruction ends the stream. Other text written here is dropped.
+    Output(PathChannel& channel, std::string display);
+    PathChannel* channel() const { return channel_; }
     ~Output();
     Output(const Output&) = delete;
     Output& operator=(const Output&) = delete;
@@ -41,6 +47,7 @@ private:
     int fd_ = -1;
     bool committed_ = false;
     std::string buf_;
+    PathChannel* channel_ = nullptr;
 };
 
 // Write a whole string to a file atomically (temporary + rename). Throws OutputError.

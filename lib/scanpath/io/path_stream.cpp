@@ -2,6 +2,7 @@
 
 #include "scanpath/core/errors.hpp"
 #include "scanpath/io/format_number.hpp"
+#include "scanpath/io/path_channel.hpp"
 
 #include <charconv>
 #include <cmath>
@@ -76,18 +77,16 @@ Attributes parse_attributes(std::string_view text) {
 
 PathReader::PathReader(LineReader& in) : in_(in) {
     header_.kind = "paths";
-    std::string_view line;
     bool first = true;
-    while (in_.next(line)) {
+    // one header line; false: not a header line (the data begins)
+    auto take = [&](std::string_view line) {
         std::string_view t = trim(line);
         if (t.empty()) {
             first = false;
-            continue;
+            return true;
         }
-        if (t.front() != '#') {
-            in_.unread();
-            break;
-        }
+        if (t.front() != '#')
+            return false;
         t.remove_prefix(1);
         t = trim(t);
         if (first && t.rfind("scanpath-", 0) == 0) {
@@ -110,6 +109,27 @@ PathReader::PathReader(LineReader& in) : in_(in) {
             parse_header_line(t);
         }
         first = false;
+        return true;
+    };
+    if (PathChannel* ch = in_.channel()) {
+        // the upstream stage's header text (none when it stopped before writing one: an
+        // empty stream, as from a pipe)
+        const std::string text = ch->header().value_or(std::string());
+        const std::string_view all(text);
+        for (std::size_t at = 0; at < all.size();) {
+            std::size_t e = all.find('\n', at);
+            if (e == std::string_view::npos)
+                e = all.size();
+            take(all.substr(at, e - at));
+            at = e + 1;
+        }
+    } else {
+        std::string_view line;
+        while (in_.next(line))
+            if (!take(line)) {
+                in_.unread();
+                break;
+            }
     }
     setup_columns();
 }
@@ -216,6 +236,31 @@ bool PathReader::next(Path& path) {
     path.line = 0;
     if (done_)
         return false;
+    if (PathChannel* ch = in_.channel()) {
+        while (ch->pop(path)) {
+            if (path.points.empty()) {
+                ++empty_paths_; // as a '>' line without points
+                continue;
+            }
+            // what the text would have refused
+            auto finite = [&](double v) {
+                if (!std::isfinite(v))
+                    throw InputError(in_.name(), 0, "not a finite number in the path stream");
+            };
+            for (const auto& p : path.points) {
+                finite(p.x);
+                finite(p.y);
+                finite(p.z);
+                finite(p.value);
+            }
+            for (double v : path.extra)
+                finite(v);
+            return true;
+        }
+        path = Path{};
+        done_ = true;
+        return false;
+    }
     bool have_segment = pending_segment_;
     if (have_segment) {
         path.attrs = std::move(pending_attrs_);
@@ -308,13 +353,78 @@ PathWriter::PathWriter(Output& out, StreamHeader header) : out_(out), header_(st
 }
 
 void PathWriter::write_header() {
-    out_.write(header_lines(header_, "# "));
+    if (PathChannel* ch = out_.channel())
+        ch->put_header(header_lines(header_, "# "));
+    else
+        out_.write(header_lines(header_, "# "));
     header_written_ = true;
+}
+
+void PathWriter::hand_on(PathChannel& ch, const Path& path) {
+    Path q;
+    // the '>' line through its text form, the points as written and read back
+    std::string line;
+    for (const auto& [k, v] : path.attrs) {
+        line += ' ';
+        line += k;
+        if (!v.empty()) {
+            line += '=';
+            line += v;
+        }
+    }
+    q.attrs = parse_attributes(line);
+    const std::size_t n = path.points.size();
+    const std::size_t n_extra = n ? path.extra.size() / n : 0;
+    std::size_t nh = 0; // extra columns of the header
+    for (int sl : slot_)
+        nh += sl >= kExtra;
+    q.points.resize(n);
+    q.extra.assign(n * nh, 0.0);
+    auto fold = [](double v) { return v == 0.0 ? 0.0 : v; }; // −0 is written "0"
+    for (std::size_t i = 0; i < n; ++i) {
+        const PathPoint& p = path.points[i];
+        PathPoint& o = q.points[i];
+        for (int sl : slot_) {
+            switch (sl) {
+            case kX:
+                o.x = fold(p.x);
+                break;
+            case kY:
+                o.y = fold(p.y);
+                break;
+            case kZ:
+                o.z = fold(p.z);
+                break;
+            case kInf:
+                o.inf = p.inf;
+                break;
+            case kFeature:
+                o.feature = p.feature;
+                break;
+            case kValue:
+                o.value = fold(p.value);
+                break;
+            case kSteiner:
+                o.steiner = p.steiner;
+                break;
+            default: {
+                const std::size_t k = static_cast<std::size_t>(sl - kExtra);
+                q.extra[i * nh + k] = fold(k < n_extra ? path.extra[i * n_extra + k] : 0.0);
+            }
+            }
+        }
+    }
+    if (!ch.push(std::move(q)))
+        throw OutputError("cannot write " + out_.name() + ": Broken pipe", true);
 }
 
 void PathWriter::write(const Path& path) {
     if (!header_written_)
         write_header();
+    if (PathChannel* ch = out_.channel()) {
+        hand_on(*ch, path);
+        return;
+    }
     std::string& b = out_.buf();
     b += '>';
     for (const auto& [k, v] : path.attrs) {

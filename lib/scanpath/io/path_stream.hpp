@@ -23,6 +23,8 @@
 
 namespace scanpath::io {
 
+class PathChannel;
+
 class PathReader {
 public:
     explicit PathReader(LineReader& in);
@@ -71,6 +73,7 @@ public:
 
 private:
     void write_header();
+    void hand_on(PathChannel& ch, const Path& path); // scanpath-paths: no text
     Output& out_;
     StreamHeader header_;
     std::vector<int> slot_;
