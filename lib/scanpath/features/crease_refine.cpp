@@ -112,6 +112,31 @@ void sort_band(Scan& w, double lo, double hi) {
     w.band.swap(w.tmp);
 }
 
+// The split with side 0's moments A (of m points, `total` all of them) along the normal
+// (nx, ny) at `off`: becomes best when both planes fit and their squared residual is smaller.
+void try_split(const Moments& A, const Moments& total, std::size_t m, double nx, double ny,
+               double off, const CreaseRefineOptions& opt, const double (&spread2)[2],
+               TwoPlaneFit& best) {
+    double e0 = 0, e1 = 0;
+    const PlaneFit f0 = fit_plane(A, opt.min_side, spread2[0], e0);
+    if (!f0.ok || (best.ok && e0 >= best.sse))
+        return;
+    const PlaneFit f1 = fit_plane(total.minus(A), opt.min_side, spread2[1], e1);
+    if (!f1.ok || (best.ok && e0 + e1 >= best.sse))
+        return;
+    best.ok = true;
+    best.side[0] = f0;
+    best.side[1] = f1;
+    best.nx = nx;
+    best.ny = ny;
+    best.offset = off;
+    best.sse = e0 + e1;
+    best.side_sse[0] = e0;
+    best.side_sse[1] = e1;
+    best.count[0] = static_cast<std::size_t>(A.n);
+    best.count[1] = m - best.count[0];
+}
+
 // Best split for one direction of the normal (angle phi) at offsets in [lo, hi]; updates best
 // when better. Points below lo (above hi) along the normal are on side 0 (1) for every split
 // tried, so only the band [lo, hi] is sorted. spread2[k]: the squared spread side k needs.
@@ -150,24 +175,7 @@ void scan_direction(const std::vector<std::array<double, 3>>& pts, double phi,
         if (!(off >= lo && off <= hi) || off - last_off < min_step)
             continue;
         last_off = off;
-        double e0 = 0, e1 = 0;
-        const PlaneFit f0 = fit_plane(A, opt.min_side, spread2[0], e0);
-        if (!f0.ok || (best.ok && e0 >= best.sse))
-            continue;
-        const PlaneFit f1 = fit_plane(w.total.minus(A), opt.min_side, spread2[1], e1);
-        if (!f1.ok || (best.ok && e0 + e1 >= best.sse))
-            continue;
-        best.ok = true;
-        best.side[0] = f0;
-        best.side[1] = f1;
-        best.nx = nx;
-        best.ny = ny;
-        best.offset = off;
-        best.sse = e0 + e1;
-        best.side_sse[0] = e0;
-        best.side_sse[1] = e1;
-        best.count[0] = static_cast<std::size_t>(A.n);
-        best.count[1] = m - best.count[0];
+        try_split(A, w.total, m, nx, ny, off, opt, spread2, best);
     }
 }
 
@@ -209,24 +217,7 @@ void scan_bins(const std::vector<std::array<double, 3>>& pts, double phi,
         if (A.n < ms || static_cast<double>(m) - A.n < ms)
             continue;
         const double off = lo + width * 0.5 * (std::max(last_full, 0) + e);
-        double e0 = 0, e1 = 0;
-        const PlaneFit f0 = fit_plane(A, opt.min_side, spread2[0], e0);
-        if (!f0.ok || (best.ok && e0 >= best.sse))
-            continue;
-        const PlaneFit f1 = fit_plane(w.total.minus(A), opt.min_side, spread2[1], e1);
-        if (!f1.ok || (best.ok && e0 + e1 >= best.sse))
-            continue;
-        best.ok = true;
-        best.side[0] = f0;
-        best.side[1] = f1;
-        best.nx = nx;
-        best.ny = ny;
-        best.offset = off;
-        best.sse = e0 + e1;
-        best.side_sse[0] = e0;
-        best.side_sse[1] = e1;
-        best.count[0] = static_cast<std::size_t>(A.n);
-        best.count[1] = m - best.count[0];
+        try_split(A, w.total, m, nx, ny, off, opt, spread2, best);
     }
 }
 
