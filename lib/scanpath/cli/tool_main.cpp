@@ -223,7 +223,10 @@ std::shared_ptr<spdlog::logger> make_logger(const ToolInfo& info, const CommonOp
     if (!common.log_level.empty())
         lvl = spdlog::level::from_str(common.log_level);
     log->set_level(lvl);
-    spdlog::set_default_logger(log);
+    // (not in a scanpath-paths stage: the stages on other threads would swap it under each
+    // other; nothing logs through the default logger anyway)
+    if (!g_links.in && !g_links.out)
+        spdlog::set_default_logger(log);
     return log;
 }
 

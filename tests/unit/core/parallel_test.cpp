@@ -45,7 +45,7 @@ TEST_CASE("ordered_pipeline: every item worked once, written in reading order", 
         for (std::size_t depth : {std::size_t{1}, std::size_t{4}}) {
             int next = 0;
             std::vector<int> written;
-            std::atomic<int> worked{0};
+            std::atomic<int> worked{0}, bad_id{0};
             ordered_pipeline<int>(
                 workers, depth,
                 [&](int& v) {
@@ -55,7 +55,8 @@ TEST_CASE("ordered_pipeline: every item worked once, written in reading order", 
                     return true;
                 },
                 [&](int& v, unsigned id) {
-                    CHECK(id < std::max(1u, workers));
+                    if (id >= std::max(1u, workers)) // (no Catch2 assertions on other threads)
+                        ++bad_id;
                     if (v % 7 == 0) // uneven work: later items finish first
                         std::this_thread::sleep_for(std::chrono::microseconds(200));
                     v = v * 3;
@@ -64,6 +65,7 @@ TEST_CASE("ordered_pipeline: every item worked once, written in reading order", 
                 [&](int& v) { written.push_back(v); });
             REQUIRE(written.size() == 200);
             CHECK(worked == 200);
+            CHECK(bad_id == 0);
             for (int k = 0; k < 200; ++k)
                 CHECK(written[static_cast<std::size_t>(k)] == 3 * k);
         }
