@@ -3,7 +3,7 @@ BUILD   ?= build/release
 PRESET  ?= release
 JOBS    ?= 2
 
-.PHONY: all deps build test demo bench docs man golden-update asan format clean
+.PHONY: all deps build test demo bench docs man golden-update asan tsan format clean
 
 all: build
 
@@ -36,6 +36,10 @@ golden-update: build
 
 asan: deps
 	cmake --preset asan && cmake --build --preset asan -j $(JOBS) && ctest --preset asan
+
+# The threaded code (stages side by side, worker pools) under ThreadSanitizer.
+tsan: deps
+	cmake --preset tsan && cmake --build --preset tsan -j $(JOBS) && ctest --preset tsan
 
 format:
 	find lib tools tests bench -name '*.[ch]pp' | xargs clang-format -i
