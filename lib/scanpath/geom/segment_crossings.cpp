@@ -49,6 +49,7 @@ namespace {
 struct Grid {
     double minx, miny, sx, sy;
     std::int64_t nx, ny;
+    double maxx = 0, maxy = 0; // the box's far corner as given (grid_for)
     Grid(double minx_, double miny_, double w, double h, double cell, double max_side)
         : minx(minx_), miny(miny_) {
         nx = static_cast<std::int64_t>(std::min(w / cell + 1.0, max_side));
@@ -94,6 +95,40 @@ struct Grid {
     }
 };
 
+// The grid for segments segs[i], i from `ids` (all of them when null): over their bounding
+// box, cells about twice their mean length but at least (box area / (per * count)) in area.
+Grid grid_for(const std::vector<std::array<double, 2>>& xy, const std::vector<Seg>& segs,
+              const std::vector<std::uint32_t>* ids, double per, double max_side) {
+    double minx = std::numeric_limits<double>::infinity(), miny = minx;
+    double maxx = -minx, maxy = -minx, total_len = 0;
+    auto add = [&](const Seg& sg) {
+        const auto &A = xy[sg[0]], &B = xy[sg[1]];
+        minx = std::min({minx, A[0], B[0]});
+        maxx = std::max({maxx, A[0], B[0]});
+        miny = std::min({miny, A[1], B[1]});
+        maxy = std::max({maxy, A[1], B[1]});
+        total_len += std::hypot(B[0] - A[0], B[1] - A[1]);
+    };
+    if (ids)
+        for (std::uint32_t i : *ids)
+            add(segs[i]);
+    else
+        for (const auto& sg : segs)
+            add(sg);
+    const double count = static_cast<double>(ids ? ids->size() : segs.size());
+    const double w = std::max(maxx - minx, 1e-300), h = std::max(maxy - miny, 1e-300);
+    double cell = 2.0 * total_len / count;
+    const double min_cell = std::sqrt(w * h / (per * count));
+    if (!(cell >= min_cell))
+        cell = min_cell;
+    if (!(cell > 0))
+        cell = std::max(w, h);
+    Grid g(minx, miny, w, h, cell, max_side);
+    g.maxx = maxx;
+    g.maxy = maxy;
+    return g;
+}
+
 // Few query segments among many: a grid over the query segments only (cells about twice their
 // mean length, at least a quarter of the area per query), each query in the cells it passes
 // through, every segment looked up in the cells it passes through; the pairs whose bounding
@@ -104,24 +139,8 @@ void crossings_of_few(
     const std::vector<std::uint32_t>& query,
     const std::function<void(std::uint32_t, std::uint32_t, CrossingKind)>& visit) {
     const std::size_t q = query.size();
-    double minx = std::numeric_limits<double>::infinity(), miny = minx;
-    double maxx = -minx, maxy = -minx, total_len = 0;
-    for (std::uint32_t i : query) {
-        const auto &A = xy[segs[i][0]], &B = xy[segs[i][1]];
-        minx = std::min({minx, A[0], B[0]});
-        maxx = std::max({maxx, A[0], B[0]});
-        miny = std::min({miny, A[1], B[1]});
-        maxy = std::max({maxy, A[1], B[1]});
-        total_len += std::hypot(B[0] - A[0], B[1] - A[1]);
-    }
-    const double w = std::max(maxx - minx, 1e-300), h = std::max(maxy - miny, 1e-300);
-    double cell = 2.0 * total_len / static_cast<double>(q);
-    const double min_cell = std::sqrt(w * h / (4.0 * static_cast<double>(q)));
-    if (!(cell >= min_cell))
-        cell = min_cell;
-    if (!(cell > 0))
-        cell = std::max(w, h);
-    const Grid g(minx, miny, w, h, cell, 4096.0);
+    // cells about twice the queries' mean length, at least a quarter of the area per query
+    const Grid g = grid_for(xy, segs, &query, 4.0, 4096.0);
     // each query segment in the cells it passes through
     const std::size_t ncell = g.cells();
     std::vector<std::uint32_t> start(ncell + 1, 0);
@@ -143,7 +162,7 @@ void crossings_of_few(
         const auto &A = xy[segs[j][0]], &B = xy[segs[j][1]];
         const double lx = std::min(A[0], B[0]), hx = std::max(A[0], B[0]);
         const double ly = std::min(A[1], B[1]), hy = std::max(A[1], B[1]);
-        if (hx < minx || lx > maxx || hy < miny || ly > maxy)
+        if (hx < g.minx || lx > g.maxx || hy < g.miny || ly > g.maxy)
             continue;
         g.for_cells(A, B, [&](std::size_t c) {
             for (std::uint32_t t = start[c]; t < start[c + 1]; ++t) {
@@ -184,27 +203,8 @@ void find_segment_crossings(
         crossings_of_few(xy, segs, query, visit);
         return;
     }
-    double minx = std::numeric_limits<double>::infinity(), miny = minx;
-    double maxx = -minx, maxy = -minx;
-    double total_len = 0;
-    for (const auto& s : segs) {
-        for (auto v : s) {
-            minx = std::min(minx, xy[v][0]);
-            maxx = std::max(maxx, xy[v][0]);
-            miny = std::min(miny, xy[v][1]);
-            maxy = std::max(maxy, xy[v][1]);
-        }
-        total_len += std::hypot(xy[s[1]][0] - xy[s[0]][0], xy[s[1]][1] - xy[s[0]][1]);
-    }
-    const double w = std::max(maxx - minx, 1e-300), h = std::max(maxy - miny, 1e-300);
     // Cell about twice the mean segment length, but not more cells than ~2 per segment.
-    double cell = 2.0 * total_len / static_cast<double>(m);
-    const double min_cell = std::sqrt(w * h / (2.0 * static_cast<double>(m)));
-    if (!(cell >= min_cell))
-        cell = min_cell;
-    if (!(cell > 0))
-        cell = std::max(w, h);
-    const Grid g(minx, miny, w, h, cell, 65535.0);
+    const Grid g = grid_for(xy, segs, nullptr, 2.0, 65535.0);
     auto for_cells = [&](std::uint32_t si, auto&& fn) {
         g.for_cells(xy[segs[si][0]], xy[segs[si][1]], fn);
     };
