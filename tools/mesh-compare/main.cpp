@@ -50,6 +50,13 @@ int main(int argc, char** argv) {
             app.add_option("--face-samples", opt.face_samples,
                            "Extra sample points per face of a mesh (default 0: vertices only)")
                 ->check(CLI::Range(0, 1000));
+            app.add_option("--beyond", opt.beyond,
+                           "Also the area of A farther than D from B, and of B farther than D "
+                           "from A (input units; sampled at --area-samples points per face)")
+                ->check(CLI::PositiveNumber);
+            app.add_option("--area-samples", opt.area_samples,
+                           "Points per face for --beyond (default 16)")
+                ->check(CLI::Range(1, 1000));
             app.add_flag("--json", json, "Print the figures as JSON instead of text");
         },
         [&](cli::Context& ctx) {

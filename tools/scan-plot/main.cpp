@@ -1,6 +1,7 @@
 // scan-plot: SVG pictures of path streams and meshes (top, profile and shaded views).
 #include "scanpath/cli/tool_main.hpp"
 #include "scanpath/core/errors.hpp"
+#include "scanpath/core/frame.hpp"
 #include "scanpath/io/format_number.hpp"
 #include "scanpath/io/path_stream.hpp"
 #include "scanpath/io/ply.hpp"
@@ -21,10 +22,37 @@ bool parse_range(const std::string& s, long long& a, long long& b) {
            b >= a;
 }
 
+// A scanner-frame stream (header frame=...) in world coordinates: the points mapped back and
+// the frame statistics dropped (SPEC §9). Nothing for a stream in x-y.
+void to_world(StreamHeader& h, std::vector<Path>& paths) {
+    const scanpath::Frame f = scanpath::Frame::read(h);
+    if (f.identity())
+        return;
+    for (auto& p : paths)
+        for (auto& q : p.points) {
+            const auto w = f.to_world({q.x, q.y, q.z});
+            q.x = w[0];
+            q.y = w[1];
+            q.z = w[2];
+        }
+    scanpath::Frame{}.write(h);
+}
+
+void to_world(MeshData& m) {
+    const scanpath::Frame f = scanpath::Frame::read(m.header);
+    for (auto& v : m.vertices) {
+        const auto w = f.to_world({v.x, v.y, v.z});
+        v.x = w[0];
+        v.y = w[1];
+        v.z = w[2];
+    }
+    scanpath::Frame{}.write(m.header);
+}
+
 } // namespace
 
 int main(int argc, char** argv) {
-    std::string view, mesh_path, raw_path, paths_sel;
+    std::string view, mesh_path, raw_path, paths_sel, frame_view = "scan";
     long long path_id = -1;
     ScanPlotOptions opt;
     cli::ToolInfo info;
@@ -80,6 +108,11 @@ int main(int argc, char** argv) {
                            "Page height limit of the x-y views, px (default 900)")
                 ->check(CLI::Range(200.0, 20000.0));
             app.add_option("--title", opt.title, "Title text");
+            app.add_option("--frame", frame_view,
+                           "Coordinates to draw a scanner-frame stream in (header frame=...): "
+                           "scan (default: the footprint u v and height h the stages work in) "
+                           "or world (x y z)")
+                ->check(CLI::IsMember({"scan", "world"}));
         },
         [&](cli::Context& ctx) {
             const std::string& in_name = ctx.common.input;
@@ -110,6 +143,10 @@ int main(int argc, char** argv) {
                 stream_units = header.stat("units");
             }
             opt.units = ctx.units(stream_units);
+            if (frame_view == "world") {
+                to_world(header, paths);
+                to_world(mesh);
+            }
             std::string svg;
             if (view == "shaded") {
                 if (!is_mesh)
@@ -117,8 +154,11 @@ int main(int argc, char** argv) {
                 svg = plot_shaded(mesh, opt);
             } else if (view == "top") {
                 std::unique_ptr<MeshData> overlay;
-                if (!mesh_path.empty())
+                if (!mesh_path.empty()) {
                     overlay = std::make_unique<MeshData>(mesh::read_mesh_any(mesh_path));
+                    if (frame_view == "world")
+                        to_world(*overlay);
+                }
                 if (is_mesh) { // a mesh alone: its edges
                     svg = plot_top({}, header, &mesh, opt);
                 } else {

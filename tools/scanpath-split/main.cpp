@@ -2,6 +2,8 @@
 #include "scanpath/cli/path_tools.hpp"
 #include "scanpath/cli/tool_main.hpp"
 #include "scanpath/core/errors.hpp"
+#include "scanpath/core/frame.hpp"
+#include "scanpath/geom/scan_frame.hpp"
 #include "scanpath/io/format_number.hpp"
 #include "scanpath/io/path_stream.hpp"
 #include "scanpath/io/points_reader.hpp"
@@ -10,7 +12,8 @@
 int scanpath::cli::scanpath_split_main(int argc, char** argv) {
     using namespace scanpath;
     SplitOptions opt;
-    std::string plate, columns = "x,y,z";
+    std::string plate, columns = "x,y,z", frame = "xy", outline = "auto";
+    double jump_angle = 80;
     double precision = -1, tds_eps = -1, sigma_xy = -1;
     bool no_crossing = false, no_turn = false, literal = false;
     cli::ToolInfo info;
@@ -71,6 +74,33 @@ int scanpath::cli::scanpath_split_main(int argc, char** argv) {
                          "The paper's rules only: last-segment reference, no noise widening, "
                          "no turn rule");
             app.add_flag("--no-crossing-check", no_crossing, "Skip the crossing check");
+            app.add_option("--frame", frame,
+                           "Scanner frame in which the scan is a height field: xy (default), "
+                           "view:AX,AY,AZ (along a view axis towards the scanner), auto "
+                           "(estimated; see the report), spherical[:X,Y,Z] (TLS, centre default "
+                           "0,0,0), cylindrical:X,Y,Z,AX,AY,AZ (turntable axis)")
+                ->check([](const std::string& v) {
+                    try {
+                        parse_frame_request(v);
+                    } catch (const std::exception& e) {
+                        return std::string(e.what());
+                    }
+                    return std::string();
+                });
+            app.add_option("--outline", outline,
+                           "Mark the outline and occlusions without a plate (depth jumps, gaps, "
+                           "path ends as ∞): auto (default: when --plate auto finds no plate or "
+                           "the frame is not xy), on, off")
+                ->check(CLI::IsMember({"auto", "on", "off"}));
+            app.add_option("--jump-sigmas", opt.outline_opt.jump_sigmas,
+                           "A depth jump exceeds this many x precision (default 8) ...")
+                ->check(CLI::PositiveNumber);
+            app.add_option("--jump-angle", jump_angle,
+                           "... and is steeper than this, degrees (default 80)")
+                ->check(CLI::Range(1.0, 89.9));
+            app.add_option("--gap-factor", opt.outline_opt.gap_factor,
+                           "A footprint step above this x spacing is a gap (default 4)")
+                ->check(CLI::PositiveNumber);
         },
         [&](cli::Context& ctx) {
             opt.mm_per_unit = cli::mm_per_unit(ctx.common.units);
@@ -117,13 +147,27 @@ int scanpath::cli::scanpath_split_main(int argc, char** argv) {
             if (read.segment_lines)
                 ctx.log.warn("{} '>' segment lines ignored (input is taken as unmarked points)",
                              read.segment_lines);
+            const FrameRequest freq = parse_frame_request(frame);
+            io::Json frame_report;
+            const Frame fr = geom::resolve_frame(read.points, freq, &frame_report);
+            to_frame(fr, read.points);
+            if (!fr.identity())
+                ctx.log.info("frame {}", fr.describe());
+            opt.scanner_frame = !fr.identity();
+            opt.outline = outline == "on"    ? SplitOptions::Outline::On
+                          : outline == "off" ? SplitOptions::Outline::Off
+                                             : SplitOptions::Outline::Auto;
+            opt.outline_opt.jump_slope = std::tan(jump_angle * M_PI / 180.0);
             auto res = split_paths(read.points, opt, &ctx.log);
             StreamHeader h = res.header;
             h.stats.insert(h.stats.begin(), {"units", ctx.units(std::nullopt)});
+            fr.write(h);
             h.history.push_back(ctx.history);
             io::PathWriter w(ctx.output(), h);
             Path path;
             const auto& P = read.points;
+            const auto& V = res.outline.points;
+            std::size_t vk = 0; // next virtual point
             const std::size_t np = res.path_start.size();
             auto prog = ctx.progress("writing", np);
             for (std::size_t p = 0; p < np; ++p) {
@@ -131,16 +175,28 @@ int scanpath::cli::scanpath_split_main(int argc, char** argv) {
                 const std::size_t e = p + 1 < np ? res.path_start[p + 1] : P.size();
                 path.attrs.clear();
                 path.attrs.emplace_back("path", std::to_string(p));
-                path.points.resize(e - b);
+                path.points.clear();
                 bool all_inf = true;
+                auto add_virtual = [&](std::size_t i, bool before) {
+                    for (; vk < V.size() && V[vk].at == i && V[vk].before == before; ++vk) {
+                        PathPoint q;
+                        q.x = V[vk].p[0];
+                        q.y = V[vk].p[1];
+                        q.z = V[vk].p[2];
+                        q.inf = q.steiner = true;
+                        path.points.push_back(q);
+                    }
+                };
                 for (std::size_t i = b; i < e; ++i) {
-                    auto& q = path.points[i - b];
-                    q = PathPoint{};
+                    add_virtual(i, true);
+                    PathPoint q;
                     q.x = P[i][0];
                     q.y = P[i][1];
                     q.z = P[i][2];
                     q.inf = res.inf[i] != 0;
                     all_inf = all_inf && q.inf;
+                    path.points.push_back(q);
+                    add_virtual(i, false);
                 }
                 if (all_inf && h.has_column("inf"))
                     path.attrs.emplace_back("kind", "inf");
@@ -156,6 +212,8 @@ int scanpath::cli::scanpath_split_main(int argc, char** argv) {
             R["input"]["extra_column_rows"] =
                 static_cast<unsigned long long>(read.extra_column_rows);
             R["split"] = res.report;
+            if (freq.kind != FrameRequest::Kind::Xy)
+                R["frame"] = frame_report;
         });
 }
 

@@ -228,6 +228,7 @@ MeshStage trim_boundary_stage() {
         TrimOptions opt;
         std::string format = "ply", boundary;
         bool no_inf = false, no_fill = false, no_half_way = false, no_foot = false;
+        bool no_jumps = false, keep_frame = false;
         double slope = -1;       // --half-way-slope, when given
         std::vector<Path> loops; // the last run's boundary, for write
     };
@@ -282,7 +283,14 @@ MeshStage trim_boundary_stage() {
         "to a file -o FILE through OpenMesh (STL binary), to stdout as ASCII (STL too).\n"
         "--boundary FILE writes the boundary loops as a path stream: one closed path per loop\n"
         "(first point repeated, attribute closed=1), the object on the left (outer loops\n"
-        "counter-clockwise, holes clockwise).";
+        "counter-clockwise, holes clockwise).\n"
+        "Scans without a plate (SPEC §9; header outline=scan from scanpath-split): the depth\n"
+        "jumps, gaps and path ends scanpath-split marked are ∞-points and ∞-edges like a\n"
+        "plate's; besides, every triangle with an edge between two surface points whose\n"
+        "height jump exceeds max(jump_sigmas x precision, jump_slope x footprint length)\n"
+        "(the header's values: 8, tan 80 deg) spans an occlusion and is removed (--no-jumps\n"
+        "keeps them). Scanner frames (header frame=...): the mesh and the boundary are\n"
+        "written in world coordinates (--keep-frame: in the frame).";
     st.setup = [S](CLI::App& app, CommonOptions&) {
         auto& opt = S->opt;
         auto& format = S->format;
@@ -327,6 +335,12 @@ MeshStage trim_boundary_stage() {
             ->check(CLI::NonNegativeNumber);
         app.add_flag("--no-inf", no_inf,
                      "Ignore ∞-points and ∞-edges (use with --max-edge to compare)");
+        app.add_flag("--no-jumps", S->no_jumps,
+                     "Keep triangles spanning a depth jump (default: removed where "
+                     "scanpath-split marked the outline, header outline=scan)");
+        app.add_flag("--keep-frame", S->keep_frame,
+                     "Write a scanner-frame mesh in its frame coordinates (u v h) instead of "
+                     "world coordinates");
     };
     st.run = [S](Context& ctx, MeshData* in) {
         auto& opt = S->opt;
@@ -334,6 +348,8 @@ MeshStage trim_boundary_stage() {
         opt.fill = !S->no_fill;
         opt.half_way = !S->no_half_way;
         opt.foot = !S->no_foot;
+        opt.jumps = !S->no_jumps;
+        opt.world = !S->keep_frame;
         if (S->slope >= 0)
             opt.half_way_slope = opt.half_way_slope_noisy = S->slope;
         if (S->no_inf && !(opt.max_edge > 0))

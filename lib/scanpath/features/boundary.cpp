@@ -143,6 +143,31 @@ std::vector<std::uint8_t> classify_faces(const MeshData& m, bool use_inf, double
     return out;
 }
 
+bool is_jump_edge(const PathPoint& a, const PathPoint& b, double precision, double jump_sigmas,
+                  double jump_slope) {
+    if (a.inf || b.inf)
+        return false;
+    const double l = std::hypot(b.x - a.x, b.y - a.y);
+    return std::fabs(b.z - a.z) > std::max(jump_sigmas * precision, jump_slope * l);
+}
+
+std::uint64_t remove_jump_faces(const MeshData& m, std::vector<std::uint8_t>& cls,
+                                double precision, double jump_sigmas, double jump_slope) {
+    std::uint64_t removed = 0;
+    for (std::size_t f = 0; f < m.faces.size(); ++f) {
+        const auto& t = m.faces[f];
+        bool jump = false;
+        for (int k = 0; k < 3 && !jump; ++k)
+            jump = is_jump_edge(m.vertices[t[k]], m.vertices[t[(k + 1) % 3]], precision,
+                                jump_sigmas, jump_slope);
+        if (jump) {
+            removed += cls[f] == kKeep;
+            cls[f] |= kJump;
+        }
+    }
+    return removed;
+}
+
 std::uint64_t peel_bridges(const MeshData& m, std::vector<std::uint8_t>& cls, double slack) {
     SCANPATH_ASSERT(cls.size() == m.faces.size(), "peel_bridges: one flag per face");
     if (!(slack > 0))

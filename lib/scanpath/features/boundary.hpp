@@ -11,7 +11,14 @@
 namespace scanpath::features {
 
 // Why a face is removed (bit flags).
-enum TrimReason : std::uint8_t { kKeep = 0, kInfPoint = 1, kInfEdge = 2, kLongEdge = 4, kSpan = 8 };
+enum TrimReason : std::uint8_t {
+    kKeep = 0,
+    kInfPoint = 1,
+    kInfEdge = 2,
+    kLongEdge = 4,
+    kSpan = 8,
+    kJump = 16
+};
 
 // Per face: 0 to keep, else the TrimReason bits.
 //   use_inf       remove faces with an ∞-point or an ∞-edge (EdgeKind::Inf in m.edges); a
@@ -20,6 +27,19 @@ enum TrimReason : std::uint8_t { kKeep = 0, kInfPoint = 1, kInfEdge = 2, kLongEd
 //   max_edge_len  > 0: remove faces with an edge longer than this (x–y length, input units)
 // Cost: O(F + E log E).
 std::vector<std::uint8_t> classify_faces(const MeshData& m, bool use_inf, double max_edge_len);
+
+// Occlusion bridges (SPEC §9, scans without a plate): a face with an edge between two
+// surface vertices whose height jump exceeds max(jump_sigmas × precision, jump_slope × l)
+// (l the edge's footprint length) spans a depth jump — an occlusion or a silhouette seen
+// edge-on, between two paths as well as along one — and is removed (TrimReason kJump).
+// The same rule as scanpath-split's jumps (geom/scan_outline.hpp).
+// Input:   m (frame coordinates), cls from classify_faces (updated in place)
+// Output:  the number of faces newly removed. Cost: O(F).
+std::uint64_t remove_jump_faces(const MeshData& m, std::vector<std::uint8_t>& cls,
+                                double precision, double jump_sigmas, double jump_slope);
+// Whether the edge a–b (both surface points) is such a jump.
+bool is_jump_edge(const PathPoint& a, const PathPoint& b, double precision, double jump_sigmas,
+                  double jump_slope);
 
 // Bridge peeling (beyond [A]; run after classify_faces with the ∞ rule). Where an ∞-path is
 // replaced by one ∞-edge between its end points (SPEC §5.2, TDS∞), noisy surface points at

@@ -39,6 +39,47 @@ mesh::TriangleTree make_tree(const MeshData& m) {
     return mesh::TriangleTree(std::move(pts), std::move(faces));
 }
 
+namespace {
+
+// Barycentric pattern: centroid, then an R2 (plastic-number) sequence folded into the
+// triangle.
+std::vector<std::array<double, 2>> face_pattern(int n) {
+    std::vector<std::array<double, 2>> bary;
+    bary.push_back({1.0 / 3.0, 1.0 / 3.0});
+    for (int i = 1; i < n; ++i) {
+        double u = frac(0.5 + i * 0.7548776662466927), v = frac(0.5 + i * 0.5698402909980532);
+        if (u + v > 1) {
+            u = 1 - u;
+            v = 1 - v;
+        }
+        bary.push_back({u, v});
+    }
+    return bary;
+}
+
+} // namespace
+
+AreaBeyond area_beyond(const MeshData& m, const mesh::TriangleTree& tree, double d,
+                       int samples) {
+    AreaBeyond r;
+    if (tree.size() == 0)
+        return r;
+    const auto bary = face_pattern(std::max(1, samples));
+    const double d2 = d * d;
+    for (const auto& f : m.faces) {
+        const V3 a = mesh::v3(m.vertices[f[0]]), b = mesh::v3(m.vertices[f[1]]),
+                 c = mesh::v3(m.vertices[f[2]]);
+        const V3 n = cross(b - a, c - a);
+        const double area = 0.5 * std::sqrt(dot(n, n));
+        std::size_t far = 0;
+        for (const auto& w : bary)
+            far += tree.nearest(a + w[0] * (b - a) + w[1] * (c - a)).dist2 > d2;
+        r.area += area;
+        r.beyond += area * static_cast<double>(far) / static_cast<double>(bary.size());
+    }
+    return r;
+}
+
 std::vector<V3> surface_samples(const MeshData& m, int face_samples) {
     std::vector<V3> s;
     if (m.faces.empty()) {
@@ -55,18 +96,7 @@ std::vector<V3> surface_samples(const MeshData& m, int face_samples) {
             s.push_back(mesh::v3(m.vertices[i]));
     if (face_samples <= 0)
         return s;
-    // Barycentric pattern: centroid, then an R2 (plastic-number) sequence folded into the
-    // triangle.
-    std::vector<std::array<double, 2>> bary;
-    bary.push_back({1.0 / 3.0, 1.0 / 3.0});
-    for (int i = 1; i < face_samples; ++i) {
-        double u = frac(0.5 + i * 0.7548776662466927), v = frac(0.5 + i * 0.5698402909980532);
-        if (u + v > 1) {
-            u = 1 - u;
-            v = 1 - v;
-        }
-        bary.push_back({u, v});
-    }
+    const auto bary = face_pattern(face_samples);
     for (const auto& f : m.faces) {
         const V3 a = mesh::v3(m.vertices[f[0]]), b = mesh::v3(m.vertices[f[1]]),
                  c = mesh::v3(m.vertices[f[2]]);
@@ -153,7 +183,14 @@ MeshCompareResult compare_meshes(const MeshData& a, const MeshData& b,
             r.vertical = vertical_errors(sa, tb);
             r.have_vertical = true;
         }
+        if (opt.beyond > 0) {
+            r.have_beyond = true;
+            r.beyond = opt.beyond;
+            r.a_beyond = area_beyond(a, tb, opt.beyond, opt.area_samples);
+        }
     }
+    if (opt.beyond > 0 && !b.faces.empty())
+        r.b_beyond = area_beyond(b, make_tree(a), opt.beyond, opt.area_samples);
     // B→A makes sense when A has a surface, or both are point sets.
     if (!a.faces.empty() || b.faces.empty()) {
         r.b_to_a = distances_to(surface_samples(b, opt.face_samples), make_tree(a));
@@ -264,6 +301,14 @@ std::string mesh_compare_text(const MeshCompareResult& r) {
              ", mean " + num(v.mean) + ", rms " + num(v.rms) + ", max " + num(v.max_abs) +
              (v.n ? " at " + at(v.where) : "") + "\n";
     }
+    if (r.have_beyond) {
+        s += "a_beyond: area " + num(r.a_beyond.area) + ", farther than " + num(r.beyond) +
+             " from B " + num(r.a_beyond.beyond) + " (fraction " + num(r.a_beyond.fraction()) +
+             ")\n";
+        s += "b_beyond: area " + num(r.b_beyond.area) + ", farther than " + num(r.beyond) +
+             " from A " + num(r.b_beyond.beyond) + " (fraction " + num(r.b_beyond.fraction()) +
+             ")\n";
+    }
     return s;
 }
 
@@ -281,6 +326,16 @@ io::Json mesh_compare_json(const MeshCompareResult& r) {
         v["mean"] = r.vertical.mean;
         v["rms"] = r.vertical.rms;
         v["max"] = r.vertical.max_abs;
+    }
+    if (r.have_beyond) {
+        auto& o = j["beyond"];
+        o["distance"] = r.beyond;
+        o["a_area"] = r.a_beyond.area;
+        o["a_beyond"] = r.a_beyond.beyond;
+        o["a_fraction"] = r.a_beyond.fraction();
+        o["b_area"] = r.b_beyond.area;
+        o["b_beyond"] = r.b_beyond.beyond;
+        o["b_fraction"] = r.b_beyond.fraction();
     }
     return j;
 }

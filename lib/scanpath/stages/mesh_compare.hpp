@@ -31,6 +31,14 @@ namespace scanpath {
 
 struct MeshCompareOptions {
     int face_samples = 0; // extra samples per face of a mesh (0 = vertices only)
+    double beyond = 0;    // > 0: also the area of each mesh farther than this from the other
+    int area_samples = 16; // ... measured at this many points per face
+};
+
+// The part of a mesh's area farther than a distance from another surface.
+struct AreaBeyond {
+    double area = 0, beyond = 0; // total area, area farther than the distance
+    double fraction() const { return area > 0 ? beyond / area : 0; }
 };
 
 struct DistanceStats {
@@ -51,7 +59,15 @@ struct MeshCompareResult {
     double hausdorff = 0; // symmetric when have_b_to_a, else h(A,B)
     VerticalStats vertical;
     bool have_vertical = false;
+    AreaBeyond a_beyond, b_beyond; // when options.beyond > 0 (b_beyond when B has faces)
+    bool have_beyond = false;
+    double beyond = 0;
 };
+
+// Area of m's faces farther than d from the tree's surface: each face's area split evenly
+// among `samples` points of it (the centroid and a low-discrepancy pattern, as
+// surface_samples). Cost: O(F · samples · log F_tree).
+AreaBeyond area_beyond(const MeshData& m, const mesh::TriangleTree& tree, double d, int samples);
 
 std::vector<mesh::V3> surface_samples(const MeshData& m, int face_samples);
 // The index of a mesh's triangles, or of its points (as one-point triangles) when it has none.

@@ -101,6 +101,15 @@ std::optional<double> estimate_plate(const std::vector<P3>& pts, double precisio
         if (local_max && static_cast<double>(m) >= 0.05 * static_cast<double>(n)) {
             if (static_cast<double>(below) > 0.10 * static_cast<double>(n))
                 return std::nullopt;
+            // A plate ends at the object's walls: the five bins above the mode's window hold
+            // few points (≤ 4% of the mode's on generated tactile scans, 32% on a noisy
+            // touch-probe raster). Terrain or a warped part rises smoothly from its lowest
+            // level instead (99% and 126% on a LiDAR crop and a CMM flatness map): no plate.
+            std::uint64_t next = 0;
+            for (std::size_t k = b + 3; k < std::min(nb, b + 8); ++k)
+                next += hist[k];
+            if (static_cast<double>(next) > 0.5 * static_cast<double>(m))
+                return std::nullopt;
             const double mode = zmin + (static_cast<double>(b) + 0.5) * h;
             const double level = mode + std::max(4.0 * precision, 1.5 * h);
             std::size_t above = 0;
@@ -195,9 +204,14 @@ SplitResult split_paths(const std::vector<P3>& pts, const SplitOptions& opt, spd
     std::optional<double> z_plate = opt.z_plate;
     if (opt.plate_auto) {
         z_plate = estimate_plate(pts, precision);
-        if (!z_plate && log)
-            log->warn("--plate auto: no plate level found (no dominant lowest z level with the "
-                      "object above it); no ∞-points");
+        if (!z_plate && log) {
+            if (opt.outline == SplitOptions::Outline::Off)
+                log->warn("--plate auto: no plate level found (no dominant lowest z level with "
+                          "the object above it); no ∞-points");
+            else
+                log->info("--plate auto: no plate level found; the outline is marked from the "
+                          "scan lines instead (depth jumps, gaps, path ends)");
+        }
     }
     std::size_t n_inf = 0;
     if (z_plate)
@@ -525,6 +539,23 @@ SplitResult split_paths(const std::vector<P3>& pts, const SplitOptions& opt, spd
         H.set_stat("inf_fraction", n ? static_cast<double>(n_inf) / static_cast<double>(n) : 0.0);
         H.columns = {"x", "y", "z", "inf"};
     }
+    const bool outline = opt.outline == SplitOptions::Outline::On ||
+                         (opt.outline == SplitOptions::Outline::Auto &&
+                          ((opt.plate_auto && !z_plate) || opt.scanner_frame));
+    if (outline && n) {
+        res.outline = geom::mark_outline(pts, res.path_start, res.inf, spacing > 0 ? spacing : phi,
+                                         precision, opt.outline_opt);
+        H.columns = {"x", "y", "z", "inf", "steiner"};
+        H.set_stat("outline", std::string("scan"));
+        H.set_stat("jump_sigmas", opt.outline_opt.jump_sigmas);
+        H.set_stat("jump_slope", opt.outline_opt.jump_slope);
+        H.set_stat("virtual_points", std::to_string(res.outline.points.size()));
+        if (log)
+            log->info("outline without a plate: {} jumps, {} gaps, {} path ends, {} isolated "
+                      "points made ∞-points; {} virtual ∞-points",
+                      res.outline.jumps, res.outline.gaps, res.outline.ends, res.outline.isolated,
+                      res.outline.points.size());
+    }
 
     auto& R = res.report;
     R["points"] = static_cast<unsigned long long>(n);
@@ -548,6 +579,14 @@ SplitResult split_paths(const std::vector<P3>& pts, const SplitOptions& opt, spd
         R["z_plate"] = nullptr;
     R["inf_points"] = static_cast<unsigned long long>(n_inf);
     R["inf_fraction"] = n ? static_cast<double>(n_inf) / static_cast<double>(n) : 0.0;
+    if (outline && n) {
+        auto& o = R["outline"];
+        o["jumps"] = static_cast<unsigned long long>(res.outline.jumps);
+        o["gaps"] = static_cast<unsigned long long>(res.outline.gaps);
+        o["path_ends"] = static_cast<unsigned long long>(res.outline.ends);
+        o["isolated_points"] = static_cast<unsigned long long>(res.outline.isolated);
+        o["virtual_points"] = static_cast<unsigned long long>(res.outline.points.size());
+    }
     auto& br = R["breaks"];
     br["distance"] = static_cast<unsigned long long>(counts[kBreakDistance]);
     br["reversal"] = static_cast<unsigned long long>(counts[kBreakReversal]);

@@ -17,6 +17,7 @@
 #pragma once
 
 #include "scanpath/core/types.hpp"
+#include "scanpath/geom/scan_outline.hpp"
 #include "scanpath/io/json.hpp"
 
 #include <array>
@@ -48,11 +49,17 @@ struct SplitOptions {
     std::optional<double> z_plate; // z ≤ z_plate is an ∞-point
     bool plate_auto = false;       // estimate z_plate
     double mm_per_unit = 1.0;
+    // The outline and occlusions without a plate (geom/scan_outline.hpp): Auto marks them when
+    // no plate marks the outside (--plate auto found none) or the scan is in a scanner frame.
+    enum class Outline { Off, On, Auto } outline = Outline::Off;
+    bool scanner_frame = false; // the points are in a frame other than xy
+    geom::OutlineOptions outline_opt;
 };
 
 struct SplitResult {
     std::vector<std::uint32_t> path_start; // index of the first point of each path
     std::vector<std::uint8_t> inf;         // per point
+    geom::OutlineMarks outline;            // virtual ∞-points (when the outline is marked)
     StreamHeader header;                   // stats filled in
     io::Json report;
 };

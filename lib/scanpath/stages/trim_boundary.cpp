@@ -1,6 +1,7 @@
 #include "scanpath/stages/trim_boundary.hpp"
 
 #include "scanpath/core/errors.hpp"
+#include "scanpath/core/frame.hpp"
 #include "scanpath/features/boundary.hpp"
 #include "scanpath/features/editable_triangulation.hpp"
 #include "scanpath/features/feature_graph.hpp"
@@ -10,11 +11,67 @@
 
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
 #include <cmath>
+#include <optional>
 
 namespace scanpath {
 
 namespace {
+
+// The jump rule of a scan whose outline scanpath-split marked (header outline=scan): its
+// precision and thresholds, or nullopt.
+struct JumpRule {
+    double precision = 0, sigmas = 0, slope = 0;
+};
+std::optional<JumpRule> jump_rule(const StreamHeader& h, const TrimOptions& opt) {
+    if (!opt.jumps || h.stat("outline").value_or("") != "scan")
+        return std::nullopt;
+    const auto p = h.stat_number("precision"), k = h.stat_number("jump_sigmas"),
+               s = h.stat_number("jump_slope");
+    if (!p || !k || !s || !(*p >= 0) || !(*k > 0) || !(*s > 0))
+        return std::nullopt;
+    return JumpRule{*p, *k, *s};
+}
+
+// Drop the notch triangles that would span a depth jump.
+void drop_jump_triangles(const MeshData& m, std::vector<std::array<std::uint32_t, 3>>& extra,
+                         const JumpRule& j) {
+    extra.erase(std::remove_if(extra.begin(), extra.end(),
+                               [&](const std::array<std::uint32_t, 3>& t) {
+                                   for (int k = 0; k < 3; ++k)
+                                       if (features::is_jump_edge(m.vertices[t[k]],
+                                                                  m.vertices[t[(k + 1) % 3]],
+                                                                  j.precision, j.sigmas, j.slope))
+                                           return true;
+                                   return false;
+                               }),
+                extra.end());
+}
+
+// Frame coordinates back to the world (SPEC §9): the vertices and the boundary; the header's
+// frame statistics give way to scanner_frame=<the frame>, the mesh being in world coordinates.
+void to_world(TrimResult& res) {
+    const Frame f = Frame::read(res.mesh.header);
+    if (f.identity())
+        return;
+    for (auto& v : res.mesh.vertices) {
+        const auto w = f.to_world({v.x, v.y, v.z});
+        v.x = w[0];
+        v.y = w[1];
+        v.z = w[2];
+    }
+    for (auto& p : res.boundary)
+        for (auto& v : p.points) {
+            const auto w = f.to_world({v.x, v.y, v.z});
+            v.x = w[0];
+            v.y = w[1];
+            v.z = w[2];
+        }
+    const std::string d = f.describe();
+    Frame{}.write(res.mesh.header);
+    res.mesh.header.set_stat("scanner_frame", d);
+}
 
 // run_trim_boundary; `release` (null, or the input itself) is emptied once the half-way copy
 // replaces the input, so that the later steps reuse its memory.
@@ -49,6 +106,10 @@ TrimResult trim(const MeshData& in, MeshData* release, const TrimOptions& opt, i
     if (!(S > 0) && opt.use_inf && has_inf && (opt.fill || opt.span_factor > 0 || opt.half_way))
         S = features::estimate_path_spacing(features::EditableTriangulation(in));
     auto cls = features::classify_faces(in, opt.use_inf && has_inf, max_len);
+    const auto jumps = jump_rule(in.header, opt);
+    const std::uint64_t by_jump =
+        jumps ? features::remove_jump_faces(in, cls, jumps->precision, jumps->sigmas, jumps->slope)
+              : 0;
     if (opt.use_inf && has_inf && opt.span_factor > 0)
         features::peel_bridges(in, cls, opt.span_factor * S);
     std::uint64_t by_inf_point = 0, by_inf_edge = 0, by_length = 0, by_span = 0, removed = 0;
@@ -90,6 +151,8 @@ TrimResult trim(const MeshData& in, MeshData* release, const TrimOptions& opt, i
     if (opt.fill && opt.use_inf && has_inf && removed) {
         fill_len = opt.fill_factor * S;
         extra = features::fill_notches(*base, cls, fill_len);
+        if (jumps)
+            drop_jump_triangles(*base, extra, *jumps);
         filled = extra.size();
     }
     std::vector<std::vector<std::uint32_t>> loops;
@@ -128,6 +191,8 @@ TrimResult trim(const MeshData& in, MeshData* release, const TrimOptions& opt, i
     R["removed"]["inf_edge"] = by_inf_edge;
     R["removed"]["long_edge"] = by_length;
     R["removed"]["span"] = by_span;
+    if (jumps)
+        R["removed"]["jump"] = by_jump;
     R["max_edge_length"] = max_len;
     R["half_way"]["faces_split"] = split;
     R["half_way"]["foot"] = foot_used;
@@ -145,12 +210,18 @@ TrimResult trim(const MeshData& in, MeshData* release, const TrimOptions& opt, i
 
 TrimResult run_trim_boundary(const MeshData& in, const TrimOptions& opt, io::Json& report,
                              spdlog::logger* log) {
-    return trim(in, nullptr, opt, report, log);
+    TrimResult res = trim(in, nullptr, opt, report, log);
+    if (opt.world)
+        to_world(res);
+    return res;
 }
 
 TrimResult run_trim_boundary(MeshData&& in, const TrimOptions& opt, io::Json& report,
                              spdlog::logger* log) {
-    return trim(in, &in, opt, report, log);
+    TrimResult res = trim(in, &in, opt, report, log);
+    if (opt.world)
+        to_world(res);
+    return res;
 }
 
 MeshFormat parse_mesh_format(const std::string& name) {

@@ -46,6 +46,9 @@ struct TrimOptions {
     double path_spacing = 0;         // 0 = header stat path_spacing, else estimated
     double span_factor = 4; // > 0: peel faces bridging an ∞ region (features::peel_bridges,
                             // slack = this × S); 0 = off ([A]'s rule exactly)
+    bool jumps = true;      // remove faces spanning a depth jump where scanpath-split marked
+                            // the outline (header outline=scan; features::remove_jump_faces)
+    bool world = true;      // write a scanner-frame mesh in world coordinates (SPEC §9)
 };
 
 struct TrimResult {

@@ -1,0 +1,70 @@
+#include "scanpath/geom/scan_outline.hpp"
+
+#include <catch2/catch.hpp>
+
+using namespace scanpath;
+using P3 = std::array<double, 3>;
+
+TEST_CASE("mark_outline: path ends get a virtual ∞-point one spacing out", "[geom]") {
+    std::vector<P3> pts;
+    for (int i = 0; i < 10; ++i)
+        pts.push_back({1.0 * i, 0, 0.01 * i});
+    std::vector<std::uint8_t> inf(pts.size(), 0);
+    const auto m = geom::mark_outline(pts, {0}, inf, 1.0, 0.001);
+    REQUIRE(m.points.size() == 2);
+    CHECK((m.points[0].at == 0 && m.points[0].before));
+    CHECK(m.points[0].p == P3{-1, 0, 0});
+    CHECK((m.points[1].at == 9 && !m.points[1].before));
+    CHECK(m.points[1].p[0] == Approx(10));
+    CHECK(m.points[1].p[2] == pts[9][2]);
+    CHECK(m.jumps + m.gaps + m.isolated == 0);
+    CHECK(m.ends == 2);
+}
+
+TEST_CASE("mark_outline: a depth jump cuts the path, a mixed pixel becomes ∞", "[geom]") {
+    // near surface at h = 20 (points 0..4), a mixed pixel at h = 10 (5), far surface h = 0
+    // (6..9); steps of 1, so each jump is steeper than 80° (10 > tan 80° = 5.67)
+    std::vector<P3> pts;
+    for (int i = 0; i < 10; ++i)
+        pts.push_back({1.0 * i, 0, i < 5 ? 20.0 : i == 5 ? 10.0 : 0.0});
+    std::vector<std::uint8_t> inf(pts.size(), 0);
+    const auto m = geom::mark_outline(pts, {0}, inf, 1.0, 0.01);
+    CHECK(m.jumps == 2);
+    CHECK(m.isolated == 1);
+    CHECK(inf[5] == 1);
+    // start, after 4 (towards the jump, a third of the step), before 6, end
+    REQUIRE(m.points.size() == 4);
+    CHECK((m.points[1].at == 4 && !m.points[1].before));
+    CHECK(m.points[1].p[0] == Approx(4 + 1.0 / 3));
+    CHECK(m.points[1].p[2] == 20.0);
+    CHECK((m.points[2].at == 6 && m.points[2].before));
+    CHECK(m.points[2].p[0] == Approx(6 - 1.0 / 3));
+    CHECK(m.points[2].p[2] == 0.0);
+}
+
+TEST_CASE("mark_outline: slopes below the limit and noise are no jumps; gaps are", "[geom]") {
+    // a 70° slope (tan 70° = 2.75 < tan 80°), steps of 1, noise-sized wiggles, then a gap of 6
+    std::vector<P3> pts;
+    for (int i = 0; i < 8; ++i)
+        pts.push_back({1.0 * i, 0, 2.75 * i + (i % 2 ? 0.005 : 0)});
+    for (int i = 0; i < 5; ++i)
+        pts.push_back({13.0 + i, 0, 30});
+    std::vector<std::uint8_t> inf(pts.size(), 0);
+    const auto m = geom::mark_outline(pts, {0}, inf, 1.0, 0.01);
+    CHECK(m.jumps == 0);
+    CHECK(m.gaps == 1);
+    CHECK(m.points.size() == 4);
+    CHECK(m.points[1].p[0] == Approx(8)); // one spacing beyond point 7 (gap 6: a third is 2)
+    bool jump = true;
+    CHECK(!geom::is_outline_cut(pts[0], pts[1], 1.0, 0.01, {}, &jump));
+    CHECK(!jump);
+}
+
+TEST_CASE("mark_outline: paths are separate, one-point paths become ∞", "[geom]") {
+    std::vector<P3> pts{{0, 0, 0}, {1, 0, 0}, {5, 5, 0}, {0, 1, 0}, {1, 1, 0}};
+    std::vector<std::uint8_t> inf(pts.size(), 0);
+    const auto m = geom::mark_outline(pts, {0, 2, 3}, inf, 1.0, 0.01);
+    CHECK(inf == std::vector<std::uint8_t>{0, 0, 1, 0, 0});
+    CHECK(m.points.size() == 4);
+    CHECK(m.ends == 6);
+}
