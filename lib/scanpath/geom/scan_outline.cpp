@@ -39,6 +39,55 @@ VirtualPoint beyond(const std::vector<P3>& pts, std::uint32_t at, bool before, d
     return {at, before, {p[0] + d * dx, p[1] + d * dy, p[2]}};
 }
 
+// A footprint grid of the points (cell = the spacing; cells sorted by key) to ask whether a
+// virtual point's place is already covered by a return of another path.
+class FootprintGrid {
+public:
+    FootprintGrid(const std::vector<P3>& pts, double cell) : pts_(pts), cell_(cell) {
+        if (pts.empty() || !(cell > 0))
+            return;
+        lo_ = {pts[0][0], pts[0][1]};
+        for (const auto& p : pts) {
+            lo_[0] = std::min(lo_[0], p[0]);
+            lo_[1] = std::min(lo_[1], p[1]);
+        }
+        items_.reserve(pts.size());
+        for (std::size_t i = 0; i < pts.size(); ++i)
+            items_.emplace_back(key(cx(pts[i][0]), cy(pts[i][1])), static_cast<std::uint32_t>(i));
+        std::sort(items_.begin(), items_.end());
+    }
+    // Whether a point lies within footprint radius r (≤ cell) of p with a height within dh.
+    bool covered(const P3& p, double r, double dh) const {
+        if (items_.empty())
+            return false;
+        const std::int64_t x = cx(p[0]), y = cy(p[1]);
+        for (std::int64_t dx = -1; dx <= 1; ++dx)
+            for (std::int64_t dy = -1; dy <= 1; ++dy) {
+                const std::uint64_t k = key(x + dx, y + dy);
+                auto it = std::lower_bound(items_.begin(), items_.end(),
+                                           std::make_pair(k, std::uint32_t{0}));
+                for (; it != items_.end() && it->first == k; ++it) {
+                    const P3& q = pts_[it->second];
+                    if (footprint(p, q) <= r && std::fabs(q[2] - p[2]) <= dh)
+                        return true;
+                }
+            }
+        return false;
+    }
+
+private:
+    static std::uint64_t key(std::int64_t x, std::int64_t y) {
+        return static_cast<std::uint64_t>(x & 0xffffffff) << 32 |
+               static_cast<std::uint64_t>(y & 0xffffffff);
+    }
+    std::int64_t cx(double v) const { return static_cast<std::int64_t>(std::floor((v - lo_[0]) / cell_)); }
+    std::int64_t cy(double v) const { return static_cast<std::int64_t>(std::floor((v - lo_[1]) / cell_)); }
+    const std::vector<P3>& pts_;
+    double cell_;
+    std::array<double, 2> lo_{0, 0};
+    std::vector<std::pair<std::uint64_t, std::uint32_t>> items_;
+};
+
 } // namespace
 
 bool is_outline_cut(const P3& a, const P3& b, double spacing, double precision,
@@ -51,43 +100,80 @@ bool is_outline_cut(const P3& a, const P3& b, double spacing, double precision,
     return j || l > opt.gap_factor * spacing;
 }
 
+namespace {
+
+// The runs of one path [b, e) between outline cuts, as [first, last] index pairs.
+std::vector<std::array<std::size_t, 2>> runs_of(const std::vector<P3>& pts, std::size_t b,
+                                                std::size_t e, double spacing, double precision,
+                                                const OutlineOptions& opt, OutlineMarks& m) {
+    std::vector<std::array<std::size_t, 2>> runs;
+    std::size_t rb = b;
+    for (std::size_t i = b; i + 1 < e; ++i) {
+        bool jump = false;
+        if (!is_outline_cut(pts[i], pts[i + 1], spacing, precision, opt, &jump))
+            continue;
+        m.jumps += jump;
+        m.gaps += !jump;
+        runs.push_back({rb, i});
+        rb = i + 1;
+    }
+    if (e > b)
+        runs.push_back({rb, e - 1});
+    return runs;
+}
+
+} // namespace
+
 OutlineMarks mark_outline(const std::vector<P3>& pts, const std::vector<std::uint32_t>& path_start,
                           std::vector<std::uint8_t>& inf, double spacing, double precision,
                           const OutlineOptions& opt) {
     OutlineMarks m;
     const std::size_t n = pts.size();
+    const FootprintGrid grid(pts, spacing);
+    // A virtual point d beyond a run end is evidence of the outside only where no return of
+    // another path covers its place (within d/2, at a height no jump away): paths broken by
+    // interleaved returns (LiDAR) or by the crossing check end inside the surface.
+    auto place = [&](std::size_t at, bool before, double d, std::size_t rb, std::size_t re) {
+        double dx = 0, dy = 0;
+        if (inf[at] || !outward(pts, at, before ? +1 : -1, rb, re, dx, dy))
+            return;
+        const VirtualPoint v = beyond(pts, static_cast<std::uint32_t>(at), before, d, dx, dy);
+        const double dh = std::max(opt.jump_sigmas * precision, opt.jump_slope * 0.5 * d);
+        if (grid.covered(v.p, 0.5 * d, dh))
+            ++m.covered;
+        else
+            m.points.push_back(v);
+    };
     for (std::size_t p = 0; p < path_start.size(); ++p) {
         const std::size_t b = path_start[p];
         const std::size_t e = p + 1 < path_start.size() ? path_start[p + 1] : n; // exclusive
-        std::size_t rb = b;
-        double cut_before = 0; // footprint of the cut before the run (0: a path start)
-        for (std::size_t i = b; i < e; ++i) {
-            bool jump = false;
-            const bool cut = i + 1 < e && is_outline_cut(pts[i], pts[i + 1], spacing, precision,
-                                                         opt, &jump);
-            if (i + 1 < e && !cut)
+        const auto runs = runs_of(pts, b, e, spacing, precision, opt, m);
+        m.ends += 2;
+        // Single points between cuts are isolated (mixed pixels, returns off the surface):
+        // ∞-points, left out of the triangulation. The runs on both sides of them are joined
+        // again when the step between them is no cut (the surface goes on behind an outlier).
+        std::vector<std::array<std::size_t, 2>> kept;
+        for (const auto& r : runs) {
+            if (r[0] == r[1]) {
+                m.isolated += inf[r[0]] == 0;
+                inf[r[0]] = 1;
                 continue;
-            const double cut_after = cut ? footprint(pts[i], pts[i + 1]) : 0;
-            if (cut) {
-                m.jumps += jump;
-                m.gaps += !jump;
             }
-            const std::size_t re = i; // the run [rb, re]
-            if (re == rb) {
-                m.isolated += inf[rb] == 0;
-                inf[rb] = 1;
-            } else {
-                double dx = 0, dy = 0;
-                const double d0 = cut_before > 0 ? std::min(spacing, cut_before / 3) : spacing;
-                if (!inf[rb] && outward(pts, rb, +1, rb, re, dx, dy))
-                    m.points.push_back(beyond(pts, static_cast<std::uint32_t>(rb), true, d0, dx, dy));
-                const double d1 = cut_after > 0 ? std::min(spacing, cut_after / 3) : spacing;
-                if (!inf[re] && outward(pts, re, -1, rb, re, dx, dy))
-                    m.points.push_back(beyond(pts, static_cast<std::uint32_t>(re), false, d1, dx, dy));
+            if (!kept.empty() && !is_outline_cut(pts[kept.back()[1]], pts[r[0]], spacing,
+                                                 precision, opt)) {
+                kept.back()[1] = r[1];
+                continue;
             }
-            m.ends += (rb == b) + (re + 1 == e);
-            rb = i + 1;
-            cut_before = cut_after;
+            kept.push_back(r);
+        }
+        for (std::size_t k = 0; k < kept.size(); ++k) {
+            const auto [rb, re] = kept[k];
+            if (rb == re)
+                continue; // a one-point path: nothing to extrapolate from
+            const double cut_before = k ? footprint(pts[kept[k - 1][1]], pts[rb]) : 0;
+            const double cut_after = k + 1 < kept.size() ? footprint(pts[re], pts[kept[k + 1][0]]) : 0;
+            place(rb, true, cut_before > 0 ? std::min(spacing, cut_before / 3) : spacing, rb, re);
+            place(re, false, cut_after > 0 ? std::min(spacing, cut_after / 3) : spacing, rb, re);
         }
     }
     return m;

@@ -14,7 +14,9 @@
 // pixel between the two sides of a jump, an isolated return — becomes an ∞-point. Every other
 // run gets a virtual ∞-point beyond each of its ends, on the run's own line (extrapolated
 // from its end step), at one spacing (a third of the cut's footprint length when that is
-// shorter), at the height of the run's end point. The virtual points are [A]'s plate points:
+// shorter), at the height of the run's end point — unless a return of another path lies
+// within half that distance of the place, at a height no jump away (the surface goes on
+// there: the path was cut by interleaved returns or by the crossing check). The virtual points are [A]'s plate points:
 // path-triangulate tags the edges to them as ∞-edges, trim-boundary removes the triangles at
 // them and puts the boundary half-way to them — half a spacing beyond the last return, where
 // the silhouette lies on average — and a jump's own triangles never span it.
@@ -26,7 +28,7 @@
 //          precision    height noise (> 0)
 // Output:  the virtual points in output order (each before or after a point of pts) and the
 //          counts.
-// Cost:    O(n). Determinism: depends only on the input.
+// Cost:    O(n log n) (a footprint grid of the points). Determinism: depends only on the input.
 #pragma once
 
 #include <array>
@@ -50,6 +52,7 @@ struct VirtualPoint {
 struct OutlineMarks {
     std::vector<VirtualPoint> points; // in output order
     std::uint64_t jumps = 0, gaps = 0, ends = 0, isolated = 0;
+    std::uint64_t covered = 0; // virtual points left out: a return of another path is there
 };
 
 OutlineMarks mark_outline(const std::vector<std::array<double, 3>>& pts,

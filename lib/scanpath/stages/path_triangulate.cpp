@@ -149,10 +149,23 @@ void write_mesh_timed(io::Output& out, const MeshData& m, io::Json& report) {
     report["seconds"]["write"] = now_s() - t2;
 }
 
+namespace {
+
+// The triangulation options for a stream: a scan whose outline scanpath-split marked without a
+// plate (header outline=scan, no z_plate) has its isolated returns left out.
+tri::PathTriangulationOptions tri_options(const PathTriangulateOptions& opt,
+                                          const StreamHeader& h) {
+    tri::PathTriangulationOptions t = opt.tri;
+    t.skip_measured_inf = h.stat("outline").value_or("") == "scan" && !h.stat("z_plate");
+    return t;
+}
+
+} // namespace
+
 MeshData read_and_triangulate(io::PathReader& in, const PathTriangulateOptions& opt,
                               const std::string& history, spdlog::logger* log, io::Json& report) {
     const double t0 = now_s();
-    tri::PathTriangulator b(opt.tri);
+    tri::PathTriangulator b(tri_options(opt, in.header()));
     if (in.line_reader().size())
         b.reserve(static_cast<std::size_t>(in.line_reader().size() / 16));
     Path p;
@@ -168,7 +181,7 @@ MeshData read_and_triangulate(io::PathReader& in, const PathTriangulateOptions& 
 MeshData path_triangulate_mesh(const std::vector<Path>& paths, StreamHeader header,
                                const PathTriangulateOptions& opt, io::Json* report) {
     const double t0 = now_s();
-    tri::PathTriangulator b(opt.tri);
+    tri::PathTriangulator b(tri_options(opt, header));
     for (const auto& p : paths)
         b.add_path(p);
     return finish_mesh(b, std::move(header), opt, report, nullptr, t0, now_s());

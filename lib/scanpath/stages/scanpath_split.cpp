@@ -586,6 +586,7 @@ SplitResult split_paths(const std::vector<P3>& pts, const SplitOptions& opt, spd
         o["path_ends"] = static_cast<unsigned long long>(res.outline.ends);
         o["isolated_points"] = static_cast<unsigned long long>(res.outline.isolated);
         o["virtual_points"] = static_cast<unsigned long long>(res.outline.points.size());
+        o["virtual_points_covered"] = static_cast<unsigned long long>(res.outline.covered);
     }
     auto& br = R["breaks"];
     br["distance"] = static_cast<unsigned long long>(counts[kBreakDistance]);

@@ -63,7 +63,8 @@ void PathTriangulator::add_path(const std::vector<PathPoint>& p) {
     const std::size_t n = p.size();
     for (std::size_t i = 0; i < n; ++i) {
         // ∞-run: keep its first and last point only
-        if (p[i].inf && i > 0 && i + 1 < n && p[i - 1].inf && p[i + 1].inf) {
+        if (p[i].inf && ((i > 0 && i + 1 < n && p[i - 1].inf && p[i + 1].inf) ||
+                         (opt_.skip_measured_inf && !p[i].steiner))) {
             ++dropped_;
             continue;
         }

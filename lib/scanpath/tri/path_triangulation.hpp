@@ -47,6 +47,11 @@ struct PathTriangulationOptions {
     // Insertion order inside a BRIO round: Hilbert order over this many cells per side of
     // the bounding box (≤ 65536), input order inside a cell. 1 = pure scan order.
     double hilbert_cells = 65536;
+    // Leave measured ∞-points (∞, not Steiner) out of the triangulation, joining their path
+    // neighbours: on a scan whose outline scanpath-split marked without a plate they are the
+    // isolated returns between depth jumps (mixed pixels, returns off the surface), not [A]'s
+    // plate points; the outside is marked by the virtual (Steiner) ∞-points.
+    bool skip_measured_inf = false;
 };
 
 struct TriangulationResult {

@@ -32,13 +32,13 @@ TEST_CASE("mark_outline: a depth jump cuts the path, a mixed pixel becomes ∞",
     CHECK(m.jumps == 2);
     CHECK(m.isolated == 1);
     CHECK(inf[5] == 1);
-    // start, after 4 (towards the jump, a third of the step), before 6, end
+    // start, after 4 (towards the jump past the mixed pixel), before 6, end
     REQUIRE(m.points.size() == 4);
     CHECK((m.points[1].at == 4 && !m.points[1].before));
-    CHECK(m.points[1].p[0] == Approx(4 + 1.0 / 3));
+    CHECK(m.points[1].p[0] == Approx(4 + 2.0 / 3)); // a third of the cut 4 -> 6
     CHECK(m.points[1].p[2] == 20.0);
     CHECK((m.points[2].at == 6 && m.points[2].before));
-    CHECK(m.points[2].p[0] == Approx(6 - 1.0 / 3));
+    CHECK(m.points[2].p[0] == Approx(6 - 2.0 / 3));
     CHECK(m.points[2].p[2] == 0.0);
 }
 
@@ -67,4 +67,30 @@ TEST_CASE("mark_outline: paths are separate, one-point paths become ∞", "[geom
     CHECK(inf == std::vector<std::uint8_t>{0, 0, 1, 0, 0});
     CHECK(m.points.size() == 4);
     CHECK(m.ends == 6);
+}
+
+TEST_CASE("mark_outline: an outlier between two returns of one surface leaves no cut", "[geom]") {
+    // ground at h = 0 with one canopy return at h = 30 in between (a LiDAR first return)
+    std::vector<P3> pts;
+    for (int i = 0; i < 9; ++i)
+        pts.push_back({1.0 * i, 0, i == 4 ? 30.0 : 0.0});
+    std::vector<std::uint8_t> inf(pts.size(), 0);
+    const auto m = geom::mark_outline(pts, {0}, inf, 1.0, 0.01);
+    CHECK(inf[4] == 1);
+    CHECK(m.isolated == 1);
+    CHECK(m.points.size() == 2); // the path's two ends only
+}
+
+TEST_CASE("mark_outline: a path end covered by another path's returns gets no virtual point",
+          "[geom]") {
+    // two collinear paths on one surface, the second starting one spacing after the first
+    std::vector<P3> pts;
+    for (int i = 0; i < 10; ++i)
+        pts.push_back({1.0 * i, 0, 0});
+    const auto m = [&] {
+        std::vector<std::uint8_t> inf(pts.size(), 0);
+        return geom::mark_outline(pts, {0, 5}, inf, 1.0, 0.01);
+    }();
+    CHECK(m.covered == 2); // after 4 (point 5 is there) and before 5 (point 4)
+    CHECK(m.points.size() == 2);
 }
