@@ -113,32 +113,38 @@ double f_bigcurv(double c, double low, double high) {
     return (a - low) / (high - low);
 }
 
-void bend_valuations(const std::vector<PathPoint>& pts, const BendParams& P, BendValuations& o) {
-    const std::size_t n = pts.size();
-    for (auto* v : {&o.av, &o.cv, &o.uv, &o.v_up, &o.v_low, &o.nv_up, &o.nv_low})
-        v->assign(n, 0.0);
-    profile_arclength(pts, 0, n, o.w);
-    if (n < 3)
-        return;
-    const std::vector<double>& w = o.w;
-    auto seg = [&](std::size_t a, std::size_t b) { return V2{w[b] - w[a], pts[b].z - pts[a].z}; };
-    // projected step lengths, step[j] = |p_j p_j+1| in x-y (each used up to 2 max_points times)
-    std::vector<double> step(n - 1);
-    for (std::size_t j = 0; j + 1 < n; ++j)
-        step[j] = projected_distance(pts[j], pts[j + 1]);
+namespace {
 
-    // --- 1. angle valuation (per channel) ---
+// One profile: the points, their arc length w (o.w) and the projected step lengths.
+struct Profile {
+    const std::vector<PathPoint>& pts;
+    const std::vector<double>& w;
+    std::vector<double> step; // step[j] = |p_j p_j+1| in x-y
+    V2 seg(std::size_t a, std::size_t b) const { return V2{w[b] - w[a], pts[b].z - pts[a].z}; }
+};
+
+// The signed angle at every inner point between its nearest distinct neighbours
+// (repeated points have no direction).
+std::vector<double> bend_angles(const Profile& pr) {
+    const std::size_t n = pr.pts.size();
     std::vector<double> alpha(n, 0.0);
     for (std::size_t i = 1; i + 1 < n; ++i) {
-        // nearest distinct neighbours (repeated points have no direction)
         std::size_t a = i - 1, b = i + 1;
-        while (a > 0 && is_zero(seg(a, i)))
+        while (a > 0 && is_zero(pr.seg(a, i)))
             --a;
-        while (b + 1 < n && is_zero(seg(i, b)))
+        while (b + 1 < n && is_zero(pr.seg(i, b)))
             ++b;
-        alpha[i] = signed_angle_deg(seg(a, i), seg(i, b));
+        alpha[i] = signed_angle_deg(pr.seg(a, i), pr.seg(i, b));
     }
-    std::vector<double> av_up(n, 0.0), av_low(n, 0.0);
+    return alpha;
+}
+
+// Step 1: the angle valuation per channel (upper: a left turn in the w-z profile), from the
+// angle at each point and from the angle over two steps shared by the two middle points.
+void angle_valuations(const Profile& pr, const BendParams& P, std::vector<double>& av_up,
+                      std::vector<double>& av_low) {
+    const std::size_t n = pr.pts.size();
+    const std::vector<double> alpha = bend_angles(pr);
     auto put = [&](std::size_t i, double signed_deg, double val) {
         if (signed_deg < 0)
             av_up[i] = std::max(av_up[i], val);
@@ -150,9 +156,9 @@ void bend_valuations(const std::vector<PathPoint>& pts, const BendParams& P, Ben
             std::min(P.angle_limit, f_bigangle(alpha[i], P.angle_low_deg, P.angle_high_deg)));
     const double max_step = P.second_max_step_mm / P.mm_per_unit;
     for (std::size_t i = 1; i + 2 < n; ++i) {
-        if (step[i] > max_step)
+        if (pr.step[i] > max_step)
             continue;
-        const double g = signed_angle_deg(seg(i - 1, i), seg(i + 1, i + 2));
+        const double g = signed_angle_deg(pr.seg(i - 1, i), pr.seg(i + 1, i + 2));
         const double r2 = std::min(P.angle_limit, f_bigangle(g, P.angle_low_deg, P.angle_high_deg));
         if (!(r2 > 0))
             continue;
@@ -163,61 +169,74 @@ void bend_valuations(const std::vector<PathPoint>& pts, const BendParams& P, Ben
         put(i, g, r2 * wa / (wa + wb));
         put(i + 1, g, r2 * wb / (wa + wb));
     }
+}
 
-    // --- 2./3. compensation and curvature valuations ---
-    for (std::size_t i = 1; i + 1 < n; ++i) {
-        const int maxp = std::max(2, P.max_points);
-        // before side: first = lowest index taken
-        std::size_t first = i;
-        {
-            double acc = 0;
-            int cnt = 1;
-            for (std::size_t j = i; j-- > 0;) {
-                if (cnt >= maxp || step[j] > P.max_gap)
-                    break;
-                acc += std::fabs(pts[j + 1].z - pts[j].z);
-                if (cnt > 1 && acc > P.max_dz)
-                    break;
-                first = j;
-                ++cnt;
-            }
-        }
-        std::size_t last = i;
-        {
-            double acc = 0;
-            int cnt = 1;
-            for (std::size_t j = i + 1; j < n; ++j) {
-                if (cnt >= maxp || step[j - 1] > P.max_gap)
-                    break;
-                acc += std::fabs(pts[j].z - pts[j - 1].z);
-                if (cnt > 1 && acc > P.max_dz)
-                    break;
-                last = j;
-                ++cnt;
-            }
-        }
-        Line l1, l2;
-        if (first == i || last == i || !fit_line(w, pts, first, i, i, l1) ||
-            !fit_line(w, pts, i, last, i, l2))
-            continue;
-        const double delta = signed_angle_deg(l1.dir, l2.dir);
-        o.cv[i] = (delta < 0 ? 1.0 : -1.0) *
-                  std::min(P.comp_limit, f_bigangle(delta, P.angle_low_deg, P.angle_high_deg));
-        if (delta == 0)
-            o.cv[i] = 0;
-        const double len = std::hypot(l1.dw + l2.dw, l1.dz + l2.dz) * P.mm_per_unit;
-        if (len > 0) {
-            const double c = P.curvature == CurvatureMode::Slope ? (slope(l1) - slope(l2)) / len
-                                                                 : -delta / kRadToDeg / len;
-            o.uv[i] = (c > 0 ? 1.0 : -1.0) *
-                      std::min(P.curv_limit, f_bigcurv(c, P.curv_low, P.curv_high));
-            if (c == 0)
-                o.uv[i] = 0;
-        }
+// The first index of the line window before i: at most max_points points, no step over
+// max_gap, the z travel within max_dz.
+std::size_t window_before(const Profile& pr, const BendParams& P, std::size_t i) {
+    const int maxp = std::max(2, P.max_points);
+    std::size_t first = i;
+    double acc = 0;
+    int cnt = 1;
+    for (std::size_t j = i; j-- > 0;) {
+        if (cnt >= maxp || pr.step[j] > P.max_gap)
+            break;
+        acc += std::fabs(pr.pts[j + 1].z - pr.pts[j].z);
+        if (cnt > 1 && acc > P.max_dz)
+            break;
+        first = j;
+        ++cnt;
     }
+    return first;
+}
 
-    // --- 4. aggregation per channel ---
-    for (std::size_t i = 0; i < n; ++i) {
+// The last index of the line window after i (the same limits).
+std::size_t window_after(const Profile& pr, const BendParams& P, std::size_t i) {
+    const std::size_t n = pr.pts.size();
+    const int maxp = std::max(2, P.max_points);
+    std::size_t last = i;
+    double acc = 0;
+    int cnt = 1;
+    for (std::size_t j = i + 1; j < n; ++j) {
+        if (cnt >= maxp || pr.step[j - 1] > P.max_gap)
+            break;
+        acc += std::fabs(pr.pts[j].z - pr.pts[j - 1].z);
+        if (cnt > 1 && acc > P.max_dz)
+            break;
+        last = j;
+        ++cnt;
+    }
+    return last;
+}
+
+// Steps 2 and 3 at point i: the compensation valuation (angle between the lines fitted
+// before and after i) and the curvature valuation (that turn over the windows' length).
+void comp_curv_valuation(const Profile& pr, const BendParams& P, std::size_t i,
+                         BendValuations& o) {
+    const std::size_t first = window_before(pr, P, i), last = window_after(pr, P, i);
+    Line l1, l2;
+    if (first == i || last == i || !fit_line(pr.w, pr.pts, first, i, i, l1) ||
+        !fit_line(pr.w, pr.pts, i, last, i, l2))
+        return;
+    const double delta = signed_angle_deg(l1.dir, l2.dir);
+    o.cv[i] = (delta < 0 ? 1.0 : -1.0) *
+              std::min(P.comp_limit, f_bigangle(delta, P.angle_low_deg, P.angle_high_deg));
+    if (delta == 0)
+        o.cv[i] = 0;
+    const double len = std::hypot(l1.dw + l2.dw, l1.dz + l2.dz) * P.mm_per_unit;
+    if (len > 0) {
+        const double c = P.curvature == CurvatureMode::Slope ? (slope(l1) - slope(l2)) / len
+                                                             : -delta / kRadToDeg / len;
+        o.uv[i] = (c > 0 ? 1.0 : -1.0) * std::min(P.curv_limit, f_bigcurv(c, P.curv_low, P.curv_high));
+        if (c == 0)
+            o.uv[i] = 0;
+    }
+}
+
+// Step 4: av, and v_up / v_low as the fuzzy or of the three valuations per channel.
+void aggregate(const std::vector<double>& av_up, const std::vector<double>& av_low,
+               BendValuations& o) {
+    for (std::size_t i = 0; i < av_up.size(); ++i) {
         o.av[i] = av_up[i] >= av_low[i] ? av_up[i] : -av_low[i];
         double up = av_up[i], low = av_low[i];
         if (o.cv[i] > 0)
@@ -231,8 +250,20 @@ void bend_valuations(const std::vector<PathPoint>& pts, const BendParams& P, Ben
         o.v_up[i] = up;
         o.v_low[i] = low;
     }
+}
 
-    // --- 5. neighbourhood reinforcement ---
+// Arc length along the w-z profile.
+std::vector<double> profile_wz_arclength(const Profile& pr) {
+    const std::size_t n = pr.pts.size();
+    std::vector<double> arc(n, 0.0);
+    for (std::size_t i = 1; i < n; ++i)
+        arc[i] = arc[i - 1] + std::hypot(pr.w[i] - pr.w[i - 1], pr.pts[i].z - pr.pts[i - 1].z);
+    return arc;
+}
+
+// Step 5: neighbourhood reinforcement of v_up / v_low into nv_up / nv_low.
+void reinforce(const Profile& pr, const BendParams& P, BendValuations& o) {
+    const std::size_t n = pr.pts.size();
     const double gain = P.nbhd_gain;
     const double cut_mm2 =
         gain > P.nbhd_cutoff && P.nbhd_rate > 0 ? std::log(gain / P.nbhd_cutoff) / P.nbhd_rate : 0;
@@ -240,12 +271,9 @@ void bend_valuations(const std::vector<PathPoint>& pts, const BendParams& P, Ben
     const double rate = P.nbhd_rate * P.mm_per_unit * P.mm_per_unit; // per input unit²
     // reinforcement distance: profile arc length or w
     std::vector<double> arc;
-    if (P.nbhd_distance == NbhdDistance::Arc) {
-        arc.assign(n, 0.0);
-        for (std::size_t i = 1; i < n; ++i)
-            arc[i] = arc[i - 1] + std::hypot(w[i] - w[i - 1], pts[i].z - pts[i - 1].z);
-    }
-    const std::vector<double>& sd = P.nbhd_distance == NbhdDistance::Arc ? arc : w;
+    if (P.nbhd_distance == NbhdDistance::Arc)
+        arc = profile_wz_arclength(pr);
+    const std::vector<double>& sd = P.nbhd_distance == NbhdDistance::Arc ? arc : pr.w;
     // Each pair (i, j), i < j, once: its weight exp(-rate d²) serves both points and both
     // channels. keep[i] = Π (1 − x_j) over the neighbours j of i, multiplied in ascending j as
     // the formula's loop would (the contributions of j < i arrive from their rows first).
@@ -277,6 +305,26 @@ void bend_valuations(const std::vector<PathPoint>& pts, const BendParams& P, Ben
         o.nv_up[i] = fuzzy_or(vu[i], 1.0 - keep_up[i]);
         o.nv_low[i] = fuzzy_or(vl[i], 1.0 - keep_low[i]);
     }
+}
+
+} // namespace
+
+void bend_valuations(const std::vector<PathPoint>& pts, const BendParams& P, BendValuations& o) {
+    const std::size_t n = pts.size();
+    for (auto* v : {&o.av, &o.cv, &o.uv, &o.v_up, &o.v_low, &o.nv_up, &o.nv_low})
+        v->assign(n, 0.0);
+    profile_arclength(pts, 0, n, o.w);
+    if (n < 3)
+        return;
+    Profile pr{pts, o.w, std::vector<double>(n - 1)};
+    for (std::size_t j = 0; j + 1 < n; ++j)
+        pr.step[j] = projected_distance(pts[j], pts[j + 1]);
+    std::vector<double> av_up(n, 0.0), av_low(n, 0.0);
+    angle_valuations(pr, P, av_up, av_low);
+    for (std::size_t i = 1; i + 1 < n; ++i)
+        comp_curv_valuation(pr, P, i, o);
+    aggregate(av_up, av_low, o);
+    reinforce(pr, P, o);
 }
 
 } // namespace scanpath::geom
