@@ -303,6 +303,221 @@ void reduce_atdso(const std::vector<PathPoint>& pts, std::size_t begin, std::siz
     keep.push_back(end - 1);
 }
 
+namespace {
+
+// The ATDSZ axis p_a -> p_i: its x-y vector, slope vector g = D dz / |D|² and x-y direction e.
+struct ZChord {
+    const PathPoint& end;
+    double dx, dy, dz, l2, len;
+    double gx = 0, gy = 0, ex = 0, ey = 0;
+};
+
+ZChord z_chord(const PathPoint& pa, const PathPoint& pi) {
+    const double dx = pi.x - pa.x, dy = pi.y - pa.y, dz = pi.z - pa.z;
+    const double l2 = dx * dx + dy * dy;
+    ZChord c{pi, dx, dy, dz, l2, std::sqrt(l2)};
+    if (l2 > 0) {
+        c.gx = dx * dz / l2;
+        c.gy = dy * dz / l2;
+        c.ex = dx / c.len;
+        c.ey = dy / c.len;
+    }
+    return c;
+}
+
+// Motion of the slope vector g and of the x-y direction e, each against a reference
+// (see reduce_atdso): X* = distance from the reference now, D* = sum of re-basing jumps.
+struct AxisMotion {
+    double rgx = 0, rgy = 0, rex = 0, rey = 0; // references
+    double mgx = 0, mgy = 0, mex = 0, mey = 0; // smoothed g and e
+    double DG = 0, DT = 0, XG = 0, XT = 0, step_g = 0, step_t = 0;
+    bool have_prev = false;
+    double prev_gx = 0, prev_gy = 0, prev_ex = 0, prev_ey = 0, prev_len = 0;
+
+    // The bounds do not hold across this step: every point must be re-tested.
+    bool needs_full(const ZChord& c) const {
+        return !have_prev || c.l2 == 0 || c.len < prev_len || DG > kResetMotion ||
+               DT > kResetMotion || !std::isfinite(c.gx) || !std::isfinite(c.gy);
+    }
+
+    // Track the step to chord c; false when the motion is no longer finite.
+    bool advance(const ZChord& c) {
+        step_g = 0.875 * step_g + 0.125 * std::hypot(c.gx - prev_gx, c.gy - prev_gy);
+        step_t = 0.875 * step_t + 0.125 * angle_2d(prev_ex, prev_ey, c.ex, c.ey);
+        mgx += 0.0625 * (c.gx - mgx);
+        mgy += 0.0625 * (c.gy - mgy);
+        mex += 0.0625 * (c.ex - mex);
+        mey += 0.0625 * (c.ey - mey);
+        XG = std::hypot(c.gx - rgx, c.gy - rgy);
+        if (XG > kRebase * step_g) {
+            const bool smooth = std::hypot(c.gx - mgx, c.gy - mgy) < 2 * step_g;
+            const double nx = smooth ? mgx : c.gx, ny = smooth ? mgy : c.gy;
+            DG += std::hypot(nx - rgx, ny - rgy);
+            rgx = nx;
+            rgy = ny;
+            XG = std::hypot(c.gx - rgx, c.gy - rgy);
+        }
+        XT = angle_2d(rex, rey, c.ex, c.ey);
+        if (XT > kRebase * step_t) {
+            const double mn = std::hypot(mex, mey);
+            const bool smooth = mn > 0 && angle_2d(mex, mey, c.ex, c.ey) < 2 * step_t;
+            const double nx = smooth ? mex / mn : c.ex, ny = smooth ? mey / mn : c.ey;
+            DT += angle_2d(rex, rey, nx, ny);
+            rex = nx;
+            rey = ny;
+            XT = angle_2d(rex, rey, c.ex, c.ey);
+        }
+        return std::isfinite(DG) && std::isfinite(XG);
+    }
+
+    // References and smoothed values at chord c, no motion yet.
+    void reset(const ZChord& c) {
+        rgx = mgx = c.gx;
+        rgy = mgy = c.gy;
+        rex = mex = c.ex;
+        rey = mey = c.ey;
+        DG = DT = XG = XT = step_g = step_t = 0;
+    }
+
+    void remember(const ZChord& c) {
+        have_prev = c.l2 > 0;
+        prev_gx = c.gx;
+        prev_gy = c.gy;
+        prev_ex = c.ex;
+        prev_ey = c.ey;
+        prev_len = c.len;
+    }
+};
+
+// One ATDSZ run after another from an anchor: the kinetic heaps (keyed by the slope and the
+// direction motion at which a point is due) and the points' entry versions.
+class AtdszRuns {
+  public:
+    AtdszRuns(const std::vector<PathPoint>& pts, double eps)
+        : pts_(pts), eps_(eps), C_(atds_counters()) {}
+
+    // The run from anchor a: the chord end i at which a point first deviates by more than
+    // eps (the next anchor is i - 1), or `end` when the run reaches the end.
+    std::size_t extend(std::size_t a, std::size_t end) {
+        a_ = a;
+        scale_a_ = max_abs(pts_[a]) + eps_;
+        heap_g_.clear();
+        heap_t_.clear();
+        ver_.assign(1, 0);
+        m_ = AxisMotion{};
+        for (std::size_t i = a + 2; i < end; ++i) {
+            const ZChord c = z_chord(pts_[a], pts_[i]);
+            const bool full = m_.needs_full(c) || !m_.advance(c);
+            if (ver_.size() < i - a)
+                ver_.resize(i - a, 0);
+            C_.reference += i - a - 1;
+            if (!(full ? test_all(i, c) : test_due(i, c)))
+                return i;
+            m_.remember(c);
+        }
+        return end;
+    }
+
+  private:
+    // Test p_j against chord c and (when it passes) schedule its next test in both heaps.
+    bool test(std::size_t j, const ZChord& c) {
+        constexpr double kInf = std::numeric_limits<double>::infinity();
+        constexpr double kHalfPi = 1.5707963267948966;
+        ++C_.direct;
+        const PathPoint& pa = pts_[a_];
+        const PathPoint& q = pts_[j];
+        const double f = vertical_deviation(q, pa, c.end);
+        if (!(f <= eps_))
+            return false;
+        const std::uint32_t off = static_cast<std::uint32_t>(j - a_);
+        const std::uint32_t v = ++ver_[off];
+        const double vx = q.x - pa.x, vy = q.y - pa.y;
+        const double rho = std::hypot(vx, vy);
+        const double slack =
+            eps_ - f -
+            kMargin * (scale_a_ + std::max({std::fabs(vx), std::fabs(vy), std::fabs(q.z - pa.z)}) +
+                       std::fabs(c.dz));
+        double kg = -kHuge, kt = -kHuge; // default: due at the next step
+        if (slack > 0) {
+            if (rho == 0) {
+                kg = kt = kInf; // at p_0's x-y position: deviation |z_j - z_0| fixed
+            } else if (rho <= c.len && vx * c.dx + vy * c.dy > 0) {
+                const double budget = kHalfPi - angle_2d(vx, vy, c.ex, c.ey) - kMargin;
+                if (budget > 0) {
+                    kg = m_.DG + slack / rho - m_.XG;
+                    kt = m_.DT + budget - m_.XT;
+                }
+            }
+        }
+        heap_push(heap_g_, {kg, off, v});
+        heap_push(heap_t_, {kt, off, v});
+        return true;
+    }
+
+    // A fresh start at chord c: every point of the run is tested.
+    bool test_all(std::size_t i, const ZChord& c) {
+        heap_g_.clear();
+        heap_t_.clear();
+        m_.reset(c);
+        for (std::size_t j = a_ + 1; j < i; ++j)
+            if (!test(j, c))
+                return false;
+        return true;
+    }
+
+    // The points due at the current motion, then the new point p_{i-1}.
+    bool test_due(std::size_t i, const ZChord& c) {
+        due_.clear();
+        pop_due(heap_g_, m_.XG + m_.DG);
+        pop_due(heap_t_, m_.XT + m_.DT);
+        bool ok = true;
+        // A point due in both heaps is tested once (the first test bumps its version).
+        for (const Entry& e : due_) {
+            if (e.ver != ver_[e.j])
+                continue;
+            if (!test(a_ + e.j, c)) {
+                ok = false;
+                break;
+            }
+        }
+        if (ok)
+            ok = test(i - 1, c);
+        drop_stale(i);
+        return ok;
+    }
+
+    void pop_due(std::vector<Entry>& heap, double motion) {
+        while (!heap.empty() && heap.front().key <= motion) {
+            const Entry e = heap_pop(heap);
+            if (e.ver == ver_[e.j])
+                due_.push_back(e);
+        }
+    }
+
+    // Drop stale entries now and then so the heaps stay O(run length).
+    void drop_stale(std::size_t i) {
+        const std::size_t cap = 4 * (i - a_) + 64;
+        for (auto* h : {&heap_g_, &heap_t_})
+            if (h->size() > cap) {
+                h->erase(std::remove_if(h->begin(), h->end(),
+                                        [&](const Entry& e) { return e.ver != ver_[e.j]; }),
+                         h->end());
+                std::make_heap(h->begin(), h->end(), Later{});
+            }
+    }
+
+    const std::vector<PathPoint>& pts_;
+    const double eps_;
+    AtdsCounters& C_;
+    std::size_t a_ = 0;
+    double scale_a_ = 0;
+    AxisMotion m_;
+    std::vector<Entry> heap_g_, heap_t_, due_;
+    std::vector<std::uint32_t> ver_;
+};
+
+} // namespace
+
 void reduce_atdsz(const std::vector<PathPoint>& pts, std::size_t begin, std::size_t end, double eps,
                   std::vector<std::size_t>& keep) {
     if (begin >= end)
@@ -310,157 +525,10 @@ void reduce_atdsz(const std::vector<PathPoint>& pts, std::size_t begin, std::siz
     keep.push_back(begin);
     if (end - begin == 1)
         return;
-    AtdsCounters& C = atds_counters();
-    constexpr double kInf = std::numeric_limits<double>::infinity();
-    constexpr double kHalfPi = 1.5707963267948966;
-    std::vector<Entry> heap_g, heap_t, due;
-    std::vector<std::uint32_t> ver;
-    std::size_t a = begin;
-    while (true) {
-        const PathPoint& pa = pts[a];
-        const double scale_a = max_abs(pa) + eps;
-        heap_g.clear();
-        heap_t.clear();
-        ver.assign(1, 0);
-        // Motion of the slope vector g and of the x-y direction e, each against a reference
-        // (see reduce_atdso): X* = distance from the reference now, D* = sum of re-basing jumps.
-        double rgx = 0, rgy = 0, rex = 0, rey = 0; // references
-        double mgx = 0, mgy = 0, mex = 0, mey = 0; // smoothed g and e
-        double DG = 0, DT = 0, XG = 0, XT = 0, step_g = 0, step_t = 0;
-        bool have_prev = false;
-        double prev_gx = 0, prev_gy = 0, prev_ex = 0, prev_ey = 0, prev_len = 0;
-        bool failed = false;
-        std::size_t i = a + 2;
-        for (; i < end; ++i) {
-            const PathPoint& pi = pts[i];
-            const double dx = pi.x - pa.x, dy = pi.y - pa.y, dz = pi.z - pa.z;
-            const double l2 = dx * dx + dy * dy;
-            const double len = std::sqrt(l2);
-            double gx = 0, gy = 0, ex = 0, ey = 0;
-            if (l2 > 0) {
-                gx = dx * dz / l2;
-                gy = dy * dz / l2;
-                ex = dx / len;
-                ey = dy / len;
-            }
-            bool full = !have_prev || l2 == 0 || len < prev_len || DG > kResetMotion ||
-                        DT > kResetMotion || !std::isfinite(gx) || !std::isfinite(gy);
-            if (!full) {
-                step_g = 0.875 * step_g + 0.125 * std::hypot(gx - prev_gx, gy - prev_gy);
-                step_t = 0.875 * step_t + 0.125 * angle_2d(prev_ex, prev_ey, ex, ey);
-                mgx += 0.0625 * (gx - mgx);
-                mgy += 0.0625 * (gy - mgy);
-                mex += 0.0625 * (ex - mex);
-                mey += 0.0625 * (ey - mey);
-                XG = std::hypot(gx - rgx, gy - rgy);
-                if (XG > kRebase * step_g) {
-                    const bool smooth = std::hypot(gx - mgx, gy - mgy) < 2 * step_g;
-                    const double nx = smooth ? mgx : gx, ny = smooth ? mgy : gy;
-                    DG += std::hypot(nx - rgx, ny - rgy);
-                    rgx = nx;
-                    rgy = ny;
-                    XG = std::hypot(gx - rgx, gy - rgy);
-                }
-                XT = angle_2d(rex, rey, ex, ey);
-                if (XT > kRebase * step_t) {
-                    const double mn = std::hypot(mex, mey);
-                    const bool smooth = mn > 0 && angle_2d(mex, mey, ex, ey) < 2 * step_t;
-                    const double nx = smooth ? mex / mn : ex, ny = smooth ? mey / mn : ey;
-                    DT += angle_2d(rex, rey, nx, ny);
-                    rex = nx;
-                    rey = ny;
-                    XT = angle_2d(rex, rey, ex, ey);
-                }
-                if (!std::isfinite(DG) || !std::isfinite(XG))
-                    full = true;
-            }
-            if (ver.size() < i - a)
-                ver.resize(i - a, 0);
-            C.reference += i - a - 1;
-            auto test = [&](std::size_t j) {
-                ++C.direct;
-                const PathPoint& q = pts[j];
-                const double f = vertical_deviation(q, pa, pi);
-                if (!(f <= eps))
-                    return false;
-                const std::uint32_t off = static_cast<std::uint32_t>(j - a);
-                const std::uint32_t v = ++ver[off];
-                const double vx = q.x - pa.x, vy = q.y - pa.y;
-                const double rho = std::hypot(vx, vy);
-                const double slack =
-                    eps - f -
-                    kMargin *
-                        (scale_a + std::max({std::fabs(vx), std::fabs(vy), std::fabs(q.z - pa.z)}) +
-                         std::fabs(dz));
-                double kg = -kHuge, kt = -kHuge; // default: due at the next step
-                if (slack > 0) {
-                    if (rho == 0) {
-                        kg = kt = kInf; // at p_0's x-y position: deviation |z_j - z_0| fixed
-                    } else if (rho <= len && vx * dx + vy * dy > 0) {
-                        const double budget = kHalfPi - angle_2d(vx, vy, ex, ey) - kMargin;
-                        if (budget > 0) {
-                            kg = DG + slack / rho - XG;
-                            kt = DT + budget - XT;
-                        }
-                    }
-                }
-                heap_push(heap_g, {kg, off, v});
-                heap_push(heap_t, {kt, off, v});
-                return true;
-            };
-            if (full) {
-                heap_g.clear();
-                heap_t.clear();
-                rgx = mgx = gx;
-                rgy = mgy = gy;
-                rex = mex = ex;
-                rey = mey = ey;
-                DG = DT = XG = XT = step_g = step_t = 0;
-                for (std::size_t j = a + 1; j < i && !failed; ++j)
-                    failed = !test(j);
-            } else {
-                due.clear();
-                while (!heap_g.empty() && heap_g.front().key <= XG + DG) {
-                    const Entry e = heap_pop(heap_g);
-                    if (e.ver == ver[e.j])
-                        due.push_back(e);
-                }
-                while (!heap_t.empty() && heap_t.front().key <= XT + DT) {
-                    const Entry e = heap_pop(heap_t);
-                    if (e.ver == ver[e.j])
-                        due.push_back(e);
-                }
-                // A point due in both heaps is tested once (the first test bumps its version).
-                for (const Entry& e : due) {
-                    if (e.ver != ver[e.j])
-                        continue;
-                    if (!test(a + e.j)) {
-                        failed = true;
-                        break;
-                    }
-                }
-                if (!failed)
-                    failed = !test(i - 1);
-                // Drop stale entries now and then so the heaps stay O(run length).
-                const std::size_t cap = 4 * (i - a) + 64;
-                for (auto* h : {&heap_g, &heap_t})
-                    if (h->size() > cap) {
-                        h->erase(std::remove_if(h->begin(), h->end(),
-                                                [&](const Entry& e) { return e.ver != ver[e.j]; }),
-                                 h->end());
-                        std::make_heap(h->begin(), h->end(), Later{});
-                    }
-            }
-            if (failed)
-                break;
-            have_prev = l2 > 0;
-            prev_gx = gx;
-            prev_gy = gy;
-            prev_ex = ex;
-            prev_ey = ey;
-            prev_len = len;
-        }
-        if (!failed)
+    AtdszRuns runs(pts, eps);
+    for (std::size_t a = begin;;) {
+        const std::size_t i = runs.extend(a, end);
+        if (i == end)
             break;
         keep.push_back(i - 1);
         a = i - 1;
