@@ -392,6 +392,35 @@ std::uint32_t Triangulation::insert_point(std::uint32_t v, std::uint32_t hint) {
     return v;
 }
 
+// The segment a–b being forced, with the side and nearness tests of its steps.
+struct Triangulation::SegmentProbe {
+    const Triangulation& t;
+    double ax, ay, bx, by;
+    double dxab, dyab, len2, snap;
+
+    SegmentProbe(const Triangulation& tr, std::uint32_t a, std::uint32_t b)
+        : t(tr), ax(tr.x(a)), ay(tr.y(a)), bx(tr.x(b)), by(tr.y(b)), dxab(bx - ax),
+          dyab(by - ay), len2(dxab * dxab + dyab * dyab), snap(tr.snap_distance()) {}
+
+    // Which side of a→b q lies on (exact): > 0 left, < 0 right, 0 on the line.
+    int side(std::uint32_t q) const { return geom::orient2d(ax, ay, bx, by, t.x(q), t.y(q)); }
+    // q lies ahead of a in the direction of b.
+    bool ahead(std::uint32_t q) const {
+        return (t.x(q) - ax) * (bx - ax) + (t.y(q) - ay) * (by - ay) > 0;
+    }
+    // A vertex within rounding distance of the segment's interior counts as lying on it
+    // (Steiner points of earlier crossings are rounded): split there instead of creating
+    // a new crossing next to it.
+    bool near(std::uint32_t q) const {
+        const double qx = t.x(q) - ax, qy = t.y(q) - ay;
+        const double tt = qx * dxab + qy * dyab;
+        if (!(tt > 0 && tt < len2))
+            return false;
+        const double area = dxab * qy - dyab * qx;
+        return area * area <= snap * snap * len2;
+    }
+};
+
 void Triangulation::force_edge(std::uint32_t a0, std::uint32_t b0, std::uint8_t kind,
                                const SteinerFn& on_steiner) {
     SCANPATH_ASSERT(kind != 0, "constraint kind must be non-zero");
@@ -399,202 +428,200 @@ void Triangulation::force_edge(std::uint32_t a0, std::uint32_t b0, std::uint8_t 
     dirty_.clear();
     work_.push_back({a0, b0, kind});
     std::size_t guard = 0;
-    auto mark = [&](std::uint32_t e, std::uint8_t k) {
-        const std::uint8_t old = flag_[e];
-        // a path edge overlapping an ∞-edge stays a path edge (the smaller non-zero code)
-        if (old == 0 || k < old)
-            set_constraint(e, k);
-    };
     while (!work_.empty()) {
         SCANPATH_ASSERT(++guard < (1u << 24), "constraint forcing does not terminate");
         const Seg s = work_.back();
         work_.pop_back();
-        const std::uint32_t a = s.a, b = s.b;
-        if (a == b)
-            continue;
-        if (const std::uint32_t e = find_edge(a, b); e != kNone) {
-            mark(e, s.kind);
-            continue;
-        }
-        ++counters.forced_edges;
-        const double ax = x(a), ay = y(a), bx = x(b), by = y(b);
-        auto side = [&](std::uint32_t q) { return geom::orient2d(ax, ay, bx, by, x(q), y(q)); };
-        auto ahead = [&](std::uint32_t q) {
-            return (x(q) - ax) * (bx - ax) + (y(q) - ay) * (by - ay) > 0;
-        };
-        // A vertex within rounding distance of the segment's interior counts as lying on it
-        // (Steiner points of earlier crossings are rounded): split there instead of creating
-        // a new crossing next to it.
-        const double dxab = bx - ax, dyab = by - ay;
-        const double len2 = dxab * dxab + dyab * dyab;
-        const double snap = snap_distance();
-        auto near = [&](std::uint32_t q) {
-            const double qx = x(q) - ax, qy = y(q) - ay;
-            const double t = qx * dxab + qy * dyab;
-            if (!(t > 0 && t < len2))
-                return false;
-            const double area = dxab * qy - dyab * qx;
-            return area * area <= snap * snap * len2;
-        };
-        // 1. the triangle at a whose opposite edge the segment leaves through
-        std::uint32_t h = kNone, split_at = kNone;
-        {
-            const std::uint32_t start = vt_[a];
-            std::uint32_t e = start;
-            std::size_t g2 = 0;
-            do {
-                SCANPATH_ASSERT(++g2 < (1u << 26), "vertex star does not close");
-                if (!is_ghost(e / 3)) {
-                    const std::uint32_t u = tri_[next_he(e)], w = tri_[prev_he(e)];
-                    const int ou = side(u), ow = side(w);
-                    if ((ou == 0 && ahead(u)) || near(u)) {
-                        split_at = u;
-                        break;
-                    }
-                    if ((ow == 0 && ahead(w)) || near(w)) {
-                        split_at = w;
-                        break;
-                    }
-                    if (ou < 0 && ow > 0) {
-                        h = next_he(e);
-                        break;
-                    }
-                }
-                e = ccw_around(e);
-            } while (e != start);
-        }
-        // 2. walk to b collecting the crossed edges
-        crossed_.clear();
-        bool crossing = false;
-        if (split_at == kNone) {
-            SCANPATH_ASSERT(h != kNone, "no triangle at a vertex faces the constraint");
-            for (;;) {
-                if (flag_[h]) {
-                    crossing = true;
-                    break;
-                }
-                const std::uint32_t R = tri_[h], L = tri_[next_he(h)];
-                crossed_.push_back({R, L});
-                const std::uint32_t g = twin_[h];
-                SCANPATH_ASSERT(!is_ghost(g / 3), "constraint leaves the convex hull");
-                const std::uint32_t q = tri_[prev_he(g)];
-                if (q == b)
-                    break;
-                const int oq = side(q);
-                if (oq == 0 || near(q)) {
-                    split_at = q;
-                    break;
-                }
-                h = oq < 0 ? prev_he(g) : next_he(g);
-            }
-        }
-        if (split_at != kNone) {
-            ++counters.vertex_splits;
-            work_.push_back({split_at, b, s.kind});
-            work_.push_back({a, split_at, s.kind});
-            continue;
-        }
-        if (crossing) {
-            // The constraint crosses the constrained edge R→L: a Steiner point there.
-            const std::uint32_t R = tri_[h], L = tri_[next_he(h)];
-            const std::uint8_t kc = flag_[h];
-            const double rx = x(R), ry = y(R), lx = x(L), ly = y(L);
-            const double o1 = (lx - rx) * (ay - ry) - (ly - ry) * (ax - rx);
-            const double o2 = (lx - rx) * (by - ry) - (ly - ry) * (bx - rx);
-            double t = o1 / (o1 - o2);
-            if (!(t >= 0))
-                t = 0;
-            if (t > 1)
-                t = 1;
-            double px = ax + t * (bx - ax), py = ay + t * (by - ay);
-            // keep the point inside the crossed edge's bounding box
-            px = std::clamp(px, std::min(rx, lx), std::max(rx, lx));
-            py = std::clamp(py, std::min(ry, ly), std::max(ry, ly));
-            std::uint32_t w = kNone;
-            for (std::uint32_t q : {a, b, R, L}) {
-                const double ddx = px - x(q), ddy = py - y(q);
-                if (ddx * ddx + ddy * ddy <= snap * snap)
-                    w = q;
-            }
-            bool created = false;
-            if (w == kNone) {
-                set_constraint(h, 0); // re-forced below, as one edge or as two pieces
-                const std::uint32_t sv = add_vertex(px, py);
-                w = insert_point(sv, h);
-                created = w == sv; // else it rounded onto an existing vertex: use that one
-            }
-            if (created) {
-                ++counters.steiner;
-                if (on_steiner)
-                    on_steiner(w, a, b, s.kind, R, L, kc);
-            }
-            if (w != a && w != b) {
-                work_.push_back({w, b, s.kind});
-                work_.push_back({a, w, s.kind});
-            } else {
-                work_.push_back({a, b, s.kind});
-            }
-            if (w != R && w != L) {
-                work_.push_back({w, L, kc});
-                work_.push_back({R, w, kc});
-            } else {
-                work_.push_back({R, L, kc});
-            }
-            continue;
-        }
-        // 3. flip the crossed edges away (SPEC §5.3): flipable first, forceable otherwise,
-        //    unforceable (non-convex) never.
-        std::size_t rr = 0;
-        std::size_t cap = 64 * crossed_.size() * crossed_.size() + 1024;
-        while (!crossed_.empty()) {
-            SCANPATH_ASSERT(cap-- > 0, "constraint forcing by flips does not terminate");
-            bool done = false;
-            std::size_t pick = kNone;
-            std::uint32_t pick_e = kNone;
-            for (int pass = 0; pass < 2 && !done; ++pass) {
-                const std::size_t k = crossed_.size();
-                for (std::size_t j = 0; j < k; ++j) {
-                    const std::size_t i = pass == 0 ? j : (rr + j) % k;
-                    const std::uint32_t e = find_edge(crossed_[i][0], crossed_[i][1]);
-                    SCANPATH_ASSERT(e != kNone, "crossed edge vanished");
-                    const std::uint32_t u = tri_[e], w = tri_[next_he(e)];
-                    const std::uint32_t c = tri_[prev_he(e)], d = tri_[prev_he(twin_[e])];
-                    if (orient(c, d, u) * orient(c, d, w) >= 0)
-                        continue; // unforceable now
-                    const bool still =
-                        c != a && c != b && d != a && d != b && side(c) * side(d) < 0;
-                    if (pass == 0 && still)
-                        continue;
-                    pick = i;
-                    pick_e = e;
-                    done = true;
-                    break;
-                }
-            }
-            SCANPATH_ASSERT(done, "no convex crossed quadrilateral while forcing a constraint");
-            const std::uint32_t e = pick_e;
-            const std::uint32_t u = tri_[e], w = tri_[next_he(e)];
-            const std::uint32_t c = tri_[prev_he(e)], d = tri_[prev_he(twin_[e])];
-            flip(e);
-            ++counters.force_flips;
-            dirty_.push_back({u, d});
-            dirty_.push_back({d, w});
-            dirty_.push_back({w, c});
-            dirty_.push_back({c, u});
-            const bool still = c != a && c != b && d != a && d != b && side(c) * side(d) < 0;
-            if (still) {
-                crossed_[pick] = {c, d};
-                rr = pick + 1;
-            } else {
-                dirty_.push_back({c, d});
-                crossed_.erase(crossed_.begin() + static_cast<std::ptrdiff_t>(pick));
-            }
-        }
-        const std::uint32_t e = find_edge(a, b);
-        SCANPATH_ASSERT(e != kNone, "forced constraint missing after flips");
-        mark(e, s.kind);
+        force_piece(s, on_steiner);
     }
     restore_delaunay(dirty_);
+}
+
+void Triangulation::mark_forced(std::uint32_t e, std::uint8_t kind) {
+    const std::uint8_t old = flag_[e];
+    // a path edge overlapping an ∞-edge stays a path edge (the smaller non-zero code)
+    if (old == 0 || kind < old)
+        set_constraint(e, kind);
+}
+
+void Triangulation::force_piece(const Seg& s, const SteinerFn& on_steiner) {
+    const std::uint32_t a = s.a, b = s.b;
+    if (a == b)
+        return;
+    if (const std::uint32_t e = find_edge(a, b); e != kNone) {
+        mark_forced(e, s.kind);
+        return;
+    }
+    ++counters.forced_edges;
+    const SegmentProbe p(*this, a, b);
+    std::uint32_t split_at = kNone;
+    std::uint32_t h = exit_edge(a, p, split_at);
+    crossed_.clear();
+    bool crossing = false;
+    if (split_at == kNone) {
+        SCANPATH_ASSERT(h != kNone, "no triangle at a vertex faces the constraint");
+        crossing = collect_crossed(h, b, p, split_at);
+    }
+    if (split_at != kNone) {
+        ++counters.vertex_splits;
+        work_.push_back({split_at, b, s.kind});
+        work_.push_back({a, split_at, s.kind});
+        return;
+    }
+    if (crossing) {
+        split_at_crossing(s, h, p, on_steiner);
+        return;
+    }
+    flip_crossed_away(a, b, p);
+    const std::uint32_t e = find_edge(a, b);
+    SCANPATH_ASSERT(e != kNone, "forced constraint missing after flips");
+    mark_forced(e, s.kind);
+}
+
+std::uint32_t Triangulation::exit_edge(std::uint32_t a, const SegmentProbe& p,
+                                       std::uint32_t& split_at) const {
+    const std::uint32_t start = vt_[a];
+    std::uint32_t e = start;
+    std::size_t g2 = 0;
+    do {
+        SCANPATH_ASSERT(++g2 < (1u << 26), "vertex star does not close");
+        if (!is_ghost(e / 3)) {
+            const std::uint32_t u = tri_[next_he(e)], w = tri_[prev_he(e)];
+            const int ou = p.side(u), ow = p.side(w);
+            if ((ou == 0 && p.ahead(u)) || p.near(u)) {
+                split_at = u;
+                return kNone;
+            }
+            if ((ow == 0 && p.ahead(w)) || p.near(w)) {
+                split_at = w;
+                return kNone;
+            }
+            if (ou < 0 && ow > 0)
+                return next_he(e);
+        }
+        e = ccw_around(e);
+    } while (e != start);
+    return kNone;
+}
+
+bool Triangulation::collect_crossed(std::uint32_t& h, std::uint32_t b, const SegmentProbe& p,
+                                    std::uint32_t& split_at) {
+    for (;;) {
+        if (flag_[h])
+            return true;
+        const std::uint32_t R = tri_[h], L = tri_[next_he(h)];
+        crossed_.push_back({R, L});
+        const std::uint32_t g = twin_[h];
+        SCANPATH_ASSERT(!is_ghost(g / 3), "constraint leaves the convex hull");
+        const std::uint32_t q = tri_[prev_he(g)];
+        if (q == b)
+            return false;
+        const int oq = p.side(q);
+        if (oq == 0 || p.near(q)) {
+            split_at = q;
+            return false;
+        }
+        h = oq < 0 ? prev_he(g) : next_he(g);
+    }
+}
+
+void Triangulation::split_at_crossing(const Seg& s, std::uint32_t h, const SegmentProbe& p,
+                                      const SteinerFn& on_steiner) {
+    const std::uint32_t a = s.a, b = s.b;
+    const std::uint32_t R = tri_[h], L = tri_[next_he(h)];
+    const std::uint8_t kc = flag_[h];
+    const double rx = x(R), ry = y(R), lx = x(L), ly = y(L);
+    const double o1 = (lx - rx) * (p.ay - ry) - (ly - ry) * (p.ax - rx);
+    const double o2 = (lx - rx) * (p.by - ry) - (ly - ry) * (p.bx - rx);
+    double t = o1 / (o1 - o2);
+    if (!(t >= 0))
+        t = 0;
+    if (t > 1)
+        t = 1;
+    double px = p.ax + t * (p.bx - p.ax), py = p.ay + t * (p.by - p.ay);
+    // keep the point inside the crossed edge's bounding box
+    px = std::clamp(px, std::min(rx, lx), std::max(rx, lx));
+    py = std::clamp(py, std::min(ry, ly), std::max(ry, ly));
+    std::uint32_t w = kNone;
+    for (std::uint32_t q : {a, b, R, L}) {
+        const double ddx = px - x(q), ddy = py - y(q);
+        if (ddx * ddx + ddy * ddy <= p.snap * p.snap)
+            w = q;
+    }
+    bool created = false;
+    if (w == kNone) {
+        set_constraint(h, 0); // re-forced below, as one edge or as two pieces
+        const std::uint32_t sv = add_vertex(px, py);
+        w = insert_point(sv, h);
+        created = w == sv; // else it rounded onto an existing vertex: use that one
+    }
+    if (created) {
+        ++counters.steiner;
+        if (on_steiner)
+            on_steiner(w, a, b, s.kind, R, L, kc);
+    }
+    if (w != a && w != b) {
+        work_.push_back({w, b, s.kind});
+        work_.push_back({a, w, s.kind});
+    } else {
+        work_.push_back({a, b, s.kind});
+    }
+    if (w != R && w != L) {
+        work_.push_back({w, L, kc});
+        work_.push_back({R, w, kc});
+    } else {
+        work_.push_back({R, L, kc});
+    }
+}
+
+std::size_t Triangulation::pick_flip(std::uint32_t a, std::uint32_t b, const SegmentProbe& p,
+                                     std::size_t rr, std::uint32_t& pick_e) const {
+    for (int pass = 0; pass < 2; ++pass) {
+        const std::size_t k = crossed_.size();
+        for (std::size_t j = 0; j < k; ++j) {
+            const std::size_t i = pass == 0 ? j : (rr + j) % k;
+            const std::uint32_t e = find_edge(crossed_[i][0], crossed_[i][1]);
+            SCANPATH_ASSERT(e != kNone, "crossed edge vanished");
+            const std::uint32_t u = tri_[e], w = tri_[next_he(e)];
+            const std::uint32_t c = tri_[prev_he(e)], d = tri_[prev_he(twin_[e])];
+            if (orient(c, d, u) * orient(c, d, w) >= 0)
+                continue; // unforceable now
+            const bool still = c != a && c != b && d != a && d != b && p.side(c) * p.side(d) < 0;
+            if (pass == 0 && still)
+                continue;
+            pick_e = e;
+            return i;
+        }
+    }
+    return kNone;
+}
+
+void Triangulation::flip_crossed_away(std::uint32_t a, std::uint32_t b, const SegmentProbe& p) {
+    std::size_t rr = 0;
+    std::size_t cap = 64 * crossed_.size() * crossed_.size() + 1024;
+    while (!crossed_.empty()) {
+        SCANPATH_ASSERT(cap-- > 0, "constraint forcing by flips does not terminate");
+        std::uint32_t e = kNone;
+        const std::size_t pick = pick_flip(a, b, p, rr, e);
+        SCANPATH_ASSERT(pick != kNone,
+                        "no convex crossed quadrilateral while forcing a constraint");
+        const std::uint32_t u = tri_[e], w = tri_[next_he(e)];
+        const std::uint32_t c = tri_[prev_he(e)], d = tri_[prev_he(twin_[e])];
+        flip(e);
+        ++counters.force_flips;
+        dirty_.push_back({u, d});
+        dirty_.push_back({d, w});
+        dirty_.push_back({w, c});
+        dirty_.push_back({c, u});
+        const bool still = c != a && c != b && d != a && d != b && p.side(c) * p.side(d) < 0;
+        if (still) {
+            crossed_[pick] = {c, d};
+            rr = pick + 1;
+        } else {
+            dirty_.push_back({c, d});
+            crossed_.erase(crossed_.begin() + static_cast<std::ptrdiff_t>(pick));
+        }
+    }
 }
 
 void Triangulation::restore_delaunay(std::vector<std::array<std::uint32_t, 2>>& stack) {

@@ -183,6 +183,25 @@ private:
     };
     std::vector<Seg> work_;
     std::vector<std::array<std::uint32_t, 2>> crossed_, dirty_;
+
+    // force_edge's steps (SPEC §5.3), for one piece s of the constraint.
+    struct SegmentProbe;
+    void force_piece(const Seg& s, const SteinerFn& on_steiner);
+    void mark_forced(std::uint32_t e, std::uint8_t kind);
+    // 1. the half-edge opposite a that a→b leaves a's triangle through (kNone: split_at set
+    //    to a vertex on the segment)
+    std::uint32_t exit_edge(std::uint32_t a, const SegmentProbe& p, std::uint32_t& split_at) const;
+    // 2. walk from h to b collecting the crossed edges in crossed_; true when a constrained
+    //    edge is crossed (h is then that edge)
+    bool collect_crossed(std::uint32_t& h, std::uint32_t b, const SegmentProbe& p,
+                         std::uint32_t& split_at);
+    // a Steiner vertex where s crosses the constrained edge h; the pieces go back to work_
+    void split_at_crossing(const Seg& s, std::uint32_t h, const SegmentProbe& p,
+                           const SteinerFn& on_steiner);
+    // 3. flip the crossed edges away: flipable first, forceable otherwise, unforceable never
+    void flip_crossed_away(std::uint32_t a, std::uint32_t b, const SegmentProbe& p);
+    std::size_t pick_flip(std::uint32_t a, std::uint32_t b, const SegmentProbe& p, std::size_t rr,
+                          std::uint32_t& pick_e) const;
 };
 
 // check_triangulation: structural and geometric validation, for tests and --debug runs.
