@@ -166,153 +166,187 @@ void extract_mesh(const Triangulation& t, const std::vector<std::uint32_t>& out_
     extract_faces(t, out_id, nv, faces);
 }
 
-TriangulationResult PathTriangulator::finish(TriangulationWork* keep) {
-    TriangulationResult res;
-    res.input_points = given_;
-    res.dropped_inf = dropped_;
-    TriangulationWork local;
-    TriangulationWork& W = keep ? *keep : local;
-    W = TriangulationWork{};
-    Triangulation& T = W.t;
-    const auto n = static_cast<std::uint32_t>(pts_.size());
-    if (n == 0)
-        return res;
-    auto now = [] {
-        using namespace std::chrono;
-        return duration<double>(steady_clock::now().time_since_epoch()).count();
-    };
-    const double t0 = now();
-    W.x0 = pts_[0].x;
-    W.y0 = pts_[0].y;
-    T.reserve(n + n / 4 + 16); // room for Steiner points: address space only
-    for (const auto& p : pts_)
-        T.add_vertex(p.x - W.x0, p.y - W.y0);
+namespace {
 
-    // BRIO rounds: a point is in the last round with probability 1/2, the one before with 1/4,
-    // ...; within a round, Hilbert order over a 2^16 grid on the bounding box, input (scan)
-    // order among points of one grid cell. Stable radix sorts (cell key, then round): O(n).
-    // The Hilbert order gives the walks and the triangle memory locality even where the scan
-    // revisits a region (a second raster across the first).
-    {
-        int rounds = 0;
-        while ((std::uint64_t{64} << rounds) < n && rounds < 40)
-            ++rounds;
-        double minx = 0, maxx = 0, miny = 0, maxy = 0;
-        for (std::uint32_t i = 0; i < n; ++i) {
-            minx = std::min(minx, T.x(i));
-            maxx = std::max(maxx, T.x(i));
-            miny = std::min(miny, T.y(i));
-            maxy = std::max(maxy, T.y(i));
-        }
-        std::vector<std::uint32_t> order(n), tmp(n), key(n);
-        {
-            const double side = std::max(maxx - minx, maxy - miny);
-            const double q = side > 0 ? (opt_.hilbert_cells - 1) / side : 0.0;
-            for (std::uint32_t i = 0; i < n; ++i) {
-                const auto cx = static_cast<std::uint32_t>((T.x(i) - minx) * q);
-                const auto cy = static_cast<std::uint32_t>((T.y(i) - miny) * q);
-                key[i] = hilbert_index(std::min(cx, 65535u), std::min(cy, 65535u));
-                order[i] = i;
-            }
-            std::vector<std::uint32_t> cnt(65537);
-            for (int pass = 0; pass < 2; ++pass) {
-                const int sh = 16 * pass;
-                std::fill(cnt.begin(), cnt.end(), 0);
-                for (std::uint32_t i = 0; i < n; ++i)
-                    ++cnt[((key[order[i]] >> sh) & 0xffff) + 1];
-                for (std::size_t b = 1; b < cnt.size(); ++b)
-                    cnt[b] += cnt[b - 1];
-                for (std::uint32_t i = 0; i < n; ++i)
-                    tmp[cnt[(key[order[i]] >> sh) & 0xffff]++] = order[i];
-                order.swap(tmp);
-            }
-        }
-        {
-            // rounds (stable: keeps the Hilbert order inside each round)
-            std::mt19937_64 rng(0x5ca9a7u);
-            for (std::uint32_t i = 0; i < n; ++i) {
-                const int tz = count_trailing_zeros(rng() | (std::uint64_t{1} << 63));
-                key[i] = static_cast<std::uint32_t>(rounds - std::min(rounds, tz));
-            }
-            std::vector<std::uint32_t> cnt(static_cast<std::size_t>(rounds) + 2, 0);
-            for (std::uint32_t i = 0; i < n; ++i)
-                ++cnt[key[i] + 1];
-            for (std::size_t l = 1; l < cnt.size(); ++l)
-                cnt[l] += cnt[l - 1];
-            for (std::uint32_t i = 0; i < n; ++i)
-                tmp[cnt[key[order[i]]]++] = order[i];
-            order.swap(tmp);
-        }
-        tmp = {};
-        key = {};
-        // Walk start: the last inserted vertex (close in Hilbert order), the previous point
-        // of the scan when it is in already, or the last vertex inserted in the point's cell
-        // of a coarse grid (about 8 points per cell) — whichever is closest.
-        const double w = std::max(maxx - minx, 1e-300), hgt = std::max(maxy - miny, 1e-300);
-        const double cells = std::max(1.0, static_cast<double>(n) / 8.0);
-        double cs = std::sqrt(w * hgt / cells);
-        if (!(cs > 0) || !std::isfinite(cs))
-            cs = std::max(w, hgt);
-        const auto gx = static_cast<std::uint32_t>(std::clamp(w / cs + 1, 1.0, 4096.0));
-        const auto gy = static_cast<std::uint32_t>(std::clamp(hgt / cs + 1, 1.0, 4096.0));
-        const double sx = gx / w, sy = gy / hgt;
-        std::vector<std::uint32_t> cell_last(static_cast<std::size_t>(gx) * gy, kNone);
-        auto cell_of = [&](std::uint32_t v) {
-            const auto cx = static_cast<std::uint32_t>(
-                std::clamp((T.x(v) - minx) * sx, 0.0, static_cast<double>(gx - 1)));
-            const auto cy = static_cast<std::uint32_t>(
-                std::clamp((T.y(v) - miny) * sy, 0.0, static_cast<double>(gy - 1)));
-            return static_cast<std::size_t>(cy) * gx + cx;
-        };
-        auto d2 = [&](std::uint32_t a, std::uint32_t b) {
-            const double dx = T.x(a) - T.x(b), dy = T.y(a) - T.y(b);
-            return dx * dx + dy * dy;
-        };
-        std::uint32_t last = kNone;
-        for (std::uint32_t v : order) {
-            const std::size_t c = cell_of(v);
-            std::uint32_t from = last;
-            if (v > 0 && T.edge_of(v - 1) != kNone && (from == kNone || d2(v - 1, v) < d2(from, v)))
-                from = v - 1;
-            const std::uint32_t g = cell_last[c];
-            if (g != kNone && T.edge_of(g) != kNone && (from == kNone || d2(g, v) < d2(from, v)))
-                from = g;
-            if (T.insert(v, from == kNone ? kNone : T.edge_of(from)) == v) {
-                cell_last[c] = v;
-                last = v;
-            }
-        }
+double now_seconds() {
+    using namespace std::chrono;
+    return duration<double>(steady_clock::now().time_since_epoch()).count();
+}
+
+// Bounding box of the local coordinates of vertices [0, n), grown from the origin (the
+// first point).
+struct LocalBox {
+    double minx = 0, maxx = 0, miny = 0, maxy = 0;
+};
+
+LocalBox local_box(const Triangulation& T, std::uint32_t n) {
+    LocalBox b;
+    for (std::uint32_t i = 0; i < n; ++i) {
+        b.minx = std::min(b.minx, T.x(i));
+        b.maxx = std::max(b.maxx, T.x(i));
+        b.miny = std::min(b.miny, T.y(i));
+        b.maxy = std::max(b.maxy, T.y(i));
     }
-    res.degenerate = !T.has_triangles();
-    const double t1 = now();
-    res.seconds_insert = t1 - t0;
+    return b;
+}
 
-    // Merged z per group of equal projections: the mean, kept in the representative.
-    if (T.counters.duplicates) {
-        std::vector<std::uint32_t> cnt(n, 1);
-        for (std::uint32_t i = 0; i < n; ++i) {
-            const std::uint32_t r = T.rep(i);
-            if (r != i) {
-                pts_[r].z += pts_[i].z;
-                ++cnt[r];
-            }
-        }
+// Vertices [0, n) in Hilbert order over a 2^16 grid on the box (`cells` per side), input
+// (scan) order among points of one grid cell: two stable radix passes over the 32-bit key.
+std::vector<std::uint32_t> hilbert_order(const Triangulation& T, std::uint32_t n,
+                                         const LocalBox& bb, double cells) {
+    std::vector<std::uint32_t> order(n), tmp(n), key(n);
+    const double side = std::max(bb.maxx - bb.minx, bb.maxy - bb.miny);
+    const double q = side > 0 ? (cells - 1) / side : 0.0;
+    for (std::uint32_t i = 0; i < n; ++i) {
+        const auto cx = static_cast<std::uint32_t>((T.x(i) - bb.minx) * q);
+        const auto cy = static_cast<std::uint32_t>((T.y(i) - bb.miny) * q);
+        key[i] = hilbert_index(std::min(cx, 65535u), std::min(cy, 65535u));
+        order[i] = i;
+    }
+    std::vector<std::uint32_t> cnt(65537);
+    for (int pass = 0; pass < 2; ++pass) {
+        const int sh = 16 * pass;
+        std::fill(cnt.begin(), cnt.end(), 0);
         for (std::uint32_t i = 0; i < n; ++i)
-            if (cnt[i] > 1)
-                pts_[i].z /= static_cast<double>(cnt[i]);
+            ++cnt[((key[order[i]] >> sh) & 0xffff) + 1];
+        for (std::size_t b = 1; b < cnt.size(); ++b)
+            cnt[b] += cnt[b - 1];
+        for (std::uint32_t i = 0; i < n; ++i)
+            tmp[cnt[(key[order[i]] >> sh) & 0xffff]++] = order[i];
+        order.swap(tmp);
+    }
+    return order;
+}
+
+// BRIO rounds: a point is in the last round with probability 1/2, the one before with 1/4,
+// ... (a fixed seed); a stable sort by round keeps the given order inside each round.
+void sort_into_rounds(std::vector<std::uint32_t>& order) {
+    const auto n = static_cast<std::uint32_t>(order.size());
+    int rounds = 0;
+    while ((std::uint64_t{64} << rounds) < n && rounds < 40)
+        ++rounds;
+    std::vector<std::uint32_t> tmp(n), key(n);
+    std::mt19937_64 rng(0x5ca9a7u);
+    for (std::uint32_t i = 0; i < n; ++i) {
+        const int tz = count_trailing_zeros(rng() | (std::uint64_t{1} << 63));
+        key[i] = static_cast<std::uint32_t>(rounds - std::min(rounds, tz));
+    }
+    std::vector<std::uint32_t> cnt(static_cast<std::size_t>(rounds) + 2, 0);
+    for (std::uint32_t i = 0; i < n; ++i)
+        ++cnt[key[i] + 1];
+    for (std::size_t l = 1; l < cnt.size(); ++l)
+        cnt[l] += cnt[l - 1];
+    for (std::uint32_t i = 0; i < n; ++i)
+        tmp[cnt[key[order[i]]]++] = order[i];
+    order.swap(tmp);
+}
+
+// Insert the vertices in `order`. Walk start: the last inserted vertex (close in Hilbert
+// order), the previous point of the scan when it is in already, or the last vertex inserted
+// in the point's cell of a coarse grid (about 8 points per cell) — whichever is closest.
+void insert_in_order(Triangulation& T, const std::vector<std::uint32_t>& order,
+                     const LocalBox& bb) {
+    const double w = std::max(bb.maxx - bb.minx, 1e-300), hgt = std::max(bb.maxy - bb.miny, 1e-300);
+    const double cells = std::max(1.0, static_cast<double>(order.size()) / 8.0);
+    double cs = std::sqrt(w * hgt / cells);
+    if (!(cs > 0) || !std::isfinite(cs))
+        cs = std::max(w, hgt);
+    const auto gx = static_cast<std::uint32_t>(std::clamp(w / cs + 1, 1.0, 4096.0));
+    const auto gy = static_cast<std::uint32_t>(std::clamp(hgt / cs + 1, 1.0, 4096.0));
+    const double sx = gx / w, sy = gy / hgt;
+    std::vector<std::uint32_t> cell_last(static_cast<std::size_t>(gx) * gy, kNone);
+    auto cell_of = [&](std::uint32_t v) {
+        const auto cx = static_cast<std::uint32_t>(
+            std::clamp((T.x(v) - bb.minx) * sx, 0.0, static_cast<double>(gx - 1)));
+        const auto cy = static_cast<std::uint32_t>(
+            std::clamp((T.y(v) - bb.miny) * sy, 0.0, static_cast<double>(gy - 1)));
+        return static_cast<std::size_t>(cy) * gx + cx;
+    };
+    auto d2 = [&](std::uint32_t a, std::uint32_t b) {
+        const double dx = T.x(a) - T.x(b), dy = T.y(a) - T.y(b);
+        return dx * dx + dy * dy;
+    };
+    std::uint32_t last = kNone;
+    for (std::uint32_t v : order) {
+        const std::size_t c = cell_of(v);
+        std::uint32_t from = last;
+        if (v > 0 && T.edge_of(v - 1) != kNone && (from == kNone || d2(v - 1, v) < d2(from, v)))
+            from = v - 1;
+        const std::uint32_t g = cell_last[c];
+        if (g != kNone && T.edge_of(g) != kNone && (from == kNone || d2(g, v) < d2(from, v)))
+            from = g;
+        if (T.insert(v, from == kNone ? kNone : T.edge_of(from)) == v) {
+            cell_last[c] = v;
+            last = v;
+        }
+    }
+}
+
+// Merged z per group of equal projections: the mean, kept in the representative.
+void merge_duplicate_z(const Triangulation& T, std::vector<PathPoint>& pts) {
+    if (!T.counters.duplicates)
+        return;
+    const auto n = static_cast<std::uint32_t>(pts.size());
+    std::vector<std::uint32_t> cnt(n, 1);
+    for (std::uint32_t i = 0; i < n; ++i) {
+        const std::uint32_t r = T.rep(i);
+        if (r != i) {
+            pts[r].z += pts[i].z;
+            ++cnt[r];
+        }
+    }
+    for (std::uint32_t i = 0; i < n; ++i)
+        if (cnt[i] > 1)
+            pts[i].z /= static_cast<double>(cnt[i]);
+}
+
+// The Steiner vertices created while forcing the path edges: their points (z interpolated
+// on the two crossing path edges) and the original edges they lie on.
+class SteinerPoints {
+  public:
+    SteinerPoints(const Triangulation& T, const std::vector<PathPoint>& pts, double x0, double y0,
+                  SteinerZ mode)
+        : T_(T), pts_(pts), n_(static_cast<std::uint32_t>(pts.size())), x0_(x0), y0_(y0),
+          mode_(mode) {}
+
+    // Triangulation::force_edge's callback: Steiner vertex s where a–b crosses c–d.
+    void add(std::uint32_t s, std::uint32_t a, std::uint32_t b, std::uint8_t ka, std::uint32_t c,
+             std::uint32_t d, std::uint8_t kc) {
+        const auto A = orig_edge(a, b), B = orig_edge(c, d);
+        const double px = T_.x(s), py = T_.y(s);
+        double la = 0, lb = 0;
+        const double za = z_on(A, px, py, la), zb = z_on(B, px, py, lb);
+        double z = zb; // the crossed edge was forced first: it belongs to the earlier path
+        if (mode_ == SteinerZ::Weighted && la + lb > 0)
+            z = (za * lb + zb * la) / (la + lb);
+        PathPoint q;
+        q.x = px + x0_;
+        q.y = py + y0_;
+        q.z = z;
+        q.inf = ka == kInfCode && kc == kInfCode;
+        q.steiner = true;
+        if (slot_.size() <= s - n_)
+            slot_.resize(s - n_ + 1, kNone);
+        slot_[s - n_] = static_cast<std::uint32_t>(pts_s_.size());
+        pts_s_.push_back(q);
+        orig_.push_back({A[0], A[1], B[0], B[1]});
     }
 
-    // Force the path edges in path order.
-    std::vector<PathPoint> steiner_pts;
-    std::vector<std::array<std::uint32_t, 4>> steiner_orig; // per vertex id - n
-    std::vector<std::uint32_t> steiner_slot;                // per vertex id - n: index or kNone
-    auto zx = [&](std::uint32_t v) { return T.x(v); };
-    auto zy = [&](std::uint32_t v) { return T.y(v); };
-    auto zof = [&](std::uint32_t v) {
-        return v < n ? pts_[v].z : steiner_pts[steiner_slot[v - n]].z;
-    };
-    auto orig_edge = [&](std::uint32_t p, std::uint32_t q) -> std::array<std::uint32_t, 2> {
-        const bool ps = p >= n, qs = q >= n;
+    std::size_t size() const { return pts_s_.size(); }
+    // The point of triangulation vertex s ≥ n, or nullptr when s is unused.
+    const PathPoint* point(std::uint32_t s) const {
+        const std::uint32_t k = s - n_ < slot_.size() ? slot_[s - n_] : kNone;
+        return k == kNone ? nullptr : &pts_s_[k];
+    }
+
+  private:
+    double zx(std::uint32_t v) const { return T_.x(v); }
+    double zy(std::uint32_t v) const { return T_.y(v); }
+    double zof(std::uint32_t v) const { return v < n_ ? pts_[v].z : pts_s_[slot_[v - n_]].z; }
+
+    // The original path edge that the piece p–q of a forced edge lies on.
+    std::array<std::uint32_t, 2> orig_edge(std::uint32_t p, std::uint32_t q) const {
+        const bool ps = p >= n_, qs = q >= n_;
         if (!ps && !qs)
             return {p, q};
         const double mx = 0.5 * (zx(p) + zx(q)), my = 0.5 * (zy(p) + zy(q));
@@ -330,49 +364,48 @@ TriangulationResult PathTriangulator::finish(TriangulationWork* keep) {
             }
         };
         for (std::uint32_t s : {p, q}) {
-            if (s < n)
+            if (s < n_)
                 continue;
-            const std::uint32_t slot = s - n < steiner_slot.size() ? steiner_slot[s - n] : kNone;
-            if (slot == kNone)
+            const std::uint32_t k = s - n_ < slot_.size() ? slot_[s - n_] : kNone;
+            if (k == kNone)
                 continue;
-            consider(steiner_orig[slot][0], steiner_orig[slot][1]);
-            consider(steiner_orig[slot][2], steiner_orig[slot][3]);
+            consider(orig_[k][0], orig_[k][1]);
+            consider(orig_[k][2], orig_[k][3]);
         }
         return best;
-    };
-    auto z_on = [&](const std::array<std::uint32_t, 2>& e, double px, double py, double& len) {
+    }
+
+    // z on edge e at the foot of (px, py); len = the edge's length.
+    double z_on(const std::array<std::uint32_t, 2>& e, double px, double py, double& len) const {
         const double dx = zx(e[1]) - zx(e[0]), dy = zy(e[1]) - zy(e[0]);
         const double l2 = dx * dx + dy * dy;
         len = std::sqrt(l2);
         double t = l2 > 0 ? ((px - zx(e[0])) * dx + (py - zy(e[0])) * dy) / l2 : 0.0;
         t = std::clamp(t, 0.0, 1.0);
         return zof(e[0]) + t * (zof(e[1]) - zof(e[0]));
-    };
+    }
+
+    const Triangulation& T_;
+    const std::vector<PathPoint>& pts_;
+    const std::uint32_t n_;
+    const double x0_, y0_;
+    const SteinerZ mode_;
+    std::vector<PathPoint> pts_s_;
+    std::vector<std::array<std::uint32_t, 4>> orig_; // per Steiner point: its two edges
+    std::vector<std::uint32_t> slot_;                // per vertex id - n: index or kNone
+};
+
+// Force the path edges in path order (counted in res.path_edges even when degenerate).
+void force_path_edges(Triangulation& T, const std::vector<PathPoint>& pts,
+                      const std::vector<std::uint32_t>& start, SteinerPoints& steiner,
+                      TriangulationResult& res) {
+    const auto n = static_cast<std::uint32_t>(pts.size());
     const Triangulation::SteinerFn on_steiner =
         [&](std::uint32_t s, std::uint32_t a, std::uint32_t b, std::uint8_t ka, std::uint32_t c,
-            std::uint32_t d, std::uint8_t kc) {
-            const auto A = orig_edge(a, b), B = orig_edge(c, d);
-            const double px = T.x(s), py = T.y(s);
-            double la = 0, lb = 0;
-            const double za = z_on(A, px, py, la), zb = z_on(B, px, py, lb);
-            double z = zb; // the crossed edge was forced first: it belongs to the earlier path
-            if (opt_.steiner_z == SteinerZ::Weighted && la + lb > 0)
-                z = (za * lb + zb * la) / (la + lb);
-            PathPoint q;
-            q.x = px + W.x0;
-            q.y = py + W.y0;
-            q.z = z;
-            q.inf = ka == kInfCode && kc == kInfCode;
-            q.steiner = true;
-            if (steiner_slot.size() <= s - n)
-                steiner_slot.resize(s - n + 1, kNone);
-            steiner_slot[s - n] = static_cast<std::uint32_t>(steiner_pts.size());
-            steiner_pts.push_back(q);
-            steiner_orig.push_back({A[0], A[1], B[0], B[1]});
-        };
-    for (std::size_t p = 0; p < start_.size(); ++p) {
-        const std::uint32_t b0 = start_[p];
-        const std::uint32_t e0 = p + 1 < start_.size() ? start_[p + 1] : n;
+            std::uint32_t d, std::uint8_t kc) { steiner.add(s, a, b, ka, c, d, kc); };
+    for (std::size_t p = 0; p < start.size(); ++p) {
+        const std::uint32_t b0 = start[p];
+        const std::uint32_t e0 = p + 1 < start.size() ? start[p + 1] : n;
         for (std::uint32_t i = b0; i + 1 < e0; ++i) {
             const std::uint32_t a = T.rep(i), b = T.rep(i + 1);
             if (a == b)
@@ -380,28 +413,31 @@ TriangulationResult PathTriangulator::finish(TriangulationWork* keep) {
             ++res.path_edges;
             if (res.degenerate)
                 continue;
-            const std::uint8_t kind = (pts_[i].inf || pts_[i + 1].inf) ? kInfCode : kPathCode;
+            const std::uint8_t kind = (pts[i].inf || pts[i + 1].inf) ? kInfCode : kPathCode;
             T.force_edge(a, b, kind, on_steiner);
         }
     }
-    if (opt_.check && !res.degenerate) {
-        const std::string err = check_triangulation(T, true);
-        SCANPATH_ASSERT(err.empty(), "triangulation invalid: " + err);
-    }
-    res.seconds_force = now() - t1;
-    res.counters = T.counters;
-    res.steiner = steiner_pts.size();
-    if (keep) {
-        W.z.assign(T.vertex_count(), 0.0);
-        for (std::uint32_t v = 0; v < n; ++v)
-            W.z[v] = pts_[v].z;
-        for (std::uint32_t s = n; s < T.vertex_count(); ++s)
-            if (s - n < steiner_slot.size() && steiner_slot[s - n] != kNone)
-                W.z[s] = steiner_pts[steiner_slot[s - n]].z;
-    }
+}
 
-    // Output numbering: groups of equal projections in order of their first member, then
-    // Steiner vertices in order of creation. Merge in place (a group's id ≤ its first index).
+// The criteria's z per triangulation vertex.
+void keep_vertex_z(const Triangulation& T, const std::vector<PathPoint>& pts,
+                   const SteinerPoints& steiner, TriangulationWork& W) {
+    const auto n = static_cast<std::uint32_t>(pts.size());
+    W.z.assign(T.vertex_count(), 0.0);
+    for (std::uint32_t v = 0; v < n; ++v)
+        W.z[v] = pts[v].z;
+    for (std::uint32_t s = n; s < T.vertex_count(); ++s)
+        if (const PathPoint* q = steiner.point(s))
+            W.z[s] = q->z;
+}
+
+// Output numbering: groups of equal projections in order of their first member, then
+// Steiner vertices in order of creation. Merges in place (a group's id ≤ its first index)
+// and appends the Steiner points; returns the vertex count.
+std::uint32_t number_vertices(const Triangulation& T, std::vector<PathPoint>& pts,
+                              const SteinerPoints& steiner, TriangulationWork& W,
+                              TriangulationResult& res) {
+    const auto n = static_cast<std::uint32_t>(pts.size());
     W.out_id.assign(T.vertex_count(), kNone);
     res.input_vertex.resize(n);
     std::uint32_t next = 0;
@@ -410,12 +446,12 @@ TriangulationResult PathTriangulator::finish(TriangulationWork* keep) {
         std::uint32_t& o = W.out_id[r];
         if (o == kNone) {
             o = next++;
-            const double zm = pts_[r].z;
-            pts_[o] = pts_[i];
-            pts_[o].z = zm;
+            const double zm = pts[r].z;
+            pts[o] = pts[i];
+            pts[o].z = zm;
         } else {
-            PathPoint& m = pts_[o];
-            const PathPoint& q = pts_[i];
+            PathPoint& m = pts[o];
+            const PathPoint& q = pts[i];
             m.inf = m.inf && q.inf;
             m.steiner = m.steiner && q.steiner;
             if (q.feature != FeatureKind::None &&
@@ -427,53 +463,113 @@ TriangulationResult PathTriangulator::finish(TriangulationWork* keep) {
         }
         res.input_vertex[i] = o;
     }
-    pts_.resize(next);
+    pts.resize(next);
     for (std::uint32_t s = n; s < T.vertex_count(); ++s) {
-        const std::uint32_t slot = s - n < steiner_slot.size() ? steiner_slot[s - n] : kNone;
-        if (slot == kNone)
+        const PathPoint* q = steiner.point(s);
+        if (!q)
             continue;
         W.out_id[s] = next++;
-        pts_.push_back(steiner_pts[slot]);
+        pts.push_back(*q);
     }
-    steiner_pts = {};
-    steiner_orig = {};
-    steiner_slot = {};
-    if (!res.degenerate) {
-        // Both only read the finished triangulation (no adjacency): the edges on a second
-        // thread while this one extracts the faces.
-        if (!keep)
-            T.drop_adjacency();
-        run_side_by_side([&] { extract_faces(T, W.out_id, next, res.faces); },
-                         [&] { extract_edges(T, W.out_id, next, res.edges); });
-        if (!keep)
-            W = TriangulationWork{};
-    } else {
-        // No triangles: report the path edges as given.
-        for (std::size_t p = 0; p < start_.size(); ++p) {
-            const std::uint32_t b0 = start_[p];
-            const std::uint32_t e0 = p + 1 < start_.size() ? start_[p + 1] : n;
-            for (std::uint32_t i = b0; i + 1 < e0; ++i) {
-                const std::uint32_t a = res.input_vertex[i], b = res.input_vertex[i + 1];
-                if (a == b)
-                    continue;
-                const bool inf = pts_[a].inf || pts_[b].inf;
-                res.edges.push_back(
-                    {std::min(a, b), std::max(a, b), inf ? EdgeKind::Inf : EdgeKind::Path});
-            }
+    return next;
+}
+
+// No triangles: the path edges as given, sorted, each once.
+void list_path_edges(const std::vector<PathPoint>& pts, const std::vector<std::uint32_t>& start,
+                     std::uint32_t n, TriangulationResult& res) {
+    for (std::size_t p = 0; p < start.size(); ++p) {
+        const std::uint32_t b0 = start[p];
+        const std::uint32_t e0 = p + 1 < start.size() ? start[p + 1] : n;
+        for (std::uint32_t i = b0; i + 1 < e0; ++i) {
+            const std::uint32_t a = res.input_vertex[i], b = res.input_vertex[i + 1];
+            if (a == b)
+                continue;
+            const bool inf = pts[a].inf || pts[b].inf;
+            res.edges.push_back(
+                {std::min(a, b), std::max(a, b), inf ? EdgeKind::Inf : EdgeKind::Path});
         }
-        std::sort(res.edges.begin(), res.edges.end(), [](const MeshEdge& l, const MeshEdge& r) {
-            return l.a != r.a ? l.a < r.a : l.b < r.b;
-        });
-        res.edges.erase(std::unique(res.edges.begin(), res.edges.end(),
-                                    [](const MeshEdge& l, const MeshEdge& r) {
-                                        return l.a == r.a && l.b == r.b;
-                                    }),
-                        res.edges.end());
     }
+    std::sort(res.edges.begin(), res.edges.end(), [](const MeshEdge& l, const MeshEdge& r) {
+        return l.a != r.a ? l.a < r.a : l.b < r.b;
+    });
+    res.edges.erase(std::unique(res.edges.begin(), res.edges.end(),
+                                [](const MeshEdge& l, const MeshEdge& r) {
+                                    return l.a == r.a && l.b == r.b;
+                                }),
+                    res.edges.end());
+}
+
+} // namespace
+
+TriangulationResult PathTriangulator::finish(TriangulationWork* keep) {
+    TriangulationResult res;
+    res.input_points = given_;
+    res.dropped_inf = dropped_;
+    TriangulationWork local;
+    TriangulationWork& W = keep ? *keep : local;
+    W = TriangulationWork{};
+    const auto n = static_cast<std::uint32_t>(pts_.size());
+    if (n == 0)
+        return res;
+    const double t0 = now_seconds();
+    insert_points(W);
+    res.degenerate = !W.t.has_triangles();
+    const double t1 = now_seconds();
+    res.seconds_insert = t1 - t0;
+    merge_duplicate_z(W.t, pts_);
+    {
+        SteinerPoints steiner(W.t, pts_, W.x0, W.y0, opt_.steiner_z);
+        force_path_edges(W.t, pts_, start_, steiner, res);
+        if (opt_.check && !res.degenerate) {
+            const std::string err = check_triangulation(W.t, true);
+            SCANPATH_ASSERT(err.empty(), "triangulation invalid: " + err);
+        }
+        res.seconds_force = now_seconds() - t1;
+        res.counters = W.t.counters;
+        res.steiner = steiner.size();
+        if (keep)
+            keep_vertex_z(W.t, pts_, steiner, W);
+        number_vertices(W.t, pts_, steiner, W, res);
+    }
+    extract_result(W, n, keep != nullptr, res);
     res.vertices = std::move(pts_);
     pts_ = {};
     start_ = {};
     return res;
+}
+
+void PathTriangulator::insert_points(TriangulationWork& W) {
+    Triangulation& T = W.t;
+    const auto n = static_cast<std::uint32_t>(pts_.size());
+    W.x0 = pts_[0].x;
+    W.y0 = pts_[0].y;
+    T.reserve(n + n / 4 + 16); // room for Steiner points: address space only
+    for (const auto& p : pts_)
+        T.add_vertex(p.x - W.x0, p.y - W.y0);
+    // BRIO rounds, Hilbert order within a round: O(n) by stable radix sorts. The Hilbert
+    // order gives the walks and the triangle memory locality even where the scan revisits a
+    // region (a second raster across the first).
+    const LocalBox bb = local_box(T, n);
+    std::vector<std::uint32_t> order = hilbert_order(T, n, bb, opt_.hilbert_cells);
+    sort_into_rounds(order);
+    insert_in_order(T, order, bb);
+}
+
+void PathTriangulator::extract_result(TriangulationWork& W, std::uint32_t n, bool keep,
+                                      TriangulationResult& res) const {
+    const auto next = static_cast<std::uint32_t>(pts_.size());
+    if (res.degenerate) {
+        list_path_edges(pts_, start_, n, res);
+        return;
+    }
+    // Both only read the finished triangulation (no adjacency): the edges on a second
+    // thread while this one extracts the faces.
+    if (!keep)
+        W.t.drop_adjacency();
+    run_side_by_side([&] { extract_faces(W.t, W.out_id, next, res.faces); },
+                     [&] { extract_edges(W.t, W.out_id, next, res.edges); });
+    if (!keep)
+        W = TriangulationWork{};
 }
 
 TriangulationResult triangulate_paths(const std::vector<Path>& paths,

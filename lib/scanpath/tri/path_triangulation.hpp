@@ -82,6 +82,12 @@ private:
     std::vector<PathPoint> pts_;       // kept points, path after path
     std::vector<std::uint32_t> start_; // first point of each path in pts_
     std::uint64_t given_ = 0, dropped_ = 0;
+
+    // finish's steps: the Delaunay insertion (BRIO rounds, Hilbert order), and the faces and
+    // edges of the result from the numbered triangulation
+    void insert_points(struct TriangulationWork& W);
+    void extract_result(struct TriangulationWork& W, std::uint32_t n, bool keep,
+                        TriangulationResult& res) const;
 };
 
 // The triangulation with the per-vertex data the criteria need (local frame).
