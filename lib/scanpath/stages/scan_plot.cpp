@@ -380,15 +380,11 @@ int extra_index(const StreamHeader& h, const char* name) {
     return -1;
 }
 
-} // namespace
-
-std::string plot_profile(const std::vector<Path>& paths, const StreamHeader& header,
-                         const std::vector<Path>* raw, const StreamHeader* raw_header,
-                         const ScanPlotOptions& opt) {
-    (void)raw_header;
-    if (paths.empty())
-        throw InputError("", 0, "no paths to plot");
-    // Selection.
+// The paths of the profile view: ids opt.path_from..path_to (the first path when none is
+// given), with their raw counterparts when raw paths are given.
+std::vector<ProfilePath> select_profiles(const std::vector<Path>& paths,
+                                         const std::vector<Path>* raw,
+                                         const ScanPlotOptions& opt) {
     long long from = opt.path_from, to = opt.path_to;
     if (from < 0) {
         from = path_id(paths[0], 0);
@@ -419,6 +415,12 @@ std::string plot_profile(const std::vector<Path>& paths, const StreamHeader& hea
                     break;
                 }
     }
+    return sel;
+}
+
+// Arc lengths side by side: each path after the previous one and a gap (3 % of the total);
+// returns the gap, the box of (w, z) over all points in b.
+double lay_out_profiles(std::vector<ProfilePath>& sel, Box& b) {
     double total = 0;
     for (auto& pp : sel) {
         pp.w = arc_length(pp.path->points);
@@ -429,7 +431,6 @@ std::string plot_profile(const std::vector<Path>& paths, const StreamHeader& hea
     }
     const double gap = sel.size() > 1 ? std::max(total * 0.03, 1e-9) : 0;
     double off = 0;
-    Box b;
     for (auto& pp : sel) {
         pp.offset = off;
         for (std::size_t i = 0; i < pp.w.size(); ++i) {
@@ -443,15 +444,22 @@ std::string plot_profile(const std::vector<Path>& paths, const StreamHeader& hea
             }
         off += pp.length + gap;
     }
-    const int iav = extra_index(header, "av"), icv = extra_index(header, "cv"),
-              iuv = extra_index(header, "uv"), inv = extra_index(header, "nv");
-    const bool vals = iav >= 0 || icv >= 0 || iuv >= 0 || inv >= 0;
-    const std::size_t ne = header.extra_columns().size();
-    // Layout.
-    const double L = 78, R = 24, T = 64, gapv = 56;
-    const double pw = opt.width - L - R;
-    const double ph = 340, vh = vals ? 170 : 0;
-    const double W = opt.width, H = T + ph + (vals ? gapv + vh : 0) + 50;
+    return gap;
+}
+
+// The valuation columns of the stream (-1: absent).
+struct ValuationColumns {
+    int av, cv, uv, nv;
+    std::size_t extras;
+    explicit ValuationColumns(const StreamHeader& h)
+        : av(extra_index(h, "av")), cv(extra_index(h, "cv")), uv(extra_index(h, "uv")),
+          nv(extra_index(h, "nv")), extras(h.extra_columns().size()) {}
+    bool any() const { return av >= 0 || cv >= 0 || uv >= 0 || nv >= 0; }
+};
+
+// The profile panel's frame (the page is opt.width wide; the valuation panel goes below).
+Frame profile_frame(const Box& b, const ScanPlotOptions& opt) {
+    const double L = 78, R = 24, T = 64;
     double dz = b.y1 - b.y0, dw = b.x1 - b.x0;
     if (!(dz > 0))
         dz = std::max(1e-3, std::fabs(b.y0) * 1e-3);
@@ -460,62 +468,74 @@ std::string plot_profile(const std::vector<Path>& paths, const StreamHeader& hea
     Frame f;
     f.left = L;
     f.top = T;
-    f.width = pw;
-    f.height = ph;
+    f.width = opt.width - L - R;
+    f.height = 340;
     f.x0 = b.x0 - 0.01 * dw;
     f.x1 = b.x1 + 0.01 * dw;
     f.y0 = b.y0 - 0.06 * dz;
     f.y1 = b.y1 + 0.10 * dz;
-    const double exag = (ph / (f.y1 - f.y0)) / (pw / (f.x1 - f.x0));
-    std::string title = opt.title.empty() ? "Profile" : opt.title;
-    std::string sub = (sel.size() == 1 ? "path " + std::to_string(sel[0].id)
-                                       : "paths " + std::to_string(sel.front().id) + ".." +
-                                             std::to_string(sel.back().id)) +
-                      ", z over arc length; vertical exaggeration x" +
-                      plot::decimal_label(std::llround(exag * 10), -1);
-    Svg svg(W, H, title);
-    svg.text(L, 18, title, 14, "start", "font-weight=\"bold\"");
-    svg.text(L, 34, sub, 11, "start", "fill=\"#444444\"");
+    return f;
+}
+
+// Title, subtitle (the paths, the vertical exaggeration), legend and axes.
+void profile_header(Svg& svg, const Frame& f, const std::vector<ProfilePath>& sel, bool raw,
+                    const ScanPlotOptions& opt) {
+    const double exag = (f.height / (f.y1 - f.y0)) / (f.width / (f.x1 - f.x0));
+    const std::string title = opt.title.empty() ? "Profile" : opt.title;
+    const std::string sub = (sel.size() == 1 ? "path " + std::to_string(sel[0].id)
+                                             : "paths " + std::to_string(sel.front().id) + ".." +
+                                                   std::to_string(sel.back().id)) +
+                            ", z over arc length; vertical exaggeration x" +
+                            plot::decimal_label(std::llround(exag * 10), -1);
+    svg.text(f.left, 18, title, 14, "start", "font-weight=\"bold\"");
+    svg.text(f.left, 34, sub, 11, "start", "fill=\"#444444\"");
     std::vector<Svg::Entry> leg;
     leg.push_back({Rgb{31, 58, 147}, raw ? "filtered" : "profile"});
     if (raw)
         leg.push_back({Rgb{170, 170, 170}, "raw"});
     leg.push_back({plot::kUpper, "upper feature", true});
     leg.push_back({plot::kLower, "lower feature", true});
-    svg.legend(L, 50, leg);
+    svg.legend(f.left, 50, leg);
     const std::string u = units_label(opt.units);
     svg.axes(f, "arc length w [" + u + "]", "z [" + u + "]");
-    // Path separators and labels.
-    if (sel.size() > 1) {
-        svg.open_group("class=\"separators\" font-size=\"10\" fill=\"#555555\"");
-        for (const auto& pp : sel) {
-            const double x = f.sx(pp.offset);
-            if (&pp != &sel.front())
-                svg.line(x - f.width * gap / (f.x1 - f.x0) / 2, f.top,
-                         x - f.width * gap / (f.x1 - f.x0) / 2, f.top + f.height,
-                         Rgb{200, 200, 200}, 0.8, "stroke-dasharray=\"3 3\"");
-            svg.text(x + 2, f.top + 12, "path " + std::to_string(pp.id), 10);
-        }
-        svg.close_group();
+}
+
+// Dashed separators between the paths and their labels.
+void draw_separators(Svg& svg, const Frame& f, const std::vector<ProfilePath>& sel, double gap) {
+    svg.open_group("class=\"separators\" font-size=\"10\" fill=\"#555555\"");
+    for (const auto& pp : sel) {
+        const double x = f.sx(pp.offset);
+        if (&pp != &sel.front())
+            svg.line(x - f.width * gap / (f.x1 - f.x0) / 2, f.top,
+                     x - f.width * gap / (f.x1 - f.x0) / 2, f.top + f.height, Rgb{200, 200, 200},
+                     0.8, "stroke-dasharray=\"3 3\"");
+        svg.text(x + 2, f.top + 12, "path " + std::to_string(pp.id), 10);
     }
-    Poly poly;
-    if (raw) {
-        svg.open_group("class=\"raw\"");
-        for (const auto& pp : sel) {
-            if (!pp.raw)
-                continue;
-            poly.clear();
-            const auto& P = pp.raw->points;
+    svg.close_group();
+}
+
+// The raw paths in grey under the profiles (their points too when there are few).
+void draw_raw_profiles(Svg& svg, const Frame& f, const std::vector<ProfilePath>& sel,
+                       Poly& poly) {
+    svg.open_group("class=\"raw\"");
+    for (const auto& pp : sel) {
+        if (!pp.raw)
+            continue;
+        poly.clear();
+        const auto& P = pp.raw->points;
+        for (std::size_t i = 0; i < P.size(); ++i)
+            poly.add(f.sx(pp.raw_w[i]), f.sy(P[i].z), i == 0 || i + 1 == P.size());
+        poly.finish();
+        polyline(svg, poly, Rgb{170, 170, 170}, 0.8);
+        if (P.size() <= 3000)
             for (std::size_t i = 0; i < P.size(); ++i)
-                poly.add(f.sx(pp.raw_w[i]), f.sy(P[i].z), i == 0 || i + 1 == P.size());
-            poly.finish();
-            polyline(svg, poly, Rgb{170, 170, 170}, 0.8);
-            if (P.size() <= 3000)
-                for (std::size_t i = 0; i < P.size(); ++i)
-                    svg.circle(f.sx(pp.raw_w[i]), f.sy(P[i].z), 1.3, Rgb{150, 150, 150});
-        }
-        svg.close_group();
+                svg.circle(f.sx(pp.raw_w[i]), f.sy(P[i].z), 1.3, Rgb{150, 150, 150});
     }
+    svg.close_group();
+}
+
+// The profiles, one polyline per run of surface or ∞ edges.
+void draw_profiles(Svg& svg, const Frame& f, const std::vector<ProfilePath>& sel, Poly& poly) {
     svg.open_group("class=\"profile\"");
     for (const auto& pp : sel) {
         const auto& P = pp.path->points;
@@ -537,6 +557,10 @@ std::string plot_profile(const std::vector<Path>& paths, const StreamHeader& hea
         }
     }
     svg.close_group();
+}
+
+// ▲ sitting on an upper bend, ▼ hanging below a lower one.
+void draw_feature_marks(Svg& svg, const Frame& f, const std::vector<ProfilePath>& sel) {
     svg.open_group("class=\"features\" stroke=\"#ffffff\" stroke-width=\"0.6\"");
     for (const auto& pp : sel) {
         const auto& P = pp.path->points;
@@ -546,7 +570,6 @@ std::string plot_profile(const std::vector<Path>& paths, const StreamHeader& hea
             const double x = f.sx(pp.w[i]), y = f.sy(P[i].z);
             const bool up = P[i].feature == FeatureKind::Upper;
             const double s = up ? -1 : 1, r = 5;
-            // ▲ sitting on an upper bend, ▼ hanging below a lower one.
             std::string d = "M" + px(x - r * 0.8) + " " + px(y) + "L" + px(x + r * 0.8) + " " +
                             px(y) + "L" + px(x) + " " + px(y + s * r * 1.6) + "Z";
             svg.raw() += "<path d=\"" + d + "\" fill=\"" + plot::hex(feature_colour(P[i].feature)) +
@@ -554,58 +577,56 @@ std::string plot_profile(const std::vector<Path>& paths, const StreamHeader& hea
         }
     }
     svg.close_group();
-    if (vals) {
-        Frame g = f;
-        g.top = f.top + f.height + gapv;
-        g.height = vh;
-        g.y0 = 0;
-        g.y1 = 1.05;
-        svg.axes(g, "arc length w [" + u + "]", "valuation");
-        svg.line(g.left, g.sy(opt.threshold), g.left + g.width, g.sy(opt.threshold),
-                 Rgb{120, 120, 120}, 0.8, "stroke-dasharray=\"5 3\"");
-        struct C {
-            int col;
-            Rgb colour;
-            const char* name;
-            double w;
-        };
-        const C cs[4] = {{iav, Rgb{255, 127, 14}, "av", 1.0},
-                         {icv, Rgb{44, 160, 44}, "cv", 1.0},
-                         {iuv, Rgb{148, 103, 189}, "uv", 1.0},
-                         {inv, Rgb{20, 20, 20}, "nv", 1.5}};
-        std::vector<Svg::Entry> vleg;
-        svg.open_group("class=\"valuations\"");
-        for (const auto& c : cs) {
-            if (c.col < 0)
-                continue;
-            vleg.push_back({c.colour, c.name});
-            for (const auto& pp : sel) {
-                const auto& P = pp.path->points;
-                if (pp.path->extra.size() < P.size() * ne)
-                    continue;
-                poly.clear();
-                for (std::size_t i = 0; i < P.size(); ++i) {
-                    double v = pp.path->extra[i * ne + static_cast<std::size_t>(c.col)];
-                    v = v < 0 ? 0 : v > 1 ? 1 : v;
-                    poly.add(g.sx(pp.w[i]), g.sy(v), i == 0 || i + 1 == P.size());
-                }
-                poly.finish();
-                polyline(svg, poly, c.colour, c.w);
-            }
-        }
-        svg.close_group();
-        vleg.push_back({Rgb{120, 120, 120}, "threshold " + io::format_number(opt.threshold)});
-        svg.legend(g.left + 8, g.top - 8, vleg);
-    }
-    return svg.finish();
 }
 
-std::string plot_shaded(const MeshData& m, const ScanPlotOptions& opt) {
-    if (opt.shading != "height" && opt.shading != "lambert" && opt.shading != "both")
-        throw UsageError("--shading: expected height, lambert or both");
-    const bool use_h = opt.shading != "lambert", use_l = opt.shading != "height";
-    Box b;
-    double z0 = std::numeric_limits<double>::infinity(), z1 = -z0;
+// The valuation panel in frame g: av, cv, uv, nv over arc length, clamped to [0, 1], and the
+// threshold.
+void draw_valuations(Svg& svg, const Frame& g, const std::vector<ProfilePath>& sel,
+                     const ValuationColumns& vc, Poly& poly, const ScanPlotOptions& opt) {
+    const std::string u = units_label(opt.units);
+    svg.axes(g, "arc length w [" + u + "]", "valuation");
+    svg.line(g.left, g.sy(opt.threshold), g.left + g.width, g.sy(opt.threshold),
+             Rgb{120, 120, 120}, 0.8, "stroke-dasharray=\"5 3\"");
+    struct C {
+        int col;
+        Rgb colour;
+        const char* name;
+        double w;
+    };
+    const C cs[4] = {{vc.av, Rgb{255, 127, 14}, "av", 1.0},
+                     {vc.cv, Rgb{44, 160, 44}, "cv", 1.0},
+                     {vc.uv, Rgb{148, 103, 189}, "uv", 1.0},
+                     {vc.nv, Rgb{20, 20, 20}, "nv", 1.5}};
+    const std::size_t ne = vc.extras;
+    std::vector<Svg::Entry> vleg;
+    svg.open_group("class=\"valuations\"");
+    for (const auto& c : cs) {
+        if (c.col < 0)
+            continue;
+        vleg.push_back({c.colour, c.name});
+        for (const auto& pp : sel) {
+            const auto& P = pp.path->points;
+            if (pp.path->extra.size() < P.size() * ne)
+                continue;
+            poly.clear();
+            for (std::size_t i = 0; i < P.size(); ++i) {
+                double v = pp.path->extra[i * ne + static_cast<std::size_t>(c.col)];
+                v = v < 0 ? 0 : v > 1 ? 1 : v;
+                poly.add(g.sx(pp.w[i]), g.sy(v), i == 0 || i + 1 == P.size());
+            }
+            poly.finish();
+            polyline(svg, poly, c.colour, c.w);
+        }
+    }
+    svg.close_group();
+    vleg.push_back({Rgb{120, 120, 120}, "threshold " + io::format_number(opt.threshold)});
+    svg.legend(g.left + 8, g.top - 8, vleg);
+}
+
+// Shaded view: the x-y box and z range of the vertices used by some face.
+void used_extent(const MeshData& m, Box& b, double& z0, double& z1) {
+    z0 = std::numeric_limits<double>::infinity();
+    z1 = -z0;
     std::vector<unsigned char> used(m.vertices.size(), 0);
     for (const auto& t : m.faces)
         for (auto v : t)
@@ -622,16 +643,22 @@ std::string plot_shaded(const MeshData& m, const ScanPlotOptions& opt) {
         z0 = z0 < z1 ? z0 : (std::isfinite(z0) ? z0 - 0.5 : 0);
         z1 = z0 + 1;
     }
-    double W = 0, H = 0;
-    const double right = use_h ? 84 : 24;
-    const Frame f = equal_scale_frame(b, opt, right, W, H);
-    const double lx = -0.5, ly = 0.5, lz = std::sqrt(0.5); // azimuth 315°, altitude 45°
-    const Rgb base{205, 210, 220};
-    auto colour_of = [&](std::uint32_t fi, double z) {
-        const auto& t = m.faces[fi];
-        const auto& a = m.vertices[t[0]];
-        const auto& p = m.vertices[t[1]];
-        const auto& c = m.vertices[t[2]];
+}
+
+// The colour of a face at height z: height ramp, Lambert shading (light from azimuth 315°,
+// altitude 45°) or their product, quantised so that neighbouring cells share colours.
+class FaceShader {
+  public:
+    FaceShader(const MeshData& m, bool use_h, bool use_l, double z0, double z1)
+        : m_(m), use_h_(use_h), use_l_(use_l), z0_(z0), z1_(z1) {}
+
+    Rgb operator()(std::uint32_t fi, double z) const {
+        const double lx = -0.5, ly = 0.5, lz = std::sqrt(0.5);
+        const Rgb base{205, 210, 220};
+        const auto& t = m_.faces[fi];
+        const auto& a = m_.vertices[t[0]];
+        const auto& p = m_.vertices[t[1]];
+        const auto& c = m_.vertices[t[2]];
         const double ux = p.x - a.x, uy = p.y - a.y, uz = p.z - a.z;
         const double vx = c.x - a.x, vy = c.y - a.y, vz = c.z - a.z;
         double nx = uy * vz - uz * vy, ny = uz * vx - ux * vz, nz = ux * vy - uy * vx;
@@ -646,179 +673,252 @@ std::string plot_shaded(const MeshData& m, const ScanPlotOptions& opt) {
             lam = std::max(0.0, (nx * lx + ny * ly + nz * lz) / nn);
         }
         const double lq = std::round(lam * 32) / 32; // quantised
-        const double tq = std::round((z - z0) / (z1 - z0) * 64) / 64;
-        if (use_h && use_l)
+        const double tq = std::round((z - z0_) / (z1_ - z0_) * 64) / 64;
+        if (use_h_ && use_l_)
             return plot::scale(plot::height_ramp(tq), 0.35 + 0.65 * lq);
-        if (use_h)
+        if (use_h_)
             return plot::height_ramp(tq);
         return plot::scale(base, 0.2 + 0.8 * lq);
+    }
+
+  private:
+    const MeshData& m_;
+    const bool use_h_, use_l_;
+    const double z0_, z1_;
+};
+
+// Every triangle as a path, lowest centroid first (painter's order).
+void draw_triangles(Svg& svg, const MeshData& m, const Frame& f, const FaceShader& colour_of) {
+    std::vector<std::pair<double, std::uint32_t>> order;
+    order.reserve(m.faces.size());
+    for (std::uint32_t i = 0; i < m.faces.size(); ++i) {
+        const auto& t = m.faces[i];
+        order.push_back({(m.vertices[t[0]].z + m.vertices[t[1]].z + m.vertices[t[2]].z) / 3, i});
+    }
+    std::sort(order.begin(), order.end());
+    svg.open_group("class=\"triangles\" stroke-width=\"0.6\" stroke-linejoin=\"round\"");
+    for (const auto& [zc, fi] : order) {
+        const auto& t = m.faces[fi];
+        const std::string c = plot::hex(colour_of(fi, zc));
+        std::string d = "M";
+        for (int k = 0; k < 3; ++k) {
+            const auto& v = m.vertices[t[static_cast<std::size_t>(k)]];
+            if (k)
+                d += 'L';
+            plot::append_px(d, f.sx(v.x));
+            d += ' ';
+            plot::append_px(d, f.sy(v.y));
+        }
+        svg.raw() += "<path d=\"" + d + "Z\" fill=\"" + c + "\" stroke=\"" + c + "\"/>\n";
+    }
+    svg.close_group();
+}
+
+// A z-buffer of cells: per cell the highest face whose triangle covers the cell's centre.
+struct CellRaster {
+    std::size_t cols, rows;
+    double cell;
+    std::vector<double> zbuf;
+    std::vector<std::uint32_t> fbuf; // 0xffffffff: empty
+};
+
+// Scan-convert face fi into the raster (barycentric test at the cell centres).
+void raster_face(const MeshData& m, const Frame& f, std::uint32_t fi, CellRaster& R) {
+    const auto& t = m.faces[fi];
+    double sx[3], sy[3], sz[3];
+    for (int k = 0; k < 3; ++k) {
+        const auto& v = m.vertices[t[static_cast<std::size_t>(k)]];
+        sx[k] = (f.sx(v.x) - f.left) / R.cell;
+        sy[k] = (f.sy(v.y) - f.top) / R.cell;
+        sz[k] = v.z;
+    }
+    const double det = (sx[1] - sx[0]) * (sy[2] - sy[0]) - (sx[2] - sx[0]) * (sy[1] - sy[0]);
+    if (det == 0)
+        return;
+    const double mnx = std::min({sx[0], sx[1], sx[2]}), mxx = std::max({sx[0], sx[1], sx[2]});
+    const double mny = std::min({sy[0], sy[1], sy[2]}), mxy = std::max({sy[0], sy[1], sy[2]});
+    const long c0 = std::max(0L, static_cast<long>(std::ceil(mnx - 0.5)));
+    const long c1 = std::min(static_cast<long>(R.cols) - 1, static_cast<long>(std::floor(mxx - 0.5)));
+    const long r0 = std::max(0L, static_cast<long>(std::ceil(mny - 0.5)));
+    const long r1 = std::min(static_cast<long>(R.rows) - 1, static_cast<long>(std::floor(mxy - 0.5)));
+    for (long r = r0; r <= r1; ++r)
+        for (long c = c0; c <= c1; ++c) {
+            const double qx = c + 0.5, qy = r + 0.5;
+            const double l1 = ((qx - sx[0]) * (sy[2] - sy[0]) - (sx[2] - sx[0]) * (qy - sy[0])) / det;
+            const double l2 = ((sx[1] - sx[0]) * (qy - sy[0]) - (qx - sx[0]) * (sy[1] - sy[0])) / det;
+            const double l0 = 1 - l1 - l2;
+            if (l0 < -1e-9 || l1 < -1e-9 || l2 < -1e-9)
+                continue;
+            const double z = l0 * sz[0] + l1 * sz[1] + l2 * sz[2];
+            const std::size_t k = static_cast<std::size_t>(r) * R.cols + static_cast<std::size_t>(c);
+            if (z > R.zbuf[k]) {
+                R.zbuf[k] = z;
+                R.fbuf[k] = fi;
+            }
+        }
+}
+
+// The raster as run-length rectangles, grouped by colour (ordered map: deterministic).
+void draw_raster_runs(Svg& svg, const Frame& f, const CellRaster& R, const FaceShader& colour_of) {
+    auto key_at = [&](std::size_t k) {
+        const Rgb col = colour_of(R.fbuf[k], R.zbuf[k]);
+        return (std::uint32_t{col.r} << 16) | (std::uint32_t{col.g} << 8) | col.b;
     };
-    std::string title = opt.title.empty() ? "Shaded mesh" : opt.title;
+    std::map<std::uint32_t, std::string> by_colour;
+    for (std::size_t r = 0; r < R.rows; ++r) {
+        std::size_t c = 0;
+        while (c < R.cols) {
+            const std::size_t k = r * R.cols + c;
+            if (R.fbuf[k] == 0xffffffffu) {
+                ++c;
+                continue;
+            }
+            const std::uint32_t key = key_at(k);
+            std::size_t e = c + 1;
+            while (e < R.cols && R.fbuf[r * R.cols + e] != 0xffffffffu &&
+                   key_at(r * R.cols + e) == key)
+                ++e;
+            std::string& d = by_colour[key];
+            d += 'M';
+            plot::append_px(d, f.left + static_cast<double>(c) * R.cell);
+            d += ' ';
+            plot::append_px(d, f.top + static_cast<double>(r) * R.cell);
+            d += 'h';
+            plot::append_px(d, static_cast<double>(e - c) * R.cell);
+            d += 'v';
+            plot::append_px(d, R.cell);
+            d += 'h';
+            plot::append_px(d, -static_cast<double>(e - c) * R.cell);
+            d += 'z';
+            c = e;
+        }
+    }
+    svg.open_group("class=\"raster\" shape-rendering=\"crispEdges\"");
+    for (const auto& [key, d] : by_colour) {
+        const Rgb col{static_cast<std::uint8_t>(key >> 16), static_cast<std::uint8_t>(key >> 8),
+                      static_cast<std::uint8_t>(key)};
+        svg.raw() += "<path fill=\"" + plot::hex(col) + "\" d=\"" + d + "\"/>\n";
+    }
+    svg.close_group();
+}
+
+// A large mesh as cells of opt.cell px (at least 0.25): the highest face per cell.
+void draw_raster(Svg& svg, const MeshData& m, const Frame& f, const FaceShader& colour_of,
+                 double cell_px) {
+    CellRaster R;
+    R.cell = cell_px > 0.25 ? cell_px : 0.25;
+    R.cols = static_cast<std::size_t>(std::ceil(f.width / R.cell));
+    R.rows = static_cast<std::size_t>(std::ceil(f.height / R.cell));
+    R.zbuf.assign(R.cols * R.rows, -std::numeric_limits<double>::infinity());
+    R.fbuf.assign(R.cols * R.rows, 0xffffffffu);
+    for (std::uint32_t fi = 0; fi < m.faces.size(); ++fi)
+        raster_face(m, f, fi, R);
+    draw_raster_runs(svg, f, R, colour_of);
+}
+
+// The mesh's feature edges on top (when it has any).
+void draw_feature_tags(Svg& svg, const MeshData& m, const Frame& f) {
+    bool tagged = false;
+    for (const auto& e : m.edges)
+        tagged = tagged || e.kind == EdgeKind::Feature;
+    if (!tagged)
+        return;
+    MeshData only = m;
+    only.faces.clear();
+    only.edges.clear();
+    for (const auto& e : m.edges)
+        if (e.kind == EdgeKind::Feature)
+            only.edges.push_back(e);
+    svg.open_group("class=\"feature-edges\"");
+    draw_mesh_edges(svg, only, f, false);
+    svg.close_group();
+}
+
+// The height colour bar right of the frame, with ticks over z0..z1.
+void draw_colour_bar(Svg& svg, const Frame& f, double z0, double z1, const std::string& u) {
+    const double bx = f.left + f.width + 14, bw = 14, by = f.top, bh = f.height;
+    svg.open_group("class=\"colour-bar\"");
+    const int steps = 64;
+    for (int i = 0; i < steps; ++i) {
+        const double t0 = static_cast<double>(i) / steps;
+        svg.rect(bx, by + bh * (1 - t0 - 1.0 / steps), bw, bh / steps + 0.3,
+                 plot::hex(plot::height_ramp(t0 + 0.5 / steps)));
+    }
+    svg.raw() += "<rect x=\"" + px(bx) + "\" y=\"" + px(by) + "\" width=\"" + px(bw) +
+                 "\" height=\"" + px(bh) + "\" fill=\"none\" stroke=\"#333333\"/>\n";
+    for (const auto& t : plot::nice_ticks(z0, z1, 8)) {
+        const double y = by + bh * (1 - (t.value - z0) / (z1 - z0));
+        svg.line(bx + bw, y, bx + bw + 4, y, plot::kAxis, 1);
+        svg.text(bx + bw + 6, y + 4, t.label, 10);
+    }
+    svg.text(bx, by - 6, "z [" + u + "]", 11);
+    svg.close_group();
+}
+
+} // namespace
+
+std::string plot_profile(const std::vector<Path>& paths, const StreamHeader& header,
+                         const std::vector<Path>* raw, const StreamHeader* raw_header,
+                         const ScanPlotOptions& opt) {
+    (void)raw_header;
+    if (paths.empty())
+        throw InputError("", 0, "no paths to plot");
+    std::vector<ProfilePath> sel = select_profiles(paths, raw, opt);
+    Box b;
+    const double gap = lay_out_profiles(sel, b);
+    const ValuationColumns vc(header);
+    const double gapv = 56, vh = vc.any() ? 170 : 0;
+    const Frame f = profile_frame(b, opt);
+    const double W = opt.width, H = f.top + f.height + (vc.any() ? gapv + vh : 0) + 50;
+    Svg svg(W, H, opt.title.empty() ? "Profile" : opt.title);
+    profile_header(svg, f, sel, raw != nullptr, opt);
+    if (sel.size() > 1)
+        draw_separators(svg, f, sel, gap);
+    Poly poly;
+    if (raw)
+        draw_raw_profiles(svg, f, sel, poly);
+    draw_profiles(svg, f, sel, poly);
+    draw_feature_marks(svg, f, sel);
+    if (vc.any()) {
+        Frame g = f;
+        g.top = f.top + f.height + gapv;
+        g.height = vh;
+        g.y0 = 0;
+        g.y1 = 1.05;
+        draw_valuations(svg, g, sel, vc, poly, opt);
+    }
+    return svg.finish();
+}
+
+std::string plot_shaded(const MeshData& m, const ScanPlotOptions& opt) {
+    if (opt.shading != "height" && opt.shading != "lambert" && opt.shading != "both")
+        throw UsageError("--shading: expected height, lambert or both");
+    const bool use_h = opt.shading != "lambert", use_l = opt.shading != "height";
+    Box b;
+    double z0 = 0, z1 = 0;
+    used_extent(m, b, z0, z1);
+    double W = 0, H = 0;
+    const Frame f = equal_scale_frame(b, opt, use_h ? 84 : 24, W, H);
+    const FaceShader colour_of(m, use_h, use_l, z0, z1);
+    const std::string title = opt.title.empty() ? "Shaded mesh" : opt.title;
     const bool raster = m.faces.size() > opt.max_triangles;
-    std::string sub = count_text(m.faces.size(), "triangles") + ", " +
-                      (opt.shading == "both" ? "height colour x Lambert shading"
-                       : use_h               ? "height colour"
-                                             : "Lambert shading") +
-                      (raster ? "; drawn as " + px(opt.cell) + " px cells" : "");
+    const std::string sub = count_text(m.faces.size(), "triangles") + ", " +
+                            (opt.shading == "both" ? "height colour x Lambert shading"
+                             : use_h               ? "height colour"
+                                                   : "Lambert shading") +
+                            (raster ? "; drawn as " + px(opt.cell) + " px cells" : "");
     Svg svg(W, H, title);
     svg.text(f.left, 18, title, 14, "start", "font-weight=\"bold\"");
     svg.text(f.left, 34, sub, 11, "start", "fill=\"#444444\"");
     const std::string u = units_label(opt.units);
     svg.axes(f, "x [" + u + "]", "y [" + u + "]", false);
-    if (!raster) {
-        std::vector<std::pair<double, std::uint32_t>> order;
-        order.reserve(m.faces.size());
-        for (std::uint32_t i = 0; i < m.faces.size(); ++i) {
-            const auto& t = m.faces[i];
-            order.push_back(
-                {(m.vertices[t[0]].z + m.vertices[t[1]].z + m.vertices[t[2]].z) / 3, i});
-        }
-        std::sort(order.begin(), order.end());
-        svg.open_group("class=\"triangles\" stroke-width=\"0.6\" stroke-linejoin=\"round\"");
-        for (const auto& [zc, fi] : order) {
-            const auto& t = m.faces[fi];
-            const std::string c = plot::hex(colour_of(fi, zc));
-            std::string d = "M";
-            for (int k = 0; k < 3; ++k) {
-                const auto& v = m.vertices[t[static_cast<std::size_t>(k)]];
-                if (k)
-                    d += 'L';
-                plot::append_px(d, f.sx(v.x));
-                d += ' ';
-                plot::append_px(d, f.sy(v.y));
-            }
-            svg.raw() += "<path d=\"" + d + "Z\" fill=\"" + c + "\" stroke=\"" + c + "\"/>\n";
-        }
-        svg.close_group();
-    } else {
-        const double cell = opt.cell > 0.25 ? opt.cell : 0.25;
-        const auto cols = static_cast<std::size_t>(std::ceil(f.width / cell));
-        const auto rows = static_cast<std::size_t>(std::ceil(f.height / cell));
-        std::vector<double> zbuf(cols * rows, -std::numeric_limits<double>::infinity());
-        std::vector<std::uint32_t> fbuf(cols * rows, 0xffffffffu);
-        for (std::uint32_t fi = 0; fi < m.faces.size(); ++fi) {
-            const auto& t = m.faces[fi];
-            double sx[3], sy[3], sz[3];
-            for (int k = 0; k < 3; ++k) {
-                const auto& v = m.vertices[t[static_cast<std::size_t>(k)]];
-                sx[k] = (f.sx(v.x) - f.left) / cell;
-                sy[k] = (f.sy(v.y) - f.top) / cell;
-                sz[k] = v.z;
-            }
-            const double det =
-                (sx[1] - sx[0]) * (sy[2] - sy[0]) - (sx[2] - sx[0]) * (sy[1] - sy[0]);
-            if (det == 0)
-                continue;
-            const double mnx = std::min({sx[0], sx[1], sx[2]}),
-                         mxx = std::max({sx[0], sx[1], sx[2]});
-            const double mny = std::min({sy[0], sy[1], sy[2]}),
-                         mxy = std::max({sy[0], sy[1], sy[2]});
-            const long c0 = std::max(0L, static_cast<long>(std::ceil(mnx - 0.5)));
-            const long c1 =
-                std::min(static_cast<long>(cols) - 1, static_cast<long>(std::floor(mxx - 0.5)));
-            const long r0 = std::max(0L, static_cast<long>(std::ceil(mny - 0.5)));
-            const long r1 =
-                std::min(static_cast<long>(rows) - 1, static_cast<long>(std::floor(mxy - 0.5)));
-            for (long r = r0; r <= r1; ++r)
-                for (long c = c0; c <= c1; ++c) {
-                    const double qx = c + 0.5, qy = r + 0.5;
-                    const double l1 =
-                        ((qx - sx[0]) * (sy[2] - sy[0]) - (sx[2] - sx[0]) * (qy - sy[0])) / det;
-                    const double l2 =
-                        ((sx[1] - sx[0]) * (qy - sy[0]) - (qx - sx[0]) * (sy[1] - sy[0])) / det;
-                    const double l0 = 1 - l1 - l2;
-                    if (l0 < -1e-9 || l1 < -1e-9 || l2 < -1e-9)
-                        continue;
-                    const double z = l0 * sz[0] + l1 * sz[1] + l2 * sz[2];
-                    const std::size_t k =
-                        static_cast<std::size_t>(r) * cols + static_cast<std::size_t>(c);
-                    if (z > zbuf[k]) {
-                        zbuf[k] = z;
-                        fbuf[k] = fi;
-                    }
-                }
-        }
-        // Run-length rectangles, grouped by colour (ordered map: deterministic).
-        std::map<std::uint32_t, std::string> by_colour;
-        for (std::size_t r = 0; r < rows; ++r) {
-            std::size_t c = 0;
-            while (c < cols) {
-                const std::size_t k = r * cols + c;
-                if (fbuf[k] == 0xffffffffu) {
-                    ++c;
-                    continue;
-                }
-                const Rgb col = colour_of(fbuf[k], zbuf[k]);
-                const std::uint32_t key =
-                    (std::uint32_t{col.r} << 16) | (std::uint32_t{col.g} << 8) | col.b;
-                std::size_t e = c + 1;
-                while (e < cols) {
-                    const std::size_t k2 = r * cols + e;
-                    if (fbuf[k2] == 0xffffffffu)
-                        break;
-                    const Rgb c2 = colour_of(fbuf[k2], zbuf[k2]);
-                    if (((std::uint32_t{c2.r} << 16) | (std::uint32_t{c2.g} << 8) | c2.b) != key)
-                        break;
-                    ++e;
-                }
-                std::string& d = by_colour[key];
-                d += 'M';
-                plot::append_px(d, f.left + static_cast<double>(c) * cell);
-                d += ' ';
-                plot::append_px(d, f.top + static_cast<double>(r) * cell);
-                d += 'h';
-                plot::append_px(d, static_cast<double>(e - c) * cell);
-                d += 'v';
-                plot::append_px(d, cell);
-                d += 'h';
-                plot::append_px(d, -static_cast<double>(e - c) * cell);
-                d += 'z';
-                c = e;
-            }
-        }
-        svg.open_group("class=\"raster\" shape-rendering=\"crispEdges\"");
-        for (const auto& [key, d] : by_colour) {
-            const Rgb col{static_cast<std::uint8_t>(key >> 16), static_cast<std::uint8_t>(key >> 8),
-                          static_cast<std::uint8_t>(key)};
-            svg.raw() += "<path fill=\"" + plot::hex(col) + "\" d=\"" + d + "\"/>\n";
-        }
-        svg.close_group();
-    }
-    // Feature and boundary tags on top (when the mesh has them).
-    bool tagged = false;
-    for (const auto& e : m.edges)
-        tagged = tagged || e.kind == EdgeKind::Feature;
-    if (tagged) {
-        MeshData only = m;
-        only.faces.clear();
-        only.edges.clear();
-        for (const auto& e : m.edges)
-            if (e.kind == EdgeKind::Feature)
-                only.edges.push_back(e);
-        svg.open_group("class=\"feature-edges\"");
-        draw_mesh_edges(svg, only, f, false);
-        svg.close_group();
-    }
-    if (use_h) {
-        // Colour bar.
-        const double bx = f.left + f.width + 14, bw = 14, by = f.top, bh = f.height;
-        svg.open_group("class=\"colour-bar\"");
-        const int steps = 64;
-        for (int i = 0; i < steps; ++i) {
-            const double t0 = static_cast<double>(i) / steps;
-            svg.rect(bx, by + bh * (1 - t0 - 1.0 / steps), bw, bh / steps + 0.3,
-                     plot::hex(plot::height_ramp(t0 + 0.5 / steps)));
-        }
-        svg.raw() += "<rect x=\"" + px(bx) + "\" y=\"" + px(by) + "\" width=\"" + px(bw) +
-                     "\" height=\"" + px(bh) + "\" fill=\"none\" stroke=\"#333333\"/>\n";
-        for (const auto& t : plot::nice_ticks(z0, z1, 8)) {
-            const double y = by + bh * (1 - (t.value - z0) / (z1 - z0));
-            svg.line(bx + bw, y, bx + bw + 4, y, plot::kAxis, 1);
-            svg.text(bx + bw + 6, y + 4, t.label, 10);
-        }
-        svg.text(bx, by - 6, "z [" + u + "]", 11);
-        svg.close_group();
-    }
+    if (raster)
+        draw_raster(svg, m, f, colour_of, opt.cell);
+    else
+        draw_triangles(svg, m, f, colour_of);
+    draw_feature_tags(svg, m, f);
+    if (use_h)
+        draw_colour_bar(svg, f, z0, z1, u);
     svg.scale_bar(f, u);
     return svg.finish();
 }
