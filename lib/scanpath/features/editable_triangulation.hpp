@@ -247,6 +247,31 @@ private:
                  std::vector<std::array<std::uint32_t, 2>>& fresh);
     void lawson(std::vector<std::array<std::uint32_t, 2>> queue, bool ignore_constraints,
                 std::size_t* flips);
+    // walk's steps (defined with it below): the target, the wedge at a vertex that holds the
+    // direction to it, and the legs from a vertex (each returns the vertex the walk goes on
+    // from, kNone when it ends)
+    struct WalkTarget {
+        std::array<double, 2> P;
+        std::uint32_t b;
+        bool to_vertex;
+        std::size_t guard, cap;
+    };
+    struct Wedge {
+        std::uint32_t t = kNone;       // the triangle at cur the ray enters, cur at corner j
+        int j = -1;
+        std::uint32_t along = kNone;   // or a vertex on the ray, of triangle along_t
+        std::uint32_t along_t = kNone;
+    };
+    bool contains_xy(std::uint32_t t, const std::array<double, 2>& P) const;
+    Wedge find_wedge(std::uint32_t cur, const std::array<double, 2>& P) const;
+    template <class Visit>
+    std::uint32_t walk_leg(std::uint32_t cur, WalkTarget& w, Visit& visit) const;
+    template <class Visit>
+    std::uint32_t walk_along(std::uint32_t cur, const Wedge& wedge, WalkTarget& w,
+                             Visit& visit) const;
+    template <class Visit>
+    std::uint32_t walk_across(std::uint32_t cur, std::uint32_t t, int j, WalkTarget& w,
+                              Visit& visit) const;
 
     StreamHeader header_;
     std::vector<PathPoint> pts_;
@@ -259,179 +284,200 @@ private:
     std::vector<MeshEdge> loose_;
 };
 
-// The walk, defined here so that the visitor inlines.
+// The walk, defined here so that the visitor inlines. A walk is a chain of legs, each from
+// a vertex cur: the wedge at cur holding the direction to P, then along an edge to the
+// vertex on the ray, or across the triangles until the walk passes through a vertex.
 template <class Visit>
 void EditableTriangulation::walk(std::uint32_t a, std::uint32_t b, std::array<double, 2> q,
                                  Visit&& visit) const {
+    const bool to_vertex = b != kNone;
+    WalkTarget w{to_vertex ? xy_[b] : q, b, to_vertex, 0, 4 * tv_.size() + 16};
+    for (std::uint32_t cur = a; cur != kNone;)
+        cur = walk_leg(cur, w, visit);
+}
+
+inline bool EditableTriangulation::contains_xy(std::uint32_t t,
+                                               const std::array<double, 2>& P) const {
+    using detail::orient_xy;
+    const auto& f = tv_[t];
+    return orient_xy(xy_[f[0]], xy_[f[1]], P) >= 0 && orient_xy(xy_[f[1]], xy_[f[2]], P) >= 0 &&
+           orient_xy(xy_[f[2]], xy_[f[0]], P) >= 0;
+}
+
+inline EditableTriangulation::Wedge
+EditableTriangulation::find_wedge(std::uint32_t cur, const std::array<double, 2>& P) const {
+    using detail::nxt;
+    using detail::prv;
+    const auto& C = xy_[cur];
+    const double dx = P[0] - C[0], dy = P[1] - C[1];
+    Wedge w;
+    around(cur, [&](std::uint32_t s) {
+        const int jj = corner(s, cur);
+        const std::uint32_t p = tv_[s][nxt(jj)], r = tv_[s][prv(jj)];
+        const int o1 = orient_pt(cur, p, P), o2 = orient_pt(cur, r, P);
+        auto on_ray = [&](std::uint32_t u) {
+            return (xy_[u][0] - C[0]) * dx + (xy_[u][1] - C[1]) * dy > 0;
+        };
+        if (o1 == 0 && on_ray(p)) {
+            w.along = p;
+            w.along_t = s;
+            return true;
+        }
+        if (o2 == 0 && on_ray(r)) {
+            w.along = r;
+            w.along_t = s;
+            return true;
+        }
+        if (o1 > 0 && o2 < 0) {
+            w.t = s;
+            w.j = jj;
+            return true;
+        }
+        return false;
+    });
+    return w;
+}
+
+template <class Visit>
+std::uint32_t EditableTriangulation::walk_leg(std::uint32_t cur, WalkTarget& w,
+                                              Visit& visit) const {
+    WalkEvent ev;
+    if (vt_[cur] == kNone) {
+        ev.type = WalkEvent::LeftHull;
+        visit(ev);
+        return kNone;
+    }
+    const auto& C = xy_[cur];
+    const double dx = w.P[0] - C[0], dy = w.P[1] - C[1];
+    if (!w.to_vertex && dx == 0 && dy == 0) {
+        ev.type = WalkEvent::EndInside;
+        ev.t = vt_[cur];
+        visit(ev);
+        return kNone;
+    }
+    const Wedge wedge = find_wedge(cur, w.P);
+    if (wedge.along != kNone)
+        return walk_along(cur, wedge, w, visit);
+    if (wedge.t == kNone) {
+        ev.type = WalkEvent::LeftHull;
+        visit(ev);
+        return kNone;
+    }
+    ev.type = WalkEvent::Triangle;
+    ev.t = wedge.t;
+    if (!visit(ev))
+        return kNone;
+    if (!w.to_vertex && contains_xy(wedge.t, w.P)) {
+        ev.type = WalkEvent::EndInside;
+        visit(ev);
+        return kNone;
+    }
+    return walk_across(cur, wedge.t, wedge.j, w, visit);
+}
+
+template <class Visit>
+std::uint32_t EditableTriangulation::walk_along(std::uint32_t cur, const Wedge& wedge,
+                                                WalkTarget& w, Visit& visit) const {
+    const std::uint32_t along = wedge.along;
+    WalkEvent ev;
+    if (!w.to_vertex) {
+        // Is P between cur and the vertex on the ray?
+        const auto& C = xy_[cur];
+        const auto& W = xy_[along];
+        const double dx = w.P[0] - C[0], dy = w.P[1] - C[1];
+        const double lw = (W[0] - C[0]) * (W[0] - C[0]) + (W[1] - C[1]) * (W[1] - C[1]);
+        if (dx * dx + dy * dy <= lw) {
+            ev.type = WalkEvent::EndInside;
+            ev.t = wedge.along_t;
+            visit(ev);
+            return kNone;
+        }
+    }
+    ev.type = WalkEvent::AlongEdge;
+    ev.t = wedge.along_t;
+    ev.u = cur;
+    ev.v = along;
+    // the edge cur → along is opposite the third corner
+    ev.kind = tk_[wedge.along_t][3 - corner(wedge.along_t, cur) - corner(wedge.along_t, along)];
+    if (!visit(ev))
+        return kNone;
+    ev = WalkEvent{};
+    ev.type = WalkEvent::HitVertex;
+    ev.c = along;
+    if (!visit(ev) || along == w.b)
+        return kNone;
+    if (++w.guard > w.cap)
+        return kNone;
+    return along;
+}
+
+template <class Visit>
+std::uint32_t EditableTriangulation::walk_across(std::uint32_t cur, std::uint32_t t, int j,
+                                                 WalkTarget& w, Visit& visit) const {
     using detail::nxt;
     using detail::orient_xy;
     using detail::prv;
-    const bool to_vertex = b != kNone;
-    const std::array<double, 2> P = to_vertex ? xy_[b] : q;
-    std::uint32_t cur = a;
-    std::size_t guard = 0;
-    const std::size_t cap = 4 * tv_.size() + 16;
-    auto inside = [&](std::uint32_t t) {
-        const auto& f = tv_[t];
-        return orient_xy(xy_[f[0]], xy_[f[1]], P) >= 0 && orient_xy(xy_[f[1]], xy_[f[2]], P) >= 0 &&
-               orient_xy(xy_[f[2]], xy_[f[0]], P) >= 0;
-    };
+    const auto& C = xy_[cur];
+    const auto& P = w.P;
+    // Cross the edge opposite cur: right vertex R = tv[j+1], left L = tv[j+2].
+    std::uint32_t R = tv_[t][nxt(j)], L = tv_[t][prv(j)];
+    int ej = j;
     for (;;) {
         WalkEvent ev;
-        if (vt_[cur] == kNone) {
-            ev.type = WalkEvent::LeftHull;
-            visit(ev);
-            return;
-        }
-        const auto& C = xy_[cur];
-        const double dx = P[0] - C[0], dy = P[1] - C[1];
-        if (!to_vertex && dx == 0 && dy == 0) {
-            ev.type = WalkEvent::EndInside;
-            ev.t = vt_[cur];
-            visit(ev);
-            return;
-        }
-        // Find the wedge at cur that holds the direction to P.
-        std::uint32_t t = kNone;
-        int j = -1;
-        std::uint32_t along = kNone; // a vertex on the ray cur → P
-        std::uint32_t along_t = kNone;
-        around(cur, [&](std::uint32_t s) {
-            const int jj = corner(s, cur);
-            const std::uint32_t p = tv_[s][nxt(jj)], r = tv_[s][prv(jj)];
-            const int o1 = orient_pt(cur, p, P), o2 = orient_pt(cur, r, P);
-            auto on_ray = [&](std::uint32_t w) {
-                return (xy_[w][0] - C[0]) * dx + (xy_[w][1] - C[1]) * dy > 0;
-            };
-            if (o1 == 0 && on_ray(p)) {
-                along = p;
-                along_t = s;
-                return true;
-            }
-            if (o2 == 0 && on_ray(r)) {
-                along = r;
-                along_t = s;
-                return true;
-            }
-            if (o1 > 0 && o2 < 0) {
-                t = s;
-                j = jj;
-                return true;
-            }
-            return false;
-        });
-        if (along != kNone) {
-            if (!to_vertex) {
-                // Is P between cur and the vertex on the ray?
-                const auto& W = xy_[along];
-                const double lw = (W[0] - C[0]) * (W[0] - C[0]) + (W[1] - C[1]) * (W[1] - C[1]);
-                if (dx * dx + dy * dy <= lw) {
-                    ev.type = WalkEvent::EndInside;
-                    ev.t = along_t;
-                    visit(ev);
-                    return;
-                }
-            }
-            ev.type = WalkEvent::AlongEdge;
-            ev.t = along_t;
-            ev.u = cur;
-            ev.v = along;
-            {
-                const int jj = corner(along_t, cur);
-                // the edge cur → along is opposite the third corner
-                const int ka = corner(along_t, along);
-                ev.kind = tk_[along_t][3 - jj - ka];
-            }
-            if (!visit(ev))
-                return;
+        ev.type = WalkEvent::CrossEdge;
+        ev.u = L;
+        ev.v = R;
+        ev.kind = tk_[t][ej];
+        ev.t = t;
+        if (!visit(ev))
+            return kNone;
+        const std::uint32_t nt = tn_[t][ej];
+        if (nt == kNone) {
             ev = WalkEvent{};
-            ev.type = WalkEvent::HitVertex;
-            ev.c = along;
-            if (!visit(ev) || along == b)
-                return;
-            cur = along;
-            if (++guard > cap)
-                return;
-            continue;
-        }
-        if (t == kNone) {
             ev.type = WalkEvent::LeftHull;
             visit(ev);
-            return;
+            return kNone;
         }
+        t = nt;
+        ev = WalkEvent{};
         ev.type = WalkEvent::Triangle;
         ev.t = t;
         if (!visit(ev))
-            return;
-        if (!to_vertex && inside(t)) {
+            return kNone;
+        if (++w.guard > w.cap)
+            return kNone;
+        int k = 0;
+        while (tv_[t][k] == L || tv_[t][k] == R)
+            ++k;
+        const std::uint32_t s = tv_[t][k];
+        if (s == w.b) {
+            ev = WalkEvent{};
+            ev.type = WalkEvent::HitVertex;
+            ev.c = w.b;
+            visit(ev);
+            return kNone;
+        }
+        // P inside t = (L, R, s)? It lies strictly beyond L → R (the walk only crosses an
+        // edge when P is not in the closed triangle before it), so the other two edges
+        // decide: the same answer as contains_xy(t).
+        if (!w.to_vertex && orient_xy(xy_[R], xy_[s], P) >= 0 && orient_xy(xy_[s], xy_[L], P) >= 0) {
             ev.type = WalkEvent::EndInside;
             visit(ev);
-            return;
+            return kNone;
         }
-        // Cross the edge opposite cur: right vertex R = tv[j+1], left L = tv[j+2].
-        std::uint32_t R = tv_[t][nxt(j)], L = tv_[t][prv(j)];
-        int ej = j;
-        bool restart = false;
-        while (!restart) {
+        const int o = orient_xy(C, P, xy_[s]);
+        if (o == 0) {
             ev = WalkEvent{};
-            ev.type = WalkEvent::CrossEdge;
-            ev.u = L;
-            ev.v = R;
-            ev.kind = tk_[t][ej];
-            ev.t = t;
-            if (!visit(ev))
-                return;
-            const std::uint32_t nt = tn_[t][ej];
-            if (nt == kNone) {
-                ev = WalkEvent{};
-                ev.type = WalkEvent::LeftHull;
-                visit(ev);
-                return;
-            }
-            t = nt;
-            ev = WalkEvent{};
-            ev.type = WalkEvent::Triangle;
-            ev.t = t;
-            if (!visit(ev))
-                return;
-            if (++guard > cap)
-                return;
-            int k = 0;
-            while (tv_[t][k] == L || tv_[t][k] == R)
-                ++k;
-            const std::uint32_t s = tv_[t][k];
-            if (s == b) {
-                ev = WalkEvent{};
-                ev.type = WalkEvent::HitVertex;
-                ev.c = b;
-                visit(ev);
-                return;
-            }
-            // P inside t = (L, R, s)? It lies strictly beyond L → R (the walk only crosses an
-            // edge when P is not in the closed triangle before it), so the other two edges
-            // decide: the same answer as inside(t).
-            if (!to_vertex && orient_xy(xy_[R], xy_[s], P) >= 0 &&
-                orient_xy(xy_[s], xy_[L], P) >= 0) {
-                ev.type = WalkEvent::EndInside;
-                visit(ev);
-                return;
-            }
-            const int o = orient_xy(C, P, xy_[s]);
-            if (o == 0) {
-                ev = WalkEvent{};
-                ev.type = WalkEvent::HitVertex;
-                ev.c = s;
-                if (!visit(ev))
-                    return;
-                cur = s;
-                restart = true;
-            } else if (o > 0) {
-                ej = corner(t, L); // exit through (s, R), opposite L
-                L = s;
-            } else {
-                ej = corner(t, R); // exit through (L, s), opposite R
-                R = s;
-            }
+            ev.type = WalkEvent::HitVertex;
+            ev.c = s;
+            return visit(ev) ? s : kNone;
+        }
+        if (o > 0) {
+            ej = corner(t, L); // exit through (s, R), opposite L
+            L = s;
+        } else {
+            ej = corner(t, R); // exit through (L, s), opposite R
+            R = s;
         }
     }
 }
