@@ -881,216 +881,278 @@ TwoPlaneFit fit_two_planes(const std::vector<std::array<double, 3>>& pts,
     return best;
 }
 
-CreaseRefineResult refine_creases(EditableTriangulation& tri, const CreaseRefineOptions& opt) {
-    CreaseRefineResult res;
-    const std::size_t nv0 = tri.vertex_count();
-    res.dir.assign(nv0, {0.0, 0.0});
-    if (!(opt.radius > 0))
-        return res;
+namespace {
+
+// The lengths refine_creases works with, from the options (defaults relative to the radius).
+struct RefineScales {
+    double R, Rg;            // fit radius; the largest radius of the fits (radius_max)
+    double max_shift;        // how far along its path a feature point may move
+    double snap;             // a target this close to a path vertex lands on it
+    double max_dz;           // cap of the apex z against the path's z
+    double cos_bend;         // cosine of the minimum bend
+    double chord, chord_min; // long path edges sampled every `chord` when over chord_min
+};
+
+RefineScales refine_scales(const CreaseRefineOptions& opt) {
     const double R = opt.radius;
-    const double max_shift = opt.max_shift > 0 ? opt.max_shift : R / 2;
-    const double snap = opt.snap > 0 ? opt.snap : R / 50;
-    const double max_dz = opt.max_dz > 0 ? opt.max_dz : R / 2;
-    const double cos_bend = std::cos(opt.min_bend_deg * kPi / 180);
+    RefineScales k{};
+    k.R = R;
+    k.max_shift = opt.max_shift > 0 ? opt.max_shift : R / 2;
+    k.snap = opt.snap > 0 ? opt.snap : R / 50;
+    k.max_dz = opt.max_dz > 0 ? opt.max_dz : R / 2;
+    k.cos_bend = std::cos(opt.min_bend_deg * kPi / 180);
+    k.Rg = std::max(R, opt.radius_max);
+    k.chord = opt.chord_step > 0 ? opt.chord_step * R : 0;
+    k.chord_min = std::max(2 * k.chord, opt.chord_min_length);
+    return k;
+}
 
-    auto surface = [&](std::uint32_t u) { return is_surface(tri, u); };
-    // Vertices adjacent to u (each once per incident triangle side; duplicates harmless).
-    auto for_neighbours = [&](std::uint32_t u, auto&& f) {
-        tri.for_each_star(u, [&](std::uint32_t t) {
-            for (std::uint32_t w : tri.tri(t))
-                if (w != u)
-                    f(w);
-        });
-    };
+// Where a feature point goes: onto vertex a (a == b) or a new vertex at lam on path edge a–b.
+struct Target {
+    std::uint32_t src = 0;
+    std::uint32_t a = 0, b = 0; // path edge a < b; a == b: onto vertex a
+    double lam = 0;             // position from a to b
+    double z = 0;
+    std::array<double, 2> dir{0, 0};
+    FeatureKind kind = FeatureKind::None;
+    double value = 0;
+};
 
-    struct Target {
-        std::uint32_t src = 0;
-        std::uint32_t a = 0, b = 0; // path edge a < b; a == b: onto vertex a
-        double lam = 0;             // position from a to b
-        double z = 0;
-        std::array<double, 2> dir{0, 0};
-        FeatureKind kind = FeatureKind::None;
-        double value = 0;
-    };
-    struct Outcome {
-        bool fitted = false, target = false, capped = false, nearer = false, smooth = false;
-        int shared = 0; // smooth by its representative
-        std::array<double, 2> dir{0, 0};
-        Target tg;
-    };
-    const double Rg = std::max(R, opt.radius_max);
-    Adjacency adj; // steps 1-4 only read the triangulation
-    const double chord = opt.chord_step > 0 ? opt.chord_step * R : 0;
-    const double chord_min = std::max(2 * chord, opt.chord_min_length);
-    // Steps 1-4 only read the triangulation: each feature point on its own, on up to
-    // opt.threads threads (the results do not depend on their number), applied in order below.
-    auto work = [&](std::uint32_t v, Neighbourhood& L, Outcome& O) {
-        const PathPoint& pv = tri.point(v);
-        const auto& xv = tri.xy(v);
+// What steps 1-4 found for one feature point.
+struct Outcome {
+    bool fitted = false, target = false, capped = false, nearer = false, smooth = false;
+    int shared = 0; // smooth by its representative
+    std::array<double, 2> dir{0, 0};
+    Target tg;
+};
+
+// The fitted crease line near v in x-y: f(u) = ga (u - v)_x + gb (u - v)_y + gc, zero on it.
+struct CreaseLine {
+    double ga, gb, gc;
+    std::array<double, 2> xv;
+    double at(const std::array<double, 2>& xu) const {
+        return ga * (xu[0] - xv[0]) + gb * (xu[1] - xv[1]) + gc;
+    }
+};
+
+// Steps 1-4 for one feature point at a time. They only read the triangulation, so any
+// number of threads may fit points side by side.
+class CreaseFitter {
+  public:
+    CreaseFitter(const EditableTriangulation& tri, const Adjacency& adj,
+                 const CreaseRefineOptions& opt, const RefineScales& k)
+        : tri_(tri), adj_(adj), opt_(opt), k_(k) {}
+
+    // Kept out of fit_all's pass loop: inlined there, the gather's loops came out 1.4 % slower
+    // (callgrind instruction counts of feature-graph on a 200k-point scan, GCC 12, -O3).
+    [[gnu::noinline]] void fit(std::uint32_t v, Neighbourhood& L, Outcome& O) const {
+        const PathPoint& pv = tri_.point(v);
+        const auto& xv = tri_.xy(v);
         // 1. neighbourhood
         const std::uint32_t seed[1] = {v};
-        gather(tri, &adj, seed, xv, pv.z, Rg, chord, chord_min, L);
+        gather(tri_, &adj_, seed, xv, pv.z, k_.Rg, k_.chord, k_.chord_min, L);
         // 2.-3. fit and verdict
         const Crease cr =
-            find_crease_scales(L.pts, L.dist2, pv.feature, opt, cos_bend, L.sub, L.kept);
+            find_crease_scales(L.pts, L.dist2, pv.feature, opt_, k_.cos_bend, L.sub, L.kept);
         if (!cr.ok) {
             O.smooth = cr.smooth;
             return;
         }
-        const PlaneFit& A = cr.A;
-        const double ga = cr.ga, gb = cr.gb, gc = cr.gc;
         O.fitted = true;
         O.nearer = cr.nearer;
-        const std::array<double, 2> dir = cr.dir;
-        O.dir = dir;
-        if (!opt.relocate)
+        O.dir = cr.dir;
+        if (!opt_.relocate)
             return;
         // 4. where the crease line crosses v's path
-        auto f_at = [&](std::uint32_t u) {
-            const auto& xu = tri.xy(u);
-            return ga * (xu[0] - xv[0]) + gb * (xu[1] - xv[1]) + gc;
-        };
-        const double fv = f_at(v);
+        const CreaseLine line{cr.ga, cr.gb, cr.gc, xv};
+        const double fv = line.at(xv);
         if (fv == 0)
             return; // on the line already
-        bool found = false;
-        double best_arc = 0;
         Target tg;
+        if (path_crossing(v, line, fv, tg))
+            place_target(v, cr, tg, O);
+    }
+
+  private:
+    // Vertices adjacent to u (each once per incident triangle side; duplicates harmless).
+    template <class F> void for_neighbours(std::uint32_t u, F&& f) const {
+        tri_.for_each_star(u, [&](std::uint32_t t) {
+            for (std::uint32_t w : tri_.tri(t))
+                if (w != u)
+                    f(w);
+        });
+    }
+
+    // The nearest crossing of the line within max_shift along v's path, either way: the
+    // path edge tg.a → tg.b and tg.lam. False when v lacks a path neighbour on either side
+    // or no crossing is within reach.
+    bool path_crossing(std::uint32_t v, const CreaseLine& line, double fv, Target& tg) const {
         std::uint32_t starts[2] = {kNone, kNone};
         for_neighbours(v, [&](std::uint32_t w) {
-            if (w == starts[0] || w == starts[1] || tri.kind(v, w) != EdgeKind::Path || !surface(w))
+            if (w == starts[0] || w == starts[1] || tri_.kind(v, w) != EdgeKind::Path ||
+                !is_surface(tri_, w))
                 return;
             (starts[0] == kNone ? starts[0] : starts[1]) = w;
         });
+        bool found = false;
+        double best_arc = 0;
         for (std::uint32_t first : starts) {
             if (first == kNone)
-                return;
-            std::uint32_t prev = v, cur = first;
-            double arc = dist_xy(tri.xy(v), tri.xy(first));
-            double fp = fv;
-            for (;;) {
-                const double fc = f_at(cur);
-                if ((fp < 0) != (fc < 0) || fc == 0) {
-                    const double len = dist_xy(tri.xy(prev), tri.xy(cur));
-                    const double lam = fp / (fp - fc);
-                    const double at = arc - len + lam * len;
-                    if (at <= max_shift && (!found || at < best_arc)) {
-                        found = true;
-                        best_arc = at;
-                        tg.a = prev;
-                        tg.b = cur;
-                        tg.lam = lam;
-                    }
-                    break;
-                }
-                if (arc > max_shift)
-                    break;
-                std::uint32_t next = kNone;
-                for_neighbours(cur, [&](std::uint32_t w) {
-                    if (next == kNone && w != prev && tri.kind(cur, w) == EdgeKind::Path &&
-                        surface(w))
-                        next = w;
-                });
-                if (next == kNone)
-                    break;
-                arc += dist_xy(tri.xy(cur), tri.xy(next));
-                prev = cur;
-                cur = next;
-                fp = fc;
-            }
+                return false;
+            walk_to_line(v, first, line, fv, found, best_arc, tg);
         }
-        if (!found)
-            return;
+        return found;
+    }
+
+    // Follow the path from v through `first` until the line's sign changes (or max_shift);
+    // a crossing nearer than best_arc becomes the target.
+    void walk_to_line(std::uint32_t v, std::uint32_t first, const CreaseLine& line, double fv,
+                      bool& found, double& best_arc, Target& tg) const {
+        std::uint32_t prev = v, cur = first;
+        double arc = dist_xy(tri_.xy(v), tri_.xy(first));
+        double fp = fv;
+        for (;;) {
+            const double fc = line.at(tri_.xy(cur));
+            if ((fp < 0) != (fc < 0) || fc == 0) {
+                const double len = dist_xy(tri_.xy(prev), tri_.xy(cur));
+                const double lam = fp / (fp - fc);
+                const double at = arc - len + lam * len;
+                if (at <= k_.max_shift && (!found || at < best_arc)) {
+                    found = true;
+                    best_arc = at;
+                    tg.a = prev;
+                    tg.b = cur;
+                    tg.lam = lam;
+                }
+                return;
+            }
+            if (arc > k_.max_shift)
+                return;
+            std::uint32_t next = kNone;
+            for_neighbours(cur, [&](std::uint32_t w) {
+                if (next == kNone && w != prev && tri_.kind(cur, w) == EdgeKind::Path &&
+                    is_surface(tri_, w))
+                    next = w;
+            });
+            if (next == kNone)
+                return;
+            arc += dist_xy(tri_.xy(cur), tri_.xy(next));
+            prev = cur;
+            cur = next;
+            fp = fc;
+        }
+    }
+
+    // Orient the target edge (a < b), snap it onto a vertex or give it the apex z (capped by
+    // max_dz against the path), and record it unless it is v itself.
+    void place_target(std::uint32_t v, const Crease& cr, Target& tg, Outcome& O) const {
+        const PathPoint& pv = tri_.point(v);
+        const auto& xv = tri_.xy(v);
         if (tg.a > tg.b) {
             std::swap(tg.a, tg.b);
             tg.lam = 1 - tg.lam;
         }
-        const PathPoint &pa = tri.point(tg.a), &pb = tri.point(tg.b);
-        const double len = dist_xy(tri.xy(tg.a), tri.xy(tg.b));
-        if (tg.lam * len <= snap) {
+        const PathPoint &pa = tri_.point(tg.a), &pb = tri_.point(tg.b);
+        const double len = dist_xy(tri_.xy(tg.a), tri_.xy(tg.b));
+        if (tg.lam * len <= k_.snap) {
             tg.b = tg.a;
-        } else if ((1 - tg.lam) * len <= snap) {
+        } else if ((1 - tg.lam) * len <= k_.snap) {
             tg.a = tg.b;
         } else {
-            const auto &xa = tri.xy(tg.a), &xb = tri.xy(tg.b);
+            const auto &xa = tri_.xy(tg.a), &xb = tri_.xy(tg.b);
             const double x = xa[0] + tg.lam * (xb[0] - xa[0]) - xv[0];
             const double y = xa[1] + tg.lam * (xb[1] - xa[1]) - xv[1];
-            const double z_apex = pv.z + A.a * x + A.b * y + A.c;
+            const double z_apex = pv.z + cr.A.a * x + cr.A.b * y + cr.A.c;
             const double z_path = pa.z + tg.lam * (pb.z - pa.z);
-            tg.z = std::clamp(z_apex, z_path - max_dz, z_path + max_dz);
+            tg.z = std::clamp(z_apex, z_path - k_.max_dz, z_path + k_.max_dz);
             O.capped = tg.z != z_apex;
         }
         if (tg.a == tg.b && tg.a == v)
             return; // snapped back onto itself
         tg.src = v;
-        tg.dir = dir;
+        tg.dir = cr.dir;
         tg.kind = pv.feature;
         tg.value = pv.value;
         O.tg = tg;
         O.target = true;
-    };
+    }
+
+    const EditableTriangulation& tri_;
+    const Adjacency& adj_;
+    const CreaseRefineOptions& opt_;
+    const RefineScales& k_;
+};
+
+// The feature points on the surface, in vertex order.
+std::vector<std::uint32_t> surface_features(const EditableTriangulation& tri) {
     std::vector<std::uint32_t> feats;
-    for (std::uint32_t v = 0; v < nv0; ++v)
-        if (tri.point(v).feature != FeatureKind::None && surface(v))
+    const auto nv = static_cast<std::uint32_t>(tri.vertex_count());
+    for (std::uint32_t v = 0; v < nv; ++v)
+        if (tri.point(v).feature != FeatureKind::None && is_surface(tri, v))
             feats.push_back(v);
-    res.features = feats.size();
-    std::vector<Outcome> outcome(feats.size());
-    // (few feature points: one thread, which then takes every one of them)
-    const unsigned nthreads =
-        feats.size() < 256 ? 1u
-                           : static_cast<unsigned>(std::clamp<std::size_t>(opt.threads, 1, 64));
-    if (!feats.empty())
-        adj = surface_adjacency(tri, nthreads, chord > 0 ? chord_min : 0);
-    // Shared smoothness: a feature point within Rg / 2 of a representative whose Rg disc is
-    // smooth to within the noise has no crease within Rg / 2 of itself either (any crease
-    // lies at least Rg from the representative), and a crease the fit accepts lies within
-    // half the radius: so it is smooth too, without a neighbourhood of its own. On noisy data
-    // bend-detect marks clusters of points on smooth ground; about one in ten is looked at.
-    // Representatives are picked in vertex order (a point is one unless an earlier one lies
-    // within Rg / 2; else it refers to the nearest, the lower index on ties): deterministic.
-    const double share = opt.drop_smooth ? Rg / 2 : 0;
-    std::vector<std::uint32_t> rep(feats.size(), kNone); // index into feats; kNone: itself
-    if (share > 0) {
-        // cells of side Rg / 2 (lookups only: no iteration order matters)
-        struct CellHash {
-            std::size_t operator()(const std::pair<long long, long long>& c) const {
-                return static_cast<std::size_t>(
-                    (static_cast<std::uint64_t>(c.first) * 0x9E3779B97F4A7C15ull) ^
-                    static_cast<std::uint64_t>(c.second));
-            }
-        };
-        std::unordered_map<std::pair<long long, long long>, std::vector<std::uint32_t>, CellHash>
-            grid;
-        grid.reserve(feats.size() / 4 + 16);
-        auto key = [&](const std::array<double, 2>& q) {
-            return std::make_pair(static_cast<long long>(std::floor(q[0] / share)),
-                                  static_cast<long long>(std::floor(q[1] / share)));
-        };
-        const double share2 = share * share;
-        for (std::uint32_t k = 0; k < feats.size(); ++k) {
-            const auto& q = tri.xy(feats[k]);
-            const auto c = key(q);
-            double best = share2; // squared distances
-            for (long long dx = -1; dx <= 1; ++dx)
-                for (long long dy = -1; dy <= 1; ++dy) {
-                    auto it = grid.find({c.first + dx, c.second + dy});
-                    if (it == grid.end())
-                        continue;
-                    for (std::uint32_t r : it->second) {
-                        const auto& xr = tri.xy(feats[r]);
-                        const double ex = xr[0] - q[0], ey = xr[1] - q[1];
-                        const double d = ex * ex + ey * ey;
-                        if (d < best || (d == best && rep[k] != kNone && r < rep[k])) {
-                            best = d;
-                            rep[k] = r;
-                        }
+    return feats;
+}
+
+// Shared smoothness: a feature point within Rg / 2 of a representative whose Rg disc is
+// smooth to within the noise has no crease within Rg / 2 of itself either (any crease
+// lies at least Rg from the representative), and a crease the fit accepts lies within
+// half the radius: so it is smooth too, without a neighbourhood of its own. On noisy data
+// bend-detect marks clusters of points on smooth ground; about one in ten is looked at.
+// Representatives are picked in vertex order (a point is one unless an earlier one lies
+// within `share`; else it refers to the nearest, the lower index on ties): deterministic.
+// Returns per feature point the index (into feats) of its representative, kNone for itself.
+std::vector<std::uint32_t> pick_representatives(const EditableTriangulation& tri,
+                                                const std::vector<std::uint32_t>& feats,
+                                                double share) {
+    std::vector<std::uint32_t> rep(feats.size(), kNone);
+    if (!(share > 0))
+        return rep;
+    // cells of side share (lookups only: no iteration order matters)
+    struct CellHash {
+        std::size_t operator()(const std::pair<long long, long long>& c) const {
+            return static_cast<std::size_t>(
+                (static_cast<std::uint64_t>(c.first) * 0x9E3779B97F4A7C15ull) ^
+                static_cast<std::uint64_t>(c.second));
+        }
+    };
+    std::unordered_map<std::pair<long long, long long>, std::vector<std::uint32_t>, CellHash> grid;
+    grid.reserve(feats.size() / 4 + 16);
+    auto key = [&](const std::array<double, 2>& q) {
+        return std::make_pair(static_cast<long long>(std::floor(q[0] / share)),
+                              static_cast<long long>(std::floor(q[1] / share)));
+    };
+    const double share2 = share * share;
+    for (std::uint32_t k = 0; k < feats.size(); ++k) {
+        const auto& q = tri.xy(feats[k]);
+        const auto c = key(q);
+        double best = share2; // squared distances
+        for (long long dx = -1; dx <= 1; ++dx)
+            for (long long dy = -1; dy <= 1; ++dy) {
+                auto it = grid.find({c.first + dx, c.second + dy});
+                if (it == grid.end())
+                    continue;
+                for (std::uint32_t r : it->second) {
+                    const auto& xr = tri.xy(feats[r]);
+                    const double ex = xr[0] - q[0], ey = xr[1] - q[1];
+                    const double d = ex * ex + ey * ey;
+                    if (d < best || (d == best && rep[k] != kNone && r < rep[k])) {
+                        best = d;
+                        rep[k] = r;
                     }
                 }
-            if (rep[k] == kNone)
-                grid[c].push_back(k);
-        }
+            }
+        if (rep[k] == kNone)
+            grid[c].push_back(k);
     }
-    // pass 0: the representatives; pass 1: the others, unless their representative is smooth
+    return rep;
+}
+
+// Steps 1-4 for every feature point on nthreads threads (the results do not depend on their
+// number). Pass 0: the representatives; pass 1: the others, unless their representative is
+// smooth.
+std::vector<Outcome> fit_all(const CreaseFitter& fitter, const std::vector<std::uint32_t>& feats,
+                             const std::vector<std::uint32_t>& rep, unsigned nthreads) {
+    std::vector<Outcome> outcome(feats.size());
     auto run = [&](unsigned id, int pass) {
         Neighbourhood L;
         for (std::size_t k = id; k < feats.size(); k += nthreads) {
@@ -1101,14 +1163,20 @@ CreaseRefineResult refine_creases(EditableTriangulation& tri, const CreaseRefine
                 ++outcome[k].shared;
                 continue;
             }
-            work(feats[k], L, outcome[k]);
+            fitter.fit(feats[k], L, outcome[k]);
         }
     };
     for (int pass = 0; pass < 2; ++pass) {
         run_threads(nthreads, [&](unsigned id) { run(id, pass); });
     }
-    std::vector<Target> targets;
-    std::vector<std::uint32_t> smooth;
+    return outcome;
+}
+
+// The counts and directions of the outcomes, in feature order; the targets and the points
+// found smooth.
+void collect_outcomes(const std::vector<std::uint32_t>& feats, const std::vector<Outcome>& outcome,
+                      bool drop_smooth, CreaseRefineResult& res, std::vector<Target>& targets,
+                      std::vector<std::uint32_t>& smooth) {
     for (std::size_t k = 0; k < feats.size(); ++k) {
         const Outcome& O = outcome[k];
         if (O.fitted) {
@@ -1117,37 +1185,64 @@ CreaseRefineResult refine_creases(EditableTriangulation& tri, const CreaseRefine
             res.dir[feats[k]] = O.dir;
         }
         res.capped += O.capped;
-        if (O.smooth && opt.drop_smooth)
+        if (O.smooth && drop_smooth)
             smooth.push_back(feats[k]);
         res.shared += O.shared;
         if (O.target)
             targets.push_back(O.tg);
     }
+}
 
-    // 5. apply: clear the smooth ones and the sources, then mark the targets in (edge,
-    // position) order
-    for (std::uint32_t v : smooth) {
-        tri.point(v).feature = FeatureKind::None;
-        tri.point(v).value = 0;
+// Step 5: clear the smooth points and the sources, then mark the targets in (edge,
+// position) order, inserting Steiner vertices on the path edges.
+class TargetPlacer {
+  public:
+    TargetPlacer(EditableTriangulation& tri, double snap, CreaseRefineResult& res)
+        : tri_(tri), snap_(snap), res_(res) {}
+
+    void apply(const std::vector<std::uint32_t>& smooth, std::vector<Target>& targets) {
+        for (std::uint32_t v : smooth) {
+            tri_.point(v).feature = FeatureKind::None;
+            tri_.point(v).value = 0;
+        }
+        res_.dropped = smooth.size();
+        for (const auto& t : targets) {
+            tri_.point(t.src).feature = FeatureKind::None;
+            tri_.point(t.src).value = 0;
+            res_.dir[t.src] = {0.0, 0.0};
+        }
+        std::sort(targets.begin(), targets.end(), [](const Target& x, const Target& y) {
+            return std::tie(x.a, x.b, x.lam, x.src) < std::tie(y.a, y.b, y.lam, y.src);
+        });
+        for (std::size_t i = 0; i < targets.size();) {
+            const Target& t = targets[i];
+            if (t.a == t.b) {
+                mark(t.a, t);
+                ++res_.moved;
+                ++i;
+                continue;
+            }
+            // all targets on edge a–b, in position order
+            std::size_t j = i;
+            while (j < targets.size() && targets[j].a == t.a && targets[j].b == t.b)
+                ++j;
+            place_on_edge(targets, i, j);
+            i = j;
+        }
     }
-    res.dropped = smooth.size();
-    for (const auto& t : targets) {
-        tri.point(t.src).feature = FeatureKind::None;
-        tri.point(t.src).value = 0;
-        res.dir[t.src] = {0.0, 0.0};
+
+  private:
+    // Give the feature back to its source (its target could not take it).
+    void restore(const Target& t) {
+        tri_.point(t.src).feature = t.kind;
+        tri_.point(t.src).value = t.value;
+        res_.dir[t.src] = t.dir;
     }
-    std::sort(targets.begin(), targets.end(), [](const Target& x, const Target& y) {
-        return std::tie(x.a, x.b, x.lam, x.src) < std::tie(y.a, y.b, y.lam, y.src);
-    });
-    auto restore = [&](const Target& t) {
-        tri.point(t.src).feature = t.kind;
-        tri.point(t.src).value = t.value;
-        res.dir[t.src] = t.dir;
-    };
-    auto mark = [&](std::uint32_t u, const Target& t) {
-        PathPoint& p = tri.point(u);
+
+    void mark(std::uint32_t u, const Target& t) {
+        PathPoint& p = tri_.point(u);
         if (p.feature == t.kind) {
-            ++res.merged;
+            ++res_.merged;
             p.value = std::max(p.value, t.value);
             return;
         }
@@ -1157,30 +1252,23 @@ CreaseRefineResult refine_creases(EditableTriangulation& tri, const CreaseRefine
         }
         p.feature = t.kind;
         p.value = t.value;
-        if (res.dir.size() <= u)
-            res.dir.resize(u + 1, {0.0, 0.0});
-        res.dir[u] = t.dir;
-    };
-    for (std::size_t i = 0; i < targets.size();) {
+        if (res_.dir.size() <= u)
+            res_.dir.resize(u + 1, {0.0, 0.0});
+        res_.dir[u] = t.dir;
+    }
+
+    // targets [i, j) on one path edge a–b: split it at each (targets within snap of the
+    // previous one join it).
+    void place_on_edge(const std::vector<Target>& targets, std::size_t i, std::size_t j) {
         const Target& t = targets[i];
-        if (t.a == t.b) {
-            mark(t.a, t);
-            ++res.moved;
-            ++i;
-            continue;
-        }
-        // all targets on edge a–b, in position order
-        std::size_t j = i;
-        while (j < targets.size() && targets[j].a == t.a && targets[j].b == t.b)
-            ++j;
-        const PathPoint pa = tri.point(t.a), pb = tri.point(t.b);
+        const PathPoint pa = tri_.point(t.a), pb = tri_.point(t.b);
         const double len = std::hypot(pb.x - pa.x, pb.y - pa.y);
         std::uint32_t from = t.a;
         double last = -1;
         std::uint32_t last_v = kNone;
         for (std::size_t k = i; k < j; ++k) {
             const Target& tk = targets[k];
-            if (last_v != kNone && (tk.lam - last) * len <= snap) {
+            if (last_v != kNone && (tk.lam - last) * len <= snap_) {
                 mark(last_v, tk);
                 continue;
             }
@@ -1189,22 +1277,52 @@ CreaseRefineResult refine_creases(EditableTriangulation& tri, const CreaseRefine
             p.y = pa.y + tk.lam * (pb.y - pa.y);
             p.z = tk.z;
             p.steiner = true;
-            const std::uint32_t sv = tri.split_edge(from, t.b, p);
+            const std::uint32_t sv = tri_.split_edge(from, t.b, p);
             if (sv == kNone) {
                 restore(tk);
                 continue;
             }
-            ++res.inserted;
+            ++res_.inserted;
             mark(sv, tk);
             from = sv;
             last = tk.lam;
             last_v = sv;
         }
-        i = j;
     }
+
+    EditableTriangulation& tri_;
+    const double snap_;
+    CreaseRefineResult& res_;
+};
+
+} // namespace
+
+CreaseRefineResult refine_creases(EditableTriangulation& tri, const CreaseRefineOptions& opt) {
+    CreaseRefineResult res;
+    res.dir.assign(tri.vertex_count(), {0.0, 0.0});
+    if (!(opt.radius > 0))
+        return res;
+    const RefineScales k = refine_scales(opt);
+    const std::vector<std::uint32_t> feats = surface_features(tri);
+    res.features = feats.size();
+    // (few feature points: one thread, which then takes every one of them)
+    const unsigned nthreads =
+        feats.size() < 256 ? 1u
+                           : static_cast<unsigned>(std::clamp<std::size_t>(opt.threads, 1, 64));
+    Adjacency adj; // steps 1-4 only read the triangulation
+    if (!feats.empty())
+        adj = surface_adjacency(tri, nthreads, k.chord > 0 ? k.chord_min : 0);
+    const std::vector<std::uint32_t> rep =
+        pick_representatives(tri, feats, opt.drop_smooth ? k.Rg / 2 : 0);
+    const std::vector<Outcome> outcome =
+        fit_all(CreaseFitter(tri, adj, opt, k), feats, rep, nthreads);
+    std::vector<Target> targets;
+    std::vector<std::uint32_t> smooth;
+    collect_outcomes(feats, outcome, opt.drop_smooth, res, targets, smooth);
+    TargetPlacer(tri, k.snap, res).apply(smooth, targets);
     res.dir.resize(tri.vertex_count(), {0.0, 0.0});
     if (opt.trace_step > 0)
-        trace(tri, opt, R, cos_bend, snap, chord, chord_min, res);
+        trace(tri, opt, k.R, k.cos_bend, k.snap, k.chord, k.chord_min, res);
     return res;
 }
 
