@@ -323,35 +323,51 @@ CreaseVerdict crease_test(const EditableTriangulation& tri, std::uint32_t a, std
     return 2 * pass >= decided ? CreaseVerdict::Crease : CreaseVerdict::NoCrease;
 }
 
-FeatureGraphs build_feature_graphs(const EditableTriangulation& tri,
-                                   const FeatureGraphOptions& opt) {
-    FeatureGraphs G;
-    G.path_spacing = opt.path_spacing > 0 ? opt.path_spacing : estimate_path_spacing(tri);
-    G.max_distance =
-        opt.max_distance > 0 ? opt.max_distance : opt.max_distance_factor * G.path_spacing;
-    const double dmax = G.max_distance;
-    const std::size_t nv = tri.vertex_count();
+namespace {
 
-    // Feature points per kind (surface points in some triangle).
-    std::vector<std::uint32_t> fp[2];
-    for (std::uint32_t v = 0; v < nv; ++v) {
-        const auto& p = tri.point(v);
-        if (p.feature == FeatureKind::None || p.inf || tri.vertex_triangle(v) == kNone)
-            continue;
-        fp[kind_index(p.feature)].push_back(v);
+// The edges and counts of one kind's graphs (steps 1 and 2).
+struct KindResult {
+    std::vector<FeatureEdge> tree_edges, leaf_edges;
+    FeatureGraphs counts; // the rejected_* and per-kind counts of this kind
+};
+
+// Steps 1 and 2 for the feature points P of one kind: the modified Prim trees over the
+// candidate pairs within d_max, then the leaf connections. The two kinds share nothing but
+// the degree array (a point has one kind), so they may run side by side.
+class KindGraphBuilder {
+  public:
+    KindGraphBuilder(const EditableTriangulation& tri, const FeatureGraphOptions& opt,
+                     double path_spacing, double dmax, int ki, const std::vector<std::uint32_t>& P,
+                     std::vector<std::uint32_t>& degree, KindResult& out)
+        : tri_(tri), opt_(opt), spacing_(path_spacing), dmax_(dmax), ki_(ki),
+          kind_(ki == 0 ? FeatureKind::Upper : FeatureKind::Lower), P_(P), degree_(degree),
+          out_(out), C_(out.counts), cos_turn_(std::cos(opt.max_turn_deg * kPi / 180)) {
+        for (std::uint32_t v : P_)
+            grid_.add(cell(v), v, tri_.point(v));
+        grid_.build();
     }
-    G.points[0] = fp[0].size();
-    G.points[1] = fp[1].size();
-    if (!(dmax > 0))
-        return G;
 
-    // Direction test (cheap, before the walk).
-    const double cos_turn = std::cos(opt.max_turn_deg * kPi / 180);
-    auto along = [&](std::uint32_t i, std::uint32_t j) {
-        if (!opt.crease_dir)
+    void build() {
+        grow_trees();
+        if (opt_.connect_leaves)
+            connect_leaves();
+    }
+
+  private:
+    // Uniform grid of cell size d_max over the x–y positions.
+    std::pair<long long, long long> cell(std::uint32_t v) const {
+        const auto& q = tri_.xy(v);
+        return std::make_pair(static_cast<long long>(std::floor(q[0] / dmax_)),
+                              static_cast<long long>(std::floor(q[1] / dmax_)));
+    }
+
+    // Direction test (cheap, before the walk): the pair runs along both points' crease
+    // directions to within max_turn.
+    bool along(std::uint32_t i, std::uint32_t j) const {
+        if (!opt_.crease_dir)
             return true;
-        const auto& D = *opt.crease_dir;
-        const auto &A = tri.xy(i), &B = tri.xy(j);
+        const auto& D = *opt_.crease_dir;
+        const auto &A = tri_.xy(i), &B = tri_.xy(j);
         const double ux = B[0] - A[0], uy = B[1] - A[1];
         const double l = std::hypot(ux, uy);
         if (!(l > 0))
@@ -359,155 +375,161 @@ FeatureGraphs build_feature_graphs(const EditableTriangulation& tri,
         for (std::uint32_t e : {i, j}) {
             if (e >= D.size() || (D[e][0] == 0 && D[e][1] == 0))
                 continue;
-            if (std::fabs(ux * D[e][0] + uy * D[e][1]) < cos_turn * l)
+            if (std::fabs(ux * D[e][0] + uy * D[e][1]) < cos_turn_ * l)
                 return false;
         }
         return true;
-    };
-    // Steps 1 and 2, per kind. The two kinds share nothing (a point has one kind, degree[]
-    // is per point), so with threads > 1 they run side by side, each with its own pair cache
-    // and counts; the results are merged in kind order (the same for any thread count).
-    struct KindResult {
-        std::vector<FeatureEdge> tree_edges, leaf_edges;
-        FeatureGraphs counts; // the rejected_* and per-kind counts of this kind
-    };
-    KindResult per_kind[2];
-    std::vector<std::uint32_t> degree(nv, 0);
-    auto build_kind = [&](int ki) {
-        const FeatureKind kind = ki == 0 ? FeatureKind::Upper : FeatureKind::Lower;
-        const auto& P = fp[ki];
-        if (P.empty())
-            return;
-        FeatureGraphs& C = per_kind[ki].counts;
-        std::vector<FeatureEdge>& tree_edges = per_kind[ki].tree_edges;
-        std::vector<FeatureEdge>& leaf_edges = per_kind[ki].leaf_edges;
-        // Candidate test with a cache (pairs are tested once).
-        PairCache cache;
-        auto allowed = [&](std::uint32_t i, std::uint32_t j, FeatureKind k) {
-            const auto key = std::make_pair(std::min(i, j), std::max(i, j));
-            if (const std::uint8_t* hit = cache.find(pair_key(i, j)))
-                return *hit != 0;
-            if (!along(key.first, key.second)) {
-                ++C.rejected_direction;
-                cache.insert(pair_key(i, j), false);
-                return false;
+    }
+
+    // Candidate test with a cache (pairs are tested once): direction, connection, crease.
+    bool allowed(std::uint32_t i, std::uint32_t j) {
+        const auto key = std::make_pair(std::min(i, j), std::max(i, j));
+        if (const std::uint8_t* hit = cache_.find(pair_key(i, j)))
+            return *hit != 0;
+        if (!along(key.first, key.second)) {
+            ++C_.rejected_direction;
+            cache_.insert(pair_key(i, j), false);
+            return false;
+        }
+        bool ok = connection_allowed(tri_, key.first, key.second);
+        if (!ok) {
+            ++C_.rejected_connection;
+        } else if (opt_.crease_test) {
+            const auto verdict = crease_test(tri_, key.first, key.second, kind_, spacing_,
+                                             opt_.crease_angle_deg);
+            if (verdict == CreaseVerdict::NoCrease) {
+                ok = false;
+                ++C_.rejected_crease;
+            } else if (verdict == CreaseVerdict::Undecided) {
+                ++C_.crease_undecided;
             }
-            bool ok = connection_allowed(tri, key.first, key.second);
-            if (!ok) {
-                ++C.rejected_connection;
-            } else if (opt.crease_test) {
-                const auto verdict = crease_test(tri, key.first, key.second, k, G.path_spacing,
-                                                 opt.crease_angle_deg);
-                if (verdict == CreaseVerdict::NoCrease) {
-                    ok = false;
-                    ++C.rejected_crease;
-                } else if (verdict == CreaseVerdict::Undecided) {
-                    ++C.crease_undecided;
-                }
+        }
+        cache_.insert(pair_key(i, j), ok);
+        return ok;
+    }
+
+    // The points within d_max of v, by (distance, index): the 3 x 3 cells around v's, one
+    // row of 3 cells at a time. The result lives until the next call.
+    const std::vector<std::pair<double, std::uint32_t>>& candidates(std::uint32_t v) {
+        cand_.clear();
+        const auto c = cell(v);
+        const PathPoint& p = tri_.point(v);
+        for (long long dx = -1; dx <= 1; ++dx) {
+            const auto [first, last] = grid_.find_row(c.first + dx, c.second - 1, c.second + 1);
+            for (std::size_t k = first; k != last; ++k) {
+                const std::uint32_t w = grid_.point(k);
+                if (w == v)
+                    continue;
+                const double d = dist3(p, grid_.xyz(k));
+                if (d <= dmax_)
+                    cand_.emplace_back(d, w);
             }
-            cache.insert(pair_key(i, j), ok);
-            return ok;
-        };
-        // Uniform grid of cell size d_max over the x–y positions.
-        CellIndex grid;
-        auto cell = [&](std::uint32_t v) {
-            const auto& q = tri.xy(v);
-            return std::make_pair(static_cast<long long>(std::floor(q[0] / dmax)),
-                                  static_cast<long long>(std::floor(q[1] / dmax)));
-        };
-        for (std::uint32_t v : P)
-            grid.add(cell(v), v, tri.point(v));
-        grid.build();
-        // The points within d_max of v, by (distance, index): the 3 x 3 cells around v's, one
-        // row of 3 cells at a time. The result lives until the next call.
-        std::vector<std::pair<double, std::uint32_t>> cand;
-        auto candidates =
-            [&](std::uint32_t v) -> const std::vector<std::pair<double, std::uint32_t>>& {
-            cand.clear();
-            const auto c = cell(v);
-            const PathPoint& p = tri.point(v);
-            for (long long dx = -1; dx <= 1; ++dx) {
-                const auto [first, last] = grid.find_row(c.first + dx, c.second - 1, c.second + 1);
-                for (std::size_t k = first; k != last; ++k) {
-                    const std::uint32_t w = grid.point(k);
-                    if (w == v)
-                        continue;
-                    const double d = dist3(p, grid.xyz(k));
-                    if (d <= dmax)
-                        cand.emplace_back(d, w);
-                }
-            }
-            std::sort(cand.begin(), cand.end());
-            return cand;
-        };
-        // Step 1: modified Prim.
-        std::vector<std::int32_t> tree_of(nv, -1);
+        }
+        std::sort(cand_.begin(), cand_.end());
+        return cand_;
+    }
+
+    // Step 1: modified Prim, a tree from each point not yet in one.
+    void grow_trees() {
+        std::vector<std::int32_t> tree_of(tri_.vertex_count(), -1);
         std::int32_t ntrees = 0;
-        using Item = std::tuple<double, std::uint32_t, std::uint32_t>;
-        for (std::uint32_t start : P) {
+        for (std::uint32_t start : P_) {
             if (tree_of[start] >= 0)
                 continue;
             const std::int32_t id = ntrees++;
             tree_of[start] = id;
-            std::priority_queue<Item, std::vector<Item>, std::greater<Item>> heap;
-            for (const auto& [d, w] : candidates(start))
-                heap.emplace(d, start, w);
-            std::size_t added = 0;
-            while (!heap.empty()) {
-                const auto [d, i, j] = heap.top();
-                heap.pop();
-                if (tree_of[j] >= 0)
-                    continue;
-                if (!allowed(i, j, kind))
-                    continue;
-                tree_of[j] = id;
-                ++added;
-                tree_edges.push_back({std::min(i, j), std::max(i, j), kind, d, false});
-                ++degree[i];
-                ++degree[j];
-                for (const auto& [d2, w] : candidates(j))
-                    if (tree_of[w] < 0)
-                        heap.emplace(d2, j, w);
-            }
-            if (added)
-                ++C.trees[ki];
+            if (grow_tree(start, id, tree_of))
+                ++C_.trees[ki_];
             else
-                ++C.singletons[ki];
+                ++C_.singletons[ki_];
         }
-        // Step 2: connect leaves (degree 1; a root with one child is one too).
-        if (opt.connect_leaves) {
-            std::vector<std::uint8_t> is_leaf(nv, 0), used(nv, 0);
-            for (std::uint32_t v : P)
-                is_leaf[v] = degree[v] == 1;
-            std::vector<std::tuple<double, std::uint32_t, std::uint32_t>> pairs;
-            for (std::uint32_t v : P) {
-                if (!is_leaf[v])
-                    continue;
-                for (const auto& [d, w] : candidates(v))
-                    if (w > v && is_leaf[w])
-                        pairs.emplace_back(d, v, w);
-            }
-            std::sort(pairs.begin(), pairs.end());
-            std::unordered_set<std::uint64_t> existing; // lookups only
-            for (const auto& e : tree_edges)
-                existing.insert(pair_key(e.a, e.b));
-            for (const auto& [d, i, j] : pairs) {
-                if (used[i] || used[j] || existing.count(pair_key(i, j)))
-                    continue;
-                if (!allowed(i, j, kind))
-                    continue;
-                used[i] = used[j] = 1;
-                leaf_edges.push_back({i, j, kind, d, true});
-                ++C.leaf_edges[ki];
-            }
-        }
-    };
-    if (opt.threads > 1 && !fp[0].empty() && !fp[1].empty()) {
-        run_side_by_side([&] { build_kind(0); }, [&] { build_kind(1); });
-    } else {
-        build_kind(0);
-        build_kind(1);
     }
+
+    // Grow tree `id` from start by the shortest allowed candidate pair; true when it got an
+    // edge.
+    bool grow_tree(std::uint32_t start, std::int32_t id, std::vector<std::int32_t>& tree_of) {
+        using Item = std::tuple<double, std::uint32_t, std::uint32_t>;
+        std::priority_queue<Item, std::vector<Item>, std::greater<Item>> heap;
+        for (const auto& [d, w] : candidates(start))
+            heap.emplace(d, start, w);
+        std::size_t added = 0;
+        while (!heap.empty()) {
+            const auto [d, i, j] = heap.top();
+            heap.pop();
+            if (tree_of[j] >= 0)
+                continue;
+            if (!allowed(i, j))
+                continue;
+            tree_of[j] = id;
+            ++added;
+            out_.tree_edges.push_back({std::min(i, j), std::max(i, j), kind_, d, false});
+            ++degree_[i];
+            ++degree_[j];
+            for (const auto& [d2, w] : candidates(j))
+                if (tree_of[w] < 0)
+                    heap.emplace(d2, j, w);
+        }
+        return added > 0;
+    }
+
+    // Step 2: connect leaves (degree 1; a root with one child is one too), shortest pairs
+    // first, each leaf once.
+    void connect_leaves() {
+        const std::size_t nv = tri_.vertex_count();
+        std::vector<std::uint8_t> is_leaf(nv, 0), used(nv, 0);
+        for (std::uint32_t v : P_)
+            is_leaf[v] = degree_[v] == 1;
+        std::vector<std::tuple<double, std::uint32_t, std::uint32_t>> pairs;
+        for (std::uint32_t v : P_) {
+            if (!is_leaf[v])
+                continue;
+            for (const auto& [d, w] : candidates(v))
+                if (w > v && is_leaf[w])
+                    pairs.emplace_back(d, v, w);
+        }
+        std::sort(pairs.begin(), pairs.end());
+        std::unordered_set<std::uint64_t> existing; // lookups only
+        for (const auto& e : out_.tree_edges)
+            existing.insert(pair_key(e.a, e.b));
+        for (const auto& [d, i, j] : pairs) {
+            if (used[i] || used[j] || existing.count(pair_key(i, j)))
+                continue;
+            if (!allowed(i, j))
+                continue;
+            used[i] = used[j] = 1;
+            out_.leaf_edges.push_back({i, j, kind_, d, true});
+            ++C_.leaf_edges[ki_];
+        }
+    }
+
+    const EditableTriangulation& tri_;
+    const FeatureGraphOptions& opt_;
+    const double spacing_, dmax_;
+    const int ki_;
+    const FeatureKind kind_;
+    const std::vector<std::uint32_t>& P_;
+    std::vector<std::uint32_t>& degree_;
+    KindResult& out_;
+    FeatureGraphs& C_;
+    const double cos_turn_;
+    PairCache cache_;
+    CellIndex grid_;
+    std::vector<std::pair<double, std::uint32_t>> cand_;
+};
+
+// Feature points per kind (surface points in some triangle), in vertex order.
+void collect_feature_points(const EditableTriangulation& tri, std::vector<std::uint32_t> fp[2]) {
+    for (std::uint32_t v = 0; v < tri.vertex_count(); ++v) {
+        const auto& p = tri.point(v);
+        if (p.feature == FeatureKind::None || p.inf || tri.vertex_triangle(v) == kNone)
+            continue;
+        fp[kind_index(p.feature)].push_back(v);
+    }
+}
+
+// Both kinds' edges (tree edges, then leaf edges, each in kind order) and their counts in G:
+// the same for any thread count.
+std::vector<FeatureEdge> merge_kinds(const KindResult (&per_kind)[2], FeatureGraphs& G) {
     std::vector<FeatureEdge> tree_edges, leaf_edges;
     for (int ki = 0; ki < 2; ++ki) {
         const KindResult& K = per_kind[ki];
@@ -521,11 +543,17 @@ FeatureGraphs build_feature_graphs(const EditableTriangulation& tri,
         G.rejected_direction += K.counts.rejected_direction;
         G.crease_undecided += K.counts.crease_undecided;
     }
-
-    // Step 3: crossings. Upper and lower edges that cross are both removed; of two crossing
-    // edges of one kind (possible with 3D distances and leaf connections) the longer goes.
     std::vector<FeatureEdge> all = tree_edges;
     all.insert(all.end(), leaf_edges.begin(), leaf_edges.end());
+    return all;
+}
+
+// Step 3: crossings. Upper and lower edges that cross are both removed; of two crossing
+// edges of one kind (possible with 3D distances and leaf connections) the longer goes.
+// Returns per edge whether it is removed.
+std::vector<std::uint8_t> remove_crossings(const EditableTriangulation& tri,
+                                           const std::vector<FeatureEdge>& all, FeatureGraphs& G) {
+    const std::size_t nv = tri.vertex_count();
     std::vector<std::array<double, 2>> xy(nv);
     for (std::uint32_t v = 0; v < nv; ++v)
         xy[v] = tri.xy(v);
@@ -552,6 +580,13 @@ FeatureGraphs build_feature_graphs(const EditableTriangulation& tri,
         removed[drop] = 1;
         ++G.removed_crossing_same;
     }
+    return removed;
+}
+
+// The edges left into G.edges, and the connected graphs per kind.
+void keep_edges(const EditableTriangulation& tri, const std::vector<FeatureEdge>& all,
+                const std::vector<std::uint8_t>& removed, FeatureGraphs& G) {
+    const std::size_t nv = tri.vertex_count();
     UnionFind uf(nv);
     std::vector<std::uint8_t> touched(nv, 0);
     for (std::size_t k = 0; k < all.size(); ++k) {
@@ -564,6 +599,38 @@ FeatureGraphs build_feature_graphs(const EditableTriangulation& tri,
     for (std::uint32_t v = 0; v < nv; ++v)
         if (touched[v] && uf.find(v) == v)
             ++G.graphs[kind_index(tri.point(v).feature)];
+}
+
+} // namespace
+
+FeatureGraphs build_feature_graphs(const EditableTriangulation& tri,
+                                   const FeatureGraphOptions& opt) {
+    FeatureGraphs G;
+    G.path_spacing = opt.path_spacing > 0 ? opt.path_spacing : estimate_path_spacing(tri);
+    G.max_distance =
+        opt.max_distance > 0 ? opt.max_distance : opt.max_distance_factor * G.path_spacing;
+    std::vector<std::uint32_t> fp[2];
+    collect_feature_points(tri, fp);
+    G.points[0] = fp[0].size();
+    G.points[1] = fp[1].size();
+    if (!(G.max_distance > 0))
+        return G;
+    KindResult per_kind[2];
+    std::vector<std::uint32_t> degree(tri.vertex_count(), 0);
+    auto build_kind = [&](int ki) {
+        if (!fp[ki].empty())
+            KindGraphBuilder(tri, opt, G.path_spacing, G.max_distance, ki, fp[ki], degree,
+                             per_kind[ki])
+                .build();
+    };
+    if (opt.threads > 1 && !fp[0].empty() && !fp[1].empty()) {
+        run_side_by_side([&] { build_kind(0); }, [&] { build_kind(1); });
+    } else {
+        build_kind(0);
+        build_kind(1);
+    }
+    const std::vector<FeatureEdge> all = merge_kinds(per_kind, G);
+    keep_edges(tri, all, remove_crossings(tri, all, G), G);
     return G;
 }
 
