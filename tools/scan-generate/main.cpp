@@ -4,10 +4,121 @@
 #include "scanpath/core/errors.hpp"
 #include "scanpath/io/format_number.hpp"
 #include "scanpath/synth/synth.hpp"
+#include "scanpath/synth/tls.hpp"
+#include "scanpath/synth/tls_io.hpp"
 #include "scanpath/synth/truth_io.hpp"
 
 #include <map>
 #include <string>
+#include <vector>
+
+namespace {
+
+// Scanner scenes (--scene): lengths arrive in --units, the TLS step in degrees.
+struct SceneArgs {
+    scanpath::synth::SceneSpec spec;
+    std::string scene, order = "raster";
+    std::vector<double> position, view;
+    double step = 0, noise_range = -1;
+};
+
+void add_scene_options(CLI::App& app, SceneArgs& a) {
+    const char* g = "Scanner scenes (docs/generator.md)";
+    app.add_option("--scene", a.scene,
+                   "Cast a scanner's beams at a scene instead of scanning an object: "
+                   "tls-sphere | tls-plane-box | range-blob")
+        ->check(CLI::IsMember({"tls-sphere", "tls-plane-box", "range-blob"}))
+        ->group(g);
+    app.add_option("--order", a.order, "raster (every sweep restarts) | serpentine")
+        ->check(CLI::IsMember({"raster", "serpentine"}))
+        ->group(g);
+    app.add_option("--step", a.step,
+                   "Angular step (deg, tls) or grid step (input units, range); 0 = from --points")
+        ->check(CLI::NonNegativeNumber)
+        ->group(g);
+    app.add_option("--distance", a.spec.distance,
+                   "tls: scanner to the sphere centre / the wall (input units, default 7 m)")
+        ->check(CLI::PositiveNumber)
+        ->group(g);
+    app.add_option("--position", a.position, "tls: scanner position X,Y,Z (default 0,0,0)")
+        ->delimiter(',')
+        ->expected(3)
+        ->group(g);
+    app.add_option("--yaw", a.spec.yaw_deg, "tls: azimuth of the forward axis (deg, default 0)")
+        ->group(g);
+    app.add_option("--pitch", a.spec.pitch_deg, "tls: elevation of the forward axis (deg)")
+        ->group(g);
+    app.add_option("--view", a.view, "range: view direction AX,AY,AZ (default 0.3,0.2,-1)")
+        ->delimiter(',')
+        ->expected(3)
+        ->group(g);
+    app.add_option("--noise-range", a.noise_range,
+                   "Gaussian sigma along the beam (input units; default 0.5 mm tls, 0.05 mm range)")
+        ->check(CLI::NonNegativeNumber)
+        ->group(g);
+    app.add_option("--beam-width", a.spec.beam_width, "Beam diameter in steps (default 0.5)")
+        ->check(CLI::PositiveNumber)
+        ->group(g);
+    app.add_option("--mixed", a.spec.mixed,
+                   "Probability of a mixed pixel where a beam straddles a depth jump (default 1)")
+        ->check(CLI::Range(0.0, 1.0))
+        ->group(g);
+    app.add_option("--dropout", a.spec.dropout,
+                   "Probability that a beam returns nothing (default 0.005)")
+        ->check(CLI::Range(0.0, 1.0))
+        ->group(g);
+}
+
+void write_text(const std::string& file, const std::string& text) {
+    scanpath::io::Output o(file);
+    o.write(text);
+    o.commit();
+}
+
+void run_scene(scanpath::cli::Context& ctx, SceneArgs a, std::size_t points, bool points_given,
+               std::uint64_t seed, const std::string& truth) {
+    using namespace scanpath;
+    const double mpu = cli::mm_per_unit(ctx.common.units);
+    synth::SceneSpec& sp = a.spec;
+    sp.scene = synth::parse_scene(a.scene);
+    sp.order = synth::parse_sweep_order(a.order);
+    const bool tls = synth::is_spherical(sp.scene);
+    sp.target_points = points_given ? points : 5000;
+    sp.seed = seed;
+    sp.distance *= mpu;
+    sp.step = tls ? a.step * 3.14159265358979323846 / 180 : a.step * mpu;
+    sp.noise_range = a.noise_range >= 0 ? a.noise_range * mpu : (tls ? 0.5 : 0.05);
+    if (a.position.size() == 3) {
+        sp.position = {a.position[0] * mpu, a.position[1] * mpu, a.position[2] * mpu};
+    }
+    if (a.view.size() == 3) {
+        sp.view = {a.view[0], a.view[1], a.view[2]};
+    }
+    const synth::SceneScan s = synth::generate_scene_scan(sp);
+    ctx.log.info("{} / {}: {} points, {} paths, {} segments, spacing {} mm", a.scene, a.order,
+                 s.points.size(), s.path_count(), s.segment_count(), io::format_number(s.spacing));
+    if (!truth.empty()) {
+        write_text(truth + ".truth", synth::scene_truth_text(s, ctx.common.units, mpu));
+        write_text(truth + ".returns", synth::scene_returns_text(s));
+        write_text(truth + ".scene", synth::scene_text(s, ctx.common.units, mpu));
+        io::Output c(truth + ".creases");
+        synth::write_curves(c, s.creases, mpu);
+        c.commit();
+        io::Output o(truth + ".silhouette");
+        synth::write_curves(o, s.silhouette, mpu);
+        o.commit();
+    }
+    ctx.output().write(synth::scene_points_text(s, mpu));
+    ctx.report["object"] = a.scene;
+    ctx.report["strategy"] = a.order;
+    ctx.report["points"] = s.points.size();
+    ctx.report["paths"] = s.path_count();
+    ctx.report["segments"] = s.segment_count();
+    ctx.report["spacing"] = s.spacing / mpu;
+    ctx.report["seed"] = static_cast<unsigned long long>(seed);
+}
+
+} // namespace
 
 int main(int argc, char** argv) {
     using namespace scanpath;
@@ -15,6 +126,7 @@ int main(int argc, char** argv) {
     std::string object = "cylinders", strategy = "raster", sampling = "arc", preset, truth;
     std::size_t points = opt.target_points;
     std::map<std::string, CLI::Option*> opts; // for --preset: which options were given
+    SceneArgs scene;
     cli::ToolInfo info;
     info.name = "scan-generate";
     info.purpose = "Generate a synthetic digitizer scan (x y z in acquisition order, no path "
@@ -43,7 +155,13 @@ int main(int argc, char** argv) {
         "--truth PREFIX writes PREFIX.truth ('# scanpath-truth v1' header, then 'path_id inf'\n"
         "per point), PREFIX.creases and PREFIX.outline (GMT multisegment, '# scanpath-paths\n"
         "v1', '> kind=upper|lower|boundary closed=0|1 label=NAME', 'x y z' rows).\n"
-        "Files appear only when complete (written to a temporary, then renamed).";
+        "Files appear only when complete (written to a temporary, then renamed).\n"
+        "--scene tls-sphere|tls-plane-box|range-blob casts a scanner's beams at a scene\n"
+        "instead (no plate; docs/generator.md, 'Scanner scenes'): tls sweeps vertically about\n"
+        "--position (e.g. scan-generate --scene tls-sphere --truth s -o s.xyz), range casts\n"
+        "parallel beams along --view. --truth PREFIX then writes PREFIX.truth (inf = mixed\n"
+        "pixel), .returns (segment, face), .scene (the analytic surface), .creases and\n"
+        ".silhouette; scripts/eval-tls measures a mesh against them.";
     return cli::tool_main(
         argc, argv, info,
         [&](CLI::App& app, cli::CommonOptions&) {
@@ -102,11 +220,16 @@ int main(int argc, char** argv) {
             app.add_option("--truth", truth,
                            "Write ground truth to PREFIX.truth, PREFIX.creases, PREFIX.outline")
                 ->type_name("PREFIX");
+            add_scene_options(app, scene);
             for (auto& [name, o] : opts) { // a repeated option: the last one wins
                 o->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
             }
         },
         [&](cli::Context& ctx) {
+            if (!scene.scene.empty()) {
+                run_scene(ctx, scene, points, opts["points"]->count() > 0, opt.seed, truth);
+                return;
+            }
             const double mpu = cli::mm_per_unit(ctx.common.units);
             synth::ScanSpec spec = opt;
             // Lengths on the command line are in --units; the generator works in mm.
