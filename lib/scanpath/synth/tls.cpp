@@ -16,6 +16,8 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kMaxBeams = 5e7;
 constexpr int kProbe = 64;                              // probe grid for the derived step
+constexpr double kJoinReach = 20; // hits on adjacent faces join within this many lateral
+                                  // spacings (1 / sin 3 deg: a face seen 3 deg from grazing)
 constexpr std::uint64_t kBeamStream = 0x6265616DULL;    // "beam": dropout and mixed draws
 constexpr std::uint64_t kRangeStream = 0x72616E6765ULL; // "range": range noise
 
@@ -37,44 +39,50 @@ struct Placement {
     }
 };
 
-// An axis-aligned box [lo, hi] (local frame) as rectangles; `skip_back` leaves out the face
-// at x = hi (mounted on a wall there). Adjacent: every two faces that are not opposite.
-// Returns the ids by side: -x, +x, -y, +y, -z, +z (0 = left out) and adds the 12 edges.
+// An axis-aligned box [lo, hi] (in `pl`'s frame) as rectangles, sides -x, +x, -y, +y, -z, +z;
+// side `skip` (-1: none) is left out: the box stands on face `mount` there, and the edges
+// around it are concave creases with `mount`. Every two present sides that are not opposite
+// are adjacent, their common edge a convex crease. Returns the face ids by side (0 = left out).
 std::array<int, 6> add_box(RayScene& sc, std::vector<SceneEdge>& edges, const Placement& pl,
-                           const V3& lo, const V3& hi, bool skip_back, const std::string& name) {
+                           const V3& lo, const V3& hi, int skip, int mount,
+                           const std::string& name) {
     const V3 e[3] = {{hi[0] - lo[0], 0, 0}, {0, hi[1] - lo[1], 0}, {0, 0, hi[2] - lo[2]}};
     static const char* side_name[6] = {"-x", "+x", "-y", "+y", "-z", "+z"};
+    auto at = [](const V3& v, int i) { return v[static_cast<std::size_t>(i)]; };
     std::array<int, 6> id{};
     for (int s = 0; s < 6; ++s) {
-        const int ax = s / 2, a1 = (ax + 1) % 3, a2 = (ax + 2) % 3;
+        const int ax = s / 2;
         V3 p = lo;
         V3 n{0, 0, 0};
         n[static_cast<std::size_t>(ax)] = (s % 2 == 0) ? -1 : 1;
-        if (s % 2 == 1) {
-            p[static_cast<std::size_t>(ax)] = hi[static_cast<std::size_t>(ax)];
+        p[static_cast<std::size_t>(ax)] = (s % 2 == 1) ? at(hi, ax) : at(lo, ax);
+        if (s != skip) {
+            id[static_cast<std::size_t>(s)] =
+                sc.add_rect(name + side_name[s], pl.point(p), pl.dir(e[(ax + 1) % 3]),
+                            pl.dir(e[(ax + 2) % 3]), pl.dir(n));
         }
-        if (skip_back && s == 1) {
-            continue;
-        }
-        id[static_cast<std::size_t>(s)] =
-            sc.add_rect(name + side_name[s], pl.point(p), pl.dir(e[a1]), pl.dir(e[a2]), pl.dir(n));
     }
     for (int s = 0; s < 6; ++s) {
         for (int t = s + 1; t < 6; ++t) {
-            const int fa = id[static_cast<std::size_t>(s)], fb = id[static_cast<std::size_t>(t)];
-            if (s / 2 == t / 2 || fa == 0 || fb == 0) {
+            if (s / 2 == t / 2) {
+                continue;
+            }
+            const bool mounted = s == skip || t == skip;
+            const int fa = mounted ? mount : id[static_cast<std::size_t>(s)];
+            const int fb = id[static_cast<std::size_t>(s == skip ? t : (t == skip ? s : t))];
+            if (fa == 0 || fb == 0) {
                 continue;
             }
             sc.set_adjacent(fa, fb);
             // the edge shared by sides s and t runs along the third axis
             const int ax = 3 - s / 2 - t / 2;
             V3 a = lo;
-            a[static_cast<std::size_t>(s / 2)] = (s % 2) ? hi[s / 2] : lo[s / 2];
-            a[static_cast<std::size_t>(t / 2)] = (t % 2) ? hi[t / 2] : lo[t / 2];
+            a[static_cast<std::size_t>(s / 2)] = (s % 2) ? at(hi, s / 2) : at(lo, s / 2);
+            a[static_cast<std::size_t>(t / 2)] = (t % 2) ? at(hi, t / 2) : at(lo, t / 2);
             V3 b = a;
-            b[static_cast<std::size_t>(ax)] = hi[static_cast<std::size_t>(ax)];
-            edges.push_back(
-                {pl.point(a), pl.point(b), fa, fb, kUpper, name + side_name[s] + side_name[t]});
+            b[static_cast<std::size_t>(ax)] = at(hi, ax);
+            edges.push_back({pl.point(a), pl.point(b), fa, fb, mounted ? kLower : kUpper,
+                             name + side_name[s] + side_name[t]});
         }
     }
     return id;
@@ -84,55 +92,44 @@ void build_sphere(SceneScan& out, std::vector<SceneEdge>&, const Placement& pl) 
     out.scene.add_sphere("sphere", pl.point({out.spec.distance, 0, 0}), 50.0);
 }
 
-// The wall with a step and the box mounted on its right part (local frame, D = distance):
-// right part x = D, y in [-600, 300]; left part x = D - 100, y in [300, 600]; riser y = 300;
-// z in [-400, 400]; box x in [D - 250, D], y in [-550, -250], z in [50, 300].
+// Ground, step and box (local frame, D = distance, the scanner 1500 above the ground): near
+// ground z = -1500 for x in [D - 2500, D + 1000], a riser at x = D + 1000 up 200 to the far
+// ground z = -1300 up to x = D + 5000, y in [-1500, 1500]; a 600 mm cube standing on the near
+// ground, centred at x = D, y = 0, turned 30 degrees about the vertical.
 void build_plane_box(SceneScan& out, std::vector<SceneEdge>& edges, const Placement& pl) {
     RayScene& sc = out.scene;
     const double d = out.spec.distance;
-    const V3 mx{-1, 0, 0};
-    const int right = sc.add_rect("wall-right", pl.point({d, -600, -400}), pl.dir({0, 900, 0}),
-                                  pl.dir({0, 0, 800}), pl.dir(mx));
-    const int left = sc.add_rect("wall-left", pl.point({d - 100, 300, -400}), pl.dir({0, 300, 0}),
-                                 pl.dir({0, 0, 800}), pl.dir(mx));
-    const int riser = sc.add_rect("riser", pl.point({d - 100, 300, -400}), pl.dir({100, 0, 0}),
-                                  pl.dir({0, 0, 800}), pl.dir({0, -1, 0}));
-    sc.set_adjacent(right, riser);
-    sc.set_adjacent(left, riser);
+    const V3 up{0, 0, 1};
+    const int near = sc.add_rect("ground-near", pl.point({d - 2500, -1500, -1500}),
+                                 pl.dir({3500, 0, 0}), pl.dir({0, 3000, 0}), pl.dir(up));
+    const int riser = sc.add_rect("riser", pl.point({d + 1000, -1500, -1500}), pl.dir({0, 3000, 0}),
+                                  pl.dir({0, 0, 200}), pl.dir({-1, 0, 0}));
+    const int far = sc.add_rect("ground-far", pl.point({d + 1000, -1500, -1300}),
+                                pl.dir({4000, 0, 0}), pl.dir({0, 3000, 0}), pl.dir(up));
+    sc.set_adjacent(near, riser);
+    sc.set_adjacent(far, riser);
     auto edge = [&](V3 a, V3 b, int f, int g, int kind, const char* label) {
         edges.push_back({pl.point(a), pl.point(b), f, g, kind, label});
     };
-    edge({d, -600, -400}, {d, 300, -400}, right, 0, kBoundary, "wall-right-bottom");
-    edge({d, -600, 400}, {d, 300, 400}, right, 0, kBoundary, "wall-right-top");
-    edge({d, -600, -400}, {d, -600, 400}, right, 0, kBoundary, "wall-right-end");
-    edge({d - 100, 300, -400}, {d - 100, 600, -400}, left, 0, kBoundary, "wall-left-bottom");
-    edge({d - 100, 300, 400}, {d - 100, 600, 400}, left, 0, kBoundary, "wall-left-top");
-    edge({d - 100, 600, -400}, {d - 100, 600, 400}, left, 0, kBoundary, "wall-left-end");
-    edge({d - 100, 300, -400}, {d, 300, -400}, riser, 0, kBoundary, "riser-bottom");
-    edge({d - 100, 300, 400}, {d, 300, 400}, riser, 0, kBoundary, "riser-top");
-    edge({d, 300, -400}, {d, 300, 400}, right, riser, kLower, "riser-foot");
-    edge({d - 100, 300, -400}, {d - 100, 300, 400}, left, riser, kUpper, "riser-edge");
-    const V3 lo{d - 250, -550, 50}, hi{d, -250, 300};
-    const auto box = add_box(sc, edges, pl, lo, hi, true, "box");
-    // the box's four back edges meet the wall: concave creases
-    const int sides[4] = {2, 3, 4, 5};
-    for (int s : sides) {
-        const int fb = box[static_cast<std::size_t>(s)];
-        sc.set_adjacent(right, fb);
-        const int ax = s / 2, other = 3 - ax; // the edge runs along the axis that is not x, ax
-        V3 a{d, lo[1], lo[2]};
-        a[static_cast<std::size_t>(ax)] = (s % 2) ? hi[ax] : lo[ax];
-        V3 b = a;
-        b[static_cast<std::size_t>(other)] = hi[static_cast<std::size_t>(other)];
-        edges.push_back(
-            {pl.point(a), pl.point(b), right, fb, kLower,
-             std::string("box") + (s % 2 ? "+" : "-") + (ax == 1 ? "y" : "z") + "-wall"});
-    }
+    const double x0 = d - 2500, x1 = d + 1000, x2 = d + 5000;
+    edge({x0, -1500, -1500}, {x0, 1500, -1500}, near, 0, kBoundary, "ground-near-front");
+    edge({x0, -1500, -1500}, {x1, -1500, -1500}, near, 0, kBoundary, "ground-near-right");
+    edge({x0, 1500, -1500}, {x1, 1500, -1500}, near, 0, kBoundary, "ground-near-left");
+    edge({x1, -1500, -1500}, {x1, -1500, -1300}, riser, 0, kBoundary, "riser-right");
+    edge({x1, 1500, -1500}, {x1, 1500, -1300}, riser, 0, kBoundary, "riser-left");
+    edge({x1, -1500, -1300}, {x2, -1500, -1300}, far, 0, kBoundary, "ground-far-right");
+    edge({x1, 1500, -1300}, {x2, 1500, -1300}, far, 0, kBoundary, "ground-far-left");
+    edge({x2, -1500, -1300}, {x2, 1500, -1300}, far, 0, kBoundary, "ground-far-back");
+    edge({x1, -1500, -1500}, {x1, 1500, -1500}, near, riser, kLower, "step-foot");
+    edge({x1, -1500, -1300}, {x1, 1500, -1300}, far, riser, kUpper, "step-edge");
+    const double c = std::cos(deg(30)), s = std::sin(deg(30));
+    const Placement box{pl.point({d, 0, -1200}), pl.dir({c, s, 0}), pl.dir({-s, c, 0}), pl.dir(up)};
+    add_box(sc, edges, box, {-300, -300, -300}, {300, 300, 300}, 4, near, "box");
 }
 
 // The range scene, world frame: box [0,80] x [0,60] x [0,30] and a blob of two spheres.
 void build_range_blob(SceneScan& out, std::vector<SceneEdge>& edges, const Placement& pl) {
-    add_box(out.scene, edges, pl, {0, 0, 0}, {80, 60, 30}, false, "box");
+    add_box(out.scene, edges, pl, {0, 0, 0}, {80, 60, 30}, -1, 0, "box");
     const int body = out.scene.add_sphere("blob-body", {38, 28, 52}, 16);
     const int head = out.scene.add_sphere("blob-head", {54, 42, 60}, 9);
     out.scene.set_adjacent(body, head);
@@ -252,6 +249,18 @@ Grid make_grid(const Bounds& b, double step) {
 
 // ---- returns --------------------------------------------------------------------------------
 
+// Lateral spacing per unit of step at range t: t for angular steps, 1 for a grid.
+double lateral(const Scanner& sc, double t) {
+    return sc.spherical() ? t : 1.0;
+}
+
+// Two hits are on one continuous surface: the same face, or adjacent faces with the points
+// less than `reach` apart — a crease crossed between them, not a jump to a far part of a face
+// that only touches the first one elsewhere (the ground behind a box standing on it).
+bool joined(const RayScene& scene, int fa, const V3& pa, int fb, const V3& pb, double reach) {
+    return fa == fb || (scene.continuous(fa, fb) && v_norm(v_sub(pa, pb)) <= reach);
+}
+
 struct Return {
     V3 o, d;             // the beam
     double t = 0;        // noise-free range along it
@@ -283,15 +292,21 @@ bool beam_return(const SceneScan& s, const Scanner& sc, double along, double acr
     if (n_hit == 0) {
         return false;
     }
+    const Ray c = sc.ray(along, across);
+    const Ray rn = sc.ray(along + off[nearest][0], across + off[nearest][1]);
+    const V3 pn = v_add(rn.o, v_mul(rn.d, hits[nearest].t));
+    const double reach =
+        kJoinReach * s.spec.beam_width * s.spec.step * lateral(sc, hits[nearest].t);
     bool jump = false;
     double sum = 0;
-    for (const Hit& hh : hits) {
-        if (hh.hit()) {
-            jump = jump || !s.scene.continuous(hh.face, hits[nearest].face);
-            sum += hh.t;
+    for (int i = 0; i < 5; ++i) {
+        if (hits[i].hit()) {
+            const Ray r = sc.ray(along + off[i][0], across + off[i][1]);
+            const V3 p = v_add(r.o, v_mul(r.d, hits[i].t));
+            jump = jump || !joined(s.scene, hits[i].face, p, hits[nearest].face, pn, reach);
+            sum += hits[i].t;
         }
     }
-    const Ray c = sc.ray(along, across);
     out.o = c.o;
     out.d = c.d;
     const bool edge = !hits[0].hit() && n_hit >= 2;
@@ -330,15 +345,17 @@ std::vector<Return> sweep_returns(const SceneScan& s, const Scanner& sc, const G
 }
 
 // Append a sweep's returns (>= 2) as path `path`, with segments and range noise.
-void emit_sweep(SceneScan& s, const std::vector<Return>& rs, std::uint32_t path,
+void emit_sweep(SceneScan& s, const Scanner& sc, const std::vector<Return>& rs, std::uint32_t path,
                 std::uint32_t& segment, Rng& noise_rng) {
     for (std::size_t i = 0; i < rs.size(); ++i) {
         const Return& r = rs[i];
         if (!s.points.empty()) {
             const bool start = i == 0;
-            const bool cut =
-                !start && (r.seq != rs[i - 1].seq + 1 || r.surface == 0 || rs[i - 1].surface == 0 ||
-                           !s.scene.continuous(r.surface, rs[i - 1].surface));
+            const Return& q = start ? r : rs[i - 1];
+            const double reach = kJoinReach * s.spec.step * lateral(sc, r.t);
+            const bool cut = !start && (r.seq != q.seq + 1 || r.surface == 0 || q.surface == 0 ||
+                                        !joined(s.scene, r.surface, v_add(r.o, v_mul(r.d, r.t)),
+                                                q.surface, v_add(q.o, v_mul(q.d, q.t)), reach));
             segment += (start || cut) ? 1 : 0;
         }
         const double t = r.t + s.spec.noise_range * noise_rng.gaussian();
@@ -442,7 +459,7 @@ SceneScan generate_scene_scan(const SceneSpec& spec) {
     for (std::size_t k = 0; k < g.n_across; ++k) {
         const std::vector<Return> rs = sweep_returns(s, sc, g, k, beam_rng);
         if (rs.size() >= 2) {
-            emit_sweep(s, rs, path++, segment, noise_rng);
+            emit_sweep(s, sc, rs, path++, segment, noise_rng);
         }
     }
     const double curve_step = std::max(kSceneCurveStep, s.spacing / 4);

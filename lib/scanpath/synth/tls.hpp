@@ -14,8 +14,10 @@
 //
 // Scenes (local frame of the scanner: x forward, y left, z up for tls; the world for range):
 //   tls-sphere     sphere target, radius 50 mm, centre `distance` ahead
-//   tls-plane-box  a wall 1200 x 800 mm facing the scanner at `distance` with a step (its left
-//                  part 100 mm nearer) and a box 300 x 250 x 250 mm (deep) mounted on it
+//   tls-plane-box  ground 1500 below the scanner, 3000 wide, from 2500 before to 5000 beyond
+//                  `distance`, with a 200 mm step up (a riser facing the scanner) 1000
+//                  beyond it, and a 600 mm cube standing on it at `distance`, turned 30
+//                  degrees: two sides and the top seen, a long shadow behind it
 //   range-blob     a box 80 x 60 x 30 mm with a blob (two overlapping spheres) in front of it
 //                  as seen from the range camera; no plate, only object returns
 //

@@ -60,7 +60,8 @@ TEST_CASE("generate_scene_scan: tls-sphere returns lie on the sphere at the cast
 
 TEST_CASE("generate_scene_scan: a mixed pixel lies between the two ranges it straddles",
           "[synth]") {
-    const SceneSpec sp = quiet(Scene::TlsPlaneBox, 20000);
+    SceneSpec sp = quiet(Scene::TlsPlaneBox, 20000);
+    sp.beam_width = 1; // every edge is straddled by a beam of every sweep that crosses it
     const SceneScan s = generate_scene_scan(sp);
     std::size_t mixed = 0, jumps = 0;
     for (std::size_t i = 0; i < s.points.size(); ++i) {
@@ -172,14 +173,15 @@ TEST_CASE("generate_scene_scan: truth curves lie on the scene and are seen", "[s
             REQUIRE(s.scene.distance(p) < 1e-6);
         }
     }
-    // the box's visible convex edges (front with the +y side and the bottom) and the step
-    for (const char* want : {"box-x+y", "box-x-z", "box+y-z", "riser-foot", "riser-edge"}) {
+    // the box's edge between its two visible sides, their feet, their top edges, the step
+    for (const char* want :
+         {"box-x+y", "box-x-z", "box+y-z", "box-x+z", "box+y+z", "step-foot", "step-edge"}) {
         CHECK(std::find(labels.begin(), labels.end(), want) != labels.end());
     }
     bool shadow = false, contour = false;
     for (const Curve& c : s.silhouette) {
-        shadow = shadow || c.label == "box-x+z-shadow";
-        contour = contour || c.label == "box-x+z";
+        shadow = shadow || c.label == "box+x+y-shadow"; // the far vertical edge's shadow
+        contour = contour || c.label == "box+x+y";
     }
     CHECK(shadow);
     CHECK(contour);
