@@ -204,6 +204,33 @@ bool origin_outside(const std::vector<P3>& pts) {
     return false;
 }
 
+// The fraction of consecutive steps that follow a TLS sweep in the spherical frame f: along one
+// angle only (the other changing by at most a tenth as much) by the scan's regular angular step
+// (within 2% of the median such step). Terrestrial scanners step their mirror by a fixed
+// angle, so nearly all steps do; planar rasters seen from an origin do not.
+double sweep_fraction(const std::vector<P3>& pts, const Frame& f) {
+    const std::size_t n = pts.size();
+    const std::size_t s = stride_for(n > 0 ? n - 1 : 0, 1000000);
+    std::vector<double> main;
+    std::size_t steps = 0;
+    for (std::size_t i = 0; i + 1 < n; i += s) {
+        const P3 a = f.to_frame(pts[i]), b = f.to_frame(pts[i + 1]);
+        const double du = std::fabs(b[0] - a[0]), dv = std::fabs(b[1] - a[1]);
+        ++steps;
+        const double hi = std::max(du, dv), lo = std::min(du, dv);
+        if (hi > 0 && lo <= 0.1 * hi)
+            main.push_back(hi);
+    }
+    if (main.empty() || steps == 0)
+        return 0;
+    std::vector<double> sorted = main;
+    const double med = median_of(sorted);
+    std::size_t regular = 0;
+    for (double m : main)
+        regular += std::fabs(m - med) <= 0.02 * med;
+    return static_cast<double>(regular) / static_cast<double>(steps);
+}
+
 struct Candidate {
     const char* name;
     Frame frame;
@@ -220,19 +247,30 @@ Frame choose_auto(const std::vector<P3>& pts, io::Json* report) {
         cand.push_back({"normals", view_frame(orient_view_axis(na, c))});
     if (origin_outside(pts))
         cand.push_back({"spherical", about_axis(pts, {0, 0, 0}, {0, 0, 1}, true)});
-    double best = 1;
-    for (auto& k : cand) {
+    for (auto& k : cand)
         k.score = steep_step_fraction(pts, k.frame);
-        best = std::min(best, k.score);
-    }
     constexpr double kKeep = 0.02;
     const Candidate* chosen = nullptr;
-    for (const char* pref : {"xy", "spherical"})
-        for (const auto& k : cand)
-            if (!chosen && std::string_view(k.name) == pref && k.score <= best + kKeep)
-                chosen = &k;
+    // TLS sweeps about the origin: the scanner's own frame, whatever the steepness (a ground
+    // seen at grazing angles is steep there, but its sweeps are the scan's paths).
+    double sweeps = 0;
     for (const auto& k : cand)
-        if (!chosen && k.score == best)
+        if (std::string_view(k.name) == "spherical") {
+            sweeps = sweep_fraction(pts, k.frame);
+            if (sweeps >= 0.7)
+                chosen = &k;
+        }
+    // Otherwise a planar frame: xy unless a view axis makes the scan lines clearly less steep
+    // (walls probed from above are steep in every frame; a scan seen along another axis folds
+    // in x-y).
+    double best_planar = 1;
+    for (const auto& k : cand)
+        if (k.frame.kind != FrameKind::Spherical)
+            best_planar = std::min(best_planar, k.score);
+    if (!chosen && cand[0].score <= best_planar + std::max(kKeep, 0.5 * best_planar))
+        chosen = &cand[0];
+    for (const auto& k : cand)
+        if (!chosen && k.frame.kind != FrameKind::Spherical && k.score == best_planar)
             chosen = &k;
     if (report) {
         auto& r = (*report)["auto"];
@@ -245,6 +283,7 @@ Frame choose_auto(const std::vector<P3>& pts, io::Json* report) {
             e["steep_fraction"] = k.score;
             list.push_back(std::move(e));
         }
+        r["tls_sweep_fraction"] = sweeps;
         r["chosen"] = chosen->name;
     }
     return chosen->frame;

@@ -15,9 +15,11 @@
 //                       fraction of steep steps along the scan lines (consecutive points whose
 //                       footprint step is below a quarter of their 3-D step: the frame in which
 //                       the scan is not a height field shows its scan lines folding onto
-//                       themselves). The lowest score wins; xy, then spherical, are kept when
-//                       within 0.02 of it (today's frame for tactile scans; the scanner's own
-//                       for TLS scans, whose sweeps are straight there).
+//                       themselves). Spherical is chosen when at least 70% of the steps are
+//                       TLS sweep steps (along one angle by the scan's regular angular step);
+//                       else the planar candidate with the lowest score — xy when its score
+//                       is within max(0.02, half the best) of it (walls probed from above are
+//                       steep in every frame, and so is LiDAR canopy).
 //          report  (optional) the candidates' scores and the choice
 // Pre:     finite coordinates.
 // Cost:    O(n) for xy and view; O(n) plus O(m k) for the normals (m ≤ 4096 samples, k
