@@ -12,7 +12,11 @@ tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 mkdir -p "$out"
 shot() { # svg png
-    command -v chromium > /dev/null || return 0
+    if ! command -v chromium > /dev/null; then
+        command -v rsvg-convert > /dev/null || return 0
+        rsvg-convert -w 900 "$1" -o "$2" || echo "make-pictures: conversion of $1 failed"
+        return 0
+    fi
     chromium --headless --no-sandbox --disable-gpu --disable-quic --no-first-run \
         --disable-background-networking --disable-component-update --disable-sync \
         --user-data-dir="$tmp/chrome" --hide-scrollbars --window-size=900,760 \
@@ -32,6 +36,13 @@ run roof "$tmp/roof.xyz" mm
 run roof-delaunay-like "$tmp/roof.xyz" mm --skip features --trim-opt --no-fill
 [ -d "$real" ] || { echo "make-pictures: no $real: real scans skipped"; exit 0; }
 run lego "$real/lego_knight10b/lego_knight10b.xyz" mm
-run bunny "$real/stanford_bun045/stanford_bun045.xyz" m --plate none --max-edge 8
-run lidar "$real/pdal_4_6_crop/pdal_4_6_crop.xyz" ft --plate none --max-edge 8
-run cmm "$real/cmm_ceh_flatness/cmm_ceh_flatness.xyz" mm --plate none
+# Defaults, units only (docs/frames.md): where --plate auto finds no plate, the outline and the
+# occlusions are marked from the scan lines.
+run bunny "$real/stanford_bun045/stanford_bun045.xyz" m
+run lidar "$real/pdal_4_6_crop/pdal_4_6_crop.xyz" ft
+run cmm "$real/cmm_ceh_flatness/cmm_ceh_flatness.xyz" mm
+# Generated TLS scenes in the scanner's frame (scan-generate --scene), drawn in that frame.
+for scene in tls-sphere tls-plane-box; do
+    "$bin/scan-generate" --scene "$scene" -o "$tmp/$scene.xyz"
+    run "$scene" "$tmp/$scene.xyz" mm --frame auto --trim-opt --keep-frame
+done

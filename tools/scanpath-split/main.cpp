@@ -83,7 +83,8 @@ int scanpath::cli::scanpath_split_main(int argc, char** argv) {
                     try {
                         parse_frame_request(v);
                     } catch (const std::exception& e) {
-                        return std::string(e.what());
+                        const std::string m = e.what(); // CLI11 names the option itself
+                        return m.rfind("--frame: ", 0) == 0 ? m.substr(9) : m;
                     }
                     return std::string();
                 });
