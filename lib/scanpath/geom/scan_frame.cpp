@@ -248,8 +248,7 @@ Frame choose_auto(const std::vector<P3>& pts, io::Json* report) {
     if (origin_outside(pts))
         cand.push_back({"spherical", about_axis(pts, {0, 0, 0}, {0, 0, 1}, true)});
     for (auto& k : cand)
-        k.score = steep_step_fraction(pts, k.frame);
-    constexpr double kKeep = 0.02;
+        k.score = steep_step_fraction(pts, k.frame) + fold_fraction(pts, k.frame);
     const Candidate* chosen = nullptr;
     // TLS sweeps about the origin: the scanner's own frame, whatever the steepness (a ground
     // seen at grazing angles is steep there, but its sweeps are the scan's paths).
@@ -260,17 +259,23 @@ Frame choose_auto(const std::vector<P3>& pts, io::Json* report) {
             if (sweeps >= 0.7)
                 chosen = &k;
         }
-    // Otherwise a planar frame: xy unless a view axis makes the scan lines clearly less steep
-    // (walls probed from above are steep in every frame; a scan seen along another axis folds
-    // in x-y).
+    // Otherwise a planar frame: xy unless a view axis more than 10° from z makes the scan lines
+    // clearly less steep and folded (walls probed from above are steep in every frame; a range
+    // image seen along another axis folds in x-y at its depth jumps). Axes within 10° of z
+    // are x-y for this purpose: the same height field, and the same bytes as without frames.
+    const double kNearZ = std::cos(10.0 * M_PI / 180.0);
+    auto planar = [&](const Candidate& k) {
+        return k.frame.kind == FrameKind::Xy ||
+               (k.frame.kind == FrameKind::View && std::fabs(k.frame.axis()[2]) < kNearZ);
+    };
     double best_planar = 1;
     for (const auto& k : cand)
-        if (k.frame.kind != FrameKind::Spherical)
+        if (planar(k))
             best_planar = std::min(best_planar, k.score);
-    if (!chosen && cand[0].score <= best_planar + std::max(kKeep, 0.5 * best_planar))
+    if (!chosen && cand[0].score <= best_planar + std::max(0.005, 0.1 * best_planar))
         chosen = &cand[0];
     for (const auto& k : cand)
-        if (!chosen && k.frame.kind != FrameKind::Spherical && k.score == best_planar)
+        if (!chosen && planar(k) && k.score == best_planar)
             chosen = &k;
     if (report) {
         auto& r = (*report)["auto"];
@@ -280,7 +285,7 @@ Frame choose_auto(const std::vector<P3>& pts, io::Json* report) {
             io::Json e;
             e["name"] = k.name;
             e["frame"] = k.frame.describe();
-            e["steep_fraction"] = k.score;
+            e["score"] = k.score;
             list.push_back(std::move(e));
         }
         r["tls_sweep_fraction"] = sweeps;
@@ -308,6 +313,26 @@ double steep_step_fraction(const std::vector<P3>& pts, const Frame& f) {
         steep += lf < 0.25 * l3;
     }
     return steps ? static_cast<double>(steep) / static_cast<double>(steps) : 0.0;
+}
+
+double fold_fraction(const std::vector<P3>& pts, const Frame& f) {
+    const std::size_t n = pts.size();
+    if (n < 3)
+        return 0;
+    const double lim = 3.0 * median_step(pts);
+    const std::size_t s = stride_for(n - 2, 1000000);
+    std::size_t pairs = 0, folds = 0;
+    for (std::size_t i = 0; i + 2 < n; i += s) {
+        if (!(dist3(pts[i], pts[i + 1]) <= lim) || !(dist3(pts[i + 1], pts[i + 2]) <= lim))
+            continue;
+        const P3 a = f.to_frame(pts[i]), b = f.to_frame(pts[i + 1]), c = f.to_frame(pts[i + 2]);
+        const double ux = b[0] - a[0], uy = b[1] - a[1], vx = c[0] - b[0], vy = c[1] - b[1];
+        if ((ux == 0 && uy == 0) || (vx == 0 && vy == 0))
+            continue;
+        ++pairs;
+        folds += ux * vx + uy * vy < 0;
+    }
+    return pairs ? static_cast<double>(folds) / static_cast<double>(pairs) : 0.0;
 }
 
 Frame resolve_frame(const std::vector<P3>& pts, const FrameRequest& req, io::Json* report) {

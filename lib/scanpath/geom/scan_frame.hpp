@@ -15,11 +15,12 @@
 //                       fraction of steep steps along the scan lines (consecutive points whose
 //                       footprint step is below a quarter of their 3-D step: the frame in which
 //                       the scan is not a height field shows its scan lines folding onto
-//                       themselves). Spherical is chosen when at least 70% of the steps are
-//                       TLS sweep steps (along one angle by the scan's regular angular step);
-//                       else the planar candidate with the lowest score — xy when its score
-//                       is within max(0.02, half the best) of it (walls probed from above are
-//                       steep in every frame, and so is LiDAR canopy).
+//                       themselves) plus the fraction of step pairs that fold back.
+//                       Spherical is chosen when at least 70% of the steps are TLS sweep
+//                       steps (along one angle by the scan's regular angular step); else the
+//                       planar candidate with the lowest score among xy and the view axes more
+//                       than 10° from z — xy when its score is within max(0.005, 10%) of it
+//                       (walls probed from above are steep in every frame, LiDAR canopy too).
 //          report  (optional) the candidates' scores and the choice
 // Pre:     finite coordinates.
 // Cost:    O(n) for xy and view; O(n) plus O(m k) for the normals (m ≤ 4096 samples, k
@@ -42,5 +43,10 @@ Frame resolve_frame(const std::vector<std::array<double, 3>>& pts, const FrameRe
 // The fraction of consecutive steps that are steep in frame f (footprint step < ¼ of the 3-D
 // step), over steps no longer than 3 × the median 3-D step (a sample of at most 1M steps).
 double steep_step_fraction(const std::vector<std::array<double, 3>>& pts, const Frame& f);
+
+// The fraction of consecutive step pairs (both no longer than 3 × the median 3-D step) whose
+// footprint directions turn back (> 90°): scan lines fold in a frame that is not the
+// scanner's (a range image's depth jumps, seen along another axis).
+double fold_fraction(const std::vector<std::array<double, 3>>& pts, const Frame& f);
 
 } // namespace scanpath::geom
