@@ -12,6 +12,62 @@
 
 #include <cmath>
 
+namespace {
+
+// One "key value" line of the figures, also put into the --report JSON under "eval".
+void put_figure(std::string& out, scanpath::io::Json& report, const char* k, double v) {
+    out += k;
+    out += ' ';
+    scanpath::io::append_number(out, v);
+    out += '\n';
+    report["eval"][k] = v;
+}
+
+// The mesh's size and its crease cover, the first figures of both modes.
+void put_crease_figures(std::string& out, scanpath::io::Json& report, const scanpath::MeshData& m,
+                        const scanpath::features::CreaseCoverage& cc) {
+    put_figure(out, report, "vertices", static_cast<double>(m.vertices.size()));
+    put_figure(out, report, "faces", static_cast<double>(m.faces.size()));
+    put_figure(out, report, "crease_coverage", cc.fraction);
+    put_figure(out, report, "crease_length", cc.length);
+    put_figure(out, report, "crease_covered", cc.covered);
+    put_figure(out, report, "sharp_edges", static_cast<double>(cc.sharp_edges));
+}
+
+// A scanner-scene truth (scan-generate --scene; header key scanner=) has no height field and
+// no plate: only the aligned cover of its visible creases (--creases) is measured.
+void scene_crease_cover(scanpath::cli::Context& ctx, const scanpath::synth::Truth& truth,
+                        const std::string& creases_file, double radius) {
+    using namespace scanpath;
+    if (creases_file.empty()) {
+        throw UsageError("a scanner-scene truth needs --creases FILE (scan-generate --scene "
+                         "--truth PREFIX writes PREFIX.creases)");
+    }
+    double spacing = 0;
+    const auto ls = truth.header.find("line_spacing");
+    if (ls == truth.header.end() || !io::parse_double(ls->second, spacing) || !(spacing > 0)) {
+        throw InputError("truth", 1, "truth header lacks a positive line_spacing");
+    }
+    std::vector<features::TruthCurve> creases;
+    for (const auto& c : synth::read_curves(creases_file)) {
+        creases.push_back({c.kind, c.closed, c.pts, c.label});
+    }
+    const MeshData m = io::read_ply(ctx.input());
+    features::CreaseCoverageOptions copt;
+    copt.radius = radius > 0 ? radius : spacing / 2;
+    const auto cc = features::crease_coverage(m, creases, copt);
+    const auto obj = truth.header.find("object");
+    std::string out = "# eval-mesh: scene " +
+                      (obj == truth.header.end() ? std::string("?") : obj->second) +
+                      ", path spacing ";
+    io::append_number(out, spacing);
+    out += '\n';
+    put_crease_figures(out, ctx.report, m, cc);
+    ctx.output().write(out);
+}
+
+} // namespace
+
 int main(int argc, char** argv) {
     using namespace scanpath;
     std::string truth_file, creases_file, outline_file, write_mesh;
@@ -37,6 +93,8 @@ int main(int argc, char** argv) {
         "                    centroid is on the footprint (vertical_rms_all: all faces).\n"
         "The truth file (scan-generate --truth PREFIX writes PREFIX.truth) names the object; its\n"
         "geometry, creases and outline are regenerated (or read from --creases/--outline).\n"
+        "A scanner-scene truth (scan-generate --scene, header key scanner=) needs --creases\n"
+        "and gives the crease figures only (scripts/eval-tls measures the rest).\n"
         "Baselines on the same points: --delaunay re-flips the mesh to the plain Delaunay\n"
         "triangulation of its vertices (give it path-triangulate's output), --trim-max-edge K\n"
         "then removes triangles with an edge longer than K x phi (the naive trim), --trim-inf\n"
@@ -68,6 +126,10 @@ int main(int argc, char** argv) {
         },
         [&](cli::Context& ctx) {
             const synth::Truth truth = synth::read_truth(truth_file);
+            if (truth.header.count("scanner") > 0) {
+                scene_crease_cover(ctx, truth, creases_file, radius);
+                return;
+            }
             auto hv = [&](const char* k) -> std::string {
                 auto it = truth.header.find(k);
                 if (it == truth.header.end())
@@ -153,22 +215,11 @@ int main(int argc, char** argv) {
             const auto va = features::vertical_error(m, height);
 
             std::string out;
-            auto put = [&](const char* k, double v) {
-                out += k;
-                out += ' ';
-                io::append_number(out, v);
-                out += '\n';
-                ctx.report["eval"][k] = v;
-            };
+            auto put = [&](const char* k, double v) { put_figure(out, ctx.report, k, v); };
             out += "# eval-mesh: object " + hv("object") + ", path spacing ";
             io::append_number(out, S);
             out += " " + units + "\n";
-            put("vertices", static_cast<double>(m.vertices.size()));
-            put("faces", static_cast<double>(m.faces.size()));
-            put("crease_coverage", cc.fraction);
-            put("crease_length", cc.length);
-            put("crease_covered", cc.covered);
-            put("sharp_edges", static_cast<double>(cc.sharp_edges));
+            put_crease_figures(out, ctx.report, m, cc);
             put("crease_missed_along_not_sharp", cc.along_not_sharp);
             put("crease_missed_sharp_not_along", cc.sharp_not_along);
             put("crease_missed_neither", cc.neither);

@@ -75,6 +75,13 @@ void write_text(const std::string& file, const std::string& text) {
     o.commit();
 }
 
+void write_curves_file(const std::string& file, const std::vector<scanpath::synth::Curve>& curves,
+                       double mm_per_unit) {
+    scanpath::io::Output o(file);
+    scanpath::synth::write_curves(o, curves, mm_per_unit);
+    o.commit();
+}
+
 void run_scene(scanpath::cli::Context& ctx, SceneArgs a, std::size_t points, bool points_given,
                std::uint64_t seed, const std::string& truth) {
     using namespace scanpath;
@@ -101,12 +108,8 @@ void run_scene(scanpath::cli::Context& ctx, SceneArgs a, std::size_t points, boo
         write_text(truth + ".truth", synth::scene_truth_text(s, ctx.common.units, mpu));
         write_text(truth + ".returns", synth::scene_returns_text(s));
         write_text(truth + ".scene", synth::scene_text(s, ctx.common.units, mpu));
-        io::Output c(truth + ".creases");
-        synth::write_curves(c, s.creases, mpu);
-        c.commit();
-        io::Output o(truth + ".silhouette");
-        synth::write_curves(o, s.silhouette, mpu);
-        o.commit();
+        write_curves_file(truth + ".creases", s.creases, mpu);
+        write_curves_file(truth + ".silhouette", s.silhouette, mpu);
     }
     ctx.output().write(synth::scene_points_text(s, mpu));
     ctx.report["object"] = a.scene;
@@ -305,12 +308,8 @@ int main(int argc, char** argv) {
                 io::Output t(truth + ".truth");
                 synth::write_truth(t, scan, ctx.common.units, mpu);
                 t.commit();
-                io::Output c(truth + ".creases");
-                synth::write_curves(c, scan.creases, mpu);
-                c.commit();
-                io::Output o(truth + ".outline");
-                synth::write_curves(o, scan.outline, mpu);
-                o.commit();
+                write_curves_file(truth + ".creases", scan.creases, mpu);
+                write_curves_file(truth + ".outline", scan.outline, mpu);
                 ctx.log.info("truth: {}.truth, {}.creases ({} curves), {}.outline ({} curves)",
                              truth, truth, scan.creases.size(), truth, scan.outline.size());
             }
