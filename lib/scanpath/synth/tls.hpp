@@ -5,7 +5,8 @@
 // point for every return, in acquisition order, x y z in world coordinates (mm), no markers:
 //   tls    a scanner at `position` sweeping spherically: vertical sweeps of constant azimuth
 //          (elevation increasing; serpentine: alternately up and down), azimuth stepped
-//          left to right (counter-clockwise seen from above), equal angular steps.
+//          from the scanner's right to its left (counter-clockwise seen from above), equal
+//          angular steps.
 //   range  parallel rays along `view` from a grid of rows (along the grid's u axis, stepped
 //          along w), as an optical range camera or a line scanner moving along w.
 // Beams that hit nothing give no point (nothing exists beyond the scene), a dropout gives no
