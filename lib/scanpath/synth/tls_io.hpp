@@ -27,6 +27,12 @@
 
 namespace scanpath::synth {
 
+// scene_points_text / scene_truth_text / scene_returns_text / scene_text: the formats above
+// as text, one line per point or record.
+// Input:   s the scan; units the name written in the headers; mm_per_unit its size in mm
+// Output:  the file's text (the tool writes it through io::Output: temporary, then rename)
+// Cost:    O(points) time and memory (about 40 bytes a point)
+// Determinism: shortest round-trip numbers; the bytes depend only on s and the arguments
 std::string scene_points_text(const SceneScan& s, double mm_per_unit = 1.0);
 std::string scene_truth_text(const SceneScan& s, const std::string& units = "mm",
                              double mm_per_unit = 1.0);

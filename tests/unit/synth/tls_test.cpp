@@ -229,3 +229,29 @@ TEST_CASE("generate_scene_scan: bad specs are usage errors", "[synth]") {
     CHECK(parse_scene("tls-plane-box") == Scene::TlsPlaneBox);
     CHECK_THROWS_AS(parse_scene("box"), scanpath::UsageError);
 }
+
+TEST_CASE("generate_scene_scan: 3 to 15 m, 0.2 to 2 mm noise: counts near the target, noise "
+          "along the beam",
+          "[synth]") {
+    const double distance = GENERATE(3000.0, 15000.0);
+    const double sigma = GENERATE(0.2, 2.0);
+    SceneSpec sp;
+    sp.scene = Scene::TlsSphere;
+    sp.distance = distance;
+    sp.noise_range = sigma;
+    sp.mixed = 0;
+    sp.target_points = 4000;
+    const SceneScan s = generate_scene_scan(sp);
+    CHECK(static_cast<double>(s.points.size()) == Approx(4000).epsilon(0.15));
+    // the range error of every return is its noise: about sigma, along the beam
+    double sum2 = 0;
+    for (const auto& p : s.points) {
+        const V3 d = v_unit(p);
+        const double t = ray_sphere_entry({0, 0, 0}, d, s.scene.face(1).c, 50);
+        if (std::isinf(t)) { // the noise pushed a grazing return off the sphere's disc
+            continue;
+        }
+        sum2 += (v_norm(p) - t) * (v_norm(p) - t);
+    }
+    CHECK(std::sqrt(sum2 / static_cast<double>(s.points.size())) == Approx(sigma).epsilon(0.1));
+}
