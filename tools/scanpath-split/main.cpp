@@ -99,6 +99,10 @@ int scanpath::cli::scanpath_split_main(int argc, char** argv) {
             app.add_option("--jump-angle", jump_angle,
                            "... and is steeper than this, degrees (default 80)")
                 ->check(CLI::Range(1.0, 89.9));
+            app.add_option("--jump-local", opt.outline_opt.jump_local,
+                           "... and exceeds this x the surface's own rise around it (median "
+                           "|dz| of the three steps before or after; default 3)")
+                ->check(CLI::NonNegativeNumber);
             app.add_option("--gap-factor", opt.outline_opt.gap_factor,
                            "A footprint step above this x spacing is a gap (default 4)")
                 ->check(CLI::PositiveNumber);

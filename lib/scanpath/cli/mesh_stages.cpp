@@ -289,7 +289,8 @@ MeshStage trim_boundary_stage() {
         "plate's; besides, every triangle with an edge between two surface points whose\n"
         "height jump exceeds max(jump_sigmas x precision, jump_slope x footprint length)\n"
         "(the header's values: 8, tan 80 deg) spans an occlusion and is removed (--no-jumps\n"
-        "keeps them). Scanner frames (header frame=...): the mesh and the boundary are\n"
+        "keeps them); components of fewer than --min-component (10) faces, the islands that\n"
+        "grazing returns and mixed pixels leave beside a silhouette, are dropped. Scanner frames (header frame=...): the mesh and the boundary are\n"
         "written in world coordinates (--keep-frame: in the frame).";
     st.setup = [S](CLI::App& app, CommonOptions&) {
         auto& opt = S->opt;
@@ -338,6 +339,9 @@ MeshStage trim_boundary_stage() {
         app.add_flag("--no-jumps", S->no_jumps,
                      "Keep triangles spanning a depth jump (default: removed where "
                      "scanpath-split marked the outline, header outline=scan)");
+        app.add_option("--min-component", opt.min_component_faces,
+                       "Where the outline was marked without a plate: drop mesh components of "
+                       "fewer faces (default 10; 0 keeps all)");
         app.add_flag("--keep-frame", S->keep_frame,
                      "Write a scanner-frame mesh in its frame coordinates (u v h) instead of "
                      "world coordinates");

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <optional>
 #include <set>
@@ -143,24 +144,41 @@ std::vector<std::uint8_t> classify_faces(const MeshData& m, bool use_inf, double
     return out;
 }
 
-bool is_jump_edge(const PathPoint& a, const PathPoint& b, double precision, double jump_sigmas,
-                  double jump_slope) {
+JumpTest::JumpTest(const MeshData& m, double precision, double sigmas, double slope,
+                   double local)
+    : m_(m), floor_(sigmas * precision), slope_(slope), local_(local),
+      rise_(local > 0 ? m.vertices.size() : 0, std::numeric_limits<float>::infinity()) {
+    if (!(local > 0))
+        return;
+    for (const auto& e : m.edges) {
+        if (e.kind != EdgeKind::Path)
+            continue;
+        const float dh = static_cast<float>(std::fabs(m.vertices[e.a].z - m.vertices[e.b].z));
+        rise_[e.a] = std::min(rise_[e.a], dh);
+        rise_[e.b] = std::min(rise_[e.b], dh);
+    }
+}
+
+bool JumpTest::operator()(std::uint32_t ia, std::uint32_t ib) const {
+    const PathPoint &a = m_.vertices[ia], &b = m_.vertices[ib];
     if (a.inf || b.inf)
         return false;
     const double l = std::hypot(b.x - a.x, b.y - a.y);
-    return std::fabs(b.z - a.z) > std::max(jump_sigmas * precision, jump_slope * l);
+    const double dh = std::fabs(b.z - a.z);
+    if (!(dh > std::max(floor_, slope_ * l)))
+        return false;
+    if (!(local_ > 0))
+        return true;
+    const std::uint32_t far = b.z < a.z ? ib : ia; // the lower end: the far side
+    return !std::isfinite(rise_[far]) || dh > local_ * static_cast<double>(rise_[far]);
 }
 
 std::uint64_t remove_jump_faces(const MeshData& m, std::vector<std::uint8_t>& cls,
-                                double precision, double jump_sigmas, double jump_slope) {
+                                const JumpTest& jump) {
     std::uint64_t removed = 0;
     for (std::size_t f = 0; f < m.faces.size(); ++f) {
         const auto& t = m.faces[f];
-        bool jump = false;
-        for (int k = 0; k < 3 && !jump; ++k)
-            jump = is_jump_edge(m.vertices[t[k]], m.vertices[t[(k + 1) % 3]], precision,
-                                jump_sigmas, jump_slope);
-        if (jump) {
+        if (jump(t[0], t[1]) || jump(t[1], t[2]) || jump(t[2], t[0])) {
             removed += cls[f] == kKeep;
             cls[f] |= kJump;
         }
@@ -651,6 +669,40 @@ std::vector<std::vector<std::uint32_t>> boundary_loops(const Faces& faces, const
 
 std::vector<std::vector<std::uint32_t>> boundary_loops(const MeshData& m) {
     return boundary_loops(m.faces, HalfEdges(m));
+}
+
+std::vector<std::uint8_t> small_components(const MeshData& m, std::size_t min_faces) {
+    const std::size_t nf = m.faces.size();
+    std::vector<std::uint32_t> parent(nf);
+    for (std::size_t f = 0; f < nf; ++f)
+        parent[f] = static_cast<std::uint32_t>(f);
+    auto find = [&](std::uint32_t f) {
+        while (parent[f] != f)
+            f = parent[f] = parent[parent[f]];
+        return f;
+    };
+    // faces sharing an edge: sort the (smaller, larger vertex, face) triples
+    std::vector<std::array<std::uint32_t, 3>> ends;
+    ends.reserve(3 * nf);
+    for (std::size_t f = 0; f < nf; ++f)
+        for (int k = 0; k < 3; ++k) {
+            const std::uint32_t a = m.faces[f][k], b = m.faces[f][(k + 1) % 3];
+            ends.push_back({std::min(a, b), std::max(a, b), static_cast<std::uint32_t>(f)});
+        }
+    std::sort(ends.begin(), ends.end());
+    for (std::size_t i = 1; i < ends.size(); ++i)
+        if (ends[i][0] == ends[i - 1][0] && ends[i][1] == ends[i - 1][1]) {
+            const std::uint32_t x = find(ends[i][2]), y = find(ends[i - 1][2]);
+            if (x != y)
+                parent[std::max(x, y)] = std::min(x, y);
+        }
+    std::vector<std::uint32_t> size(nf, 0);
+    for (std::size_t f = 0; f < nf; ++f)
+        ++size[find(static_cast<std::uint32_t>(f))];
+    std::vector<std::uint8_t> drop(nf, 0);
+    for (std::size_t f = 0; f < nf; ++f)
+        drop[f] = size[find(static_cast<std::uint32_t>(f))] < min_faces;
+    return drop;
 }
 
 std::vector<std::array<std::uint32_t, 3>>

@@ -28,18 +28,27 @@ enum TrimReason : std::uint8_t {
 // Cost: O(F + E log E).
 std::vector<std::uint8_t> classify_faces(const MeshData& m, bool use_inf, double max_edge_len);
 
-// Occlusion bridges (SPEC §9, scans without a plate): a face with an edge between two
-// surface vertices whose height jump exceeds max(jump_sigmas × precision, jump_slope × l)
-// (l the edge's footprint length) spans a depth jump — an occlusion or a silhouette seen
-// edge-on, between two paths as well as along one — and is removed (TrimReason kJump).
-// The same rule as scanpath-split's jumps (geom/scan_outline.hpp).
-// Input:   m (frame coordinates), cls from classify_faces (updated in place)
-// Output:  the number of faces newly removed. Cost: O(F).
+// Occlusion bridges (SPEC §9, scans without a plate): an edge between two surface vertices
+// a, b spans a depth jump — an occlusion or a silhouette seen edge-on, between two paths as
+// well as along one — when its height jump exceeds max(sigmas × precision, slope × l) (l its
+// footprint length) and, with local > 0, local × the far (lower) end's own rise (the smallest
+// |Δh| of a path edge there: a surface seen at grazing angles rises steeply along its paths
+// too; the surface an occluder hides does not). The same rule as scanpath-split's jumps
+// (geom/scan_outline.hpp).
+class JumpTest {
+public:
+    JumpTest(const MeshData& m, double precision, double sigmas, double slope, double local);
+    bool operator()(std::uint32_t a, std::uint32_t b) const;
+
+private:
+    const MeshData& m_;
+    double floor_, slope_, local_;
+    std::vector<float> rise_; // per vertex: the smallest |Δh| of its path edges
+};
+// Faces with a jump edge are removed (TrimReason kJump). Output: the number of faces newly
+// removed. Cost: O(F + E).
 std::uint64_t remove_jump_faces(const MeshData& m, std::vector<std::uint8_t>& cls,
-                                double precision, double jump_sigmas, double jump_slope);
-// Whether the edge a–b (both surface points) is such a jump.
-bool is_jump_edge(const PathPoint& a, const PathPoint& b, double precision, double jump_sigmas,
-                  double jump_slope);
+                                const JumpTest& jump);
 
 // Bridge peeling (beyond [A]; run after classify_faces with the ∞ rule). Where an ∞-path is
 // replaced by one ∞-edge between its end points (SPEC §5.2, TDS∞), noisy surface points at
@@ -121,5 +130,10 @@ fill_notches(const MeshData& m, const std::vector<std::uint8_t>& keep, double ma
 // half-edge (source, target) and are listed in that order.
 // Cost: O(F log F).
 std::vector<std::vector<std::uint32_t>> boundary_loops(const MeshData& m);
+
+// Faces of connected components (across shared edges) with fewer than min_faces faces: 1 to
+// drop, 0 to keep. On a scan without a plate, the islands a silhouette's grazing returns and
+// mixed pixels leave beside the outline. Cost: O(F α(F)).
+std::vector<std::uint8_t> small_components(const MeshData& m, std::size_t min_faces);
 
 } // namespace scanpath::features

@@ -102,7 +102,26 @@ bool is_outline_cut(const P3& a, const P3& b, double spacing, double precision,
 
 namespace {
 
-// The runs of one path [b, e) between outline cuts, as [first, last] index pairs.
+// The height change the far side of step i → i+1 of the path [b, e) shows on its own: the
+// median |Δh| of the three steps after it for a step down (away from the scanner), of the
+// three before it for a step up (0 when the side has no steps). An occlusion hides the far
+// side behind the near one: past the jump the far surface goes on at its own, lower rise; a
+// surface seen at grazing angles rises as steeply on its far side as in the step.
+double far_side_rise(const std::vector<P3>& pts, std::size_t b, std::size_t e, std::size_t i) {
+    auto median3 = [&](std::size_t from, std::size_t to) { // steps [from, to)
+        double v[3];
+        std::size_t k = 0;
+        for (std::size_t j = from; j < to && k < 3; ++j)
+            v[k++] = std::fabs(pts[j + 1][2] - pts[j][2]);
+        std::sort(v, v + k);
+        return k ? v[k / 2] : 0.0;
+    };
+    const bool down = pts[i + 1][2] < pts[i][2];
+    return down ? median3(i + 1, std::min(e - 1, i + 4)) : median3(i >= b + 3 ? i - 3 : b, i);
+}
+
+// The runs of one path [b, e) between outline cuts, as [first, last] index pairs. A jump is
+// also far above its far side's own rise (jump_local × far_side_rise).
 std::vector<std::array<std::size_t, 2>> runs_of(const std::vector<P3>& pts, std::size_t b,
                                                 std::size_t e, double spacing, double precision,
                                                 const OutlineOptions& opt, OutlineMarks& m) {
@@ -111,6 +130,9 @@ std::vector<std::array<std::size_t, 2>> runs_of(const std::vector<P3>& pts, std:
     for (std::size_t i = b; i + 1 < e; ++i) {
         bool jump = false;
         if (!is_outline_cut(pts[i], pts[i + 1], spacing, precision, opt, &jump))
+            continue;
+        if (jump && footprint(pts[i], pts[i + 1]) <= opt.gap_factor * spacing &&
+            std::fabs(pts[i + 1][2] - pts[i][2]) <= opt.jump_local * far_side_rise(pts, b, e, i))
             continue;
         m.jumps += jump;
         m.gaps += !jump;

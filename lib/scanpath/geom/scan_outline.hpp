@@ -4,8 +4,12 @@
 // [A] trims the mesh at ∞-points, the returns on the plate the object stands on. Optical and
 // laser scans have no plate, but their scan lines still say where the object is not:
 //   jump   a step i → i+1 of a path whose height jump |Δh| exceeds
-//          max(jump_sigmas × precision, jump_slope × l) (l the footprint step): an occlusion or
-//          a silhouette (the steepest slope a scanner resolves is about 80°, tan 80° = 5.67);
+//          max(jump_sigmas × precision, jump_slope × l) (l the footprint step) and
+//          jump_local × the far side's own rise (the median |Δh| of the three steps past the
+//          jump on its lower side): an occlusion or a silhouette — the steepest slope a
+//          scanner resolves is about 80° (tan 80° = 5.67); a surface seen at still more
+//          grazing angles goes on as steeply past the step, the surface an occluder hides
+//          goes on at its own rise;
 //   gap    a footprint step l > gap_factor × spacing: no returns in between (a dropout, the
 //          background between two parts);
 //   end    the first and the last point of a path (a row of a range image ends where the
@@ -41,6 +45,8 @@ struct OutlineOptions {
     double jump_sigmas = 8;             // a jump is above this many × the precision ...
     double jump_slope = 5.671281819617709; // ... and steeper than this (tan 80°)
     double gap_factor = 4;              // a footprint step above this × spacing is a gap
+    double jump_local = 0; // > 0: a jump also exceeds this × the median |Δh| of the three steps
+                           // on its far (lower) side
 };
 
 struct VirtualPoint {

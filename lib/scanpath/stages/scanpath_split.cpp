@@ -549,6 +549,7 @@ SplitResult split_paths(const std::vector<P3>& pts, const SplitOptions& opt, spd
         H.set_stat("outline", std::string("scan"));
         H.set_stat("jump_sigmas", opt.outline_opt.jump_sigmas);
         H.set_stat("jump_slope", opt.outline_opt.jump_slope);
+        H.set_stat("jump_local", opt.outline_opt.jump_local);
         H.set_stat("virtual_points", std::to_string(res.outline.points.size()));
         if (log)
             log->info("outline without a plate: {} jumps, {} gaps, {} path ends, {} isolated "

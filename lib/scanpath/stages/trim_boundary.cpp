@@ -22,7 +22,7 @@ namespace {
 // The jump rule of a scan whose outline scanpath-split marked (header outline=scan): its
 // precision and thresholds, or nullopt.
 struct JumpRule {
-    double precision = 0, sigmas = 0, slope = 0;
+    double precision = 0, sigmas = 0, slope = 0, local = 0;
 };
 std::optional<JumpRule> jump_rule(const StreamHeader& h, const TrimOptions& opt) {
     if (!opt.jumps || h.stat("outline").value_or("") != "scan")
@@ -31,20 +31,16 @@ std::optional<JumpRule> jump_rule(const StreamHeader& h, const TrimOptions& opt)
                s = h.stat_number("jump_slope");
     if (!p || !k || !s || !(*p >= 0) || !(*k > 0) || !(*s > 0))
         return std::nullopt;
-    return JumpRule{*p, *k, *s};
+    return JumpRule{*p, *k, *s, h.stat_number("jump_local").value_or(0.0)};
 }
 
 // Drop the notch triangles that would span a depth jump.
 void drop_jump_triangles(const MeshData& m, std::vector<std::array<std::uint32_t, 3>>& extra,
                          const JumpRule& j) {
+    const features::JumpTest jump(m, j.precision, j.sigmas, j.slope, j.local);
     extra.erase(std::remove_if(extra.begin(), extra.end(),
                                [&](const std::array<std::uint32_t, 3>& t) {
-                                   for (int k = 0; k < 3; ++k)
-                                       if (features::is_jump_edge(m.vertices[t[k]],
-                                                                  m.vertices[t[(k + 1) % 3]],
-                                                                  j.precision, j.sigmas, j.slope))
-                                           return true;
-                                   return false;
+                                   return jump(t[0], t[1]) || jump(t[1], t[2]) || jump(t[2], t[0]);
                                }),
                 extra.end());
 }
@@ -108,7 +104,10 @@ TrimResult trim(const MeshData& in, MeshData* release, const TrimOptions& opt, i
     auto cls = features::classify_faces(in, opt.use_inf && has_inf, max_len);
     const auto jumps = jump_rule(in.header, opt);
     const std::uint64_t by_jump =
-        jumps ? features::remove_jump_faces(in, cls, jumps->precision, jumps->sigmas, jumps->slope)
+        jumps ? features::remove_jump_faces(
+                    in, cls,
+                    features::JumpTest(in, jumps->precision, jumps->sigmas, jumps->slope,
+                                       jumps->local))
               : 0;
     if (opt.use_inf && has_inf && opt.span_factor > 0)
         features::peel_bridges(in, cls, opt.span_factor * S);
@@ -157,6 +156,14 @@ TrimResult trim(const MeshData& in, MeshData* release, const TrimOptions& opt, i
     }
     std::vector<std::vector<std::uint32_t>> loops;
     res.mesh = features::keep_faces(*base, cls, extra, &loops);
+    std::uint64_t islands = 0;
+    if (jumps && opt.min_component_faces > 0) {
+        const auto drop = features::small_components(res.mesh, opt.min_component_faces);
+        for (auto d : drop)
+            islands += d;
+        if (islands)
+            res.mesh = features::keep_faces(res.mesh, drop, {}, &loops);
+    }
     if (max_len > 0)
         res.mesh.header.set_stat("trim_max_edge", max_len);
     double total = 0;
@@ -191,8 +198,10 @@ TrimResult trim(const MeshData& in, MeshData* release, const TrimOptions& opt, i
     R["removed"]["inf_edge"] = by_inf_edge;
     R["removed"]["long_edge"] = by_length;
     R["removed"]["span"] = by_span;
-    if (jumps)
+    if (jumps) {
         R["removed"]["jump"] = by_jump;
+        R["removed"]["island"] = islands;
+    }
     R["max_edge_length"] = max_len;
     R["half_way"]["faces_split"] = split;
     R["half_way"]["foot"] = foot_used;

@@ -49,6 +49,8 @@ struct TrimOptions {
     bool jumps = true;      // remove faces spanning a depth jump where scanpath-split marked
                             // the outline (header outline=scan; features::remove_jump_faces)
     bool world = true;      // write a scanner-frame mesh in world coordinates (SPEC §9)
+    std::size_t min_component_faces = 10; // with the jump rule: drop components with fewer
+                                          // faces (islands beside a silhouette)
 };
 
 struct TrimResult {

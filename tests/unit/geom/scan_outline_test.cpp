@@ -94,3 +94,30 @@ TEST_CASE("mark_outline: a path end covered by another path's returns gets no vi
     CHECK(m.covered == 2); // after 4 (point 5 is there) and before 5 (point 4)
     CHECK(m.points.size() == 2);
 }
+
+TEST_CASE("mark_outline: with jump_local, a grazing surface is no jump, an occlusion is",
+          "[geom]") {
+    // a face-on part (h = 0), then a surface at 84° (tan = 9.5) going away, then an occlusion
+    // down to a far, face-on surface
+    std::vector<P3> pts;
+    for (int i = 0; i < 5; ++i)
+        pts.push_back({1.0 * i, 0, 0});
+    for (int i = 1; i <= 5; ++i)
+        pts.push_back({4.0 + i, 0, -9.5 * i});
+    for (int i = 1; i <= 5; ++i)
+        pts.push_back({9.0 + i, 0, -200});
+    geom::OutlineOptions opt;
+    opt.jump_local = 3;
+    std::vector<std::uint8_t> inf(pts.size(), 0);
+    const auto m = geom::mark_outline(pts, {0}, inf, 1.0, 0.01, opt);
+    // the step down to h = -200, and at most the grazing step just before it (its far side's
+    // three steps hold the jump and the flat far surface)
+    CHECK(m.jumps >= 1);
+    CHECK(m.jumps <= 2);
+    bool before_far = false;
+    for (const auto& v : m.points)
+        before_far = before_far || (v.at == 10 && v.before);
+    CHECK(before_far);
+    std::vector<std::uint8_t> inf0(pts.size(), 0);
+    CHECK(geom::mark_outline(pts, {0}, inf0, 1.0, 0.01).jumps == 6); // without: every step
+}
