@@ -87,6 +87,16 @@ check "scan2mesh both ways exit 0" '[ $rc1 = 0 ] && [ $rc2 = 0 ]'
 check "scan2mesh: same mesh" 'cmp -s "$tmp/m1.ply" "$tmp/m2.ply"'
 check "scan2mesh: same boundary" 'cmp -s "$tmp/b1.txt" "$tmp/b2.txt"'
 check "scan2mesh --keep: same intermediate meshes" 'cmp -s "$tmp/k1/5-triangulate.ply" "$tmp/k2/5-triangulate.ply" && cmp -s "$tmp/k1/6-features.ply" "$tmp/k2/6-features.ply"'
+v=$(SCANPATH_BIN=$bin "$s2m" --version); rc=$?
+check "scan2mesh --version: the tools' version" '[ $rc = 0 ] && [ "$v" = "scan2mesh $(scanpath-split --version | cut -d" " -f2)" ]'
+# compute-phase progress (--progress: drawn on stderr even off a terminal) leaves the data alone
+path-triangulate "$tmp/paths.txt" --steiner-z first --progress 2> /dev/null |
+    feature-graph --max-turn 40 --progress 2> /dev/null |
+    trim-boundary --boundary "$tmp/gb.txt" -o "$tmp/g7.ply" --progress 2> /dev/null
+check "--progress: same mesh and boundary" 'cmp -s "$tmp/p7.ply" "$tmp/g7.ply" && cmp -s "$tmp/pb.txt" "$tmp/gb.txt"'
+mesh-compare "$tmp/p7.ply" "$tmp/p5.ply" > "$tmp/mc1.txt" &&
+    mesh-compare "$tmp/p7.ply" "$tmp/p5.ply" --progress > "$tmp/mc2.txt" 2> /dev/null
+check "mesh-compare --progress: same figures" 'cmp -s "$tmp/mc1.txt" "$tmp/mc2.txt"'
 SCANPATH_BIN=$bin "$s2m" "$tmp/scan.xyz" -o "$tmp/m3.ply" --feature-opt '--crease-angle 500' \
     2> "$tmp/err"; rc=$?
 check "scan2mesh names the failing stage inside scanpath-mesh" '[ $rc = 1 ] && grep -q "stage feature-graph failed (exit 2)" "$tmp/err" && [ ! -e "$tmp/m3.ply" ]'

@@ -16,6 +16,12 @@ int scanpath::cli::bend_detect_main(int argc, char** argv) {
     info.example = "scanpath-split scan.xyz | path-filter | bend-detect --all-valuations -o b.txt";
     info.memory = cli::Memory::PerPath;
     info.notes =
+        "What a mark means: a bend of one path's profile, a crease candidate. On smooth noisy\n"
+        "ground some points bend by chance beyond the thresholds (a generated plane: 1.3% of\n"
+        "the points at 0.01 mm noise, 22% at 0.025 mm); feature-graph's crease fit, which\n"
+        "sees the surface across the neighbouring paths, drops those and keeps the creases\n"
+        "(the mesh's feature edges, kind 3). Raise --threshold or use --filter-z for fewer\n"
+        "marks here (docs/filter-and-bends.md).\n"
         "Method (SPEC §4, Alberts 2004 §4) on each path's profile (w = projected arc length, z):\n"
         "  av  angle valuation: min(0.9, F(turning angle)), or a share of the angle between\n"
         "      p[i-1]p[i] and p[i+1]p[i+2] when |p[i]p[i+1]| <= --second-max-step;\n"

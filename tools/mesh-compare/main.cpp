@@ -1,4 +1,5 @@
 // mesh-compare: distances between two meshes (or a mesh and a point set) for regression tests.
+#include "scanpath/cli/phase_progress.hpp"
 #include "scanpath/cli/tool_main.hpp"
 #include "scanpath/core/errors.hpp"
 #include "scanpath/io/format_number.hpp"
@@ -63,7 +64,10 @@ int main(int argc, char** argv) {
                 throw InputError(a_path, 0, "no points");
             if (b.vertices.empty())
                 throw InputError(b_path, 0, "no points");
-            const auto r = compare_meshes(a, b, opt);
+            cli::PhaseProgress progress(ctx.progress_enabled(), "mesh-compare");
+            MeshCompareOptions run_opt = opt; // with the display, which lives here only
+            run_opt.progress = progress.callback();
+            const auto r = compare_meshes(a, b, run_opt);
             const double value = compare_metric(r, metric);
             io::Json j = mesh_compare_json(r);
             std::string text = mesh_compare_text(r);

@@ -3,6 +3,7 @@
 // (stage_main) and the in-process chain (chain_main, scanpath-mesh) are the same code.
 #include "scanpath/cli/mesh_stages.hpp"
 
+#include "scanpath/cli/phase_progress.hpp"
 #include "scanpath/core/errors.hpp"
 #include "scanpath/io/path_stream.hpp"
 #include "scanpath/io/ply.hpp"
@@ -97,7 +98,10 @@ MeshStage path_triangulate_stage() {
             opt.energies = true;
         io::PathReader reader(ctx.input());
         io::Json rep = io::Json::object();
-        MeshData m = read_and_triangulate(reader, opt, ctx.history, &ctx.log, rep);
+        PhaseProgress progress(ctx.progress_enabled(), "path-triangulate");
+        PathTriangulateOptions run_opt = opt; // with the display, which lives here only
+        run_opt.progress = progress.callback();
+        MeshData m = read_and_triangulate(reader, run_opt, ctx.history, &ctx.log, rep);
         ctx.report = std::move(rep);
         return m;
     };
@@ -214,7 +218,10 @@ MeshStage feature_graph_stage() {
             read = io::read_ply(ctx.input());
         // The input is not needed afterwards (the chain's carry or the file's mesh): handed
         // over, so its memory is reused.
-        MeshData out = run_feature_graph(std::move(in ? *in : read), opt,
+        PhaseProgress progress(ctx.progress_enabled(), "feature-graph");
+        FeatureGraphStageOptions run_opt = opt; // with the display, which lives here only
+        run_opt.progress = progress.callback();
+        MeshData out = run_feature_graph(std::move(in ? *in : read), run_opt,
                                          ctx.report["feature_graph"], &ctx.log);
         out.header.history.push_back(ctx.history);
         return out;
@@ -343,7 +350,10 @@ MeshStage trim_boundary_stage() {
         if (!in)
             read = io::read_ply(ctx.input());
         // The input is not needed afterwards: handed over, so its memory is reused.
-        TrimResult res = run_trim_boundary(std::move(in ? *in : read), opt,
+        PhaseProgress progress(ctx.progress_enabled(), "trim-boundary");
+        TrimOptions run_opt = opt; // with the display, which lives here only
+        run_opt.progress = progress.callback();
+        TrimResult res = run_trim_boundary(std::move(in ? *in : read), run_opt,
                                            ctx.report["trim_boundary"], &ctx.log);
         // The boundary file name is I/O, not processing: keep it out of the history so the
         // same options give the same bytes whatever the file is called.

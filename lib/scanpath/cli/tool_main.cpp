@@ -260,10 +260,12 @@ int run_parsed(const ToolInfo& info, const CommonOptions& common, const std::str
         watcher = std::thread([&] {
             Progress p(true, info.name, "reading input", 0);
             std::unique_lock<std::mutex> lk(pm);
+            std::uint64_t seen = 0; // no redraw once reading stops (the compute phases draw)
             while (!pcv.wait_for(lk, std::chrono::milliseconds(500), [&] { return pdone; })) {
                 const io::LineReader* r = ctx.reader_.load();
-                if (!r || r->bytes_read() == 0)
+                if (!r || r->bytes_read() == 0 || r->bytes_read() == seen)
                     continue;
+                seen = r->bytes_read();
                 if (r->size() && r->bytes_read() >= r->size())
                     continue;
                 p.set_total(r->size());

@@ -32,8 +32,10 @@ MeshData feature_graph_steps(EditableTriangulation& tri, const StreamHeader& hea
         if (auto s = header.stat_number("path_spacing"); s && *s > 0)
             gopt.path_spacing = *s;
     const bool estimated = !(gopt.path_spacing > 0);
-    if (estimated)
+    if (estimated) {
+        report_progress(opt.progress, "path spacing");
         gopt.path_spacing = features::estimate_path_spacing(tri);
+    }
     const double t2 = now_s();
     const unsigned threads =
         opt.threads > 0 ? opt.threads : std::max(1u, std::thread::hardware_concurrency());
@@ -52,6 +54,7 @@ MeshData feature_graph_steps(EditableTriangulation& tri, const StreamHeader& hea
             ro.noise_xy = *sx;
         if (auto phi = header.stat_number("phi"); phi && *phi > 0 && std::isfinite(*phi))
             ro.chord_min_length = 3 * *phi;
+        report_progress(opt.progress, "crease fit");
         fit = features::refine_creases(tri, ro);
         gopt.crease_dir = &fit.dir;
         if (log)
@@ -62,6 +65,7 @@ MeshData feature_graph_steps(EditableTriangulation& tri, const StreamHeader& hea
                       fit.merged, fit.traced, fit.traced_onto);
     }
     const double t3 = now_s();
+    report_progress(opt.progress, "feature graphs");
     const auto G = features::build_feature_graphs(tri, gopt);
     const double t4 = now_s();
     if (log) {
@@ -75,6 +79,7 @@ MeshData feature_graph_steps(EditableTriangulation& tri, const StreamHeader& hea
     for (const auto& e : G.edges)
         not_in_input += !tri.has_edge(e.a, e.b);
     if (opt.delaunay_fraction && !G.edges.empty()) {
+        report_progress(opt.progress, "Delaunay fraction");
         EditableTriangulation dt = tri;
         dt.make_delaunay(true);
         for (const auto& e : G.edges)
@@ -86,6 +91,8 @@ MeshData feature_graph_steps(EditableTriangulation& tri, const StreamHeader& hea
     std::uint64_t per_kind[2] = {0, 0};
     if (opt.insert) {
         for (const auto& e : G.edges) {
+            if ((inserted + failed) % 1024 == 0)
+                report_progress(opt.progress, "inserting edges", inserted + failed, G.edges.size());
             auto r = tri.insert_constraint(e.a, e.b, EdgeKind::Feature, opt.restore_delaunay);
             pieces += r.pieces.size();
             steiner += r.steiner;
@@ -102,6 +109,7 @@ MeshData feature_graph_steps(EditableTriangulation& tri, const StreamHeader& hea
     for (const auto& e : G.edges)
         ++per_kind[e.kind == FeatureKind::Upper ? 0 : 1];
     const double t6 = now_s();
+    report_progress(opt.progress, "output mesh");
     MeshData out = tri.to_mesh();
     const double t7 = now_s();
     if (!out.header.stat("path_spacing"))

@@ -12,6 +12,7 @@
 #pragma once
 
 #include "scanpath/core/mesh_data.hpp"
+#include "scanpath/core/progress.hpp"
 #include "scanpath/features/crease_refine.hpp"
 #include "scanpath/features/feature_graph.hpp"
 #include "scanpath/io/json.hpp"
@@ -35,6 +36,7 @@ struct FeatureGraphStageOptions {
     unsigned threads = 0;           // crease fit and graph threads; 0 = the machine's cores
     double trace_step = 1.0;        // crease tracing step, in path spacings (0 = no tracing)
     features::CreaseRefineOptions refine_opt; // radius is set from refine_radius
+    ProgressFn progress; // phases "crease fit", "feature graphs", "inserting edges" (stderr)
 };
 
 // Runs SPEC §6 steps 1–5 on `in`. Fills `report` (feature points, trees, graphs, edges per

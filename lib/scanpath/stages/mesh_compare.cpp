@@ -76,12 +76,15 @@ std::vector<V3> surface_samples(const MeshData& m, int face_samples) {
     return s;
 }
 
-DistanceStats distances_to(const std::vector<V3>& samples, const mesh::TriangleTree& tree) {
+DistanceStats distances_to(const std::vector<V3>& samples, const mesh::TriangleTree& tree,
+                           const ProgressFn& progress, const char* phase) {
     DistanceStats r;
     if (tree.size() == 0 || samples.empty())
         return r;
     double sum = 0, sum2 = 0;
     for (const V3& q : samples) {
+        if (progress && (r.n & 0xffff) == 0)
+            progress(phase, r.n, samples.size());
         const auto hit = tree.nearest(q);
         const double d = std::sqrt(hit.dist2);
         sum += d;
@@ -97,11 +100,15 @@ DistanceStats distances_to(const std::vector<V3>& samples, const mesh::TriangleT
     return r;
 }
 
-VerticalStats vertical_errors(const std::vector<V3>& samples, const mesh::TriangleTree& tree) {
+VerticalStats vertical_errors(const std::vector<V3>& samples, const mesh::TriangleTree& tree,
+                              const ProgressFn& progress) {
     VerticalStats r;
     const auto& P = tree.points();
     double sum = 0, sum2 = 0;
-    for (const V3& q : samples) {
+    for (std::size_t i = 0; i < samples.size(); ++i) {
+        const V3& q = samples[i];
+        if (progress && (i & 0xffff) == 0)
+            progress("vertical errors", i, samples.size());
         bool found = false;
         double best = 0;
         tree.visit_xy(q.x, q.y, [&](std::uint32_t fi) {
@@ -144,19 +151,22 @@ VerticalStats vertical_errors(const std::vector<V3>& samples, const mesh::Triang
 MeshCompareResult compare_meshes(const MeshData& a, const MeshData& b,
                                  const MeshCompareOptions& opt) {
     MeshCompareResult r;
+    report_progress(opt.progress, "indexing B");
     const auto sa = surface_samples(a, opt.face_samples);
     {
         const auto tb = make_tree(b);
-        r.a_to_b = distances_to(sa, tb);
+        r.a_to_b = distances_to(sa, tb, opt.progress, "distances A to B");
         r.hausdorff = r.a_to_b.max;
         if (!b.faces.empty()) {
-            r.vertical = vertical_errors(sa, tb);
+            r.vertical = vertical_errors(sa, tb, opt.progress);
             r.have_vertical = true;
         }
     }
     // B→A makes sense when A has a surface, or both are point sets.
     if (!a.faces.empty() || b.faces.empty()) {
-        r.b_to_a = distances_to(surface_samples(b, opt.face_samples), make_tree(a));
+        report_progress(opt.progress, "indexing A");
+        r.b_to_a = distances_to(surface_samples(b, opt.face_samples), make_tree(a), opt.progress,
+                                "distances B to A");
         r.have_b_to_a = true;
         r.hausdorff = std::max(r.a_to_b.max, r.b_to_a.max);
     }

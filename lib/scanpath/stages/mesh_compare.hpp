@@ -20,6 +20,7 @@
 #pragma once
 
 #include "scanpath/core/mesh_data.hpp"
+#include "scanpath/core/progress.hpp"
 #include "scanpath/io/json.hpp"
 #include "scanpath/mesh/aabb_tree.hpp"
 #include "scanpath/mesh/vec3.hpp"
@@ -31,6 +32,7 @@ namespace scanpath {
 
 struct MeshCompareOptions {
     int face_samples = 0; // extra samples per face of a mesh (0 = vertices only)
+    ProgressFn progress;  // phases "indexing", "distances A to B", ... (stderr display only)
 };
 
 struct DistanceStats {
@@ -56,9 +58,12 @@ struct MeshCompareResult {
 std::vector<mesh::V3> surface_samples(const MeshData& m, int face_samples);
 // The index of a mesh's triangles, or of its points (as one-point triangles) when it has none.
 mesh::TriangleTree make_tree(const MeshData& m);
-DistanceStats distances_to(const std::vector<mesh::V3>& samples, const mesh::TriangleTree& tree);
+// progress (optional): called as progress(phase, samples done, samples) along the way.
+DistanceStats distances_to(const std::vector<mesh::V3>& samples, const mesh::TriangleTree& tree,
+                           const ProgressFn& progress = {}, const char* phase = "distances");
 // Vertical errors against the tree's triangles (point "triangles" have no height: outside).
-VerticalStats vertical_errors(const std::vector<mesh::V3>& samples, const mesh::TriangleTree& tree);
+VerticalStats vertical_errors(const std::vector<mesh::V3>& samples, const mesh::TriangleTree& tree,
+                              const ProgressFn& progress = {});
 
 MeshCompareResult compare_meshes(const MeshData& a, const MeshData& b,
                                  const MeshCompareOptions& opt);

@@ -33,12 +33,14 @@ MeshData finish_mesh(tri::PathTriangulator& b, StreamHeader header,
     const bool need_work =
         opt.criterion != tri::Criterion::Delaunay || opt.optimize_ea || opt.energies;
     tri::TriangulationWork work;
+    report_progress(opt.progress, "triangulating");
     auto res = b.finish(need_work ? &work : nullptr);
     const double t_tri = now_s();
     std::uint64_t crit_flips = 0;
     tri::EaResult ea;
     double tac_delaunay = -1, abn_delaunay = -1;
     if (need_work && !res.degenerate) {
+        report_progress(opt.progress, "criterion flips");
         if (opt.energies && (opt.criterion != tri::Criterion::Delaunay || opt.optimize_ea)) {
             tac_delaunay = tri::tac_energy(work);
             abn_delaunay = tri::abn_energy(work);

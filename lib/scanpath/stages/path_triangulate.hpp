@@ -13,6 +13,7 @@
 #pragma once
 
 #include "scanpath/core/mesh_data.hpp"
+#include "scanpath/core/progress.hpp"
 #include "scanpath/io/json.hpp"
 #include "scanpath/io/output.hpp"
 #include "scanpath/io/path_stream.hpp"
@@ -33,6 +34,7 @@ struct PathTriangulateOptions {
     bool optimize_ea = false; // --optimize ea (starts from the TAC-greedy triangulation)
     tri::EaOptions ea;
     bool energies = false; // compute TAC and ABN for the report even for --criterion delaunay
+    ProgressFn progress;   // phases "triangulating", "criterion flips" (stderr display only)
 };
 
 // Triangulate a whole path set read from `in` and write the mesh stream to `out`.

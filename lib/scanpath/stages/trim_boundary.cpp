@@ -46,6 +46,7 @@ TrimResult trim(const MeshData& in, MeshData* release, const TrimOptions& opt, i
     if (!(S > 0))
         if (auto h = in.header.stat_number("path_spacing"); h && *h > 0)
             S = *h;
+    report_progress(opt.progress, "classifying faces");
     if (!(S > 0) && opt.use_inf && has_inf && (opt.fill || opt.span_factor > 0 || opt.half_way))
         S = features::estimate_path_spacing(features::EditableTriangulation(in));
     auto cls = features::classify_faces(in, opt.use_inf && has_inf, max_len);
@@ -76,6 +77,7 @@ TrimResult trim(const MeshData& in, MeshData* release, const TrimOptions& opt, i
         const bool noise_free = prec && phi && *phi > 0 && *prec >= 0 && std::isfinite(*prec) &&
                                 !noise_measurable(*prec, *phi);
         fs.enabled = opt.foot && noise_free;
+        report_progress(opt.progress, "half-way split");
         slope = noise_free || !prec ? opt.half_way_slope : opt.half_way_slope_noisy;
         refined = features::split_half_way(in, cls, opt.half_way_factor * S, &split, slope, fs);
         foot_used = fs.enabled;
@@ -89,10 +91,12 @@ TrimResult trim(const MeshData& in, MeshData* release, const TrimOptions& opt, i
     std::vector<std::array<std::uint32_t, 3>> extra;
     if (opt.fill && opt.use_inf && has_inf && removed) {
         fill_len = opt.fill_factor * S;
+        report_progress(opt.progress, "filling notches");
         extra = features::fill_notches(*base, cls, fill_len);
         filled = extra.size();
     }
     std::vector<std::vector<std::uint32_t>> loops;
+    report_progress(opt.progress, "boundary loops");
     res.mesh = features::keep_faces(*base, cls, extra, &loops);
     if (max_len > 0)
         res.mesh.header.set_stat("trim_max_edge", max_len);

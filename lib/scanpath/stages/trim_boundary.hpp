@@ -17,6 +17,7 @@
 #pragma once
 
 #include "scanpath/core/mesh_data.hpp"
+#include "scanpath/core/progress.hpp"
 #include "scanpath/core/types.hpp"
 #include "scanpath/io/json.hpp"
 #include "scanpath/io/output.hpp"
@@ -46,6 +47,7 @@ struct TrimOptions {
     double path_spacing = 0;         // 0 = header stat path_spacing, else estimated
     double span_factor = 4; // > 0: peel faces bridging an ∞ region (features::peel_bridges,
                             // slack = this × S); 0 = off ([A]'s rule exactly)
+    ProgressFn progress;    // phases "classifying faces", "half-way split", ... (stderr only)
 };
 
 struct TrimResult {
