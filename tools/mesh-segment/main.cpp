@@ -30,12 +30,24 @@ scanpath::mesh::Vec3d parse_vec(const std::string& s, const char* opt) {
     return v;
 }
 
+// --curvature-weight: "auto" (-1) or a number >= 0.
+double parse_weight(const std::string& s) {
+    if (s == "auto")
+        return -1;
+    double w = 0;
+    if (!scanpath::io::parse_double(s, w) || !std::isfinite(w) || w < 0)
+        throw scanpath::UsageError("--curvature-weight: expected auto or a number >= 0, got '" + s +
+                                   "'");
+    return w;
+}
+
 } // namespace
 
 int main(int argc, char** argv) {
     using namespace scanpath;
     MeshSegmentOptions opt;
-    std::string points_file, up = "0,0,1", cut_path_file, capacity = "length";
+    std::string points_file, up = "0,0,1", cut_path_file, capacity = "cost", weight = "auto",
+                             seeds = "path";
     std::vector<std::string> split;
     double top_above = std::nan(""), bottom_below = std::nan("");
     bool no_partition = false, read_only = false;
@@ -51,15 +63,18 @@ int main(int argc, char** argv) {
         "points are joined by the cheapest path on the even edge partition (each edge cut into\n"
         "floor(L/d_min) equal intervals, at least one; two interval ends are joined when they\n"
         "share a triangle) with arc cost |pq| (c(K_p) + c(K_q)), c(K) = exp(B K), B =\n"
-        "--curvature-weight. Triangles the path crosses and edges it follows block the dual\n"
-        "graph; what stays connected between the top seeds (highest --top-fraction of the\n"
-        "height range along --up) and the bottom seeds is cut by max-flow/min-cut\n"
-        "(Boykov-Kolmogorov) with capacity = edge length. A crossed triangle goes to the side\n"
-        "with more of its area. Output: the mesh as our ASCII PLY with a face property 'part'\n"
-        "(1 upper, 2 lower), or with --split the two parts; --cut-path writes the path as a\n"
-        "path stream. Input: our PLY (also from stdin) or, through OpenMesh, binary PLY, OFF,\n"
-        "OBJ, STL. Holes, several components and non-manifold edges are fine; control points\n"
-        "on different components are an error.";
+        "--curvature-weight (auto: from the mesh's curvature distribution). Triangles the path\n"
+        "crosses and edges it follows block the dual graph; what stays connected between the\n"
+        "top seeds (the highest --top-fraction of the height range along --up, or above the\n"
+        "path's height range, --seeds) and the bottom seeds is cut by max-flow/min-cut\n"
+        "(Boykov-Kolmogorov) with capacity = edge length x mean c(K) (--cut-capacity). A\n"
+        "crossed triangle goes to the side with more of its area. -v and --report say which\n"
+        "weight, seeds and capacity were used (docs/mesh-segment.md: the defaults measured on\n"
+        "generated jaws and teeth, segment-eval). Output: the mesh as our ASCII PLY with a\n"
+        "face property 'part' (1 upper, 2 lower), or with --split the two parts; --cut-path\n"
+        "writes the path as a path stream. Input: our PLY (also from stdin) or, through\n"
+        "OpenMesh, binary PLY, OFF, OBJ, STL. Holes, several components and non-manifold edges\n"
+        "are fine; control points on different components are an error.";
     return cli::tool_main(
         argc, argv, info,
         [&](CLI::App& app, cli::CommonOptions&) {
@@ -76,9 +91,10 @@ int main(int argc, char** argv) {
                 ->check(CLI::PositiveNumber);
             app.add_flag("--no-edge-partition", no_partition,
                          "Plain vertex-to-vertex Dijkstra (no interval points)");
-            app.add_option("--curvature-weight", opt.curvature_weight,
-                           "B in the cost map c(K) = exp(B K), per radian (default 4)")
-                ->check(CLI::NonNegativeNumber);
+            app.add_option("--curvature-weight", weight,
+                           "B in the cost map c(K) = exp(B K), per radian, or auto (default): "
+                           "2 / K_ref, K_ref the 0.9 quantile of |K| by vertex area (the same "
+                           "cut when the mesh is remeshed or scaled)");
             app.add_option("--top-fraction", opt.labels.top_fraction,
                            "Top seeds: faces in the highest fraction of the height range "
                            "(default 0.1)")
@@ -92,9 +108,14 @@ int main(int argc, char** argv) {
             app.add_option("--bottom-below", bottom_below,
                            "Bottom seeds: centroid height <= H (overrides --bottom-fraction)");
             app.add_option("--cut-capacity", capacity,
-                           "Graph cut capacity of a mesh edge: length (SPEC) or cost "
-                           "(length x mean c(K))")
+                           "Graph cut capacity of a mesh edge: cost (length x mean c(K), "
+                           "default: the cut follows crevices) or length (SPEC)")
                 ->check(CLI::IsMember({"length", "cost"}));
+            app.add_option("--seeds", seeds,
+                           "Graph cut seed levels: path (default: the fractions' levels pulled "
+                           "in to the cut path's height range + 2 mean edge lengths) or height "
+                           "(the fractions only, SPEC)")
+                ->check(CLI::IsMember({"path", "height"}));
             app.add_option("--split", split,
                            "Write the upper part to A and the lower part to B (our PLY)")
                 ->expected(2)
@@ -113,6 +134,9 @@ int main(int argc, char** argv) {
                 opt.labels.bottom_below = bottom_below;
             opt.labels.capacity =
                 capacity == "cost" ? mesh::CutCapacity::Cost : mesh::CutCapacity::Length;
+            opt.labels.seeds =
+                seeds == "height" ? mesh::SeedMode::Height : mesh::SeedMode::PathLevels;
+            opt.curvature_weight = parse_weight(weight);
             std::vector<mesh::Vec3d> control;
             {
                 io::LineReader pin(points_file);

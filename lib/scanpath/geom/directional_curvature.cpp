@@ -88,8 +88,10 @@ std::vector<double> directional_curvature(const MeshData& mesh, std::array<doubl
             const double dl = norm(d);
             if (!(dl > 0))
                 continue;
+            // sign(u·v) with |u·v| ≤ 1e-9 |v| taken as 0: a face level with P (a flat cap's
+            // rim) gives 0 whatever the rounding of its centroid (scaled or moved meshes).
             const double s = dot(up, d);
-            const double sg = s > 0 ? 1.0 : s < 0 ? -1.0 : 0.0;
+            const double sg = s > 1e-9 * dl ? 1.0 : s < -1e-9 * dl ? -1.0 : 0.0;
             num[v] += (vang[v] - fang) * sg / dl;
             den[v] += 1.0 / dl;
         }

@@ -7,6 +7,8 @@
 // centroid, u the unit up vector. K > 0 convex (a ridge or crown seen along u), K < 0 concave
 // (a crevice). Curvature across u (around a vertical cylinder) gives ~0: only the variation of
 // the normal's angle to u counts. Units: radians (dimensionless), so no scale constant enters.
+// sign(u·v) is 0 for |u·v| ≤ 1e-9 |v| (a face level with P), so that the rounding of a
+// centroid's height does not decide it.
 //
 // Input:   mesh  vertices and triangles (indices in range); faces with a repeated vertex or
 //               zero area are skipped; face orientation must be consistent for n_P to make sense

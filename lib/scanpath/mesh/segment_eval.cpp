@@ -2,6 +2,7 @@
 
 #include "scanpath/core/errors.hpp"
 #include "scanpath/mesh/aabb_tree.hpp"
+#include "scanpath/mesh/mesh_metrics.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -37,8 +38,7 @@ void score_faces(const MeshData& m, const std::vector<std::uint8_t>& part,
             continue;
         const V3 a = v3(m.vertices[m.faces[f][0]]), b = v3(m.vertices[m.faces[f][1]]),
                  c = v3(m.vertices[m.faces[f][2]]);
-        const V3 n = cross(b - a, c - a);
-        const double area = 0.5 * std::sqrt(dot(n, n));
+        const double area = triangle_area(a, b, c);
         const bool right = part[f] == truth[f];
         r.area += area;
         r.area_right += right ? area : 0;

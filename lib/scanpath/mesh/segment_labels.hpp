@@ -7,6 +7,12 @@
 //    (capacity = cost; c as in segment_path.hpp).
 // 2. Seeds by height h = centroid·u: top seeds h ≥ h_max − top_fraction·(h_max − h_min) (or
 //    h ≥ top_above), bottom seeds h ≤ h_min + bottom_fraction·range (or h ≤ bottom_below).
+//    With seeds = PathLevels (the default) the levels are pulled in to the cut path's height
+//    range: top_level = min(that, max path height + path_margin mean edges), bottom_level =
+//    max(that, min path height − margin) (given heights stay). The path runs along the
+//    interface, so what lies clearly above it is upper: the minimum cut then runs in the band
+//    the path spans, through the contacts the path does not cover, instead of around a small
+//    seed region at the far ends (root tips).
 // 3. The faces split into components joined by arcs of capacity > 0. A component with only top
 //    seeds is upper, only bottom seeds lower; with neither, upper when its mean height is above
 //    the middle of the two seed levels. A component holding both is cut by max-flow/min-cut
@@ -35,13 +41,20 @@ inline constexpr std::uint8_t kUpper = 1, kLower = 2;
 
 enum class CutCapacity { Length, Cost };
 
+// Height: seed levels from the height range only (SPEC §8.3). PathLevels: pulled in to the
+// cut path's height range (see step 2).
+enum class SeedMode { Height, PathLevels };
+
 struct LabelOptions {
     Vec3d up{0, 0, 1};         // any length > 0
     double top_fraction = 0.1; // of the height range, (0, 1)
     double bottom_fraction = 0.1;
     std::optional<double> top_above; // absolute height along the unit up vector
     std::optional<double> bottom_below;
-    CutCapacity capacity = CutCapacity::Length;
+    CutCapacity capacity = CutCapacity::Cost;
+    SeedMode seeds = SeedMode::PathLevels;
+    double path_margin = 2; // PathLevels: the path's height range widened by this, in mean
+                            // edge lengths
 };
 
 struct LabelStats {

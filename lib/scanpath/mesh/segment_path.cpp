@@ -153,7 +153,7 @@ PartitionGraph::PartitionGraph(const MeshData& mesh, const SegmentTopology& topo
     double kmin = 0;
     for (std::size_t v = 0; v < K_.size(); ++v)
         kmin = v == 0 ? K_[v] : std::min(kmin, K_[v]);
-    c_min_ = std::exp(beta_ * kmin);
+    c_min_ = std::exp(exponent(kmin));
 }
 
 void PartitionGraph::locate(std::uint32_t node, std::uint32_t& edge, std::uint32_t& k,
@@ -199,7 +199,7 @@ double PartitionGraph::curvature(std::uint32_t node) const {
 }
 
 double PartitionGraph::cost_factor(std::uint32_t node) const {
-    return std::exp(beta_ * curvature(node));
+    return std::exp(exponent(curvature(node)));
 }
 
 namespace {

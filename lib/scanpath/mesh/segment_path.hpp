@@ -10,7 +10,8 @@
 // Arc cost [L Eq. 2 with a stated map]: C(i,j) = |p_i p_j| · (c(K_i) + c(K_j)),
 //   c(K) = exp(β·K)  (β = curvature_weight, per radian): positive and increasing, so convex
 //   vertices (K > 0) are expensive and a crevice (K < 0) is cheap; c(0) = 1 makes a flat
-//   surface cost twice its length. |p_i p_j| is the 3-D Euclidean distance.
+//   surface cost twice its length. |p_i p_j| is the 3-D Euclidean distance. β·K is clamped to
+//   ±40 (c within e^±40: no overflow, and no zero cost, whatever β).
 // Search: A* with the admissible, consistent heuristic 2·c_min·|p − target|; only the region
 // the leg needs is touched. Ties are broken by node id.
 // Memory: 13 bytes per node for the search arrays (kept between legs), 4 bytes per edge.
@@ -66,7 +67,7 @@ public:
     Vec3d position(std::uint32_t node) const;
     double curvature(std::uint32_t node) const;
     double cost_factor(std::uint32_t node) const; // c(K)
-    double cost_of(double K) const { return std::exp(beta_ * K); }
+    double cost_of(double K) const { return std::exp(exponent(K)); }
     double min_cost_factor() const { return c_min_; }
     void neighbors(std::uint32_t node, std::vector<std::uint32_t>& out) const;
     // Neighbours with their positions and curvatures (no per-neighbour lookup).
@@ -77,6 +78,13 @@ public:
     };
     void neighbors(std::uint32_t node, std::vector<Neighbor>& out) const;
     const SegmentTopology& topology() const { return topo_; }
+
+    // β·K clamped to ±kMaxExponent.
+    static constexpr double kMaxExponent = 40;
+    double exponent(double K) const {
+        const double x = beta_ * K;
+        return x > kMaxExponent ? kMaxExponent : x < -kMaxExponent ? -kMaxExponent : x;
+    }
 
 private:
     const MeshData& mesh_;

@@ -57,7 +57,9 @@ TEST_CASE("segment_mesh: open path and the graph cut closes the rest", "[mesh][s
     s.seed = GENERATE(1u, 2u);
     const auto tp = testing::make_two_part_mesh(s);
     MeshSegmentOptions opt;
-    SECTION("capacity = length (SPEC)") {}
+    SECTION("capacity = length (SPEC)") {
+        opt.labels.capacity = mesh::CutCapacity::Length;
+    }
     SECTION("capacity = cost follows the crevice") {
         opt.labels.capacity = mesh::CutCapacity::Cost;
     }
