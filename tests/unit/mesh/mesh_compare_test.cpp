@@ -37,7 +37,7 @@ TEST_CASE("compare_meshes: a plane shifted by d is at distance d", "[mesh]") {
     // Shift along the plane's normal by d: every distance is d.
     const double n = std::sqrt(1 + 0.01);
     const auto s = shifted(m, -0.1 * d / n, 0, d / n);
-    const auto r = compare_meshes(s, m, {1});
+    const auto r = compare_meshes(s, m, {1, {}});
     // Samples of the shifted copy near the border project outside the plane's extent; take
     // the RMS/mean over the interior via the vertical error, and the max of both ways.
     CHECK(r.a_to_b.max == Approx(d).epsilon(1e-9));
@@ -45,7 +45,7 @@ TEST_CASE("compare_meshes: a plane shifted by d is at distance d", "[mesh]") {
     // A pure vertical shift of a horizontal plane: everything is exactly d, vertical too.
     const auto flat = testing::grid_mesh(8, 4.0, [](double, double) { return 2.0; });
     const auto up = shifted(flat, 0, 0, d);
-    const auto r2 = compare_meshes(up, flat, {2});
+    const auto r2 = compare_meshes(up, flat, {2, {}});
     CHECK(r2.a_to_b.max == Approx(d).epsilon(1e-12));
     CHECK(r2.a_to_b.mean == Approx(d).epsilon(1e-12));
     CHECK(r2.a_to_b.rms == Approx(d).epsilon(1e-12));
