@@ -121,7 +121,8 @@ int main(int argc, char** argv) {
         "fraction of the faces labelled right), near_area_right (the same for the faces whose\n"
         "centroid lies within --near of the true interface), path_deviation (mean distance of\n"
         "the cut path to the true interface) and path_deviation_edges (in mean edge lengths),\n"
-        "and what mesh-segment chose (curvature weight, seeds, capacity).\n"
+        "what mesh-segment chose (curvature weight, seeds, capacity), and the same area\n"
+        "figures for the best plane cut across the up axis (plane_cut_*), a baseline.\n"
         "--scale multiplies all coordinates (and --near): the figures should not change.";
     return cli::tool_main(
         argc, argv, info,
@@ -202,6 +203,10 @@ int main(int argc, char** argv) {
             figure("path_deviation", ev.path_deviation);
             figure("path_deviation_edges", ev.path_deviation_edges);
             figure("regions_max_flow", static_cast<double>(res.labels.graph_cut));
+            const auto plane = mesh::best_plane_cut(c.mesh, c.truth, opt.up, c.interface,
+                                                    near * scale, res.mean_edge_length);
+            figure("plane_cut_area_right", plane.ev.right_fraction());
+            figure("plane_cut_near_area_right", plane.ev.near_right_fraction());
             ctx.report["segment"] = res.report;
             ctx.output().write(out);
         });

@@ -91,4 +91,46 @@ SegmentEvaluation evaluate_segmentation(const MeshData& m, const std::vector<std
     return r;
 }
 
+PlaneCut best_plane_cut(const MeshData& m, const std::vector<std::uint8_t>& truth,
+                        const std::array<double, 3>& up,
+                        const std::vector<std::array<double, 3>>& interface, double near,
+                        double mean_edge) {
+    const V3 u0 = to_v3(up);
+    const V3 u = (1.0 / norm(u0)) * u0;
+    struct Face {
+        double h, area;
+        std::uint8_t truth;
+    };
+    std::vector<Face> faces;
+    double upper_area = 0; // labelled right when everything is lower: the lower area
+    for (std::size_t f = 0; f < m.faces.size(); ++f) {
+        if (!truth[f])
+            continue;
+        const V3 a = v3(m.vertices[m.faces[f][0]]), b = v3(m.vertices[m.faces[f][1]]),
+                 c = v3(m.vertices[m.faces[f][2]]);
+        faces.push_back({dot((1.0 / 3.0) * (a + b + c), u), triangle_area(a, b, c), truth[f]});
+        upper_area += truth[f] == 1 ? faces.back().area : 0;
+    }
+    std::sort(faces.begin(), faces.end(), [](const Face& x, const Face& y) { return x.h < y.h; });
+    // Sweep the plane upwards: below it lower, above it upper.
+    double right = upper_area, best = right;
+    PlaneCut r;
+    r.height = faces.empty() ? 0 : faces.front().h - 1;
+    for (std::size_t i = 0; i < faces.size(); ++i) {
+        right += faces[i].truth == 2 ? faces[i].area : -faces[i].area;
+        if (right > best && (i + 1 == faces.size() || faces[i + 1].h > faces[i].h)) {
+            best = right;
+            r.height = i + 1 < faces.size() ? 0.5 * (faces[i].h + faces[i + 1].h) : faces[i].h + 1;
+        }
+    }
+    std::vector<std::uint8_t> part(m.faces.size(), 0);
+    for (std::size_t f = 0; f < m.faces.size(); ++f) {
+        const V3 a = v3(m.vertices[m.faces[f][0]]), b = v3(m.vertices[m.faces[f][1]]),
+                 c = v3(m.vertices[m.faces[f][2]]);
+        part[f] = dot((1.0 / 3.0) * (a + b + c), u) > r.height ? 1 : 2;
+    }
+    r.ev = evaluate_segmentation(m, part, truth, {}, interface, near, mean_edge);
+    return r;
+}
+
 } // namespace scanpath::mesh

@@ -40,4 +40,16 @@ SegmentEvaluation evaluate_segmentation(const MeshData& mesh, const std::vector<
                                         const std::vector<std::array<double, 3>>& interface,
                                         double near, double mean_edge);
 
+// The baseline: the best plane cut across `up` (faces with centroid height above h upper),
+// h chosen to label the most area right; its figures as above (no path: deviation 0).
+// Cost: O(F log F) (faces sorted by height).
+struct PlaneCut {
+    double height = 0; // the best h along the unit up vector
+    SegmentEvaluation ev;
+};
+PlaneCut best_plane_cut(const MeshData& mesh, const std::vector<std::uint8_t>& truth,
+                        const std::array<double, 3>& up,
+                        const std::vector<std::array<double, 3>>& interface, double near,
+                        double mean_edge);
+
 } // namespace scanpath::mesh

@@ -64,3 +64,15 @@ TEST_CASE("evaluate_segmentation: right, wrong and near the interface", "[mesh][
         CHECK(r.right_fraction() == Approx(1));
     }
 }
+
+TEST_CASE("best_plane_cut: the plane between the parts", "[mesh][segment]") {
+    std::vector<std::uint8_t> truth;
+    const MeshData m = strip(truth);
+    const std::vector<std::array<double, 3>> iface{{0, 0, 1}, {4, 0, 1}};
+    const auto p = mesh::best_plane_cut(m, truth, {0, 0, 2}, iface, 0.5, 1);
+    CHECK(p.height == Approx(1)); // between the centroid rows at 2/3 and 4/3
+    CHECK(p.ev.right_fraction() == Approx(1));
+    // Upside down: the best plane can only get half right.
+    const auto q = mesh::best_plane_cut(m, truth, {0, 0, -1}, iface, 0.5, 1);
+    CHECK(q.ev.right_fraction() == Approx(0.5));
+}
