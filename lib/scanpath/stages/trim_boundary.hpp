@@ -17,6 +17,7 @@
 #pragma once
 
 #include "scanpath/core/mesh_data.hpp"
+#include "scanpath/core/progress.hpp"
 #include "scanpath/core/types.hpp"
 #include "scanpath/io/json.hpp"
 #include "scanpath/io/output.hpp"
@@ -51,6 +52,7 @@ struct TrimOptions {
     bool world = true;      // write a scanner-frame mesh in world coordinates (SPEC §9)
     std::size_t min_component_faces = 10; // with the jump rule: drop components with fewer
                                           // faces (islands beside a silhouette)
+    ProgressFn progress;    // phases "classifying faces", "half-way split", ... (stderr only)
 };
 
 struct TrimResult {
