@@ -237,6 +237,69 @@ struct Candidate {
     double score = 1;
 };
 
+// How unevenly a range image's beams step across the footprint of the view axis a: in the
+// scanner's own view the beams are parallel and step by the grid spacing whatever the depth
+// changes between them (a depth jump only moves along a), so the footprint steps |s − (s·a)a|
+// of consecutive points are all equal; seen along another axis they grow with every depth
+// change. Returns the mean of min(|f − g|, g) / g (g the median footprint step; row changes
+// count as one spacing whatever their length). Steps are given as 3-D vectors.
+double footprint_spread(const std::vector<P3>& steps, const P3& a) {
+    std::vector<double> f;
+    f.reserve(steps.size());
+    for (const auto& st : steps) {
+        const double d = st[0] * a[0] + st[1] * a[1] + st[2] * a[2];
+        const double l2 = st[0] * st[0] + st[1] * st[1] + st[2] * st[2] - d * d;
+        if (l2 > 0)
+            f.push_back(std::sqrt(l2));
+    }
+    if (f.empty())
+        return 1;
+    std::vector<double> sorted = f;
+    const double g = median_of(sorted);
+    if (!(g > 0))
+        return 1;
+    double sum = 0;
+    for (double x : f)
+        sum += std::min(std::fabs(x - g), g); // row changes count as one spacing
+    return sum / (static_cast<double>(f.size()) * g);
+}
+
+// The view axis near a0 with the most even footprint steps (footprint_spread): a descent over
+// the eight compass directions about the axis with steps from 8° down to 1/32°. Deterministic; ≤ 200k sampled steps.
+P3 refine_view_axis(const std::vector<P3>& pts, P3 a) {
+    std::vector<P3> steps;
+    const std::size_t s = stride_for(pts.size() > 0 ? pts.size() - 1 : 0, 200000);
+    for (std::size_t i = 0; i + 1 < pts.size(); i += s)
+        steps.push_back({pts[i + 1][0] - pts[i][0], pts[i + 1][1] - pts[i][1],
+                         pts[i + 1][2] - pts[i][2]});
+    double best = footprint_spread(steps, a);
+    for (double deg = 8; deg >= 1.0 / 32; deg /= 2) {
+        const double t = std::tan(deg * M_PI / 180.0);
+        for (int iter = 0; iter < 50; ++iter) {
+            const Frame f = view_frame(a); // e1, e2 ⟂ a
+            bool moved = false;
+            for (int k = 0; k < 8; ++k) { // the eight compass directions about a
+                const double c = std::cos(k * M_PI / 4) * t, sn = std::sin(k * M_PI / 4) * t;
+                const double* e1 = &f.rotation[0];
+                const double* e2 = &f.rotation[3];
+                P3 b{a[0] + c * e1[0] + sn * e2[0], a[1] + c * e1[1] + sn * e2[1],
+                     a[2] + c * e1[2] + sn * e2[2]};
+                const double n = std::sqrt(b[0] * b[0] + b[1] * b[1] + b[2] * b[2]);
+                b = {b[0] / n, b[1] / n, b[2] / n};
+                const double v = footprint_spread(steps, b);
+                if (v < best) {
+                    best = v;
+                    a = b;
+                    moved = true;
+                }
+            }
+            if (!moved)
+                break;
+        }
+    }
+    return a;
+}
+
 Frame choose_auto(const std::vector<P3>& pts, io::Json* report) {
     std::vector<Candidate> cand;
     cand.push_back({"xy", Frame{}});
@@ -290,6 +353,15 @@ Frame choose_auto(const std::vector<P3>& pts, io::Json* report) {
         }
         r["tls_sweep_fraction"] = sweeps;
         r["chosen"] = chosen->name;
+    }
+    if (chosen->frame.kind == FrameKind::View) {
+        // A range image: the axis along which its beams step evenly (the estimate is only
+        // the least-variance or normal direction of the object).
+        const P3 c = centroid(pts);
+        const Frame refined = view_frame(orient_view_axis(refine_view_axis(pts, chosen->frame.axis()), c));
+        if (report)
+            (*report)["auto"]["refined"] = refined.describe();
+        return refined;
     }
     return chosen->frame;
 }
