@@ -722,122 +722,176 @@ Crease find_crease_scales(const std::vector<std::array<double, 3>>& pts,
     return strip(c2);
 }
 
+// The feature points per kind in a grid of cell h (lookups only: no iteration order matters).
+class FeatureGrid {
+  public:
+    FeatureGrid(const EditableTriangulation& tri, double h) : tri_(tri), h_(h) {
+        for (std::uint32_t v = 0; v < tri.vertex_count(); ++v)
+            if (tri.point(v).feature != FeatureKind::None && is_surface(tri, v))
+                add(tri.point(v).feature, v);
+    }
+
+    void add(FeatureKind k, std::uint32_t v) { grid_[cell(k, tri_.xy(v))].push_back(v); }
+
+    // A feature point of kind k other than `self` within r of q (r ≤ h).
+    bool near(FeatureKind k, const std::array<double, 2>& q, double r, std::uint32_t self) const {
+        const auto c = cell(k, q);
+        for (long long dx = -1; dx <= 1; ++dx)
+            for (long long dy = -1; dy <= 1; ++dy) {
+                auto it = grid_.find({std::get<0>(c), std::get<1>(c) + dx, std::get<2>(c) + dy});
+                if (it == grid_.end())
+                    continue;
+                for (std::uint32_t w : it->second)
+                    if (w != self && tri_.point(w).feature == k && dist_xy(tri_.xy(w), q) <= r)
+                        return true;
+            }
+        return false;
+    }
+
+  private:
+    using Key = std::tuple<int, long long, long long>;
+    Key cell(FeatureKind k, const std::array<double, 2>& q) const {
+        return std::make_tuple(k == FeatureKind::Upper ? 0 : 1,
+                               static_cast<long long>(std::floor(q[0] / h_)),
+                               static_cast<long long>(std::floor(q[1] / h_)));
+    }
+
+    const EditableTriangulation& tri_;
+    const double h_;
+    std::map<Key, std::vector<std::uint32_t>> grid_;
+};
+
 // Step 6: trace every fitted crease from its feature points, both ways, in steps of
 // opt.trace_step: predict the next point along the direction, fit the crease around it, and
 // put a feature point on the fitted line (a new vertex, or an existing one within `snap`).
 // A trace stops at a feature point of its kind within 0.6 steps, where the fit fails or turns
 // by more than 30 degrees, or at the outside.
-void trace(EditableTriangulation& tri, const CreaseRefineOptions& opt, double R, double cos_bend,
-           double snap, double chord, double chord_min, CreaseRefineResult& res) {
-    const double h = opt.trace_step;
-    const double cos_turn = std::cos(30 * kPi / 180);
-    // feature points per kind in a grid of cell h (lookups only: no iteration order matters)
-    std::map<std::tuple<int, long long, long long>, std::vector<std::uint32_t>> grid;
-    auto cell = [&](FeatureKind k, const std::array<double, 2>& q) {
-        return std::make_tuple(k == FeatureKind::Upper ? 0 : 1,
-                               static_cast<long long>(std::floor(q[0] / h)),
-                               static_cast<long long>(std::floor(q[1] / h)));
-    };
-    for (std::uint32_t v = 0; v < tri.vertex_count(); ++v)
-        if (tri.point(v).feature != FeatureKind::None && is_surface(tri, v))
-            grid[cell(tri.point(v).feature, tri.xy(v))].push_back(v);
-    auto near_feature = [&](FeatureKind k, const std::array<double, 2>& q, double r,
-                            std::uint32_t self) {
-        const auto c = cell(k, q);
-        for (long long dx = -1; dx <= 1; ++dx)
-            for (long long dy = -1; dy <= 1; ++dy) {
-                auto it = grid.find({std::get<0>(c), std::get<1>(c) + dx, std::get<2>(c) + dy});
-                if (it == grid.end())
-                    continue;
-                for (std::uint32_t w : it->second)
-                    if (w != self && tri.point(w).feature == k && dist_xy(tri.xy(w), q) <= r)
-                        return true;
-            }
-        return false;
-    };
-    Neighbourhood N;
-    const double Rg = std::max(R, opt.radius_max);
-    const std::uint64_t limit = 20 * (res.features + 1);
-    const std::size_t nseeds = tri.vertex_count();
-    for (std::uint32_t v = 0; v < nseeds; ++v) {
-        if (v >= res.dir.size() || (res.dir[v][0] == 0 && res.dir[v][1] == 0))
-            continue;
-        const FeatureKind kind = tri.point(v).feature;
-        if (kind == FeatureKind::None)
-            continue;
-        for (double sense : {1.0, -1.0}) {
-            std::uint32_t cur = v;
-            std::array<double, 2> p = tri.xy(v);
-            std::array<double, 2> t{sense * res.dir[v][0], sense * res.dir[v][1]};
-            double zc = tri.point(v).z;
-            for (int step = 0; step < opt.trace_max && res.traced < limit; ++step) {
-                const std::array<double, 2> q{p[0] + h * t[0], p[1] + h * t[1]};
-                if (near_feature(kind, q, 0.6 * h, cur))
-                    break;
-                const std::uint32_t tq = tri.locate(cur, q);
-                if (tq == kNone || is_outside_triangle(tri, tq))
-                    break;
-                gather(tri, nullptr, tri.tri(tq), q, zc, Rg, chord, chord_min, N);
-                const Crease cr =
-                    find_crease_scales(N.pts, N.dist2, kind, opt, cos_bend, N.sub, N.kept);
-                if (!cr.ok)
-                    break;
-                std::array<double, 2> d = cr.dir;
-                double dd = d[0] * t[0] + d[1] * t[1];
-                if (dd < 0) {
-                    d = {-d[0], -d[1]};
-                    dd = -dd;
-                }
-                if (dd < cos_turn)
-                    break;
-                // the point of the crease line nearest q
-                const double g2 = cr.ga * cr.ga + cr.gb * cr.gb;
-                const double cx = -cr.gc * cr.ga / g2, cy = -cr.gc * cr.gb / g2;
-                const std::array<double, 2> c{q[0] + cx, q[1] + cy};
-                if (dist_xy(c, p) < 0.5 * h)
-                    break;
-                const double z = zc + cr.A.a * cx + cr.A.b * cy + cr.A.c;
-                const std::uint32_t tc = tri.locate(cur, c);
-                if (tc == kNone || is_outside_triangle(tri, tc))
-                    break;
-                // onto an existing vertex within snap, else a new one
-                std::uint32_t nv = kNone;
-                for (std::uint32_t u : tri.tri(tc))
-                    if (dist_xy(tri.xy(u), c) <= snap)
-                        nv = u;
-                if (nv != kNone) {
-                    PathPoint& pu = tri.point(nv);
-                    if (pu.inf || pu.feature != FeatureKind::None)
-                        break;
-                    pu.feature = kind;
-                    pu.value = tri.point(v).value;
-                    ++res.traced_onto;
-                } else {
-                    PathPoint np;
-                    const PathPoint& pc = tri.point(cur);
-                    np.x = pc.x + (c[0] - tri.xy(cur)[0]);
-                    np.y = pc.y + (c[1] - tri.xy(cur)[1]);
-                    np.z = z;
-                    np.feature = kind;
-                    np.value = tri.point(v).value;
-                    np.steiner = true;
-                    nv = tri.insert_point(cur, np);
-                    if (nv == kNone)
-                        break;
-                    ++res.traced;
-                }
-                if (res.dir.size() <= nv)
-                    res.dir.resize(nv + 1, {0.0, 0.0});
-                res.dir[nv] = d;
-                grid[cell(kind, tri.xy(nv))].push_back(nv);
-                cur = nv;
-                p = tri.xy(nv);
-                t = d;
-                zc = tri.point(nv).z;
-            }
+class CreaseTracer {
+  public:
+    CreaseTracer(EditableTriangulation& tri, const CreaseRefineOptions& opt, double R,
+                 double cos_bend, double snap, double chord, double chord_min,
+                 CreaseRefineResult& res)
+        : tri_(tri), opt_(opt), h_(opt.trace_step), Rg_(std::max(R, opt.radius_max)),
+          cos_bend_(cos_bend), snap_(snap), chord_(chord), chord_min_(chord_min), res_(res),
+          grid_(tri, opt.trace_step), limit_(20 * (res.features + 1)) {}
+
+    void run() {
+        const std::size_t nseeds = tri_.vertex_count();
+        for (std::uint32_t v = 0; v < nseeds; ++v) {
+            if (v >= res_.dir.size() || (res_.dir[v][0] == 0 && res_.dir[v][1] == 0))
+                continue;
+            if (tri_.point(v).feature == FeatureKind::None)
+                continue;
+            for (double sense : {1.0, -1.0})
+                trace_from(v, sense);
+        }
+        res_.dir.resize(tri_.vertex_count(), {0.0, 0.0});
+    }
+
+  private:
+    // One trace from seed v in direction sense × its crease direction.
+    void trace_from(std::uint32_t v, double sense) {
+        const FeatureKind kind = tri_.point(v).feature;
+        std::uint32_t cur = v;
+        std::array<double, 2> p = tri_.xy(v);
+        std::array<double, 2> t{sense * res_.dir[v][0], sense * res_.dir[v][1]};
+        double zc = tri_.point(v).z;
+        for (int step = 0; step < opt_.trace_max && res_.traced < limit_; ++step) {
+            std::array<double, 2> d{};
+            const std::uint32_t nv = next_point(v, kind, cur, p, t, zc, d);
+            if (nv == kNone)
+                break;
+            if (res_.dir.size() <= nv)
+                res_.dir.resize(nv + 1, {0.0, 0.0});
+            res_.dir[nv] = d;
+            grid_.add(kind, nv);
+            cur = nv;
+            p = tri_.xy(nv);
+            t = d;
+            zc = tri_.point(nv).z;
         }
     }
-    res.dir.resize(tri.vertex_count(), {0.0, 0.0});
+
+    // One step from vertex cur at p along t: fit the crease one step on and mark its point.
+    // Returns the marked vertex (d: the crease direction there), kNone where the trace stops.
+    std::uint32_t next_point(std::uint32_t v, FeatureKind kind, std::uint32_t cur,
+                             const std::array<double, 2>& p, const std::array<double, 2>& t,
+                             double zc, std::array<double, 2>& d) {
+        const double cos_turn = std::cos(30 * kPi / 180);
+        const std::array<double, 2> q{p[0] + h_ * t[0], p[1] + h_ * t[1]};
+        if (grid_.near(kind, q, 0.6 * h_, cur))
+            return kNone;
+        const std::uint32_t tq = tri_.locate(cur, q);
+        if (tq == kNone || is_outside_triangle(tri_, tq))
+            return kNone;
+        gather(tri_, nullptr, tri_.tri(tq), q, zc, Rg_, chord_, chord_min_, N_);
+        const Crease cr = find_crease_scales(N_.pts, N_.dist2, kind, opt_, cos_bend_, N_.sub,
+                                             N_.kept);
+        if (!cr.ok)
+            return kNone;
+        d = cr.dir;
+        double dd = d[0] * t[0] + d[1] * t[1];
+        if (dd < 0) {
+            d = {-d[0], -d[1]};
+            dd = -dd;
+        }
+        if (dd < cos_turn)
+            return kNone;
+        // the point of the crease line nearest q
+        const double g2 = cr.ga * cr.ga + cr.gb * cr.gb;
+        const double cx = -cr.gc * cr.ga / g2, cy = -cr.gc * cr.gb / g2;
+        const std::array<double, 2> c{q[0] + cx, q[1] + cy};
+        if (dist_xy(c, p) < 0.5 * h_)
+            return kNone;
+        const double z = zc + cr.A.a * cx + cr.A.b * cy + cr.A.c;
+        return mark_point(v, kind, cur, c, z);
+    }
+
+    // The feature point at c (height z): onto an existing vertex within snap, else a new one.
+    std::uint32_t mark_point(std::uint32_t v, FeatureKind kind, std::uint32_t cur,
+                             const std::array<double, 2>& c, double z) {
+        const std::uint32_t tc = tri_.locate(cur, c);
+        if (tc == kNone || is_outside_triangle(tri_, tc))
+            return kNone;
+        std::uint32_t nv = kNone;
+        for (std::uint32_t u : tri_.tri(tc))
+            if (dist_xy(tri_.xy(u), c) <= snap_)
+                nv = u;
+        if (nv != kNone) {
+            PathPoint& pu = tri_.point(nv);
+            if (pu.inf || pu.feature != FeatureKind::None)
+                return kNone;
+            pu.feature = kind;
+            pu.value = tri_.point(v).value;
+            ++res_.traced_onto;
+            return nv;
+        }
+        PathPoint np;
+        const PathPoint& pc = tri_.point(cur);
+        np.x = pc.x + (c[0] - tri_.xy(cur)[0]);
+        np.y = pc.y + (c[1] - tri_.xy(cur)[1]);
+        np.z = z;
+        np.feature = kind;
+        np.value = tri_.point(v).value;
+        np.steiner = true;
+        nv = tri_.insert_point(cur, np);
+        if (nv != kNone)
+            ++res_.traced;
+        return nv;
+    }
+
+    EditableTriangulation& tri_;
+    const CreaseRefineOptions& opt_;
+    const double h_, Rg_, cos_bend_, snap_, chord_, chord_min_;
+    CreaseRefineResult& res_;
+    FeatureGrid grid_;
+    const std::uint64_t limit_;
+    Neighbourhood N_;
+};
+
+void trace(EditableTriangulation& tri, const CreaseRefineOptions& opt, double R, double cos_bend,
+           double snap, double chord, double chord_min, CreaseRefineResult& res) {
+    CreaseTracer(tri, opt, R, cos_bend, snap, chord, chord_min, res).run();
 }
 
 } // namespace
