@@ -605,14 +605,8 @@ void Triangulation::flip_crossed_away(std::uint32_t a, std::uint32_t b, const Se
         const std::size_t pick = pick_flip(a, b, p, rr, e);
         SCANPATH_ASSERT(pick != kNone,
                         "no convex crossed quadrilateral while forcing a constraint");
-        const std::uint32_t u = tri_[e], w = tri_[next_he(e)];
-        const std::uint32_t c = tri_[prev_he(e)], d = tri_[prev_he(twin_[e])];
-        flip(e);
+        const auto [c, d] = flip_queueing_sides(e, dirty_);
         ++counters.force_flips;
-        dirty_.push_back({u, d});
-        dirty_.push_back({d, w});
-        dirty_.push_back({w, c});
-        dirty_.push_back({c, u});
         const bool still = c != a && c != b && d != a && d != b && p.side(c) * p.side(d) < 0;
         if (still) {
             crossed_[pick] = {c, d};
@@ -635,14 +629,21 @@ void Triangulation::restore_delaunay(std::vector<std::array<std::uint32_t, 2>>& 
         const std::uint32_t e = find_edge(u, w);
         if (e == kNone || flag_[e] || locally_delaunay(e))
             continue;
-        const std::uint32_t c = tri_[prev_he(e)], d = tri_[prev_he(twin_[e])];
-        flip(e);
+        flip_queueing_sides(e, stack);
         ++counters.restore_flips;
-        stack.push_back({u, d});
-        stack.push_back({d, w});
-        stack.push_back({w, c});
-        stack.push_back({c, u});
     }
+}
+
+std::array<std::uint32_t, 2>
+Triangulation::flip_queueing_sides(std::uint32_t e, std::vector<std::array<std::uint32_t, 2>>& stack) {
+    const std::uint32_t u = tri_[e], w = tri_[next_he(e)];
+    const std::uint32_t c = tri_[prev_he(e)], d = tri_[prev_he(twin_[e])];
+    flip(e);
+    stack.push_back({u, d});
+    stack.push_back({d, w});
+    stack.push_back({w, c});
+    stack.push_back({c, u});
+    return {c, d};
 }
 
 } // namespace scanpath::tri

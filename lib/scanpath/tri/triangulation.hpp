@@ -202,6 +202,10 @@ private:
     void flip_crossed_away(std::uint32_t a, std::uint32_t b, const SegmentProbe& p);
     std::size_t pick_flip(std::uint32_t a, std::uint32_t b, const SegmentProbe& p, std::size_t rr,
                           std::uint32_t& pick_e) const;
+    // Flip e = u→w of (u, w, c) / (w, u, d), push the quadrilateral's four sides for the
+    // Delaunay restoration; returns {c, d}, the new edge.
+    std::array<std::uint32_t, 2> flip_queueing_sides(std::uint32_t e,
+                                                     std::vector<std::array<std::uint32_t, 2>>& stack);
 };
 
 // check_triangulation: structural and geometric validation, for tests and --debug runs.
