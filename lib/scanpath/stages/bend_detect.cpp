@@ -32,20 +32,11 @@ geom::BendParams make_bend_params(const BendDetectOptions& opt, const geom::Prof
     return p;
 }
 
-BendDetectSummary run_bend_detect(io::PathReader& in, io::Output& out, const BendDetectOptions& opt,
-                                  const std::string& history, spdlog::logger& log,
-                                  io::Json* report) {
-    const std::vector<std::string> in_extra = in.header().extra_columns();
-    ProfileInput pin = open_profile_input(in, opt.recompute_stats, opt.units, log);
-    StreamHeader& h = pin.header;
-    const geom::ProfileStats& st = pin.stats;
-    const bool batch = pin.batch;
-    std::vector<Path>& all = pin.all;
-    const geom::BendParams prm = make_bend_params(opt, st);
-    log.info("regression sides: steps <= {}, accumulated |dz| <= {}, <= {} points", prm.max_gap,
-             prm.max_dz, prm.max_points);
+namespace {
 
-    // output columns: drop stale valuation columns, add feature value [av cv uv nv]
+// The output columns: stale valuation columns dropped, feature and value added, and with
+// --all-valuations av cv uv nv.
+void set_output_columns(StreamHeader& h, bool all_valuations) {
     h.columns.erase(std::remove_if(h.columns.begin(), h.columns.end(),
                                    [](const std::string& c) {
                                        return std::find(kValCols.begin(), kValCols.end(), c) !=
@@ -54,11 +45,14 @@ BendDetectSummary run_bend_detect(io::PathReader& in, io::Output& out, const Ben
                     h.columns.end());
     h.add_column("feature");
     h.add_column("value");
-    if (opt.all_valuations)
+    if (all_valuations)
         for (const char* c : kValCols)
             h.add_column(c);
-    const std::vector<std::string> out_extra = h.extra_columns();
-    // per output extra column: index into the input extras, or -1 - k for valuation k
+}
+
+// Per output extra column: its index among the input extras, or -1 - k for valuation k.
+std::vector<long> extra_column_map(const std::vector<std::string>& out_extra,
+                                   const std::vector<std::string>& in_extra) {
     std::vector<long> map(out_extra.size(), 0);
     for (std::size_t c = 0; c < out_extra.size(); ++c) {
         const auto vk = std::find(kValCols.begin(), kValCols.end(), out_extra[c]);
@@ -70,11 +64,107 @@ BendDetectSummary run_bend_detect(io::PathReader& in, io::Output& out, const Ben
         SCANPATH_ASSERT(it != in_extra.end(), "extra column lost");
         map[c] = static_cast<long>(it - in_extra.begin());
     }
-    const bool same_extra = out_extra == in_extra;
+    return map;
+}
+
+// The work on one path (any thread; each worker id has its own scratch): detect the bends
+// (with --filter-z on path-filter's z, the output keeping the input's z) and lay out the
+// extra columns.
+class BendWork {
+  public:
+    BendWork(const BendDetectOptions& opt, const geom::BendParams& prm,
+             const PathFilterParams& fprm, const std::vector<std::string>& in_extra,
+             const std::vector<std::string>& out_extra, unsigned workers)
+        : opt_(opt), prm_(prm), fprm_(fprm), ni_(in_extra.size()), no_(out_extra.size()),
+          same_extra_(out_extra == in_extra), map_(extra_column_map(out_extra, in_extra)),
+          scratch_(std::max(1u, workers)) {}
+
+    void run(Path& p, unsigned id) {
+        Scratch& S = scratch_[id];
+        if (opt_.filter_z) {
+            S.filtered.points = p.points;
+            filter_path(S.filtered, fprm_, S.fscratch);
+            geom::detect_bends(S.filtered.points, prm_, S.vals);
+            for (std::size_t i = 0; i < p.points.size(); ++i) {
+                p.points[i].feature = S.filtered.points[i].feature;
+                p.points[i].value = S.filtered.points[i].value;
+            }
+        } else {
+            geom::detect_bends(p.points, prm_, S.vals);
+        }
+        if (!same_extra_)
+            lay_out_extras(p, S);
+    }
+
+  private:
+    struct Scratch {
+        geom::BendValuations vals;
+        std::vector<double> extra;
+        PathFilterScratch fscratch;
+        Path filtered;
+    };
+
+    void lay_out_extras(Path& p, Scratch& S) const {
+        const std::size_t n = p.points.size();
+        const geom::BendValuations& vals = S.vals;
+        std::vector<double>& extra = S.extra;
+        extra.assign(n * no_, 0.0);
+        for (std::size_t i = 0; i < n; ++i)
+            for (std::size_t c = 0; c < no_; ++c) {
+                const long m = map_[c];
+                double v = 0;
+                if (m >= 0)
+                    v = p.extra[i * ni_ + static_cast<std::size_t>(m)];
+                else if (m == -1)
+                    v = vals.av[i];
+                else if (m == -2)
+                    v = vals.cv[i];
+                else if (m == -3)
+                    v = vals.uv[i];
+                else
+                    v = vals.nv(i);
+                extra[i * no_ + c] = v;
+            }
+        p.extra.swap(extra);
+    }
+
+    const BendDetectOptions& opt_;
+    const geom::BendParams& prm_;
+    const PathFilterParams& fprm_;
+    const std::size_t ni_, no_;
+    const bool same_extra_;
+    const std::vector<long> map_;
+    std::vector<Scratch> scratch_;
+};
+
+void report_bends(io::Json& report, const BendDetectSummary& sum, const geom::BendParams& prm,
+                  bool batch) {
+    auto& R = report["bends"];
+    R["paths"] = static_cast<unsigned long long>(sum.paths);
+    R["points"] = static_cast<unsigned long long>(sum.points);
+    R["upper"] = static_cast<unsigned long long>(sum.upper);
+    R["lower"] = static_cast<unsigned long long>(sum.lower);
+    R["max_gap"] = prm.max_gap;
+    R["max_dz"] = prm.max_dz;
+    R["stats_from_header"] = !batch;
+}
+
+} // namespace
+
+BendDetectSummary run_bend_detect(io::PathReader& in, io::Output& out, const BendDetectOptions& opt,
+                                  const std::string& history, spdlog::logger& log,
+                                  io::Json* report) {
+    const std::vector<std::string> in_extra = in.header().extra_columns();
+    ProfileInput pin = open_profile_input(in, opt.recompute_stats, opt.units, log);
+    StreamHeader& h = pin.header;
+    const geom::ProfileStats& st = pin.stats;
+    const geom::BendParams prm = make_bend_params(opt, st);
+    log.info("regression sides: steps <= {}, accumulated |dz| <= {}, <= {} points", prm.max_gap,
+             prm.max_dz, prm.max_points);
+    set_output_columns(h, opt.all_valuations);
+    const std::vector<std::string> out_extra = h.extra_columns();
     h.history.push_back(history);
     io::PathWriter writer(out, h);
-
-    BendDetectSummary sum;
     // --filter-z: the valuations see path-filter's z filter, the output keeps the input's z
     PathFilterOptions fopt;
     fopt.xy = false;
@@ -86,53 +176,10 @@ BendDetectSummary run_bend_detect(io::PathReader& in, io::Output& out, const Ben
     // order: the output does not depend on the number of threads). One by default: in a pipe
     // the other stages keep the cores busy, and on the 1M bench scan a second worker only
     // adds CPU time.
-    struct Scratch {
-        geom::BendValuations vals;
-        std::vector<double> extra;
-        PathFilterScratch fscratch;
-        Path filtered;
-    };
     const unsigned workers =
         opt.threads > 0 ? opt.threads - 1 : std::min(1u, std::thread::hardware_concurrency() / 2);
-    std::vector<Scratch> scratch(std::max(1u, workers));
-    auto work = [&](Path& p, unsigned id) {
-        Scratch& S = scratch[id];
-        geom::BendValuations& vals = S.vals;
-        if (opt.filter_z) {
-            S.filtered.points = p.points;
-            filter_path(S.filtered, fprm, S.fscratch);
-            geom::detect_bends(S.filtered.points, prm, vals);
-            for (std::size_t i = 0; i < p.points.size(); ++i) {
-                p.points[i].feature = S.filtered.points[i].feature;
-                p.points[i].value = S.filtered.points[i].value;
-            }
-        } else {
-            geom::detect_bends(p.points, prm, vals);
-        }
-        const std::size_t n = p.points.size();
-        if (!same_extra) {
-            std::vector<double>& extra = S.extra;
-            const std::size_t ni = in_extra.size(), no = out_extra.size();
-            extra.assign(n * no, 0.0);
-            for (std::size_t i = 0; i < n; ++i)
-                for (std::size_t c = 0; c < no; ++c) {
-                    const long m = map[c];
-                    double v = 0;
-                    if (m >= 0)
-                        v = p.extra[i * ni + static_cast<std::size_t>(m)];
-                    else if (m == -1)
-                        v = vals.av[i];
-                    else if (m == -2)
-                        v = vals.cv[i];
-                    else if (m == -3)
-                        v = vals.uv[i];
-                    else
-                        v = vals.nv(i);
-                    extra[i * no + c] = v;
-                }
-            p.extra.swap(extra);
-        }
-    };
+    BendWork work(opt, prm, fprm, in_extra, out_extra, workers);
+    BendDetectSummary sum;
     auto write = [&](Path& p) {
         for (const auto& q : p.points) {
             if (q.feature == FeatureKind::Upper)
@@ -146,28 +193,21 @@ BendDetectSummary run_bend_detect(io::PathReader& in, io::Output& out, const Ben
     };
     std::size_t next_batch = 0;
     auto read = [&](Path& p) {
-        if (batch) {
-            if (next_batch >= all.size())
+        if (pin.batch) {
+            if (next_batch >= pin.all.size())
                 return false;
-            p = std::move(all[next_batch++]);
+            p = std::move(pin.all[next_batch++]);
             return true;
         }
         return in.next(p);
     };
-    ordered_pipeline<Path>(workers, 2 * std::max(1u, workers) + 2, read, work, write);
+    ordered_pipeline<Path>(workers, 2 * std::max(1u, workers) + 2, read,
+                           [&](Path& p, unsigned id) { work.run(p, id); }, write);
     writer.finish();
     log.info("{} paths, {} points: {} upper and {} lower feature points", sum.paths, sum.points,
              sum.upper, sum.lower);
-    if (report) {
-        auto& R = (*report)["bends"];
-        R["paths"] = static_cast<unsigned long long>(sum.paths);
-        R["points"] = static_cast<unsigned long long>(sum.points);
-        R["upper"] = static_cast<unsigned long long>(sum.upper);
-        R["lower"] = static_cast<unsigned long long>(sum.lower);
-        R["max_gap"] = prm.max_gap;
-        R["max_dz"] = prm.max_dz;
-        R["stats_from_header"] = !batch;
-    }
+    if (report)
+        report_bends(*report, sum, prm, pin.batch);
     return sum;
 }
 
