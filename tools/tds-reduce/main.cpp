@@ -7,12 +7,44 @@
 
 #include <cmath>
 
+namespace {
+
+// --target-points: read the paths once, search the tolerance, reduce with it.
+void reduce_to_target(scanpath::cli::Context& ctx, scanpath::io::PathReader& in,
+                      scanpath::ReduceOptions& opt, std::size_t target, const std::string& units) {
+    using namespace scanpath;
+    const std::vector<Path> paths = in.read_all();
+    const ToleranceSearch found = search_tolerance(paths, in.header(), opt, target);
+    (tolerance_is_gamma(opt.method) ? opt.gamma : opt.epsilon) = found.tolerance;
+    const char* what = tolerance_is_gamma(opt.method) ? "gamma" : "epsilon";
+    if (found.reached)
+        ctx.log.info("--target-points {}: {} {} keeps {} points ({} trials)", target, what,
+                     found.tolerance, found.points, found.trials);
+    else
+        ctx.log.warn("--target-points {}: no {} keeps {} points +-1 %; the nearest, {}, keeps {}",
+                     target, what, target, found.tolerance, found.points);
+    const auto s = reduce_paths(paths, in.header(), ctx.output(), opt, ctx.history, &ctx.log,
+                                !ctx.common.report.empty());
+    ctx.report["units"] = units;
+    io::Json r = summary_json(s, opt);
+    io::Json t = io::Json::object();
+    t["points"] = static_cast<unsigned long long>(target);
+    t["reached"] = found.reached;
+    t[what] = found.tolerance;
+    t["trials"] = found.trials;
+    r["target"] = std::move(t);
+    ctx.report["reduction"] = std::move(r);
+}
+
+} // namespace
+
 int scanpath::cli::tds_reduce_main(int argc, char** argv) {
     using namespace scanpath;
     ReduceOptions opt;
     std::string method = "tds";
     double epsilon = -1, gamma = -1, noise_floor = -1;
     bool ignore_inf = false, literal = false;
+    long long target_points = 0;
     CLI::Option *eps_opt = nullptr, *gamma_opt = nullptr, *nf_opt = nullptr;
     cli::ToolInfo info;
     info.name = "tds-reduce";
@@ -68,7 +100,12 @@ int scanpath::cli::tds_reduce_main(int argc, char** argv) {
         "max and mean deviation of removed surface points from the reduced polyline (3D for\n"
         "tds/atdso/2dtds/dtpss, vertical for atdsz/ulreg; mlreg: vertical residual from the\n"
         "square's plane); 2dtds adds slabs and the max plane distance, dtpss the max TAC removed\n"
-        "and the hole deviations. Memory: per path except mlreg, 2dtds, dtpss (whole input).";
+        "and the hole deviations. Memory: per path except mlreg, 2dtds, dtpss (whole input).\n"
+        "--target-points N: search the method's tolerance (--epsilon, or --gamma for ulreg and\n"
+        "mlreg; the option's value is the start) until N points +-1 % are kept: brackets by\n"
+        "factors of 4, then bisects on a log scale (at most 80 trial reductions of the input,\n"
+        "held in memory: Memory: whole input). The tolerance found is in the header stats and\n"
+        "the report (reduction.target); a warning when no tolerance keeps N points +-1 %.";
     return cli::tool_main(
         argc, argv, info,
         [&](CLI::App& app, cli::CommonOptions&) {
@@ -86,6 +123,9 @@ int scanpath::cli::tds_reduce_main(int argc, char** argv) {
                                     "input units (default: the header's precision stat, else 0)");
             app.add_flag("--ignore-inf", ignore_inf,
                          "Treat inf-points as ordinary points (no inf-run handling)");
+            app.add_option("--target-points", target_points,
+                           "Search the tolerance until this many points (+-1 %) are kept")
+                ->check(CLI::PositiveNumber);
             app.add_flag("--literal-atds", literal,
                          "atdso/atdsz: run the literal O(k^2) algorithm (same output, slower)");
         },
@@ -130,6 +170,10 @@ int scanpath::cli::tds_reduce_main(int argc, char** argv) {
             else
                 ctx.log.info("{}: epsilon {} {}", method, opt.epsilon,
                              opt.method == ReduceMethod::Dtpss ? std::string("rad (TAC)") : units);
+            if (target_points > 0) {
+                reduce_to_target(ctx, in, opt, static_cast<std::size_t>(target_points), units);
+                return;
+            }
             auto prog = ctx.progress("reducing", ctx.input().size());
             const bool per_path = !ctx.common.report.empty();
             const auto s = run_tds_reduce(in, ctx.output(), opt, ctx.history, &ctx.log, per_path,

@@ -6,12 +6,14 @@
 #include "scanpath/geom/reduce_mlreg.hpp"
 #include "scanpath/geom/reduce_scanline.hpp"
 #include "scanpath/io/format_number.hpp"
+#include "scanpath/io/path_channel.hpp"
 
 #include <spdlog/spdlog.h>
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 
 namespace scanpath {
 
@@ -437,6 +439,84 @@ ReduceSummary run_tds_reduce(io::PathReader& in, io::Output& out, const ReduceOp
                        s.atds_reference);
     }
     return s;
+}
+
+ReduceSummary reduce_paths(const std::vector<Path>& paths, const StreamHeader& header,
+                           io::Output& out, const ReduceOptions& opt, const std::string& history,
+                           spdlog::logger* log, bool per_path) {
+    // the paths through an in-process channel, as scanpath-paths hands them on
+    io::PathChannel ch(paths.size() + 1);
+    StreamHeader h = header;
+    h.kind = "paths";
+    ch.put_header(io::header_lines(h, "# "));
+    for (const auto& p : paths) {
+        Path copy = p;
+        ch.push(std::move(copy));
+    }
+    ch.close();
+    io::LineReader lr(ch, "<memory>");
+    io::PathReader in(lr);
+    return run_tds_reduce(in, out, opt, history, log, per_path);
+}
+
+bool tolerance_is_gamma(ReduceMethod m) {
+    return m == ReduceMethod::Ulreg || m == ReduceMethod::Mlreg;
+}
+
+namespace {
+
+std::size_t count_kept(const std::vector<Path>& paths, const StreamHeader& header,
+                       ReduceOptions& opt, double tolerance) {
+    (tolerance_is_gamma(opt.method) ? opt.gamma : opt.epsilon) = tolerance;
+    io::PathChannel sink(std::numeric_limits<std::size_t>::max());
+    io::Output out(sink, "<count>");
+    return reduce_paths(paths, header, out, opt, "", nullptr, false).total.out;
+}
+
+} // namespace
+
+ToleranceSearch search_tolerance(const std::vector<Path>& paths, const StreamHeader& header,
+                                 ReduceOptions opt, std::size_t target, double rel) {
+    constexpr int kMaxTrials = 80;
+    const double want = static_cast<double>(target), slack = rel * want;
+    ToleranceSearch best;
+    double best_miss = std::numeric_limits<double>::infinity();
+    const auto trial = [&](double t) {
+        const std::size_t n = count_kept(paths, header, opt, t);
+        ++best.trials;
+        const double miss = std::abs(static_cast<double>(n) - want);
+        if (miss < best_miss) {
+            best_miss = miss;
+            best.tolerance = t;
+            best.points = n;
+            best.reached = miss <= slack;
+        }
+        return static_cast<double>(n);
+    };
+    double t0 = tolerance_is_gamma(opt.method) ? opt.gamma : opt.epsilon;
+    if (!(t0 > 0))
+        t0 = 1e-3;
+    double lo = t0, hi = t0; // count(lo) >= want >= count(hi)
+    double n_lo = trial(lo), n_hi = n_lo;
+    while (!best.reached && n_hi > want && best.trials < kMaxTrials / 2 && hi < 1e300)
+        n_hi = trial(hi *= 4);
+    while (!best.reached && n_lo < want && best.trials < kMaxTrials / 2 && lo > 1e-300)
+        n_lo = trial(lo /= 4);
+    if (!best.reached && n_lo < want) {
+        if (trial(0.0) < want)
+            return best; // even tolerance 0 keeps fewer
+        lo = 0;
+    }
+    while (!best.reached && best.trials < kMaxTrials && n_hi <= want) {
+        const double mid = lo > 0 ? std::sqrt(lo * hi) : hi / 16;
+        if (!(mid > lo && mid < hi))
+            break;
+        if (trial(mid) > want)
+            lo = mid;
+        else
+            hi = mid;
+    }
+    return best;
 }
 
 namespace {

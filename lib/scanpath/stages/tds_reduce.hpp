@@ -126,6 +126,28 @@ ReduceSummary run_tds_reduce(io::PathReader& in, io::Output& out, const ReduceOp
                              const std::string& history, spdlog::logger* log, bool per_path,
                              const std::function<void(std::uint64_t)>& progress = {});
 
+// The stage on paths already in memory (for --target-points, which reads its input once and
+// reduces it several times): the same output as run_tds_reduce on their text.
+ReduceSummary reduce_paths(const std::vector<Path>& paths, const StreamHeader& header,
+                           io::Output& out, const ReduceOptions& opt, const std::string& history,
+                           spdlog::logger* log, bool per_path);
+
+// --target-points: the method's tolerance (epsilon; gamma for ulreg and mlreg) at which it
+// keeps `target` points ± rel × target. The count falls as the tolerance grows; the search
+// brackets the target by factors of 4 from the options' tolerance, then bisects on a log
+// scale (at most 80 trial reductions). `reached` is false when no tolerance gives the target
+// (more points asked than tolerance 0 keeps, or fewer than the path ends and ∞-run ends that
+// every tolerance keeps); `tolerance` is then the nearest one found.
+struct ToleranceSearch {
+    double tolerance = 0;
+    std::size_t points = 0;
+    int trials = 0;
+    bool reached = false;
+};
+ToleranceSearch search_tolerance(const std::vector<Path>& paths, const StreamHeader& header,
+                                 ReduceOptions opt, std::size_t target, double rel = 0.01);
+bool tolerance_is_gamma(ReduceMethod m); // ulreg, mlreg
+
 // The --report "reduction" object.
 io::Json summary_json(const ReduceSummary& s, const ReduceOptions& opt);
 

@@ -1,11 +1,13 @@
 #include "scanpath/core/errors.hpp"
 #include "scanpath/io/line_reader.hpp"
 #include "scanpath/io/output.hpp"
+#include "scanpath/io/path_channel.hpp"
 #include "scanpath/io/path_stream.hpp"
 #include "scanpath/stages/tds_reduce.hpp"
 
 #include <catch2/catch.hpp>
 
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
@@ -214,4 +216,69 @@ TEST_CASE("run_tds_reduce: a second pass keeps a subset and appends its history"
     CHECK(data_lines(once) < data_lines(kInput));
     CHECK(twice.find("# history: tds-reduce test\n# history: tds-reduce test\n") !=
           std::string::npos);
+}
+
+namespace {
+
+// A wavy raster: 30 paths of 200 points each.
+std::vector<Path> wavy_paths() {
+    std::vector<Path> paths;
+    for (int j = 0; j < 30; ++j) {
+        Path p;
+        for (int i = 0; i < 200; ++i) {
+            PathPoint q;
+            q.x = 0.2 * i;
+            q.y = 0.5 * j;
+            q.z = std::sin(0.13 * i) * std::cos(0.2 * j) + 0.3 * std::sin(0.031 * i * j);
+            p.points.push_back(q);
+        }
+        paths.push_back(p);
+    }
+    return paths;
+}
+
+} // namespace
+
+TEST_CASE("search_tolerance: finds a tolerance keeping the target +-1 % for every method",
+          "[stages][reduce]") {
+    const auto paths = wavy_paths();
+    StreamHeader h;
+    ReduceOptions opt;
+    opt.method = GENERATE(ReduceMethod::Tds, ReduceMethod::Atdso, ReduceMethod::Atdsz,
+                          ReduceMethod::Ulreg, ReduceMethod::Mlreg);
+    const std::size_t target = 1500;
+    const ToleranceSearch s = search_tolerance(paths, h, opt, target);
+    INFO(std::string(to_string(opt.method)) << " tolerance " << s.tolerance);
+    CHECK(s.reached);
+    CHECK(s.points >= 1485);
+    CHECK(s.points <= 1515);
+    CHECK(s.trials <= 80);
+    // reducing with the tolerance found keeps that many points
+    (tolerance_is_gamma(opt.method) ? opt.gamma : opt.epsilon) = s.tolerance;
+    io::PathChannel sink(1u << 20);
+    io::Output out(sink, "<test>");
+    CHECK(reduce_paths(paths, h, out, opt, "", nullptr, false).total.out == s.points);
+}
+
+TEST_CASE("search_tolerance: an unreachable target is reported, not looped on",
+          "[stages][reduce]") {
+    const auto paths = wavy_paths();
+    ReduceOptions opt;
+    const ToleranceSearch s = search_tolerance(paths, StreamHeader{}, opt, 100000);
+    CHECK_FALSE(s.reached);
+    CHECK(s.tolerance < 1e-5);
+    CHECK(s.points <= 6000);
+    const ToleranceSearch few = search_tolerance(paths, StreamHeader{}, opt, 10); // < path ends
+    CHECK_FALSE(few.reached);
+    CHECK(few.points >= 60);
+}
+
+TEST_CASE("search_tolerance: a count that jumps (2dtds) gives the nearest tolerance",
+          "[stages][reduce]") {
+    ReduceOptions opt;
+    opt.method = ReduceMethod::Tds2d;
+    const ToleranceSearch s = search_tolerance(wavy_paths(), StreamHeader{}, opt, 1500);
+    CHECK(s.points >= 1400);
+    CHECK(s.points <= 1600);
+    CHECK(s.trials <= 80);
 }
