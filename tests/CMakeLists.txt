@@ -49,6 +49,11 @@ if(GMT_EXE)
     ENVIRONMENT "SCANPATH_BIN=${PROJECT_BINARY_DIR};SCANPATH_SOURCE=${PROJECT_SOURCE_DIR}")
 endif()
 
+# Interop: FreeCAD and OpenCASCADE read surface-fit's IGES and STEP (each skipped when absent).
+add_test(NAME interop/cad_readers COMMAND ${PROJECT_SOURCE_DIR}/tests/interop/cad_readers.sh)
+set_tests_properties(interop/cad_readers PROPERTIES LABELS interop
+  ENVIRONMENT "SCANPATH_BIN=${PROJECT_BINARY_DIR}")
+
 add_test(NAME cli/common_behaviour COMMAND ${PROJECT_SOURCE_DIR}/tests/cli/common_behaviour.sh)
 set_tests_properties(cli/common_behaviour PROPERTIES LABELS cli ENVIRONMENT "SCANPATH_BIN=${PROJECT_BINARY_DIR}")
 add_test(NAME cli/path_chain COMMAND ${PROJECT_SOURCE_DIR}/tests/cli/path_chain.sh)
