@@ -11,13 +11,15 @@ tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 fail=0
 
-# a generated piston top, thinned, fitted by least squares
+# a generated piston top, thinned, fitted: once least squares (polynomial), once with a short
+# ES run (rational: the weights differ)
 "$bin/scan-generate" --object piston --points 6000 --seed 3 -o "$tmp/scan.xyz" || exit 1
 "$bin/scanpath-split" "$tmp/scan.xyz" --plate auto -q -o "$tmp/split.txt" || exit 1
 "$bin/tds-reduce" --method atdso --epsilon 0.05 -q "$tmp/split.txt" -o "$tmp/red.txt" || exit 1
 fit_cases=()
-for variant in ls; do
+for variant in ls es; do
     extra=""
+    [ "$variant" = es ] && extra="--optimize es --generations 2 --mu 4 --lambda 8 --seed 2"
     for units in mm in; do
         for fmt in igs step; do
             f="$tmp/$variant-$units.$fmt"

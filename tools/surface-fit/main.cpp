@@ -10,7 +10,13 @@
 #include "scanpath/io/ply.hpp"
 #include "scanpath/stages/surface_fit.hpp"
 
+#include <fmt/core.h>
+
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <thread>
+#include <unistd.h>
 
 namespace {
 
@@ -117,6 +123,11 @@ int main(int argc, char** argv) {
         "spans without points stay determined; 0 turns it off). --correct N reweights each\n"
         "point by n_z^2 (surface normal) N times, so the fit approaches the 3D distances.\n"
         "Distances are 3D point-surface distances (Newton projection), not vertical ones.\n"
+        "--optimize es: the (mu+lambda) evolution strategy of [W] ((50+200) by default) on\n"
+        "the weights (log-normal, > 0) and inner knots; every candidate's heights re-solved by\n"
+        "least squares, fitness = sum of squared 3D distances. Self-adaptive step sizes,\n"
+        "seeded (--seed): the same result on any thread count, unless --time-limit stops it\n"
+        "first (the report says which). Progress lines on stderr on a terminal.\n"
         "Output: IGES (default, or -o *.igs/*.iges) or STEP (-o *.step/*.stp, or --format);\n"
         "units from --units or the stream (IGES units flag; STEP length unit). Files carry no\n"
         "date or version (fixed 1970-01-01 stamps), so the same input gives the same bytes.\n"
@@ -145,6 +156,10 @@ int main(int argc, char** argv) {
             app.add_option("--time-limit", opt.time_limit, "ES time limit, s (default 30)")
                 ->check(CLI::PositiveNumber);
             app.add_option("--seed", opt.seed, "ES random seed (default 1)");
+            app.add_option("--mu", opt.mu, "ES parents (default 50, as [W])")
+                ->check(CLI::Range(1, 100000));
+            app.add_option("--lambda", opt.lambda, "ES offspring per generation (default 200)")
+                ->check(CLI::Range(1, 1000000));
             app.add_option("--format", format, "iges | step (default: from -o, else iges)")
                 ->check(CLI::IsMember({"iges", "step"}));
             app.add_option("--name", name, "Product name in the file (default surface)");
@@ -166,9 +181,13 @@ int main(int argc, char** argv) {
                     throw UsageError("--name: letters, digits, '-', '_', '.' only");
             opt.adaptive_knots = knots == "adaptive";
             opt.evolution = optimize == "es";
-            if (opt.evolution)
-                throw UsageError("--optimize es: the evolution strategy is not in this build yet");
-            opt.progress = ctx.progress_enabled();
+            opt.threads = std::max(1u, std::min(8u, std::thread::hardware_concurrency()));
+            if (ctx.progress_enabled() || isatty(STDERR_FILENO))
+                opt.es_progress = [&ctx](int g, double best) {
+                    if (!ctx.common.quiet)
+                        fmt::print(stderr, "surface-fit: es generation {} best sum d^2 {}\n", g,
+                                   best);
+                };
             StreamHeader header;
             auto paths = read_paths(ctx.input(), &header);
             const std::string units = ctx.units(header.stat("units"));

@@ -88,4 +88,24 @@ Projection project_point(const Surface& s, Vec3 p, double u0, double v0) {
     return best;
 }
 
+std::array<double, 2> invert_xy(const Surface& s, double x, double y, double u0, double v0) {
+    double u = std::clamp(u0, 0.0, 1.0), v = std::clamp(v0, 0.0, 1.0);
+    for (int it = 0; it < kMaxIterations; ++it) {
+        const SurfacePoint d = evaluate_derivs(s, u, v);
+        const double fx = d.s.x - x, fy = d.s.y - y;
+        const double det = d.su.x * d.sv.y - d.sv.x * d.su.y;
+        if (!(std::abs(det) > 1e-300))
+            break;
+        const double du = (-fx * d.sv.y + fy * d.sv.x) / det;
+        const double dv = (-fy * d.su.x + fx * d.su.y) / det;
+        const double nu = std::clamp(u + du, 0.0, 1.0), nv = std::clamp(v + dv, 0.0, 1.0);
+        const bool tiny = std::abs(nu - u) + std::abs(nv - v) < 1e-15;
+        u = nu;
+        v = nv;
+        if (tiny)
+            break;
+    }
+    return {u, v};
+}
+
 } // namespace scanpath::fit

@@ -29,4 +29,10 @@ struct Projection {
 
 Projection project_point(const Surface& s, Vec3 p, double u0, double v0);
 
+// The parameters (u, v) ∈ [0, 1]² where S's x–y equals (x, y): Newton on S_xy(u, v) − (x, y)
+// from (u0, v0), clamped to the domain, at most 30 iterations. For a non-rational height field
+// (control x, y at the Greville abscissae) S_xy is affine and (u0, v0) from the Domain is
+// already exact; with weights ≠ 1 the x–y map bends and this finds the point's own parameters.
+std::array<double, 2> invert_xy(const Surface& s, double x, double y, double u0, double v0);
+
 } // namespace scanpath::fit

@@ -1,6 +1,7 @@
 #include "scanpath/stages/surface_fit.hpp"
 
 #include "scanpath/core/errors.hpp"
+#include "scanpath/fit/evolution.hpp"
 #include "scanpath/fit/project.hpp"
 
 #include <algorithm>
@@ -182,12 +183,38 @@ std::vector<double> point_distances(const fit::Surface& s, const fit::Domain& do
     return d;
 }
 
+namespace {
+
+void evolve(const FitPoints& points, const SurfaceFitOptions& opt, FitOutcome& f) {
+    fit::EsOptions es;
+    es.mu = opt.mu;
+    es.lambda = opt.lambda;
+    es.generations = opt.generations;
+    es.time_limit = opt.time_limit;
+    es.seed = opt.seed;
+    es.smooth = opt.smooth;
+    es.threads = opt.threads;
+    es.progress = opt.es_progress;
+    const auto t0 = std::chrono::steady_clock::now();
+    const fit::EsResult r = fit::evolve_surface(f.surface, f.domain, points.pts, es);
+    f.seconds_es = seconds_since(t0);
+    f.surface = r.best;
+    f.generations = r.generations;
+    f.es_start_fitness = r.start_fitness;
+    f.es_fitness = r.fitness;
+    f.es_stopped_by_time = r.stopped_by_time;
+}
+
+} // namespace
+
 FitOutcome fit_surface(const FitPoints& points, const SurfaceFitOptions& opt) {
     FitOutcome f;
     f.domain = fit_domain(points.pts);
     const auto t0 = std::chrono::steady_clock::now();
     f.surface = least_squares(points, f.domain, opt, f.lsq);
     f.seconds_lsq = seconds_since(t0);
+    if (opt.evolution)
+        evolve(points, opt, f);
     f.distance = point_distances(f.surface, f.domain, points.pts, &f.fit_points);
     return f;
 }
@@ -344,6 +371,7 @@ io::Json fit_json(const FitOutcome& f, const SurfaceFitOptions& opt, const FitPo
         es["fitness_start"] = f.es_start_fitness;
         es["fitness"] = f.es_fitness;
         es["seconds"] = f.seconds_es;
+        es["stopped_by"] = f.es_stopped_by_time ? "time limit" : "generations";
         j["evolution"] = std::move(es);
     }
     return j;

@@ -27,6 +27,7 @@
 #include "scanpath/io/json.hpp"
 
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -43,7 +44,8 @@ struct SurfaceFitOptions {
     int generations = 100;       // ES generation cap
     double time_limit = 30;      // ES wall-clock cap, s (results then depend on speed)
     std::uint64_t seed = 1;      // ES random seed
-    bool progress = false;       // ES progress lines on stderr
+    unsigned threads = 1;        // ES evaluation threads (the result does not depend on it)
+    std::function<void(int, double)> es_progress; // after each ES generation: (g, best Σd²)
 };
 
 // The object points of a stream (∞-points left out) and what the stage reports about them.
@@ -83,6 +85,7 @@ struct FitOutcome {
     std::vector<double> distance; // signed 3D distance of each fitted point
     double seconds_lsq = 0, seconds_es = 0;
     int generations = 0; // ES generations run
+    bool es_stopped_by_time = false;
     double es_start_fitness = 0, es_fitness = 0;
 };
 
