@@ -69,6 +69,49 @@ std::string cad_format(const std::string& given, const std::string& output) {
     return (ends(".step") || ends(".stp") || ends(".STEP") || ends(".STP")) ? "step" : "iges";
 }
 
+void check_name(const std::string& name) {
+    for (char c : name)
+        if (!(c >= '0' && c <= '9') && !(c >= 'a' && c <= 'z') && !(c >= 'A' && c <= 'Z') &&
+            c != '-' && c != '_' && c != '.')
+            throw UsageError("--name: letters, digits, '-', '_', '.' only");
+}
+
+// ES progress lines on stderr on a terminal (or with --progress), not with -q.
+void set_es_progress(cli::Context& ctx, SurfaceFitOptions& opt) {
+    if (!(ctx.progress_enabled() || isatty(STDERR_FILENO)) || ctx.common.quiet)
+        return;
+    opt.es_progress = [](int g, double best) {
+        fmt::print(stderr, "surface-fit: es generation {} best sum d^2 {}\n", g, best);
+    };
+}
+
+// The fit, its data errors located in the input file.
+FitOutcome fit_located(cli::Context& ctx, const FitPoints& points, const SurfaceFitOptions& opt) {
+    try {
+        return fit_surface(points, opt);
+    } catch (const InputError& e) {
+        throw InputError(ctx.input().name(), 0, e.what());
+    }
+}
+
+// --check FILE: the held-out points' distances into the report.
+void check_held_out(cli::Context& ctx, const std::string& file, const FitOutcome& f) {
+    io::LineReader in(file);
+    const FitPoints held = collect_points(read_paths(in, nullptr));
+    DistanceStats cs;
+    point_distances(f.surface, f.domain, held.pts, &cs);
+    ctx.report["check"] = distance_json(cs);
+    ctx.log.info("check: {} points, mean {} max {}", cs.count, cs.mean, cs.max);
+}
+
+void write_mesh(const std::string& file, StreamHeader header, const std::string& history,
+                const FitOutcome& f, const FitPoints& points) {
+    header.history.push_back(history);
+    io::Output out(file);
+    io::write_ply(out, surface_mesh(f.surface, f.domain, points, header));
+    out.commit();
+}
+
 // The input paths with column `distance`: every point's signed 3D distance to the surface.
 void write_deviations(const std::string& file, std::vector<Path> paths, StreamHeader header,
                       const FitOutcome& f, const std::string& history) {
@@ -175,19 +218,11 @@ int main(int argc, char** argv) {
             parse_pair("--degree", degree, opt.p, opt.q);
             parse_pair("--net", net, opt.n, opt.m);
             check_net(opt);
-            for (char c : name)
-                if (!(c >= '0' && c <= '9') && !(c >= 'a' && c <= 'z') && !(c >= 'A' && c <= 'Z') &&
-                    c != '-' && c != '_' && c != '.')
-                    throw UsageError("--name: letters, digits, '-', '_', '.' only");
+            check_name(name);
             opt.adaptive_knots = knots == "adaptive";
             opt.evolution = optimize == "es";
             opt.threads = std::max(1u, std::min(8u, std::thread::hardware_concurrency()));
-            if (ctx.progress_enabled() || isatty(STDERR_FILENO))
-                opt.es_progress = [&ctx](int g, double best) {
-                    if (!ctx.common.quiet)
-                        fmt::print(stderr, "surface-fit: es generation {} best sum d^2 {}\n", g,
-                                   best);
-                };
+            set_es_progress(ctx, opt);
             StreamHeader header;
             auto paths = read_paths(ctx.input(), &header);
             const std::string units = ctx.units(header.stat("units"));
@@ -195,12 +230,7 @@ int main(int argc, char** argv) {
             const FitPoints points = collect_points(paths);
             if (points.inf_points)
                 ctx.log.info("{} inf-points left out of the fit", points.inf_points);
-            FitOutcome f;
-            try {
-                f = fit_surface(points, opt);
-            } catch (const InputError& e) { // locate the message in the input
-                throw InputError(ctx.input().name(), 0, e.what());
-            }
+            const FitOutcome f = fit_located(ctx, points, opt);
             if (points.pts.size() <
                 static_cast<std::size_t>(opt.n) * static_cast<std::size_t>(opt.m))
                 ctx.log.warn("{} object points for {} control points: the smoothing term "
@@ -215,21 +245,10 @@ int main(int argc, char** argv) {
             ctx.report["units"] = units;
             ctx.report["format"] = fmt;
             ctx.report["fit"] = fit_json(f, opt, points);
-            if (!check_file.empty()) {
-                io::LineReader cin(check_file);
-                const FitPoints held = collect_points(read_paths(cin, nullptr));
-                DistanceStats cs;
-                point_distances(f.surface, f.domain, held.pts, &cs);
-                ctx.report["check"] = distance_json(cs);
-                ctx.log.info("check: {} points, mean {} max {}", cs.count, cs.mean, cs.max);
-            }
-            if (!mesh_file.empty()) {
-                StreamHeader mh = header;
-                mh.history.push_back(ctx.history);
-                io::Output mout(mesh_file);
-                io::write_ply(mout, surface_mesh(f.surface, f.domain, points, mh));
-                mout.commit();
-            }
+            if (!check_file.empty())
+                check_held_out(ctx, check_file, f);
+            if (!mesh_file.empty())
+                write_mesh(mesh_file, header, ctx.history, f, points);
             if (!deviations_file.empty())
                 write_deviations(deviations_file, std::move(paths), header, f, ctx.history);
         });
