@@ -203,10 +203,11 @@ EsResult evolve_surface(const Surface& start, const Domain& dom, const std::vect
     EsResult r;
     r.start_fitness = pop.front().fitness;
     select_best(pop, static_cast<std::size_t>(opt.mu));
+    double last = 0; // the last generation's time: no generation starts that would end late
     for (int gen = 1; gen <= opt.generations; ++gen) {
-        const double elapsed =
-            std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-        if (elapsed > opt.time_limit) {
+        const auto g0 = std::chrono::steady_clock::now();
+        const double elapsed = std::chrono::duration<double>(g0 - t0).count();
+        if (elapsed + last > opt.time_limit) {
             r.stopped_by_time = true;
             break;
         }
@@ -221,6 +222,7 @@ EsResult evolve_surface(const Surface& start, const Domain& dom, const std::vect
             pop.push_back(std::move(k));
         select_best(pop, static_cast<std::size_t>(opt.mu));
         r.generations = gen;
+        last = std::chrono::duration<double>(std::chrono::steady_clock::now() - g0).count();
         if (opt.progress)
             opt.progress(gen, pop.front().fitness);
     }

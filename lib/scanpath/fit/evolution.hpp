@@ -30,7 +30,8 @@ namespace scanpath::fit {
 struct EsOptions {
     int mu = 50, lambda = 200;
     int generations = 100;
-    double time_limit = 30; // s
+    double time_limit = 30; // s; no generation starts that would end after it (judged by
+                            // the previous generation's time); generation 0 always runs
     std::uint64_t seed = 1;
     double smooth = 1e-5; // the least-squares smoothing (lsq_fit.hpp)
     unsigned threads = 1; // evaluation threads (the result does not depend on it)
