@@ -5,11 +5,12 @@
 #     --noise-floor 0, else they cannot keep that many), the 8x8 bicubic least-squares fit and
 #     the (50+200)-ES (--time-limit SF_ES_SECONDS, default 30): mean and max 3D distance of the
 #     3,000 points and of all the scan's points (held out), and the time;
-#  2. FreeCAD's ReverseEngineering.approxSurface next to ours (adaptive knots, 3 rounds of
-#     orthogonal reweighting) on the same 3,000 random object points (seeded), nets
+#  2. FreeCAD's ReverseEngineering.approxSurface next to ours (adaptive knots, 10 rounds of
+#     parameter correction) on the same 3,000 random object points (seeded), nets
 #     SF_FREECAD_NETS (default 8 16 24): held-out mean and max, time, and the ratios;
-#  3. the net sweep 8x8 ... 64x64, uniform and adaptive knots (least squares): the smallest net
-#     whose held-out mean distance is <= 0.12 mm ([W]'s figure).
+#  3. the net sweep 8x8 ... 64x64, least squares with uniform and adaptive knots, and adaptive
+#     with 10 rounds of parameter correction: the smallest net whose held-out mean distance is
+#     <= 0.12 mm ([W]'s figure).
 # Nothing here asserts: the targets are printed (ours lower than FreeCAD's at every net, our
 # time not higher; least squares < 1 s, ES < 30 s at 8x8).
 set -uo pipefail
@@ -24,7 +25,7 @@ nets=${SF_NETS:-"8 16 24 32 48 64"}
 # FreeCAD needs 0.8 s at 8x8, 22 s at 16x16, 113 s at 24x24, 517 s at 32x32 (measured
 # 2026-12-20 on a loaded 2-core machine): larger nets only on request
 fc_nets=${SF_FREECAD_NETS:-"8 16 24"}
-ours="--knots adaptive --correct 3" # our side-by-side settings
+ours="--knots adaptive --parameter-correction 10" # our side-by-side settings
 
 scan-generate --preset piston-wfig2 -o "$d/piston.xyz" || exit 1
 scanpath-split "$d/piston.xyz" --plate auto -q -o "$d/split.txt" || exit 1
@@ -96,13 +97,15 @@ else
 fi
 
 echo
-printf '%-6s %-9s %-22s %7s\n' net knots "held mean/max" "s"
+printf '%-6s %-13s %-22s %7s\n' net knots "held mean/max" "s"
 best=""
 for n in $nets; do
-    for k in uniform adaptive; do
-        surface-fit "$d/random3000.xyz" --net "$n,$n" --knots $k --check "$d/all.xyz" -q \
+    for k in uniform adaptive adaptive+pc10; do
+        args="--knots ${k%%+*}"
+        [ "$k" = adaptive+pc10 ] && args="--knots adaptive --parameter-correction 10"
+        surface-fit "$d/random3000.xyz" --net "$n,$n" $args --check "$d/all.xyz" -q \
             -o "$d/s-$n-$k.igs" --report "$d/s-$n-$k.json" || continue
-        jq_py "$d/s-$n-$k.json" "'%-6s %-9s %-22s %7.3f' % ('${n}x$n', '$k', '%.3f / %.2f' % (r['check']['mean'], r['check']['max']), r['fit']['seconds_least_squares'])"
+        jq_py "$d/s-$n-$k.json" "'%-6s %-13s %-22s %7.3f' % ('${n}x$n', '$k', '%.3f / %.2f' % (r['check']['mean'], r['check']['max']), r['fit']['seconds_least_squares'])"
         if [ -z "$best" ] && [ "$(jq_py "$d/s-$n-$k.json" "int(r['check']['mean'] <= 0.12)")" = 1 ]; then
             best="${n}x$n $k"
         fi

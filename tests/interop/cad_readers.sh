@@ -12,14 +12,16 @@ trap 'rm -rf "$tmp"' EXIT
 fail=0
 
 # a generated piston top, thinned, fitted: once least squares (polynomial), once with a short
-# ES run (rational: the weights differ)
+# ES run (rational: the weights differ), once rational with parameter correction (the poles'
+# x, y off the Greville grid)
 "$bin/scan-generate" --object piston --points 6000 --seed 3 -o "$tmp/scan.xyz" || exit 1
 "$bin/scanpath-split" "$tmp/scan.xyz" --plate auto -q -o "$tmp/split.txt" || exit 1
 "$bin/tds-reduce" --method atdso --epsilon 0.05 -q "$tmp/split.txt" -o "$tmp/red.txt" || exit 1
 fit_cases=()
-for variant in ls es; do
+for variant in ls es pc; do
     extra=""
     [ "$variant" = es ] && extra="--optimize es --generations 2 --mu 4 --lambda 8 --seed 2"
+    [ "$variant" = pc ] && extra="--optimize es --generations 1 --mu 2 --lambda 4 --parameter-correction 2"
     for units in mm in; do
         for fmt in igs step; do
             f="$tmp/$variant-$units.$fmt"

@@ -165,6 +165,9 @@ int main(int argc, char** argv) {
         "thin-plate + membrane energy of the control net (relative to the data term, so knot\n"
         "spans without points stay determined; 0 turns it off). --correct N reweights each\n"
         "point by n_z^2 (surface normal) N times, so the fit approaches the 3D distances.\n"
+        "--parameter-correction N (Hoschek): N times, project every point onto the surface and\n"
+        "refit x, y (offsets from the Greville grid) and z of the control points at the feet;\n"
+        "lowers the 3D distances most on steep data (docs/surface-fit.md), ~N x the time.\n"
         "Distances are 3D point-surface distances (Newton projection), not vertical ones.\n"
         "--optimize es: the (mu+lambda) evolution strategy of [W] ((50+200) by default) on\n"
         "the weights (log-normal, > 0) and inner knots; every candidate's heights re-solved by\n"
@@ -192,6 +195,10 @@ int main(int argc, char** argv) {
             app.add_option("--correct", opt.corrections,
                            "Rounds of orthogonal reweighting after the fit (default 0)")
                 ->check(CLI::Range(0, 20));
+            app.add_option("--parameter-correction", opt.parameter_corrections,
+                           "Rounds of Hoschek's parameter correction: x, y, z of the control "
+                           "points refitted at the points' feet (default 0)")
+                ->check(CLI::Range(0, 50));
             app.add_option("--optimize", optimize, "none (default) | es")
                 ->check(CLI::IsMember({"none", "es"}));
             app.add_option("--generations", opt.generations, "ES generations (default 100)")

@@ -207,6 +207,42 @@ void evolve(const FitPoints& points, const SurfaceFitOptions& opt, FitOutcome& f
 
 } // namespace
 
+namespace {
+
+// Hoschek's parameter correction for a free surface: every point is projected onto the current
+// surface (its foot parameters become its parameters), then all three coordinates of the
+// control points are refitted there by the same smoothed least squares — x and y as offsets
+// from the Greville grid (so the smoothing pulls them back to it where points are missing, not
+// together), z as heights. The surface may then fold over x-y a little where the data is steep.
+void correct_parameters(fit::Surface& s, const fit::Domain& dom, const std::vector<Vec3>& pts,
+                        double smooth, int rounds) {
+    std::vector<std::array<double, 2>> uv(pts.size());
+    for (std::size_t k = 0; k < pts.size(); ++k)
+        uv[k] = {std::clamp(dom.u(pts[k].x), 0.0, 1.0), std::clamp(dom.v(pts[k].y), 0.0, 1.0)};
+    const fit::Surface grid = fit::make_frame(s.p, s.q, s.U, s.V, s.w, dom); // z = 0
+    std::vector<double> tx(pts.size()), ty(pts.size()), tz(pts.size());
+    for (int r = 0; r < rounds; ++r) {
+        for (std::size_t k = 0; k < pts.size(); ++k) {
+            const auto pr = fit::project_point(s, pts[k], uv[k][0], uv[k][1]);
+            uv[k] = {pr.u, pr.v};
+            const Vec3 g = fit::evaluate(grid, pr.u, pr.v);
+            tx[k] = pts[k].x - g.x;
+            ty[k] = pts[k].y - g.y;
+            tz[k] = pts[k].z;
+        }
+        fit::Surface sx = grid, sy = grid;
+        fit::fit_heights(sx, uv, tx, smooth, {});
+        fit::fit_heights(sy, uv, ty, smooth, {});
+        fit::fit_heights(s, uv, tz, smooth, {});
+        for (std::size_t k = 0; k < s.ctrl.size(); ++k) {
+            s.ctrl[k].x = grid.ctrl[k].x + sx.ctrl[k].z;
+            s.ctrl[k].y = grid.ctrl[k].y + sy.ctrl[k].z;
+        }
+    }
+}
+
+} // namespace
+
 FitOutcome fit_surface(const FitPoints& points, const SurfaceFitOptions& opt) {
     FitOutcome f;
     f.domain = fit_domain(points.pts);
@@ -215,6 +251,11 @@ FitOutcome fit_surface(const FitPoints& points, const SurfaceFitOptions& opt) {
     f.seconds_lsq = seconds_since(t0);
     if (opt.evolution)
         evolve(points, opt, f);
+    if (opt.parameter_corrections > 0) {
+        const auto t1 = std::chrono::steady_clock::now();
+        correct_parameters(f.surface, f.domain, points.pts, opt.smooth, opt.parameter_corrections);
+        f.seconds_lsq += seconds_since(t1);
+    }
     f.distance = point_distances(f.surface, f.domain, points.pts, &f.fit_points);
     return f;
 }
@@ -350,6 +391,7 @@ io::Json fit_json(const FitOutcome& f, const SurfaceFitOptions& opt, const FitPo
     j["condition_estimate"] = f.lsq.condition;
     j["controls_without_points"] = static_cast<unsigned long long>(f.lsq.empty_controls);
     j["corrections"] = opt.corrections;
+    j["parameter_corrections"] = opt.parameter_corrections;
     j["distance"] = distance_json(f.fit_points);
     j["distance_metric"] = "3d point-surface (Newton projection)";
     j["seconds_least_squares"] = f.seconds_lsq;

@@ -34,17 +34,19 @@
 namespace scanpath {
 
 struct SurfaceFitOptions {
-    int p = 3, q = 3;            // degrees in u (x) and v (y), 1 … 7
-    int n = 8, m = 8;            // control points in u and v, ≥ degree + 1
-    bool adaptive_knots = false; // knots at weighted quantiles of the data instead of uniform
-    double smooth = 1e-5;        // relative smoothing weight (lsq_fit.hpp), ≥ 0
-    int corrections = 0;         // rounds of orthogonal reweighting after the first fit
-    bool evolution = false;      // --optimize es
-    int mu = 50, lambda = 200;   // (μ+λ)-ES population sizes ([W]: (50+200))
-    int generations = 100;       // ES generation cap
-    double time_limit = 30;      // ES wall-clock cap, s (results then depend on speed)
-    std::uint64_t seed = 1;      // ES random seed
-    unsigned threads = 1;        // ES evaluation threads (the result does not depend on it)
+    int p = 3, q = 3;              // degrees in u (x) and v (y), 1 … 7
+    int n = 8, m = 8;              // control points in u and v, ≥ degree + 1
+    bool adaptive_knots = false;   // knots at weighted quantiles of the data instead of uniform
+    double smooth = 1e-5;          // relative smoothing weight (lsq_fit.hpp), ≥ 0
+    int corrections = 0;           // rounds of orthogonal reweighting after the first fit
+    int parameter_corrections = 0; // rounds of Hoschek's correction (x, y, z refitted at the
+                                   // points' feet), after the ES
+    bool evolution = false;        // --optimize es
+    int mu = 50, lambda = 200;     // (μ+λ)-ES population sizes ([W]: (50+200))
+    int generations = 100;         // ES generation cap
+    double time_limit = 30;        // ES wall-clock cap, s (results then depend on speed)
+    std::uint64_t seed = 1;        // ES random seed
+    unsigned threads = 1;          // ES evaluation threads (the result does not depend on it)
     std::function<void(int, double)> es_progress; // after each ES generation: (g, best Σd²)
 };
 

@@ -129,3 +129,36 @@ TEST_CASE("surface_mesh: trimmed to the footprint, triangles counter-clockwise f
         CHECK((b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x) > 0);
     }
 }
+
+TEST_CASE("fit_surface: parameter correction lowers the 3D distances of a steep bump", "[fit]") {
+    // a narrow bump: steep flanks, where vertical and 3D distances differ most
+    std::vector<Path> paths;
+    for (int j = 0; j < 40; ++j) {
+        Path p;
+        for (int i = 0; i < 40; ++i) {
+            PathPoint q;
+            q.x = i;
+            q.y = j;
+            q.z = 12 * std::exp(-((q.x - 20) * (q.x - 20) + (q.y - 20) * (q.y - 20)) / 40);
+            p.points.push_back(q);
+        }
+        paths.push_back(p);
+    }
+    const auto fp = collect_points(paths);
+    SurfaceFitOptions opt;
+    opt.n = opt.m = 10;
+    const auto plain = fit_surface(fp, opt);
+    opt.parameter_corrections = 5;
+    const auto corrected = fit_surface(fp, opt);
+    CHECK(corrected.fit_points.sum_squares < 0.8 * plain.fit_points.sum_squares);
+    CHECK(corrected.fit_points.mean < plain.fit_points.mean);
+    for (const auto& c : corrected.surface.ctrl) {
+        CHECK(std::isfinite(c.x));
+        CHECK(std::isfinite(c.y));
+        CHECK(std::isfinite(c.z));
+    }
+    // the footprint stays where it was: the net's corners stay near the domain's corners
+    const auto& s = corrected.surface;
+    CHECK(std::abs(s.ctrl.front().x - 0) < 1.0);
+    CHECK(std::abs(s.ctrl.back().x - 39) < 1.0);
+}
