@@ -3,8 +3,9 @@
 # 79.9 mm, ~11,400 points), three tables ([W] §Optimized NURBS; docs/surface-fit.md):
 #  1. every tds-reduce method cut to 3,000 points (--target-points; ulreg and mlreg with
 #     --noise-floor 0, else they cannot keep that many), the 8x8 bicubic least-squares fit and
-#     the (50+200)-ES (--time-limit SF_ES_SECONDS, default 30): mean and max 3D distance of the
-#     3,000 points and of all the scan's points (held out), and the time;
+#     the (50+200)-ES (--time-limit SF_ES_SECONDS, default 30), and least squares with adaptive
+#     knots and 10 rounds of parameter correction (PC): mean and max 3D distance of the 3,000
+#     points and of all the scan's points (held out), and the time;
 #  2. FreeCAD's ReverseEngineering.approxSurface next to ours (adaptive knots, 10 rounds of
 #     parameter correction) on the same 3,000 random object points (seeded), nets
 #     SF_FREECAD_NETS (default 8 16 24): held-out mean and max, time, and the ratios;
@@ -36,8 +37,9 @@ echo "piston top: $npts points"
 jq_py() { python3 -c "import json,sys; r=json.load(open(sys.argv[1])); print(eval(sys.argv[2]))" "$@"; }
 now() { date +%s.%N; }
 
-printf '\n%-6s %6s %8s | %-22s %-22s %7s | %-22s %-22s %7s\n' method points reduce \
-    "LSQ fit mean/max" "LSQ held mean/max" "LSQ s" "ES fit mean/max" "ES held mean/max" "ES s"
+printf '\n%-6s %6s %8s | %-22s %-22s %7s | %-22s %-22s %7s | %-22s %-22s %7s\n' method \
+    points reduce "LSQ fit mean/max" "LSQ held mean/max" "LSQ s" "ES fit mean/max" \
+    "ES held mean/max" "ES s" "PC fit mean/max" "PC held mean/max" "PC s"
 for m in tds atdso atdsz ulreg mlreg 2dtds dtpss; do
     nf=""
     case $m in ulreg | mlreg) nf="--noise-floor 0" ;; esac
@@ -47,9 +49,10 @@ for m in tds atdso atdsz ulreg mlreg 2dtds dtpss; do
     tr=$(awk -v a="$t0" -v b="$(now)" 'BEGIN{printf "%.2f", b-a}')
     kept=$(jq_py "$d/red-$m.json" "r['reduction']['total']['points_out']")
     line=$(printf '%-6s %6s %7ss' "$m" "$kept" "$tr")
-    for mode in ls es; do
+    for mode in ls es pc; do
         extra=""
         [ $mode = es ] && extra="--optimize es --generations 100000 --time-limit $es_seconds"
+        [ $mode = pc ] && extra="$ours"
         surface-fit "$d/red-$m.txt" --net 8,8 $extra --check "$d/split.txt" -q \
             -o "$d/fit-$m-$mode.igs" --report "$d/fit-$m-$mode.json" || { line+=" | failed"; continue; }
         line+=$(jq_py "$d/fit-$m-$mode.json" "' | %-22s %-22s %7.2f' % ('%.3f / %.2f' % (r['fit']['distance']['mean'], r['fit']['distance']['max']), '%.3f / %.2f' % (r['check']['mean'], r['check']['max']), r['fit']['seconds_least_squares'] + r['fit'].get('evolution', {}).get('seconds', 0))")

@@ -11,7 +11,7 @@ check() { if ! eval "$2"; then echo "FAIL: $1"; fail=1; fi; }
 for exe in "$bin"/scanpath-split "$bin"/tds-reduce "$bin"/path-filter "$bin"/bend-detect \
            "$bin"/path-triangulate "$bin"/feature-graph "$bin"/trim-boundary "$bin"/scan-plot \
            "$bin"/mesh-info "$bin"/mesh-compare "$bin"/mesh-segment "$bin"/scan-generate \
-           "$bin"/scanpath-mesh "$bin"/scanpath-paths; do
+           "$bin"/scanpath-mesh "$bin"/scanpath-paths "$bin"/surface-fit; do
     [ -x "$exe" ] || continue
     t=$(basename "$exe")
     out=$("$exe" --help); rc=$?

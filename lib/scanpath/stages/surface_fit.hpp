@@ -91,7 +91,8 @@ struct FitOutcome {
     double es_start_fitness = 0, es_fitness = 0;
 };
 
-// The fit (least squares, corrections, ES as the options say). log (optional) gets -v lines.
+// The fit: least squares, then the reweighting rounds, the ES and the parameter correction
+// as the options say. Throws InputError (no surface over x-y, a singular system).
 FitOutcome fit_surface(const FitPoints& points, const SurfaceFitOptions& opt);
 
 // Signed 3D distances of pts to s (Newton projection from the affine parameters), in order;
