@@ -66,7 +66,7 @@ if len(faces) == 1 and type(faces[0].Surface).__name__ == "BSplineSurface":
         p = s.value(u, v)
         out.write("%r %r %r %r %r\n" % (u, v, p.x, p.y, p.z))
 PY
-        freecadcmd "$tmp/fc.py" > "$tmp/fc.log" 2>&1
+        HOME="$tmp" freecadcmd "$tmp/fc.py" > "$tmp/fc.log" 2>&1 # its settings stay in tmp
         compare "$f" "$(scale_of "$f")" "$f.freecad" || { echo "FAIL: FreeCAD reading $f"; fail=1; }
     done
 else
