@@ -12,7 +12,7 @@ for exe in "$bin"/scanpath-split "$bin"/tds-reduce "$bin"/path-filter "$bin"/ben
            "$bin"/path-triangulate "$bin"/feature-graph "$bin"/trim-boundary "$bin"/scan-plot \
            "$bin"/mesh-info "$bin"/mesh-compare "$bin"/mesh-segment "$bin"/segment-eval \
            "$bin"/scan-generate \
-           "$bin"/scanpath-mesh "$bin"/scanpath-paths; do
+           "$bin"/scanpath-mesh "$bin"/scanpath-paths "$bin"/surface-fit; do
     [ -x "$exe" ] || continue
     t=$(basename "$exe")
     out=$("$exe" --help); rc=$?
