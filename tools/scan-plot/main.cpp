@@ -146,6 +146,8 @@ int main(int argc, char** argv) {
             if (frame_view == "world") {
                 to_world(header, paths);
                 to_world(mesh);
+            } else if (!scanpath::Frame::read(is_mesh ? mesh.header : header).identity()) {
+                opt.axis_names = {"u", "v", "h"}; // footprint and height in the scanner frame
             }
             std::string svg;
             if (view == "shaded") {

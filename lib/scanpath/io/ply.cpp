@@ -174,7 +174,19 @@ MeshData read_ply(LineReader& in) {
                                      "mesh stream version not supported: " + std::string(t));
                 m.header.ours = true;
             } else if (t.rfind("stats:", 0) == 0) {
-                for (auto kv : ws(t.substr(6))) {
+                // key=value tokens separated by blanks only (values may hold commas: the
+                // frame's origin and rotation)
+                std::vector<std::string_view> kvs;
+                for (std::string_view r = t.substr(6); !r.empty();) {
+                    const auto b = r.find_first_not_of(" \t");
+                    if (b == std::string_view::npos)
+                        break;
+                    r.remove_prefix(b);
+                    const auto e = std::min(r.find_first_of(" \t"), r.size());
+                    kvs.push_back(r.substr(0, e));
+                    r.remove_prefix(e);
+                }
+                for (auto kv : kvs) {
                     auto eq = kv.find('=');
                     if (eq != std::string_view::npos && eq > 0)
                         m.header.set_stat(kv.substr(0, eq), std::string(kv.substr(eq + 1)));

@@ -277,7 +277,7 @@ std::string plot_top(const std::vector<Path>& paths, const StreamHeader& header,
     }
     svg.legend(f.left, 50, leg);
     const std::string u = units_label(opt.units);
-    svg.axes(f, "x [" + u + "]", "y [" + u + "]");
+    svg.axes(f, opt.axis_names[0] + " [" + u + "]", opt.axis_names[1] + " [" + u + "]");
     if (mesh) {
         svg.open_group("class=\"mesh\"");
         draw_mesh_edges(svg, *mesh, f, true);
@@ -497,7 +497,7 @@ void profile_header(Svg& svg, const Frame& f, const std::vector<ProfilePath>& se
     leg.push_back({plot::kLower, "lower feature", true});
     svg.legend(f.left, 50, leg);
     const std::string u = units_label(opt.units);
-    svg.axes(f, "arc length w [" + u + "]", "z [" + u + "]");
+    svg.axes(f, "arc length w [" + u + "]", opt.axis_names[2] + " [" + u + "]");
 }
 
 // Dashed separators between the paths and their labels.
@@ -835,7 +835,7 @@ void draw_feature_tags(Svg& svg, const MeshData& m, const Frame& f) {
 }
 
 // The height colour bar right of the frame, with ticks over z0..z1.
-void draw_colour_bar(Svg& svg, const Frame& f, double z0, double z1, const std::string& u) {
+void draw_colour_bar(Svg& svg, const Frame& f, double z0, double z1, const std::string& label) {
     const double bx = f.left + f.width + 14, bw = 14, by = f.top, bh = f.height;
     svg.open_group("class=\"colour-bar\"");
     const int steps = 64;
@@ -851,7 +851,7 @@ void draw_colour_bar(Svg& svg, const Frame& f, double z0, double z1, const std::
         svg.line(bx + bw, y, bx + bw + 4, y, plot::kAxis, 1);
         svg.text(bx + bw + 6, y + 4, t.label, 10);
     }
-    svg.text(bx, by - 6, "z [" + u + "]", 11);
+    svg.text(bx, by - 6, label, 11);
     svg.close_group();
 }
 
@@ -911,14 +911,14 @@ std::string plot_shaded(const MeshData& m, const ScanPlotOptions& opt) {
     svg.text(f.left, 18, title, 14, "start", "font-weight=\"bold\"");
     svg.text(f.left, 34, sub, 11, "start", "fill=\"#444444\"");
     const std::string u = units_label(opt.units);
-    svg.axes(f, "x [" + u + "]", "y [" + u + "]", false);
+    svg.axes(f, opt.axis_names[0] + " [" + u + "]", opt.axis_names[1] + " [" + u + "]", false);
     if (raster)
         draw_raster(svg, m, f, colour_of, opt.cell);
     else
         draw_triangles(svg, m, f, colour_of);
     draw_feature_tags(svg, m, f);
     if (use_h)
-        draw_colour_bar(svg, f, z0, z1, u);
+        draw_colour_bar(svg, f, z0, z1, opt.axis_names[2] + " [" + u + "]");
     svg.scale_bar(f, u);
     return svg.finish();
 }

@@ -31,6 +31,7 @@
 #include "scanpath/core/mesh_data.hpp"
 #include "scanpath/core/types.hpp"
 
+#include <array>
 #include <string>
 #include <vector>
 
@@ -41,6 +42,8 @@ struct ScanPlotOptions {
     double max_height = 900;  // page height limit for the equal-scale views, px
     std::string title;        // shown at the top; default: the view's description
     std::string units = "mm"; // axis labels
+    // Axis names: x y z, or u v h for a stream in a scanner frame (footprint u, v; height h).
+    std::array<std::string, 3> axis_names{"x", "y", "z"};
     // profile
     long long path_from = -1, path_to = -1; // path ids (attribute path=, else order); -1 = first
     double threshold = 0.5;                 // nv selection threshold line
