@@ -16,5 +16,5 @@ awk 'f && NF >= 3 && n < nv { d = sqrt(($1-7000)^2 + $2^2 + $3^2) - 50; if (d < 
      END { print (m < 3 ? "vertices on the sphere" : "vertex off the sphere by " m) }' "$tmp/mesh.ply"
 grep -c 'scanner_frame=spherical' "$tmp/mesh.ply"
 # the separate tools (the frame travels through the PLY mesh header between processes)
-scan2mesh "$tmp/scan.xyz" --frame auto --separate -o "$tmp/mesh2.ply"
+scan2mesh "$tmp/scan.xyz" --frame auto --separate -o "$tmp/mesh2.ply" --boundary "$tmp/outline2.txt"
 cmp -s "$tmp/mesh.ply" "$tmp/mesh2.ply" && echo "separate tools: same bytes"
