@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# make-pictures.sh [OUTDIR] — the pictures of docs/features.md: scan2mesh on the real scans in
+# make-pictures.sh [OUTDIR] — the pictures of docs/scan2mesh.md: scan2mesh on the real scans in
 # ../shared/testdata-real and on a generated roof, drawn with scan-plot (shaded mesh) and
 # screenshot in headless Chromium (PNG next to each SVG). OUTDIR defaults to docs/img.
 set -euo pipefail

@@ -130,7 +130,7 @@ TrimResult trim(const MeshData& in, MeshData* release, const TrimOptions& opt, i
     if (opt.half_way && opt.use_inf && has_inf && removed) {
         // Foot split only where the noise is not measurable (noise-free scans: the ∞-points
         // are plate points; with noise the classification band hides the wall's lowest part
-        // and half-way does better, measured in docs/features.md).
+        // and half-way does better, measured in docs/trim-boundary.md).
         features::FootSplit fs;
         const auto prec = in.header.stat_number("precision");
         const auto phi = in.header.stat_number("phi");

@@ -1,4 +1,4 @@
-# The seven stages by hand, as docs/features.md shows them; counts of the final mesh's
+# The seven stages by hand, as docs/scan2mesh.md describes them; counts of the final mesh's
 # elements and edge kinds (1 path, 2 ∞, 3 feature, 4 boundary), and its first OFF lines.
 set -euo pipefail
 tmp=$(mktemp -d)
