@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# make-docs-pictures.sh — the pictures of docs/generator.md, "Scanner scenes", made by
+# make-docs-pictures.sh — the pictures of the scanner scenes (docs/scan-scenes.md), made by
 # scan-plot from generated scans (never drawn by hand).
 #
 # Usage: testdata/scan-generate/make-docs-pictures.sh [OUTDIR]     (default docs/img)

@@ -1,5 +1,5 @@
-# scripts/eval-tls on the truth meshes of small scanner-scene scans (docs/generator.md,
-# "Scanner scenes"): the figures of a mesh that follows the scene exactly — all area on the
+# scripts/eval-tls on the truth meshes of small scanner-scene scans (docs/scan-scenes.md):
+# the figures of a mesh that follows the scene exactly — all area on the
 # surface, no bridging triangle on the sphere — independent of the meshing pipeline.
 set -euo pipefail
 tmp=$(mktemp -d)
