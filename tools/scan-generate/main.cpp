@@ -23,7 +23,7 @@ struct SceneArgs {
 };
 
 void add_scene_options(CLI::App& app, SceneArgs& a) {
-    const char* g = "Scanner scenes (docs/generator.md)";
+    const char* g = "Scanner scenes (docs/scan-scenes.md)";
     app.add_option("--scene", a.scene,
                    "Cast a scanner's beams at a scene instead of scanning an object: "
                    "tls-sphere | tls-plane-box | range-blob")
@@ -160,7 +160,7 @@ int main(int argc, char** argv) {
         "v1', '> kind=upper|lower|boundary closed=0|1 label=NAME', 'x y z' rows).\n"
         "Files appear only when complete (written to a temporary, then renamed).\n"
         "--scene tls-sphere|tls-plane-box|range-blob casts a scanner's beams at a scene\n"
-        "instead (no plate; docs/generator.md, 'Scanner scenes'): tls sweeps vertically about\n"
+        "instead (no plate; docs/scan-scenes.md): tls sweeps vertically about\n"
         "--position (e.g. scan-generate --scene tls-sphere --truth s -o s.xyz), range casts\n"
         "parallel beams along --view. --truth PREFIX then writes PREFIX.truth (inf = mixed\n"
         "pixel), .returns (segment, face), .scene (the analytic surface), .creases and\n"

@@ -1,5 +1,5 @@
 // tls.hpp: ray-cast scanner models with ground truth — terrestrial laser scans (TLS) and
-// optical range images without a base plate (docs/generator.md, "Scanner scenes").
+// optical range images without a base plate (docs/scan-scenes.md).
 //
 // A scanner casts one beam per grid cell against an analytic scene (scene.hpp) and writes a
 // point for every return, in acquisition order, x y z in world coordinates (mm), no markers:

@@ -1,4 +1,4 @@
-// tls_io.hpp: text formats of a scanner-scene scan and its ground truth (docs/generator.md,
+// tls_io.hpp: text formats of a scanner-scene scan and its ground truth (docs/scan-scenes.md,
 // "Scanner scenes"). Lengths are divided by `mm_per_unit` (1 = mm); angles in radians.
 //
 //   points    "x y z" per return, acquisition order, no header (as write_points_xyz)
