@@ -144,8 +144,7 @@ std::vector<std::uint8_t> classify_faces(const MeshData& m, bool use_inf, double
     return out;
 }
 
-JumpTest::JumpTest(const MeshData& m, double precision, double sigmas, double slope,
-                   double local)
+JumpTest::JumpTest(const MeshData& m, double precision, double sigmas, double slope, double local)
     : m_(m), floor_(sigmas * precision), slope_(slope), local_(local),
       rise_(local > 0 ? m.vertices.size() : 0, std::numeric_limits<float>::infinity()) {
     if (!(local > 0))
@@ -400,57 +399,178 @@ void sort_edges_by_ends(std::vector<MeshEdge>& edges, std::uint32_t nv_old) {
 
 } // namespace
 
-MeshData split_half_way(const MeshData& m, std::vector<std::uint8_t>& cls, double max_len,
-                        std::uint64_t* split, double max_slope, const FootSplit& fs) {
-    SCANPATH_ASSERT(cls.size() == m.faces.size(), "split_half_way: one flag per face");
-    const bool foot = fs.enabled;
-    const double foot_min_t = fs.min_fraction;
-    const std::vector<std::uint8_t> lone = lone_points(m);
-    auto out_v = [&](std::uint32_t v) { return m.vertices[v].inf || lone[v]; };
-    // ∞-edges: by the first tag of each edge, as the edge list gives them
-    const EdgeTags tags(m, [](EdgeKind) { return true; });
-    auto is_inf_edge = [&](std::uint32_t a, std::uint32_t b) {
-        const EdgeKind* k = tags.find(a, b);
-        return k && *k == EdgeKind::Inf;
-    };
-    auto len = [&](std::uint32_t a, std::uint32_t b) {
-        return std::hypot(m.vertices[a].x - m.vertices[b].x, m.vertices[a].y - m.vertices[b].y);
-    };
-    MeshData r;
-    r.header = m.header;
-    r.vertices = m.vertices;
-    std::vector<std::uint8_t> rcls;
-    // (room for a few split faces: a boundary face becomes three)
-    r.faces.reserve(m.faces.size() + m.faces.size() / 16 + 16);
-    rcls.reserve(r.faces.capacity());
-    r.edges.reserve(m.edges.size() + m.edges.size() / 16 + 16);
-    // Faces around each vertex (CSR), for the surface's gradient at a surface point.
-    std::vector<std::uint32_t> vfirst(m.vertices.size() + 1, 0), vface;
-    if (foot) {
-        for (const auto& f : m.faces)
-            for (auto v : f)
-                ++vfirst[v + 1];
-        for (std::size_t v = 0; v + 1 < vfirst.size(); ++v)
-            vfirst[v + 1] += vfirst[v];
-        vface.resize(vfirst.back());
-        std::vector<std::uint32_t> fill(vfirst.begin(), vfirst.end() - 1);
-        for (std::uint32_t f = 0; f < m.faces.size(); ++f)
-            for (auto v : m.faces[f])
-                vface[fill[v]++] = f;
+namespace {
+
+// The half-way split of the boundary faces (split_half_way in boundary.hpp): the input mesh,
+// the refined mesh being built and the split points found so far.
+class HalfWaySplitter {
+public:
+    HalfWaySplitter(const MeshData& m, double max_len, double max_slope, const FootSplit& fs)
+        : m_(m), max_len_(max_len), max_slope_(max_slope), foot_(fs.enabled),
+          foot_min_t_(fs.min_fraction), lone_(lone_points(m)),
+          tags_(m, [](EdgeKind) { return true; }) {
+        r_.header = m.header;
+        r_.vertices = m.vertices;
+        // (room for a few split faces: a boundary face becomes three)
+        r_.faces.reserve(m.faces.size() + m.faces.size() / 16 + 16);
+        rcls_.reserve(r_.faces.capacity());
+        r_.edges.reserve(m.edges.size() + m.edges.size() / 16 + 16);
+        if (foot_)
+            index_vertex_faces();
     }
-    // The descent of the surface at sv towards iv: −∇z · (i − s)/|i − s|, ∇z the least-squares
-    // gradient of the plane through s and its surface neighbours (each counted once per face
-    // it shares with s); 0 when not determined or not descending.
-    auto descent = [&](std::uint32_t sv, std::uint32_t iv) {
-        if (!foot)
+
+    // Face f of class c: split when it qualifies, else copied as it is.
+    void add_face(std::size_t f, std::uint8_t c) {
+        const auto& t = m_.faces[f];
+        if (!qualifies(t, c)) {
+            face(t[0], t[1], t[2], c);
+            return;
+        }
+        // the vertex whose class differs from the other two; the face is ccw (a, b, o)
+        int odd = 0;
+        for (int i = 0; i < 3; ++i)
+            if (out_v(t[i]) != out_v(t[(i + 1) % 3]) && out_v(t[i]) != out_v(t[(i + 2) % 3]))
+                odd = i;
+        const std::uint32_t a = t[(odd + 1) % 3], b = t[(odd + 2) % 3], o = t[odd];
+        if (too_steep(a, b, o) || foot_at_surface(a, b, o) || !pieces_ccw(a, b, o)) {
+            face(t[0], t[1], t[2], c);
+            return;
+        }
+        split_face(a, b, o, c);
+    }
+
+    // Edges: a tagged surface–∞ edge that was split becomes two.
+    void add_edges() {
+        for (const auto& e : m_.edges) {
+            auto it = where_.find(ukey(e.a, e.b));
+            if (it == where_.end() || it->second.vertex == UINT32_MAX) {
+                r_.edges.push_back(e);
+                continue;
+            }
+            const std::uint32_t sv = out_v(e.a) ? e.b : e.a, iv = out_v(e.a) ? e.a : e.b;
+            const std::uint32_t mv = it->second.vertex;
+            r_.edges.push_back({std::min(sv, mv), std::max(sv, mv),
+                                e.kind == EdgeKind::Inf ? EdgeKind::Path : e.kind});
+            r_.edges.push_back({std::min(iv, mv), std::max(iv, mv), e.kind});
+        }
+        sort_edges_by_ends(r_.edges, static_cast<std::uint32_t>(m_.vertices.size()));
+    }
+
+    MeshData& mesh() { return r_; }
+    std::vector<std::uint8_t>& classes() { return rcls_; }
+    std::uint64_t faces_split() const { return nsplit_; }
+
+private:
+    // The split point on a surface–∞ edge (x, y, z, fraction t from the surface end) and, once
+    // the edge is split, its new vertex.
+    struct SplitPoint {
+        double x, y, z, t;
+        std::uint32_t vertex = UINT32_MAX;
+    };
+
+    bool out_v(std::uint32_t v) const { return m_.vertices[v].inf || lone_[v]; }
+
+    // ∞-edges: by the first tag of each edge, as the edge list gives them.
+    bool is_inf_edge(std::uint32_t a, std::uint32_t b) const {
+        const EdgeKind* k = tags_.find(a, b);
+        return k && *k == EdgeKind::Inf;
+    }
+
+    double len(std::uint32_t a, std::uint32_t b) const {
+        return std::hypot(m_.vertices[a].x - m_.vertices[b].x, m_.vertices[a].y - m_.vertices[b].y);
+    }
+
+    // Faces around each vertex (CSR), for the surface's gradient at a surface point.
+    void index_vertex_faces() {
+        vfirst_.assign(m_.vertices.size() + 1, 0);
+        for (const auto& f : m_.faces)
+            for (auto v : f)
+                ++vfirst_[v + 1];
+        for (std::size_t v = 0; v + 1 < vfirst_.size(); ++v)
+            vfirst_[v + 1] += vfirst_[v];
+        vface_.resize(vfirst_.back());
+        std::vector<std::uint32_t> fill(vfirst_.begin(), vfirst_.end() - 1);
+        for (std::uint32_t f = 0; f < m_.faces.size(); ++f)
+            for (auto v : m_.faces[f])
+                vface_[fill[v]++] = f;
+    }
+
+    // A face at an ∞-point, removed only for its ∞-points / ∞-edges, with surface and ∞
+    // vertices, no ∞-edge between two surface vertices and no surface–∞ edge over max_len.
+    bool qualifies(const std::array<std::uint32_t, 3>& t, std::uint8_t c) const {
+        int nout = 0;
+        for (auto v : t)
+            nout += out_v(v);
+        bool ok = (c & kInfPoint) && (c & ~(kInfPoint | kInfEdge)) == 0 && nout > 0 && nout < 3;
+        for (int i = 0; i < 3 && ok; ++i) {
+            const std::uint32_t a = t[i], b = t[(i + 1) % 3];
+            if (out_v(a) != out_v(b)) {
+                ok = len(a, b) <= max_len_;
+            } else if (!out_v(a)) {
+                ok = !is_inf_edge(a, b);
+            }
+        }
+        return ok;
+    }
+
+    // Steep surface–∞ edges (max_slope > 0): the halfway z would be a guess.
+    bool too_steep(std::uint32_t a, std::uint32_t b, std::uint32_t o) const {
+        if (!(max_slope_ > 0))
+            return false;
+        auto steep = [&](std::uint32_t u, std::uint32_t v) {
+            const auto &P = m_.vertices[u], &Q = m_.vertices[v];
+            return std::fabs(P.z - Q.z) > max_slope_ * std::hypot(P.x - Q.x, P.y - Q.y);
+        };
+        return steep(a, o) || steep(b, o);
+    }
+
+    // The foot at (or next to) the surface point: nothing to gain, no sliver.
+    bool foot_at_surface(std::uint32_t a, std::uint32_t b, std::uint32_t o) {
+        return foot_ && (split_point(a, o).t < foot_min_t_ || split_point(b, o).t < foot_min_t_);
+    }
+
+    // The kept pieces must stay ccw after rounding the midpoints (exact test).
+    bool pieces_ccw(std::uint32_t a, std::uint32_t b, std::uint32_t o) {
+        const SplitPoint spb = split_point(b, o);
+        const SplitPoint spa = split_point(o, a);
+        const double bx = spb.x, by = spb.y, ax = spa.x, ay = spa.y;
+        const auto& A = m_.vertices[a];
+        const auto& B = m_.vertices[b];
+        const auto& O = m_.vertices[o];
+        return out_v(o) ? geom::orient2d(A.x, A.y, B.x, B.y, bx, by) > 0 &&
+                              geom::orient2d(A.x, A.y, bx, by, ax, ay) > 0
+                        : geom::orient2d(O.x, O.y, ax, ay, bx, by) > 0;
+    }
+
+    // Face (a, b, o) cut at the midpoints mb on b–o and ma on o–a: the surface side kept.
+    void split_face(std::uint32_t a, std::uint32_t b, std::uint32_t o, std::uint8_t c) {
+        ++nsplit_;
+        const std::uint32_t mb = midpoint(out_v(o) ? b : o, out_v(o) ? o : b);
+        const std::uint32_t ma = midpoint(out_v(o) ? a : o, out_v(o) ? o : a);
+        if (out_v(o)) { // a, b surface: keep the trapezoid a, b, mb, ma
+            face(a, b, mb, kKeep);
+            face(a, mb, ma, kKeep);
+            face(ma, mb, o, c);
+        } else { // o surface: keep the triangle o, ma, mb
+            face(o, ma, mb, kKeep);
+            face(ma, a, b, c);
+            face(ma, b, mb, c);
+        }
+    }
+
+    // The descent of the surface at sv towards iv: −∇z · (i − s)/|i − s|, ∇z the
+    // least-squares gradient of the plane through s and its surface neighbours (each counted
+    // once per face it shares with s); 0 when not determined or not descending.
+    double descent(std::uint32_t sv, std::uint32_t iv) const {
+        if (!foot_)
             return 0.0;
-        const auto &S = m.vertices[sv], &I = m.vertices[iv];
+        const auto &S = m_.vertices[sv], &I = m_.vertices[iv];
         double sxx = 0, sxy = 0, syy = 0, sxz = 0, syz = 0;
-        for (std::uint32_t k = vfirst[sv]; k < vfirst[sv + 1]; ++k)
-            for (auto w : m.faces[vface[k]]) {
+        for (std::uint32_t k = vfirst_[sv]; k < vfirst_[sv + 1]; ++k)
+            for (auto w : m_.faces[vface_[k]]) {
                 if (w == sv || out_v(w))
                     continue;
-                const auto& W = m.vertices[w];
+                const auto& W = m_.vertices[w];
                 const double dx = W.x - S.x, dy = W.y - S.y, dz = W.z - S.z;
                 sxx += dx * dx;
                 sxy += dx * dy;
@@ -467,24 +587,20 @@ MeshData split_half_way(const MeshData& m, std::vector<std::uint8_t>& cls, doubl
             return 0.0;
         const double g = -(gx * ix + gy * iy) / il;
         return g > 0 ? g : 0.0;
-    };
-    // The split point on surface–∞ edge sv → iv: half-way, or with a known descent g where the
-    // surface, extrapolated from sv, reaches iv's level (the wall's foot) if that is nearer;
-    // z on the edge. One computation per edge, shared by the orientation test and, once the
-    // edge is split, by both faces (vertex: its new vertex).
-    struct SplitPoint {
-        double x, y, z, t;
-        std::uint32_t vertex = UINT32_MAX;
-    };
-    std::map<Key, SplitPoint> where;
-    auto split_point = [&](std::uint32_t u, std::uint32_t v) -> SplitPoint& {
+    }
+
+    // The split point on surface–∞ edge u–v: half-way, or with a known descent g where the
+    // surface, extrapolated from the surface end, reaches the ∞ end's level (the wall's foot)
+    // if that is nearer; z on the edge. One computation per edge, shared by the orientation
+    // test and, once the edge is split, by both faces.
+    SplitPoint& split_point(std::uint32_t u, std::uint32_t v) {
         const std::uint32_t sv = out_v(u) ? v : u, iv = out_v(u) ? u : v;
         const Key k = ukey(sv, iv);
-        if (auto it = where.find(k); it != where.end())
+        if (auto it = where_.find(k); it != where_.end())
             return it->second;
-        const auto &p = m.vertices[sv], &q = m.vertices[iv];
+        const auto &p = m_.vertices[sv], &q = m_.vertices[iv];
         SplitPoint c{0.5 * (p.x + q.x), 0.5 * (p.y + q.y), 0.5 * (p.z + q.z), 0.5};
-        if (foot) {
+        if (foot_) {
             // at i's level already: the foot is at s; else h / g along the edge when the
             // surface descends towards i, half-way when it does not
             const double g = p.z > q.z ? descent(sv, iv) : 0.0;
@@ -498,9 +614,11 @@ MeshData split_half_way(const MeshData& m, std::vector<std::uint8_t>& cls, doubl
                 c.t = t;
             }
         }
-        return where.emplace(k, c).first->second;
-    };
-    auto midpoint = [&](std::uint32_t sv, std::uint32_t iv) {
+        return where_.emplace(k, c).first->second;
+    }
+
+    // The new vertex at the split point of edge sv–iv (made when first needed).
+    std::uint32_t midpoint(std::uint32_t sv, std::uint32_t iv) {
         SplitPoint& sp = split_point(sv, iv);
         if (sp.vertex == UINT32_MAX) {
             PathPoint c;
@@ -508,105 +626,43 @@ MeshData split_half_way(const MeshData& m, std::vector<std::uint8_t>& cls, doubl
             c.y = sp.y;
             c.z = sp.z;
             c.steiner = true;
-            sp.vertex = static_cast<std::uint32_t>(r.vertices.size());
-            r.vertices.push_back(c);
+            sp.vertex = static_cast<std::uint32_t>(r_.vertices.size());
+            r_.vertices.push_back(c);
         }
         return sp.vertex;
-    };
-    auto face = [&](std::uint32_t a, std::uint32_t b, std::uint32_t c, std::uint8_t k) {
-        r.faces.push_back({a, b, c});
-        rcls.push_back(k);
-    };
-    std::uint64_t nsplit = 0;
-    for (std::size_t f = 0; f < m.faces.size(); ++f) {
-        const auto& t = m.faces[f];
-        const std::uint8_t c = cls[f];
-        int nout = 0;
-        for (auto v : t)
-            nout += out_v(v);
-        bool ok = (c & kInfPoint) && (c & ~(kInfPoint | kInfEdge)) == 0 && nout > 0 && nout < 3;
-        for (int i = 0; i < 3 && ok; ++i) {
-            const std::uint32_t a = t[i], b = t[(i + 1) % 3];
-            if (out_v(a) != out_v(b)) {
-                ok = len(a, b) <= max_len;
-            } else if (!out_v(a)) {
-                ok = !is_inf_edge(a, b);
-            }
-        }
-        if (!ok) {
-            face(t[0], t[1], t[2], c);
-            continue;
-        }
-        // the vertex whose class differs from the other two; the face is ccw (a, b, o)
-        int odd = 0;
-        for (int i = 0; i < 3; ++i)
-            if (out_v(t[i]) != out_v(t[(i + 1) % 3]) && out_v(t[i]) != out_v(t[(i + 2) % 3]))
-                odd = i;
-        const std::uint32_t a = t[(odd + 1) % 3], b = t[(odd + 2) % 3], o = t[odd];
-        if (max_slope > 0) { // steep surface–∞ edges: the halfway z would be a guess
-            auto steep = [&](std::uint32_t u, std::uint32_t v) {
-                const auto &P = m.vertices[u], &Q = m.vertices[v];
-                return std::fabs(P.z - Q.z) > max_slope * std::hypot(P.x - Q.x, P.y - Q.y);
-            };
-            if (steep(a, o) || steep(b, o)) {
-                face(t[0], t[1], t[2], c);
-                continue;
-            }
-        }
-        // the foot at (or next to) the surface point: nothing to gain, no sliver
-        if (foot && (split_point(a, o).t < foot_min_t || split_point(b, o).t < foot_min_t)) {
-            face(t[0], t[1], t[2], c);
-            continue;
-        }
-        // the kept pieces must stay ccw after rounding the midpoints (exact test)
-        auto half = [&](std::uint32_t u, std::uint32_t v) {
-            const SplitPoint sp = split_point(u, v);
-            return std::make_pair(sp.x, sp.y);
-        };
-        const auto [bx, by] = half(b, o);
-        const auto [ax, ay] = half(o, a);
-        const auto& A = m.vertices[a];
-        const auto& B = m.vertices[b];
-        const auto& O = m.vertices[o];
-        const bool ccw = out_v(o) ? geom::orient2d(A.x, A.y, B.x, B.y, bx, by) > 0 &&
-                                        geom::orient2d(A.x, A.y, bx, by, ax, ay) > 0
-                                  : geom::orient2d(O.x, O.y, ax, ay, bx, by) > 0;
-        if (!ccw) {
-            face(t[0], t[1], t[2], c);
-            continue;
-        }
-        ++nsplit;
-        const std::uint32_t mb = midpoint(out_v(o) ? b : o, out_v(o) ? o : b);
-        const std::uint32_t ma = midpoint(out_v(o) ? a : o, out_v(o) ? o : a);
-        // midpoints mb on b–o, ma on o–a
-        if (out_v(o)) { // a, b surface: keep the trapezoid a, b, mb, ma
-            face(a, b, mb, kKeep);
-            face(a, mb, ma, kKeep);
-            face(ma, mb, o, c);
-        } else { // o surface: keep the triangle o, ma, mb
-            face(o, ma, mb, kKeep);
-            face(ma, a, b, c);
-            face(ma, b, mb, c);
-        }
     }
-    // Edges: a tagged surface–∞ edge that was split becomes two.
-    for (const auto& e : m.edges) {
-        auto it = where.find(ukey(e.a, e.b));
-        if (it == where.end() || it->second.vertex == UINT32_MAX) {
-            r.edges.push_back(e);
-            continue;
-        }
-        const std::uint32_t sv = out_v(e.a) ? e.b : e.a, iv = out_v(e.a) ? e.a : e.b;
-        const std::uint32_t mv = it->second.vertex;
-        r.edges.push_back({std::min(sv, mv), std::max(sv, mv),
-                           e.kind == EdgeKind::Inf ? EdgeKind::Path : e.kind});
-        r.edges.push_back({std::min(iv, mv), std::max(iv, mv), e.kind});
+
+    void face(std::uint32_t a, std::uint32_t b, std::uint32_t c, std::uint8_t k) {
+        r_.faces.push_back({a, b, c});
+        rcls_.push_back(k);
     }
-    sort_edges_by_ends(r.edges, static_cast<std::uint32_t>(m.vertices.size()));
-    cls = std::move(rcls);
+
+    const MeshData& m_;
+    const double max_len_, max_slope_;
+    const bool foot_;
+    const double foot_min_t_;
+    const std::vector<std::uint8_t> lone_;
+    const EdgeTags tags_;
+    std::vector<std::uint32_t> vfirst_, vface_;
+    std::map<Key, SplitPoint> where_;
+    MeshData r_;
+    std::vector<std::uint8_t> rcls_;
+    std::uint64_t nsplit_ = 0;
+};
+
+} // namespace
+
+MeshData split_half_way(const MeshData& m, std::vector<std::uint8_t>& cls, double max_len,
+                        std::uint64_t* split, double max_slope, const FootSplit& fs) {
+    SCANPATH_ASSERT(cls.size() == m.faces.size(), "split_half_way: one flag per face");
+    HalfWaySplitter sp(m, max_len, max_slope, fs);
+    for (std::size_t f = 0; f < m.faces.size(); ++f)
+        sp.add_face(f, cls[f]);
+    sp.add_edges();
+    cls = std::move(sp.classes());
     if (split)
-        *split = nsplit;
-    return r;
+        *split = sp.faces_split();
+    return std::move(sp.mesh());
 }
 
 namespace {
