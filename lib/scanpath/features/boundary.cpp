@@ -761,89 +761,46 @@ std::vector<std::uint8_t> small_components(const MeshData& m, std::size_t min_fa
     return drop;
 }
 
-std::vector<std::array<std::uint32_t, 3>>
-fill_notches(const MeshData& m, const std::vector<std::uint8_t>& keep, double max_edge) {
-    std::vector<std::array<std::uint32_t, 3>> added;
-    if (!(max_edge > 0) || m.vertices.empty())
-        return added;
-    // directed half-edges: those of the kept faces and those of added triangles
-    const HalfEdges used_base(m.faces, m.vertices.size(), &keep);
-    std::set<std::pair<std::uint32_t, std::uint32_t>> used_new;
-    auto used = [&](std::uint32_t a, std::uint32_t b) {
-        return used_base.face(a, b) != UINT32_MAX || used_new.count({a, b}) > 0;
-    };
-    // Local coordinates and a vertex grid (cell = max_edge).
-    const double ox = m.vertices[0].x, oy = m.vertices[0].y;
-    auto X = [&](std::uint32_t v) { return m.vertices[v].x - ox; };
-    auto Y = [&](std::uint32_t v) { return m.vertices[v].y - oy; };
-    using Cell = std::pair<long long, long long>;
-    auto cell = [&](double x, double y) {
-        return std::make_pair(static_cast<long long>(std::floor(x / max_edge)),
-                              static_cast<long long>(std::floor(y / max_edge)));
-    };
-    // The vertices by cell: a dense cell table (counting sort) when the cells are few enough,
-    // else (a few far-flung vertices) a sorted list; for_cell visits one cell's vertices.
-    const std::size_t nv = m.vertices.size();
-    long long cx0 = 0, cx1 = 0, cy0 = 0, cy1 = 0;
-    for (std::uint32_t v = 0; v < nv; ++v) {
-        const auto c = cell(X(v), Y(v));
-        if (v == 0 || c.first < cx0)
-            cx0 = c.first;
-        if (v == 0 || c.first > cx1)
-            cx1 = c.first;
-        if (v == 0 || c.second < cy0)
-            cy0 = c.second;
-        if (v == 0 || c.second > cy1)
-            cy1 = c.second;
-    }
-    const double ncells =
-        (static_cast<double>(cx1 - cx0) + 1) * (static_cast<double>(cy1 - cy0) + 1);
-    const bool dense = ncells <= 8.0 * static_cast<double>(nv) + 1024;
-    const long long gw = cx1 - cx0 + 1;
-    std::vector<std::uint32_t> cfirst, cverts;
-    std::vector<std::pair<Cell, std::uint32_t>> grid; // sorted by cell, then vertex
-    if (dense) {
-        auto idx = [&](const Cell& c) {
-            return static_cast<std::size_t>((c.second - cy0) * gw + (c.first - cx0));
-        };
-        cfirst.assign(static_cast<std::size_t>(ncells) + 1, 0);
-        for (std::uint32_t v = 0; v < nv; ++v)
-            ++cfirst[idx(cell(X(v), Y(v))) + 1];
-        for (std::size_t k = 0; k + 1 < cfirst.size(); ++k)
-            cfirst[k + 1] += cfirst[k];
-        cverts.resize(nv);
-        std::vector<std::uint32_t> fill(cfirst.begin(), cfirst.end() - 1);
-        for (std::uint32_t v = 0; v < nv; ++v)
-            cverts[fill[idx(cell(X(v), Y(v)))]++] = v;
-    } else {
-        grid.reserve(nv);
-        for (std::uint32_t v = 0; v < nv; ++v)
-            grid.emplace_back(cell(X(v), Y(v)), v);
-        std::sort(grid.begin(), grid.end());
-    }
-    auto for_cell = [&](long long i, long long j, auto&& f) {
-        if (dense) {
-            if (i < cx0 || i > cx1 || j < cy0 || j > cy1)
-                return false;
-            const auto k = static_cast<std::size_t>((j - cy0) * gw + (i - cx0));
-            for (std::uint32_t q = cfirst[k]; q < cfirst[k + 1]; ++q)
-                if (f(cverts[q]))
-                    return true;
-            return false;
+namespace {
+
+// The vertices of a mesh in local coordinates (relative to vertex 0) on a grid of square
+// cells: a dense cell table (counting sort) when the cells are few enough, else (a few
+// far-flung vertices) a sorted list. For the empty-triangle test of fill_notches.
+class VertexGrid {
+public:
+    VertexGrid(const MeshData& m, double cell_size)
+        : m_(m), h_(cell_size), ox_(m.vertices[0].x), oy_(m.vertices[0].y) {
+        const std::size_t nv = m.vertices.size();
+        for (std::uint32_t v = 0; v < nv; ++v) {
+            const auto c = cell(X(v), Y(v));
+            if (v == 0 || c.first < cx0_)
+                cx0_ = c.first;
+            if (v == 0 || c.first > cx1_)
+                cx1_ = c.first;
+            if (v == 0 || c.second < cy0_)
+                cy0_ = c.second;
+            if (v == 0 || c.second > cy1_)
+                cy1_ = c.second;
         }
-        const Cell key{i, j};
-        auto lo = std::lower_bound(grid.begin(), grid.end(), key,
-                                   [](const auto& e, const Cell& kk) { return e.first < kk; });
-        for (auto it = lo; it != grid.end() && it->first == key; ++it)
-            if (f(it->second))
-                return true;
-        return false;
-    };
-    auto orient = [&](std::uint32_t a, std::uint32_t b, std::uint32_t c) {
+        const double ncells =
+            (static_cast<double>(cx1_ - cx0_) + 1) * (static_cast<double>(cy1_ - cy0_) + 1);
+        dense_ = ncells <= 8.0 * static_cast<double>(nv) + 1024;
+        gw_ = cx1_ - cx0_ + 1;
+        if (dense_)
+            build_table(static_cast<std::size_t>(ncells));
+        else
+            build_list();
+    }
+
+    double X(std::uint32_t v) const { return m_.vertices[v].x - ox_; }
+    double Y(std::uint32_t v) const { return m_.vertices[v].y - oy_; }
+
+    double orient(std::uint32_t a, std::uint32_t b, std::uint32_t c) const {
         return geom::orient2d(X(a), Y(a), X(b), Y(b), X(c), Y(c));
-    };
-    auto empty_triangle = [&](std::uint32_t a, std::uint32_t b, std::uint32_t c) {
-        // a, b, c ccw; any other vertex in the closed triangle blocks.
+    }
+
+    // a, b, c ccw; true when no other vertex lies in the closed triangle.
+    bool empty_triangle(std::uint32_t a, std::uint32_t b, std::uint32_t c) const {
         const double x0 = std::min({X(a), X(b), X(c)}), x1 = std::max({X(a), X(b), X(c)});
         const double y0 = std::min({Y(a), Y(b), Y(c)}), y1 = std::max({Y(a), Y(b), Y(c)});
         const auto c0 = cell(x0, y0), c1 = cell(x1, y1);
@@ -860,37 +817,127 @@ fill_notches(const MeshData& m, const std::vector<std::uint8_t>& keep, double ma
                 if (for_cell(i, j, blocks))
                     return false;
         return true;
-    };
-    const double l2max = max_edge * max_edge;
-    for (auto loop : boundary_loops(m.faces, used_base)) {
-        std::size_t guard = 0;
-        bool changed = true;
-        while (changed && loop.size() >= 3) {
-            changed = false;
-            for (std::size_t k = 0; k < loop.size() && loop.size() >= 3; ++k) {
-                SCANPATH_ASSERT(++guard < 100 * (loop.size() + 10) * 10, "fill_notches: runaway");
-                const std::size_t n = loop.size();
-                const std::uint32_t u = loop[(k + n - 1) % n], v = loop[k], w = loop[(k + 1) % n];
-                if (u == w || orient(u, v, w) >= 0)
-                    continue;
-                const double dx = X(u) - X(w), dy = Y(u) - Y(w);
-                if (dx * dx + dy * dy > l2max)
-                    continue;
-                if (used(u, w) || used(w, v) || used(v, u))
-                    continue;
-                if (!empty_triangle(u, w, v))
-                    continue;
-                added.push_back({u, w, v});
-                used_new.insert({u, w});
-                used_new.insert({w, v});
-                used_new.insert({v, u});
-                loop.erase(loop.begin() + static_cast<std::ptrdiff_t>(k));
-                changed = true;
-                if (k > 0)
-                    --k; // look at u again (its next changed)
-            }
+    }
+
+private:
+    using Cell = std::pair<long long, long long>;
+
+    Cell cell(double x, double y) const {
+        return std::make_pair(static_cast<long long>(std::floor(x / h_)),
+                              static_cast<long long>(std::floor(y / h_)));
+    }
+
+    std::size_t index(const Cell& c) const {
+        return static_cast<std::size_t>((c.second - cy0_) * gw_ + (c.first - cx0_));
+    }
+
+    void build_table(std::size_t ncells) {
+        const std::size_t nv = m_.vertices.size();
+        cfirst_.assign(ncells + 1, 0);
+        for (std::uint32_t v = 0; v < nv; ++v)
+            ++cfirst_[index(cell(X(v), Y(v))) + 1];
+        for (std::size_t k = 0; k + 1 < cfirst_.size(); ++k)
+            cfirst_[k + 1] += cfirst_[k];
+        cverts_.resize(nv);
+        std::vector<std::uint32_t> fill(cfirst_.begin(), cfirst_.end() - 1);
+        for (std::uint32_t v = 0; v < nv; ++v)
+            cverts_[fill[index(cell(X(v), Y(v)))]++] = v;
+    }
+
+    void build_list() {
+        const std::size_t nv = m_.vertices.size();
+        list_.reserve(nv);
+        for (std::uint32_t v = 0; v < nv; ++v)
+            list_.emplace_back(cell(X(v), Y(v)), v);
+        std::sort(list_.begin(), list_.end());
+    }
+
+    // f(v) for the vertices of cell (i, j) until it returns true; whether it did.
+    template <class F> bool for_cell(long long i, long long j, F&& f) const {
+        if (dense_) {
+            if (i < cx0_ || i > cx1_ || j < cy0_ || j > cy1_)
+                return false;
+            const auto k = static_cast<std::size_t>((j - cy0_) * gw_ + (i - cx0_));
+            for (std::uint32_t q = cfirst_[k]; q < cfirst_[k + 1]; ++q)
+                if (f(cverts_[q]))
+                    return true;
+            return false;
+        }
+        const Cell key{i, j};
+        auto lo = std::lower_bound(list_.begin(), list_.end(), key,
+                                   [](const auto& e, const Cell& kk) { return e.first < kk; });
+        for (auto it = lo; it != list_.end() && it->first == key; ++it)
+            if (f(it->second))
+                return true;
+        return false;
+    }
+
+    const MeshData& m_;
+    const double h_, ox_, oy_;
+    long long cx0_ = 0, cx1_ = 0, cy0_ = 0, cy1_ = 0, gw_ = 0;
+    bool dense_ = true;
+    std::vector<std::uint32_t> cfirst_, cverts_;
+    std::vector<std::pair<Cell, std::uint32_t>> list_; // sorted by cell, then vertex
+};
+
+// The directed half-edges in use: those of the kept faces and those of added triangles.
+struct UsedHalfEdges {
+    const HalfEdges& base;
+    std::set<std::pair<std::uint32_t, std::uint32_t>> added;
+    bool operator()(std::uint32_t a, std::uint32_t b) const {
+        return base.face(a, b) != UINT32_MAX || added.count({a, b}) > 0;
+    }
+    void add(std::uint32_t u, std::uint32_t w, std::uint32_t v) {
+        added.insert({u, w});
+        added.insert({w, v});
+        added.insert({v, u});
+    }
+};
+
+// Fills the notches of one boundary loop (fill_notches in boundary.hpp), appending the
+// triangles to `added`, until no reflex corner qualifies.
+void fill_loop_notches(std::vector<std::uint32_t> loop, const VertexGrid& g, UsedHalfEdges& used,
+                       double l2max, std::vector<std::array<std::uint32_t, 3>>& added) {
+    std::size_t guard = 0;
+    bool changed = true;
+    while (changed && loop.size() >= 3) {
+        changed = false;
+        for (std::size_t k = 0; k < loop.size() && loop.size() >= 3; ++k) {
+            SCANPATH_ASSERT(++guard < 100 * (loop.size() + 10) * 10, "fill_notches: runaway");
+            const std::size_t n = loop.size();
+            const std::uint32_t u = loop[(k + n - 1) % n], v = loop[k], w = loop[(k + 1) % n];
+            if (u == w || g.orient(u, v, w) >= 0)
+                continue;
+            const double dx = g.X(u) - g.X(w), dy = g.Y(u) - g.Y(w);
+            if (dx * dx + dy * dy > l2max)
+                continue;
+            if (used(u, w) || used(w, v) || used(v, u))
+                continue;
+            if (!g.empty_triangle(u, w, v))
+                continue;
+            added.push_back({u, w, v});
+            used.add(u, w, v);
+            loop.erase(loop.begin() + static_cast<std::ptrdiff_t>(k));
+            changed = true;
+            if (k > 0)
+                --k; // look at u again (its next changed)
         }
     }
+}
+
+} // namespace
+
+std::vector<std::array<std::uint32_t, 3>>
+fill_notches(const MeshData& m, const std::vector<std::uint8_t>& keep, double max_edge) {
+    std::vector<std::array<std::uint32_t, 3>> added;
+    if (!(max_edge > 0) || m.vertices.empty())
+        return added;
+    const HalfEdges used_base(m.faces, m.vertices.size(), &keep);
+    UsedHalfEdges used{used_base, {}};
+    const VertexGrid grid(m, max_edge); // cell = max_edge
+    const double l2max = max_edge * max_edge;
+    for (auto& loop : boundary_loops(m.faces, used_base))
+        fill_loop_notches(std::move(loop), grid, used, l2max, added);
     return added;
 }
 
