@@ -69,107 +69,133 @@ void to_world(TrimResult& res) {
     res.mesh.header.set_stat("scanner_frame", d);
 }
 
-// run_trim_boundary; `release` (null, or the input itself) is emptied once the half-way copy
-// replaces the input, so that the later steps reuse its memory.
-TrimResult trim(const MeshData& in, MeshData* release, const TrimOptions& opt, io::Json& report,
-                spdlog::logger* log) {
-    const std::size_t faces_in = in.faces.size();
+// What trim did, for the log and the report.
+struct TrimFigures {
+    std::uint64_t faces_in = 0, removed = 0, by_inf_point = 0, by_inf_edge = 0, by_length = 0,
+                  by_span = 0, by_jump = 0, islands = 0, split = 0, filled = 0;
+    bool has_inf = false, foot_used = false;
+    double max_len = 0, S = 0, slope = 0, fill_len = 0, total = 0;
+    std::size_t loops = 0;
+};
+
+// Whether the mesh has ∞-points or ∞-edges.
+bool has_inf_marks(const MeshData& in) {
     bool has_inf = false;
     for (const auto& v : in.vertices)
         has_inf = has_inf || v.inf;
     for (const auto& e : in.edges)
         has_inf = has_inf || e.kind == EdgeKind::Inf;
-    double max_len = 0;
-    if (opt.max_edge > 0) {
-        double phi = opt.phi;
-        if (!(phi > 0)) {
-            auto p = in.header.stat_number("phi");
-            if (!p || !(*p > 0))
-                throw InputError("", 0,
-                                 "--max-edge needs the mean point spacing phi: the mesh header "
-                                 "has no stat phi (give --phi)");
-            phi = *p;
-        }
-        max_len = opt.max_edge * phi;
+    return has_inf;
+}
+
+// The longest edge kept (--max-edge in mean point spacings phi; 0 = no limit).
+double trim_max_len(const MeshData& in, const TrimOptions& opt) {
+    if (!(opt.max_edge > 0))
+        return 0;
+    double phi = opt.phi;
+    if (!(phi > 0)) {
+        auto p = in.header.stat_number("phi");
+        if (!p || !(*p > 0))
+            throw InputError("", 0,
+                             "--max-edge needs the mean point spacing phi: the mesh header "
+                             "has no stat phi (give --phi)");
+        phi = *p;
     }
-    if (log && opt.use_inf && !has_inf && !(max_len > 0))
-        log->warn("the mesh has no ∞-points or ∞-edges and no --max-edge was given: nothing "
-                  "is trimmed (the convex hull stays)");
+    return opt.max_edge * phi;
+}
+
+// The path spacing given (--path-spacing, else the header's path_spacing; 0 when neither).
+double given_path_spacing(const MeshData& in, const TrimOptions& opt) {
     double S = opt.path_spacing;
     if (!(S > 0))
         if (auto h = in.header.stat_number("path_spacing"); h && *h > 0)
             S = *h;
-    report_progress(opt.progress, "classifying faces");
-    if (!(S > 0) && opt.use_inf && has_inf && (opt.fill || opt.span_factor > 0 || opt.half_way))
-        S = features::estimate_path_spacing(features::EditableTriangulation(in));
-    auto cls = features::classify_faces(in, opt.use_inf && has_inf, max_len);
-    const auto jumps = jump_rule(in.header, opt);
-    const std::uint64_t by_jump =
-        jumps ? features::remove_jump_faces(
-                    in, cls,
-                    features::JumpTest(in, jumps->precision, jumps->sigmas, jumps->slope,
-                                       jumps->local))
+    return S;
+}
+
+// Face classes (SPEC §8): ∞-points, ∞-edges, long edges, depth jumps, bridges; the counts.
+std::vector<std::uint8_t> classify(const MeshData& in, const TrimOptions& opt,
+                                   const std::optional<JumpRule>& jumps, TrimFigures& f) {
+    auto cls = features::classify_faces(in, opt.use_inf && f.has_inf, f.max_len);
+    f.by_jump =
+        jumps ? features::remove_jump_faces(in, cls,
+                                            features::JumpTest(in, jumps->precision, jumps->sigmas,
+                                                               jumps->slope, jumps->local))
               : 0;
-    if (opt.use_inf && has_inf && opt.span_factor > 0)
-        features::peel_bridges(in, cls, opt.span_factor * S);
-    std::uint64_t by_inf_point = 0, by_inf_edge = 0, by_length = 0, by_span = 0, removed = 0;
+    if (opt.use_inf && f.has_inf && opt.span_factor > 0)
+        features::peel_bridges(in, cls, opt.span_factor * f.S);
     for (auto c : cls) {
-        removed += c != features::kKeep;
-        by_inf_point += (c & features::kInfPoint) != 0;
-        by_inf_edge += (c & features::kInfEdge) != 0;
-        by_length += (c & features::kLongEdge) != 0;
-        by_span += (c & features::kSpan) != 0;
+        f.removed += c != features::kKeep;
+        f.by_inf_point += (c & features::kInfPoint) != 0;
+        f.by_inf_edge += (c & features::kInfEdge) != 0;
+        f.by_length += (c & features::kLongEdge) != 0;
+        f.by_span += (c & features::kSpan) != 0;
     }
-    // Half-way boundary: a refined copy of the mesh whose faces at the boundary are split
-    // between their surface and ∞ vertices.
-    std::uint64_t split = 0;
-    bool foot_used = false;
-    double slope = opt.half_way_slope;
-    MeshData refined;
-    const MeshData* base = &in;
-    if (opt.half_way && opt.use_inf && has_inf && removed) {
-        // Foot split only where the noise is not measurable (noise-free scans: the ∞-points
-        // are plate points; with noise the classification band hides the wall's lowest part
-        // and half-way does better, measured in docs/features.md).
-        features::FootSplit fs;
-        const auto prec = in.header.stat_number("precision");
-        const auto phi = in.header.stat_number("phi");
-        const bool noise_free = prec && phi && *phi > 0 && *prec >= 0 && std::isfinite(*prec) &&
-                                !noise_measurable(*prec, *phi);
-        fs.enabled = opt.foot && noise_free;
-        report_progress(opt.progress, "half-way split");
-        slope = noise_free || !prec ? opt.half_way_slope : opt.half_way_slope_noisy;
-        refined = features::split_half_way(in, cls, opt.half_way_factor * S, &split, slope, fs);
-        foot_used = fs.enabled;
-        base = &refined;
-        if (release)
-            *release = MeshData{}; // `in` is not used below
-    }
-    TrimResult res;
-    std::uint64_t filled = 0;
-    double fill_len = 0;
+    return cls;
+}
+
+// Half-way boundary: a refined copy of the mesh whose faces at the boundary are split between
+// their surface and ∞ vertices (into `refined`; false when not split).
+bool half_way_step(const MeshData& in, const TrimOptions& opt, std::vector<std::uint8_t>& cls,
+                   MeshData& refined, TrimFigures& f) {
+    f.slope = opt.half_way_slope;
+    if (!(opt.half_way && opt.use_inf && f.has_inf && f.removed))
+        return false;
+    // Foot split only where the noise is not measurable (noise-free scans: the ∞-points are
+    // plate points; with noise the classification band hides the wall's lowest part and
+    // half-way does better, measured in docs/features.md).
+    features::FootSplit fs;
+    const auto prec = in.header.stat_number("precision");
+    const auto phi = in.header.stat_number("phi");
+    const bool noise_free = prec && phi && *phi > 0 && *prec >= 0 && std::isfinite(*prec) &&
+                            !noise_measurable(*prec, *phi);
+    fs.enabled = opt.foot && noise_free;
+    report_progress(opt.progress, "half-way split");
+    f.slope = noise_free || !prec ? opt.half_way_slope : opt.half_way_slope_noisy;
+    refined = features::split_half_way(in, cls, opt.half_way_factor * f.S, &f.split, f.slope, fs);
+    f.foot_used = fs.enabled;
+    return true;
+}
+
+// Notch filling: the triangles added, without those across a depth jump.
+std::vector<std::array<std::uint32_t, 3>> fill_step(const MeshData& base, const TrimOptions& opt,
+                                                    const std::vector<std::uint8_t>& cls,
+                                                    const std::optional<JumpRule>& jumps,
+                                                    TrimFigures& f) {
     std::vector<std::array<std::uint32_t, 3>> extra;
-    if (opt.fill && opt.use_inf && has_inf && removed) {
-        fill_len = opt.fill_factor * S;
-        report_progress(opt.progress, "filling notches");
-        extra = features::fill_notches(*base, cls, fill_len);
-        if (jumps)
-            drop_jump_triangles(*base, extra, *jumps);
-        filled = extra.size();
-    }
-    std::vector<std::vector<std::uint32_t>> loops;
+    if (!(opt.fill && opt.use_inf && f.has_inf && f.removed))
+        return extra;
+    f.fill_len = opt.fill_factor * f.S;
+    report_progress(opt.progress, "filling notches");
+    extra = features::fill_notches(base, cls, f.fill_len);
+    if (jumps)
+        drop_jump_triangles(base, extra, *jumps);
+    f.filled = extra.size();
+    return extra;
+}
+
+// The kept faces, then (with the jump rule) without small islands; the boundary loops.
+MeshData keep_step(const MeshData& base, const std::vector<std::uint8_t>& cls,
+                   const std::vector<std::array<std::uint32_t, 3>>& extra, bool jumps,
+                   const TrimOptions& opt, std::vector<std::vector<std::uint32_t>>& loops,
+                   TrimFigures& f) {
     report_progress(opt.progress, "boundary loops");
-    res.mesh = features::keep_faces(*base, cls, extra, &loops);
-    std::uint64_t islands = 0;
+    MeshData mesh = features::keep_faces(base, cls, extra, &loops);
     if (jumps && opt.min_component_faces > 0) {
-        const auto drop = features::small_components(res.mesh, opt.min_component_faces);
+        const auto drop = features::small_components(mesh, opt.min_component_faces);
         for (auto d : drop)
-            islands += d;
-        if (islands)
-            res.mesh = features::keep_faces(res.mesh, drop, {}, &loops);
+            f.islands += d;
+        if (f.islands)
+            mesh = features::keep_faces(mesh, drop, {}, &loops);
     }
-    if (max_len > 0)
-        res.mesh.header.set_stat("trim_max_edge", max_len);
+    if (f.max_len > 0)
+        mesh.header.set_stat("trim_max_edge", f.max_len);
+    return mesh;
+}
+
+// The boundary loops as closed paths (first point repeated); their total x-y length.
+double boundary_paths(const MeshData& mesh, const std::vector<std::vector<std::uint32_t>>& loops,
+                      std::vector<Path>& boundary) {
     double total = 0;
     for (std::size_t k = 0; k < loops.size(); ++k) {
         Path p;
@@ -177,7 +203,7 @@ TrimResult trim(const MeshData& in, MeshData* release, const TrimOptions& opt, i
         p.attrs.emplace_back("closed", "1");
         double len = 0;
         for (std::size_t i = 0; i <= loops[k].size(); ++i) {
-            const auto& v = res.mesh.vertices[loops[k][i % loops[k].size()]];
+            const auto& v = mesh.vertices[loops[k][i % loops[k].size()]];
             PathPoint q;
             q.x = v.x;
             q.y = v.y;
@@ -187,35 +213,72 @@ TrimResult trim(const MeshData& in, MeshData* release, const TrimOptions& opt, i
             p.points.push_back(q);
         }
         total += len;
-        res.boundary.push_back(std::move(p));
+        boundary.push_back(std::move(p));
     }
+    return total;
+}
+
+// trim's report (JSON, --report).
+void trim_report(io::Json& R, const TrimFigures& f, const TrimResult& res, bool jumps,
+                 const TrimOptions& opt) {
+    using ull = unsigned long long;
+    R["faces_in"] = static_cast<ull>(f.faces_in);
+    R["faces_out"] = static_cast<ull>(res.mesh.faces.size());
+    R["removed"]["total"] = f.removed;
+    R["removed"]["inf_point"] = f.by_inf_point;
+    R["removed"]["inf_edge"] = f.by_inf_edge;
+    R["removed"]["long_edge"] = f.by_length;
+    R["removed"]["span"] = f.by_span;
+    if (jumps) {
+        R["removed"]["jump"] = f.by_jump;
+        R["removed"]["island"] = f.islands;
+    }
+    R["max_edge_length"] = f.max_len;
+    R["half_way"]["faces_split"] = f.split;
+    R["half_way"]["foot"] = f.foot_used;
+    R["half_way"]["max_slope"] = f.slope;
+    R["half_way"]["max_edge"] = f.split ? opt.half_way_factor * f.S : 0.0;
+    R["filled"]["triangles"] = f.filled;
+    R["filled"]["max_edge"] = f.fill_len;
+    R["vertices_out"] = static_cast<ull>(res.mesh.vertices.size());
+    R["boundary"]["loops"] = static_cast<ull>(f.loops);
+    R["boundary"]["length"] = f.total;
+}
+
+// run_trim_boundary; `release` (null, or the input itself) is emptied once the half-way copy
+// replaces the input, so that the later steps reuse its memory.
+TrimResult trim(const MeshData& in, MeshData* release, const TrimOptions& opt, io::Json& report,
+                spdlog::logger* log) {
+    TrimFigures f;
+    f.faces_in = in.faces.size();
+    f.has_inf = has_inf_marks(in);
+    f.max_len = trim_max_len(in, opt);
+    if (log && opt.use_inf && !f.has_inf && !(f.max_len > 0))
+        log->warn("the mesh has no ∞-points or ∞-edges and no --max-edge was given: nothing "
+                  "is trimmed (the convex hull stays)");
+    f.S = given_path_spacing(in, opt);
+    report_progress(opt.progress, "classifying faces");
+    if (!(f.S > 0) && opt.use_inf && f.has_inf && (opt.fill || opt.span_factor > 0 || opt.half_way))
+        f.S = features::estimate_path_spacing(features::EditableTriangulation(in));
+    const auto jumps = jump_rule(in.header, opt);
+    auto cls = classify(in, opt, jumps, f);
+    MeshData refined;
+    const bool split = half_way_step(in, opt, cls, refined, f);
+    if (split && release)
+        *release = MeshData{}; // `in` is not used below
+    const MeshData& base = split ? refined : in;
+    const auto extra = fill_step(base, opt, cls, jumps, f);
+    TrimResult res;
+    std::vector<std::vector<std::uint32_t>> loops;
+    res.mesh = keep_step(base, cls, extra, jumps.has_value(), opt, loops, f);
+    f.loops = loops.size();
+    f.total = boundary_paths(res.mesh, loops, res.boundary);
     if (log)
         log->info("removed {} of {} triangles ({} at ∞-points, {} at ∞-edges, {} long edges, "
                   "{} bridges), split {} half-way, filled {} notch triangles; {} boundary loops",
-                  removed, faces_in, by_inf_point, by_inf_edge, by_length, by_span, split, filled,
-                  loops.size());
-    auto& R = report;
-    R["faces_in"] = static_cast<unsigned long long>(faces_in);
-    R["faces_out"] = static_cast<unsigned long long>(res.mesh.faces.size());
-    R["removed"]["total"] = removed;
-    R["removed"]["inf_point"] = by_inf_point;
-    R["removed"]["inf_edge"] = by_inf_edge;
-    R["removed"]["long_edge"] = by_length;
-    R["removed"]["span"] = by_span;
-    if (jumps) {
-        R["removed"]["jump"] = by_jump;
-        R["removed"]["island"] = islands;
-    }
-    R["max_edge_length"] = max_len;
-    R["half_way"]["faces_split"] = split;
-    R["half_way"]["foot"] = foot_used;
-    R["half_way"]["max_slope"] = slope;
-    R["half_way"]["max_edge"] = split ? opt.half_way_factor * S : 0.0;
-    R["filled"]["triangles"] = filled;
-    R["filled"]["max_edge"] = fill_len;
-    R["vertices_out"] = static_cast<unsigned long long>(res.mesh.vertices.size());
-    R["boundary"]["loops"] = static_cast<unsigned long long>(loops.size());
-    R["boundary"]["length"] = total;
+                  f.removed, f.faces_in, f.by_inf_point, f.by_inf_edge, f.by_length, f.by_span,
+                  f.split, f.filled, f.loops);
+    trim_report(report, f, res, jumps.has_value(), opt);
     return res;
 }
 
