@@ -230,18 +230,21 @@ MeshStage feature_graph_stage() {
     return st;
 }
 
-MeshStage trim_boundary_stage() {
-    struct State {
-        TrimOptions opt;
-        std::string format = "ply", boundary;
-        bool no_inf = false, no_fill = false, no_half_way = false, no_foot = false;
-        bool no_jumps = false, keep_frame = false;
-        double slope = -1;       // --half-way-slope, when given
-        std::vector<Path> loops; // the last run's boundary, for write
-    };
-    auto S = std::make_shared<State>();
-    MeshStage st;
-    ToolInfo& info = st.info;
+namespace {
+
+// trim-boundary's options as given, and the last run's boundary for the writer.
+struct TrimBoundaryState {
+    TrimOptions opt;
+    std::string format = "ply", boundary;
+    bool no_inf = false, no_fill = false, no_half_way = false, no_foot = false;
+    bool no_jumps = false, keep_frame = false;
+    double slope = -1;       // --half-way-slope, when given
+    std::vector<Path> loops; // the last run's boundary, for write
+};
+
+// trim-boundary's --help: name, purpose, example and method notes.
+ToolInfo trim_boundary_info() {
+    ToolInfo info;
     info.name = "trim-boundary";
     info.purpose = "Remove the triangles outside the object (at ∞-points and ∞-edges) and "
                    "extract the boundary";
@@ -297,113 +300,140 @@ MeshStage trim_boundary_stage() {
         "height jump exceeds max(jump_sigmas x precision, jump_slope x footprint length)\n"
         "(the header's values: 8, tan 80 deg) spans an occlusion and is removed (--no-jumps\n"
         "keeps them); components of fewer than --min-component (10) faces, the islands that\n"
-        "grazing returns and mixed pixels leave beside a silhouette, are dropped. Scanner frames (header frame=...): the mesh and the boundary are\n"
+        "grazing returns and mixed pixels leave beside a silhouette, are dropped. Scanner frames "
+        "(header frame=...): the mesh and the boundary are\n"
         "written in world coordinates (--keep-frame: in the frame).";
-    st.setup = [S](CLI::App& app, CommonOptions&) {
-        auto& opt = S->opt;
-        auto& format = S->format;
-        auto& boundary = S->boundary;
-        auto& no_inf = S->no_inf;
-        auto& no_fill = S->no_fill;
-        auto& no_half_way = S->no_half_way;
-        auto& no_foot = S->no_foot;
-        app.add_option("--format", format, "Output format: ply (mesh stream), off, obj, stl")
-            ->check(CLI::IsMember({"ply", "off", "obj", "stl"}));
-        app.add_option("--boundary", boundary, "Write the boundary loops to FILE as a path stream");
-        app.add_option("--max-edge", opt.max_edge,
-                       "Also remove triangles with an edge longer than K x phi (K > 0)")
-            ->check(CLI::PositiveNumber);
-        app.add_option("--phi", opt.phi,
-                       "Mean point spacing for --max-edge, input units (default: header "
-                       "stat phi)")
-            ->check(CLI::PositiveNumber);
-        app.add_flag("--no-half-way", no_half_way,
-                     "Keep boundary faces whole: the boundary runs through the last surface "
-                     "points");
-        app.add_option("--half-way-slope", S->slope,
-                       "Half-way split: only where the surface-∞ edges are at most this "
-                       "steep (|dz| / x-y length; default 3, 4 on scans with measurable "
-                       "noise; 0 = any slope)")
-            ->check(CLI::NonNegativeNumber);
-        app.add_flag("--no-foot", no_foot,
-                     "Half-way split even on noise-free scans (default there: split where the "
-                     "surface, extrapolated from the last surface point, reaches the "
-                     "∞-point's level)");
-        app.add_option("--half-way-factor", opt.half_way_factor,
-                       "Half-way split: longest surface-∞ edge in path spacings (default 2)")
-            ->check(CLI::PositiveNumber);
-        app.add_flag("--no-fill", no_fill, "Do not fill boundary notches (Alberts' rule exactly)");
-        app.add_option("--fill-factor", opt.fill_factor,
-                       "Notch filling: longest new edge in path spacings (default 2)")
-            ->check(CLI::PositiveNumber);
-        app.add_option("--span-factor", opt.span_factor,
-                       "Peel faces bridging an ∞ region: a free edge next to a removed face "
-                       "longer than 2 x the face's longest path edge + F path spacings "
-                       "(default 4; 0 = off)")
-            ->check(CLI::NonNegativeNumber);
-        app.add_flag("--no-inf", no_inf,
-                     "Ignore ∞-points and ∞-edges (use with --max-edge to compare)");
-        app.add_flag("--no-jumps", S->no_jumps,
-                     "Keep triangles spanning a depth jump (default: removed where "
-                     "scanpath-split marked the outline, header outline=scan)");
-        app.add_option("--min-component", opt.min_component_faces,
-                       "Where the outline was marked without a plate: drop mesh components of "
-                       "fewer faces (default 10; 0 keeps all)");
-        app.add_flag("--keep-frame", S->keep_frame,
-                     "Write a scanner-frame mesh in its frame coordinates (u v h) instead of "
-                     "world coordinates");
-    };
-    st.run = [S](Context& ctx, MeshData* in) {
-        auto& opt = S->opt;
-        opt.use_inf = !S->no_inf;
-        opt.fill = !S->no_fill;
-        opt.half_way = !S->no_half_way;
-        opt.foot = !S->no_foot;
-        opt.jumps = !S->no_jumps;
-        opt.world = !S->keep_frame;
-        if (S->slope >= 0)
-            opt.half_way_slope = opt.half_way_slope_noisy = S->slope;
-        if (S->no_inf && !(opt.max_edge > 0))
-            throw UsageError("--no-inf without --max-edge would trim nothing");
-        parse_mesh_format(S->format);
-        MeshData read;
-        if (!in)
-            read = io::read_ply(ctx.input());
-        // The input is not needed afterwards: handed over, so its memory is reused.
-        PhaseProgress progress(ctx.progress_enabled(), "trim-boundary");
-        TrimOptions run_opt = opt; // with the display, which lives here only
-        run_opt.progress = progress.callback();
-        TrimResult res = run_trim_boundary(std::move(in ? *in : read), run_opt,
-                                           ctx.report["trim_boundary"], &ctx.log);
-        // The boundary file name is I/O, not processing: keep it out of the history so the
-        // same options give the same bytes whatever the file is called.
-        std::string hist = ctx.history;
-        if (auto k = hist.find(" --boundary="); k != std::string::npos) {
-            const auto e = hist.find(' ', k + 1);
-            hist.replace(k, (e == std::string::npos ? hist.size() : e) - k, " --boundary");
-        }
-        res.mesh.header.history.push_back(hist);
-        S->loops = std::move(res.boundary);
-        return std::move(res.mesh);
-    };
-    st.write = [S](Context& ctx, MeshData& m) {
-        if (!S->boundary.empty()) {
-            io::Output bout(S->boundary);
-            StreamHeader h = m.header;
-            h.kind = "paths";
-            h.columns = {"x", "y", "z"};
-            io::PathWriter w(bout, h);
-            for (const auto& p : S->loops)
-                w.write(p);
-            w.finish();
-            bout.commit();
-        }
-        const MeshFormat f = parse_mesh_format(S->format);
-        if (f != MeshFormat::Ply && ctx.common.output != "-" && !ctx.common.output.empty())
-            mesh::write_mesh_as(m, ctx.common.output, S->format); // OpenMesh writers
-        else
-            write_mesh_format(ctx.output(), m, f);
-    };
+    return info;
+}
+
+// trim-boundary's own options.
+void add_trim_boundary_options(CLI::App& app, TrimBoundaryState& st) {
+    auto& opt = st.opt;
+    auto& format = st.format;
+    auto& boundary = st.boundary;
+    auto& no_inf = st.no_inf;
+    auto& no_fill = st.no_fill;
+    auto& no_half_way = st.no_half_way;
+    auto& no_foot = st.no_foot;
+    app.add_option("--format", format, "Output format: ply (mesh stream), off, obj, stl")
+        ->check(CLI::IsMember({"ply", "off", "obj", "stl"}));
+    app.add_option("--boundary", boundary, "Write the boundary loops to FILE as a path stream");
+    app.add_option("--max-edge", opt.max_edge,
+                   "Also remove triangles with an edge longer than K x phi (K > 0)")
+        ->check(CLI::PositiveNumber);
+    app.add_option("--phi", opt.phi,
+                   "Mean point spacing for --max-edge, input units (default: header "
+                   "stat phi)")
+        ->check(CLI::PositiveNumber);
+    app.add_flag("--no-half-way", no_half_way,
+                 "Keep boundary faces whole: the boundary runs through the last surface "
+                 "points");
+    app.add_option("--half-way-slope", st.slope,
+                   "Half-way split: only where the surface-∞ edges are at most this "
+                   "steep (|dz| / x-y length; default 3, 4 on scans with measurable "
+                   "noise; 0 = any slope)")
+        ->check(CLI::NonNegativeNumber);
+    app.add_flag("--no-foot", no_foot,
+                 "Half-way split even on noise-free scans (default there: split where the "
+                 "surface, extrapolated from the last surface point, reaches the "
+                 "∞-point's level)");
+    app.add_option("--half-way-factor", opt.half_way_factor,
+                   "Half-way split: longest surface-∞ edge in path spacings (default 2)")
+        ->check(CLI::PositiveNumber);
+    app.add_flag("--no-fill", no_fill, "Do not fill boundary notches (Alberts' rule exactly)");
+    app.add_option("--fill-factor", opt.fill_factor,
+                   "Notch filling: longest new edge in path spacings (default 2)")
+        ->check(CLI::PositiveNumber);
+    app.add_option("--span-factor", opt.span_factor,
+                   "Peel faces bridging an ∞ region: a free edge next to a removed face "
+                   "longer than 2 x the face's longest path edge + F path spacings "
+                   "(default 4; 0 = off)")
+        ->check(CLI::NonNegativeNumber);
+    app.add_flag("--no-inf", no_inf,
+                 "Ignore ∞-points and ∞-edges (use with --max-edge to compare)");
+    app.add_flag("--no-jumps", st.no_jumps,
+                 "Keep triangles spanning a depth jump (default: removed where "
+                 "scanpath-split marked the outline, header outline=scan)");
+    app.add_option("--min-component", opt.min_component_faces,
+                   "Where the outline was marked without a plate: drop mesh components of "
+                   "fewer faces (default 10; 0 keeps all)");
+    app.add_flag("--keep-frame", st.keep_frame,
+                 "Write a scanner-frame mesh in its frame coordinates (u v h) instead of "
+                 "world coordinates");
+}
+
+// The options from the flags; usage errors (--no-inf without --max-edge, a bad --format).
+void resolve_trim_options(TrimBoundaryState& st) {
+    auto& opt = st.opt;
+    opt.use_inf = !st.no_inf;
+    opt.fill = !st.no_fill;
+    opt.half_way = !st.no_half_way;
+    opt.foot = !st.no_foot;
+    opt.jumps = !st.no_jumps;
+    opt.world = !st.keep_frame;
+    if (st.slope >= 0)
+        opt.half_way_slope = opt.half_way_slope_noisy = st.slope;
+    if (st.no_inf && !(opt.max_edge > 0))
+        throw UsageError("--no-inf without --max-edge would trim nothing");
+    parse_mesh_format(st.format);
+}
+
+// The history line without the boundary file's name: that is I/O, not processing, so the
+// same options give the same bytes whatever the file is called.
+std::string history_without_boundary_file(std::string hist) {
+    if (auto k = hist.find(" --boundary="); k != std::string::npos) {
+        const auto e = hist.find(' ', k + 1);
+        hist.replace(k, (e == std::string::npos ? hist.size() : e) - k, " --boundary");
+    }
+    return hist;
+}
+
+// trim-boundary's work: the mesh read or taken over, trimmed; the boundary kept for write.
+MeshData run_trim_boundary_stage(TrimBoundaryState& st, Context& ctx, MeshData* in) {
+    resolve_trim_options(st);
+    MeshData read;
+    if (!in)
+        read = io::read_ply(ctx.input());
+    // The input is not needed afterwards: handed over, so its memory is reused.
+    PhaseProgress progress(ctx.progress_enabled(), "trim-boundary");
+    TrimOptions run_opt = st.opt; // with the display, which lives here only
+    run_opt.progress = progress.callback();
+    TrimResult res = run_trim_boundary(std::move(in ? *in : read), run_opt,
+                                       ctx.report["trim_boundary"], &ctx.log);
+    res.mesh.header.history.push_back(history_without_boundary_file(ctx.history));
+    st.loops = std::move(res.boundary);
+    return std::move(res.mesh);
+}
+
+// trim-boundary's output: the boundary loops (--boundary FILE) and the mesh in its format.
+void write_trim_boundary(const TrimBoundaryState& st, Context& ctx, MeshData& m) {
+    if (!st.boundary.empty()) {
+        io::Output bout(st.boundary);
+        StreamHeader h = m.header;
+        h.kind = "paths";
+        h.columns = {"x", "y", "z"};
+        io::PathWriter w(bout, h);
+        for (const auto& p : st.loops)
+            w.write(p);
+        w.finish();
+        bout.commit();
+    }
+    const MeshFormat f = parse_mesh_format(st.format);
+    if (f != MeshFormat::Ply && ctx.common.output != "-" && !ctx.common.output.empty())
+        mesh::write_mesh_as(m, ctx.common.output, st.format); // OpenMesh writers
+    else
+        write_mesh_format(ctx.output(), m, f);
+}
+
+} // namespace
+
+MeshStage trim_boundary_stage() {
+    auto S = std::make_shared<TrimBoundaryState>();
+    MeshStage st;
+    st.info = trim_boundary_info();
+    st.setup = [S](CLI::App& app, CommonOptions&) { add_trim_boundary_options(app, *S); };
+    st.run = [S](Context& ctx, MeshData* in) { return run_trim_boundary_stage(*S, ctx, in); };
+    st.write = [S](Context& ctx, MeshData& m) { write_trim_boundary(*S, ctx, m); };
     return st;
 }
 
