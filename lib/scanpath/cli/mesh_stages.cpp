@@ -109,15 +109,18 @@ MeshStage path_triangulate_stage() {
     return st;
 }
 
-MeshStage feature_graph_stage() {
-    struct State {
-        FeatureGraphStageOptions opt;
-        bool no_crease = false, no_leaves = false, no_insert = false, no_restore = false,
-             no_refine = false;
-    };
-    auto S = std::make_shared<State>();
-    MeshStage st;
-    ToolInfo& info = st.info;
+namespace {
+
+// feature-graph's options as given (the --no-* flags turn the defaults off).
+struct FeatureGraphState {
+    FeatureGraphStageOptions opt;
+    bool no_crease = false, no_leaves = false, no_insert = false, no_restore = false,
+         no_refine = false;
+};
+
+// feature-graph's --help: name, purpose, example and method notes.
+ToolInfo feature_graph_info() {
+    ToolInfo info;
     info.name = "feature-graph";
     info.purpose = "Connect sharp feature points into feature graphs and force their edges into "
                    "the triangulation";
@@ -147,85 +150,99 @@ MeshStage feature_graph_stage() {
         "when the header has one). --report: feature points, trees, graphs and edges per kind,\n"
         "rejected candidates, and the fraction of feature edges that are not edges of the\n"
         "Delaunay triangulation of the mesh's vertices (Alberts reports 33.5-86.7%).";
-    st.setup = [S](CLI::App& app, CommonOptions&) {
-        auto& opt = S->opt;
-        auto& no_crease = S->no_crease;
-        auto& no_leaves = S->no_leaves;
-        auto& no_insert = S->no_insert;
-        auto& no_restore = S->no_restore;
-        auto& no_refine = S->no_refine;
-        app.add_option("--max-distance", opt.graph.max_distance,
-                       "d_max: longest feature edge, 3D, input units (default: "
-                       "--max-distance-factor x path spacing)")
-            ->check(CLI::PositiveNumber);
-        app.add_option("--max-distance-factor", opt.graph.max_distance_factor,
-                       "Default d_max in path spacings (default 3)")
-            ->check(CLI::PositiveNumber);
-        app.add_option("--path-spacing", opt.graph.path_spacing,
-                       "Distance between neighbouring scan paths, input units (default: "
-                       "estimated from the mesh)")
-            ->check(CLI::PositiveNumber);
-        app.add_flag("--no-crease-test", no_crease,
-                     "Connect by distance only, as Alberts 2004 does");
-        app.add_option("--crease-angle", opt.graph.crease_angle_deg,
-                       "Crease test: minimum bend across a connection, degrees (default 10)")
-            ->check(CLI::Range(0.0, 180.0));
-        app.add_flag("--no-refine", no_refine,
-                     "Skip step 0, the crease fit (relocation onto the fitted crease and "
-                     "the direction test), as Alberts 2004");
-        app.add_option("--refine-radius", opt.refine_radius,
-                       "Crease fit: neighbourhood radius in path spacings (default 1.5)")
-            ->check(CLI::PositiveNumber);
-        app.add_option("--refine-radius-max", opt.refine_radius_max,
-                       "Crease fit: the larger neighbourhood tried where --refine-radius "
-                       "shows no crease, in path spacings (default 2.5; <= "
-                       "--refine-radius: one scale only)")
-            ->check(CLI::NonNegativeNumber);
-        app.add_option("--threads", opt.threads,
-                       "Threads for the crease fit and the feature graphs (default 0 = all "
-                       "cores; the output is the same for any number)");
-        app.add_option("--trace-step", opt.trace_step,
-                       "Crease fit: trace each fitted crease in steps of this many path "
-                       "spacings, adding feature points between the paths (default 1; 0 "
-                       "= no tracing)")
-            ->check(CLI::NonNegativeNumber);
-        app.add_option(
-               "--max-turn", opt.graph.max_turn_deg,
-               "Direction test: a connection runs within this many degrees of the "
-               "fitted crease direction at its ends (default 20, the tolerance a crease edge is "
-               "measured with)")
-            ->check(CLI::Range(0.0, 90.0));
-        app.add_option("--refine-bend", opt.refine_opt.min_bend_deg,
-                       "Crease fit: the two planes must bend by this, degrees (default 10)")
-            ->check(CLI::Range(0.0, 180.0));
-        app.add_flag("--no-leaf-connection", no_leaves,
-                     "Feature trees only (skip step 2, the leaf connections)");
-        app.add_flag("--no-insert", no_insert,
-                     "Compute and report the graphs but leave the triangulation as it is");
-        app.add_flag("--no-delaunay-restore", no_restore,
-                     "Keep the edges the forcing flips produced (no Lawson flips after)");
-    };
-    st.run = [S](Context& ctx, MeshData* in) {
-        auto& opt = S->opt;
-        opt.graph.crease_test = !S->no_crease;
-        opt.graph.connect_leaves = !S->no_leaves;
-        opt.refine = !S->no_refine;
-        opt.insert = !S->no_insert;
-        opt.restore_delaunay = !S->no_restore;
-        opt.delaunay_fraction = !ctx.common.report.empty(); // only the report needs it
-        MeshData read;
-        if (!in)
-            read = io::read_ply(ctx.input());
-        // The input is not needed afterwards (the chain's carry or the file's mesh): handed
-        // over, so its memory is reused.
-        PhaseProgress progress(ctx.progress_enabled(), "feature-graph");
-        FeatureGraphStageOptions run_opt = opt; // with the display, which lives here only
-        run_opt.progress = progress.callback();
-        MeshData out = run_feature_graph(std::move(in ? *in : read), run_opt,
-                                         ctx.report["feature_graph"], &ctx.log);
-        out.header.history.push_back(ctx.history);
-        return out;
-    };
+    return info;
+}
+
+// feature-graph's own options.
+void add_feature_graph_options(CLI::App& app, FeatureGraphState& st) {
+    auto& opt = st.opt;
+    auto& no_crease = st.no_crease;
+    auto& no_leaves = st.no_leaves;
+    auto& no_insert = st.no_insert;
+    auto& no_restore = st.no_restore;
+    auto& no_refine = st.no_refine;
+    app.add_option("--max-distance", opt.graph.max_distance,
+                   "d_max: longest feature edge, 3D, input units (default: "
+                   "--max-distance-factor x path spacing)")
+        ->check(CLI::PositiveNumber);
+    app.add_option("--max-distance-factor", opt.graph.max_distance_factor,
+                   "Default d_max in path spacings (default 3)")
+        ->check(CLI::PositiveNumber);
+    app.add_option("--path-spacing", opt.graph.path_spacing,
+                   "Distance between neighbouring scan paths, input units (default: "
+                   "estimated from the mesh)")
+        ->check(CLI::PositiveNumber);
+    app.add_flag("--no-crease-test", no_crease, "Connect by distance only, as Alberts 2004 does");
+    app.add_option("--crease-angle", opt.graph.crease_angle_deg,
+                   "Crease test: minimum bend across a connection, degrees (default 10)")
+        ->check(CLI::Range(0.0, 180.0));
+    app.add_flag("--no-refine", no_refine,
+                 "Skip step 0, the crease fit (relocation onto the fitted crease and "
+                 "the direction test), as Alberts 2004");
+    app.add_option("--refine-radius", opt.refine_radius,
+                   "Crease fit: neighbourhood radius in path spacings (default 1.5)")
+        ->check(CLI::PositiveNumber);
+    app.add_option("--refine-radius-max", opt.refine_radius_max,
+                   "Crease fit: the larger neighbourhood tried where --refine-radius "
+                   "shows no crease, in path spacings (default 2.5; <= "
+                   "--refine-radius: one scale only)")
+        ->check(CLI::NonNegativeNumber);
+    app.add_option("--threads", opt.threads,
+                   "Threads for the crease fit and the feature graphs (default 0 = all "
+                   "cores; the output is the same for any number)");
+    app.add_option("--trace-step", opt.trace_step,
+                   "Crease fit: trace each fitted crease in steps of this many path "
+                   "spacings, adding feature points between the paths (default 1; 0 "
+                   "= no tracing)")
+        ->check(CLI::NonNegativeNumber);
+    app.add_option(
+           "--max-turn", opt.graph.max_turn_deg,
+           "Direction test: a connection runs within this many degrees of the "
+           "fitted crease direction at its ends (default 20, the tolerance a crease edge is "
+           "measured with)")
+        ->check(CLI::Range(0.0, 90.0));
+    app.add_option("--refine-bend", opt.refine_opt.min_bend_deg,
+                   "Crease fit: the two planes must bend by this, degrees (default 10)")
+        ->check(CLI::Range(0.0, 180.0));
+    app.add_flag("--no-leaf-connection", no_leaves,
+                 "Feature trees only (skip step 2, the leaf connections)");
+    app.add_flag("--no-insert", no_insert,
+                 "Compute and report the graphs but leave the triangulation as it is");
+    app.add_flag("--no-delaunay-restore", no_restore,
+                 "Keep the edges the forcing flips produced (no Lawson flips after)");
+}
+
+// feature-graph's work: the options from the flags, the mesh read or taken over, the graphs.
+MeshData run_feature_graph_stage(FeatureGraphState& st, Context& ctx, MeshData* in) {
+    auto& opt = st.opt;
+    opt.graph.crease_test = !st.no_crease;
+    opt.graph.connect_leaves = !st.no_leaves;
+    opt.refine = !st.no_refine;
+    opt.insert = !st.no_insert;
+    opt.restore_delaunay = !st.no_restore;
+    opt.delaunay_fraction = !ctx.common.report.empty(); // only the report needs it
+    MeshData read;
+    if (!in)
+        read = io::read_ply(ctx.input());
+    // The input is not needed afterwards (the chain's carry or the file's mesh): handed
+    // over, so its memory is reused.
+    PhaseProgress progress(ctx.progress_enabled(), "feature-graph");
+    FeatureGraphStageOptions run_opt = opt; // with the display, which lives here only
+    run_opt.progress = progress.callback();
+    MeshData out = run_feature_graph(std::move(in ? *in : read), run_opt,
+                                     ctx.report["feature_graph"], &ctx.log);
+    out.header.history.push_back(ctx.history);
+    return out;
+}
+
+} // namespace
+
+MeshStage feature_graph_stage() {
+    auto S = std::make_shared<FeatureGraphState>();
+    MeshStage st;
+    st.info = feature_graph_info();
+    st.setup = [S](CLI::App& app, CommonOptions&) { add_feature_graph_options(app, *S); };
+    st.run = [S](Context& ctx, MeshData* in) { return run_feature_graph_stage(*S, ctx, in); };
     st.write = [](Context& ctx, MeshData& m) { io::write_ply(ctx.output(), m); };
     return st;
 }
