@@ -306,138 +306,189 @@ StreamHeader reduced_header(const StreamHeader& in, const ReduceOptions& opt,
     return h;
 }
 
-ReduceSummary run_tds_reduce(io::PathReader& in, io::Output& out, const ReduceOptions& opt,
-                             const std::string& history, spdlog::logger* log, bool per_path,
-                             const std::function<void(std::uint64_t)>& progress) {
+namespace {
+
+using Progress = std::function<void(std::uint64_t)>;
+
+// Usage errors: tolerances that are not finite numbers >= 0.
+void check_tolerances(const ReduceOptions& opt) {
     if (!(opt.epsilon >= 0) || !std::isfinite(opt.epsilon))
         throw UsageError("--epsilon must be a finite number >= 0");
     if (!(opt.gamma >= 0) || !std::isfinite(opt.gamma))
         throw UsageError("--gamma must be a finite number >= 0");
     if (!(opt.noise_floor >= 0) || !std::isfinite(opt.noise_floor))
         throw UsageError("--noise-floor must be a finite number >= 0");
+}
+
+// Streaming methods (tds, atdso, atdsz, ulreg): one path at a time, in and out.
+void reduce_streaming(io::PathReader& in, io::PathWriter& w, const ReduceOptions& opt,
+                      bool per_path, const Progress& progress, ReduceSummary& s) {
+    Path path, reduced;
+    std::vector<std::size_t> keep;
+    PathAudit a;
+    while (in.next(path)) {
+        reduce_path_impl(path, opt, reduced, &a, keep);
+        w.write(reduced);
+        s.total.add(a);
+        if (per_path)
+            s.per_path.emplace_back(path_label(path, s.paths_in), a);
+        ++s.paths_in;
+        ++s.paths_out;
+        if (progress)
+            progress(in.line_reader().bytes_read());
+    }
+}
+
+// 2dtds, dtpss: select over all surface points at once, keep the path structure.
+void reduce_whole_set(io::PathReader& in, io::PathWriter& w, const ReduceOptions& opt,
+                      bool per_path, const Progress& progress, ReduceSummary& s) {
+    Path path, reduced;
+    std::vector<Path> paths;
+    while (in.next(path)) {
+        paths.push_back(std::move(path));
+        path = Path{};
+        if (progress)
+            progress(in.line_reader().bytes_read());
+    }
+    const auto kept = select_whole_set(paths, opt, &s);
+    for (std::size_t p = 0; p < paths.size(); ++p) {
+        PathAudit a;
+        std::size_t inf_runs = 0;
+        for_each_run(paths[p].points, opt.inf_aware,
+                     [&](std::size_t, std::size_t, bool inf) { inf_runs += inf; });
+        a.inf_runs = inf_runs;
+        audit_reduction(paths[p].points, kept[p], false, a);
+        copy_kept(paths[p], kept[p], reduced);
+        w.write(reduced);
+        s.total.add(a);
+        if (per_path)
+            s.per_path.emplace_back(path_label(paths[p], p), a);
+        paths[p] = Path{};
+    }
+    s.paths_in = s.paths_out = paths.size();
+}
+
+// mlreg's input: the surface points of all paths (with their extra columns) pooled, the
+// ∞-runs kept as ∞-paths of their end points.
+struct MlregPool {
+    std::vector<PathPoint> surf;
+    std::vector<double> surf_extra;
+    std::vector<Path> inf_paths;
+    std::size_t n_extra = 0;
+};
+
+// Pools one path into `pool`; its audit (points in, ∞-runs, ∞-points removed) into a.
+void pool_path(const Path& path, const ReduceOptions& opt, MlregPool& pool, PathAudit& a) {
+    a.in = path.points.size();
+    for_each_run(path.points, opt.inf_aware, [&](std::size_t b, std::size_t e, bool inf) {
+        if (inf) {
+            ++a.inf_runs;
+            std::vector<std::size_t> k{b};
+            if (e - b > 1)
+                k.push_back(e - 1);
+            a.removed_inf += e - b - k.size();
+            Path ip;
+            copy_kept(path, k, ip);
+            ip.attrs.clear();
+            pool.inf_paths.push_back(std::move(ip));
+            return;
+        }
+        for (std::size_t i = b; i < e; ++i) {
+            pool.surf.push_back(path.points[i]);
+            for (std::size_t x = 0; x < pool.n_extra; ++x)
+                pool.surf_extra.push_back(path.extra[i * pool.n_extra + x]);
+        }
+    });
+}
+
+// mlreg's output: one single-point path per cell (its centroid), then the ∞-paths; the
+// summary's cell and residual figures.
+void write_mlreg_cells(const std::vector<geom::MlregCell>& cells, MlregPool& pool,
+                       io::PathWriter& w, ReduceSummary& s) {
+    Path reduced;
+    double sum_res = 0;
+    std::size_t id = 0;
+    for (const auto& c : cells) {
+        reduced.attrs.clear();
+        reduced.attrs.emplace_back("path", std::to_string(id++));
+        reduced.points.assign(1, c.centroid);
+        reduced.extra = c.extra;
+        w.write(reduced);
+        s.max_residual = std::max(s.max_residual, c.max_residual);
+        sum_res += c.sum_residual;
+    }
+    for (auto& ip : pool.inf_paths) {
+        ip.attrs.emplace_back("path", std::to_string(id++));
+        ip.attrs.emplace_back("kind", "inf");
+        w.write(ip);
+        s.total.out += ip.points.size();
+    }
+    s.total.out += cells.size();
+    s.total.removed = pool.surf.size();
+    s.total.max_dev = s.total.max_dev_vertical = s.max_residual;
+    s.total.sum_dev = sum_res;
+    s.mean_residual = pool.surf.empty() ? 0 : sum_res / static_cast<double>(pool.surf.size());
+    s.paths_out = id;
+}
+
+// mlreg: pool the surface points, reduce them to cells of the multilevel regression.
+void reduce_pooled_mlreg(io::PathReader& in, io::PathWriter& w, const ReduceOptions& opt,
+                         bool per_path, const Progress& progress, ReduceSummary& s) {
+    MlregPool pool;
+    pool.n_extra = in.header().extra_columns().size();
+    Path path;
+    while (in.next(path)) {
+        PathAudit a;
+        pool_path(path, opt, pool, a);
+        s.total.add(a);
+        if (per_path)
+            s.per_path.emplace_back(path_label(path, s.paths_in), a);
+        ++s.paths_in;
+        if (progress)
+            progress(in.line_reader().bytes_read());
+    }
+    geom::MlregStats ms;
+    const auto cells = geom::reduce_mlreg(pool.surf, pool.surf_extra, pool.n_extra, opt.gamma,
+                                          opt.noise_floor, &ms);
+    s.squares = ms.squares;
+    s.max_depth = ms.max_depth;
+    s.cells = cells.size();
+    write_mlreg_cells(cells, pool, w, s);
+}
+
+// The summary in the log: points in and out, the largest deviation, the kinetic bounds.
+void log_reduction(spdlog::logger& log, const ReduceOptions& opt, const ReduceSummary& s) {
+    log.info("{}: {} paths, {} -> {} points ({:.4g}%), max deviation {:.6g}", to_string(opt.method),
+             s.paths_in, s.total.in, s.total.out,
+             s.total.in ? 100.0 * static_cast<double>(s.total.out) / static_cast<double>(s.total.in)
+                        : 0.0,
+             s.total.max_dev);
+    if (s.atds_reference)
+        log.debug("kinetic bounds: {} distance tests instead of {}", s.atds_direct,
+                  s.atds_reference);
+}
+
+} // namespace
+
+ReduceSummary run_tds_reduce(io::PathReader& in, io::Output& out, const ReduceOptions& opt,
+                             const std::string& history, spdlog::logger* log, bool per_path,
+                             const std::function<void(std::uint64_t)>& progress) {
+    check_tolerances(opt);
     ReduceSummary s;
     io::PathWriter w(out, reduced_header(in.header(), opt, history));
     const auto& C0 = geom::atds_counters();
     const unsigned long long direct0 = C0.direct, ref0 = C0.reference;
-    Path path, reduced;
-    std::vector<std::size_t> keep;
-    if (is_streaming(opt.method)) {
-        PathAudit a;
-        while (in.next(path)) {
-            reduce_path_impl(path, opt, reduced, &a, keep);
-            w.write(reduced);
-            s.total.add(a);
-            if (per_path)
-                s.per_path.emplace_back(path_label(path, s.paths_in), a);
-            ++s.paths_in;
-            ++s.paths_out;
-            if (progress)
-                progress(in.line_reader().bytes_read());
-        }
-    } else if (is_whole_set(opt.method)) {
-        // 2dtds, dtpss: select over all surface points at once, keep the path structure.
-        std::vector<Path> paths;
-        while (in.next(path)) {
-            paths.push_back(std::move(path));
-            path = Path{};
-            if (progress)
-                progress(in.line_reader().bytes_read());
-        }
-        const auto kept = select_whole_set(paths, opt, &s);
-        for (std::size_t p = 0; p < paths.size(); ++p) {
-            PathAudit a;
-            std::size_t inf_runs = 0;
-            for_each_run(paths[p].points, opt.inf_aware,
-                         [&](std::size_t, std::size_t, bool inf) { inf_runs += inf; });
-            a.inf_runs = inf_runs;
-            audit_reduction(paths[p].points, kept[p], false, a);
-            copy_kept(paths[p], kept[p], reduced);
-            w.write(reduced);
-            s.total.add(a);
-            if (per_path)
-                s.per_path.emplace_back(path_label(paths[p], p), a);
-            paths[p] = Path{};
-        }
-        s.paths_in = s.paths_out = paths.size();
-    } else {
-        // mlreg: pool the surface points; keep ∞-runs as ∞-paths of their end points.
-        std::vector<PathPoint> surf;
-        std::vector<double> surf_extra;
-        std::vector<Path> inf_paths;
-        const std::size_t n_extra = in.header().extra_columns().size();
-        while (in.next(path)) {
-            PathAudit a;
-            a.in = path.points.size();
-            for_each_run(path.points, opt.inf_aware, [&](std::size_t b, std::size_t e, bool inf) {
-                if (inf) {
-                    ++a.inf_runs;
-                    std::vector<std::size_t> k{b};
-                    if (e - b > 1)
-                        k.push_back(e - 1);
-                    a.removed_inf += e - b - k.size();
-                    Path ip;
-                    copy_kept(path, k, ip);
-                    ip.attrs.clear();
-                    inf_paths.push_back(std::move(ip));
-                    return;
-                }
-                for (std::size_t i = b; i < e; ++i) {
-                    surf.push_back(path.points[i]);
-                    for (std::size_t x = 0; x < n_extra; ++x)
-                        surf_extra.push_back(path.extra[i * n_extra + x]);
-                }
-            });
-            s.total.add(a);
-            if (per_path)
-                s.per_path.emplace_back(path_label(path, s.paths_in), a);
-            ++s.paths_in;
-            if (progress)
-                progress(in.line_reader().bytes_read());
-        }
-        geom::MlregStats ms;
-        const auto cells =
-            geom::reduce_mlreg(surf, surf_extra, n_extra, opt.gamma, opt.noise_floor, &ms);
-        s.squares = ms.squares;
-        s.max_depth = ms.max_depth;
-        s.cells = cells.size();
-        double sum_res = 0;
-        std::size_t id = 0;
-        for (const auto& c : cells) {
-            reduced.attrs.clear();
-            reduced.attrs.emplace_back("path", std::to_string(id++));
-            reduced.points.assign(1, c.centroid);
-            reduced.extra = c.extra;
-            w.write(reduced);
-            s.max_residual = std::max(s.max_residual, c.max_residual);
-            sum_res += c.sum_residual;
-        }
-        for (auto& ip : inf_paths) {
-            ip.attrs.emplace_back("path", std::to_string(id++));
-            ip.attrs.emplace_back("kind", "inf");
-            w.write(ip);
-            s.total.out += ip.points.size();
-        }
-        s.total.out += cells.size();
-        s.total.removed = surf.size();
-        s.total.max_dev = s.total.max_dev_vertical = s.max_residual;
-        s.total.sum_dev = sum_res;
-        s.mean_residual = surf.empty() ? 0 : sum_res / static_cast<double>(surf.size());
-        s.paths_out = id;
-    }
+    if (is_streaming(opt.method))
+        reduce_streaming(in, w, opt, per_path, progress, s);
+    else if (is_whole_set(opt.method))
+        reduce_whole_set(in, w, opt, per_path, progress, s);
+    else
+        reduce_pooled_mlreg(in, w, opt, per_path, progress, s);
     w.finish();
     s.atds_direct = geom::atds_counters().direct - direct0;
     s.atds_reference = geom::atds_counters().reference - ref0;
-    if (log) {
-        log->info("{}: {} paths, {} -> {} points ({:.4g}%), max deviation {:.6g}",
-                  to_string(opt.method), s.paths_in, s.total.in, s.total.out,
-                  s.total.in
-                      ? 100.0 * static_cast<double>(s.total.out) / static_cast<double>(s.total.in)
-                      : 0.0,
-                  s.total.max_dev);
-        if (s.atds_reference)
-            log->debug("kinetic bounds: {} distance tests instead of {}", s.atds_direct,
-                       s.atds_reference);
-    }
+    if (log)
+        log_reduction(*log, opt, s);
     return s;
 }
 
