@@ -4,7 +4,7 @@
 #include "scanpath/core/errors.hpp"
 #include "scanpath/features/boundary.hpp"
 #include "scanpath/features/editable_triangulation.hpp"
-#include "scanpath/features/mesh_metrics.hpp"
+#include "scanpath/features/mesh_accuracy.hpp"
 #include "scanpath/io/format_number.hpp"
 #include "scanpath/io/ply.hpp"
 #include "scanpath/synth/synth.hpp"

@@ -1,7 +1,7 @@
 #include "scanpath/core/errors.hpp"
 #include "scanpath/features/boundary.hpp"
 #include "scanpath/features/editable_triangulation.hpp"
-#include "scanpath/features/mesh_metrics.hpp"
+#include "scanpath/features/mesh_accuracy.hpp"
 #include "scanpath/io/line_reader.hpp"
 #include "scanpath/stages/path_triangulate.hpp"
 #include "scanpath/stages/trim_boundary.hpp"

@@ -1,4 +1,4 @@
-// mesh_metrics.hpp: how well a reconstructed mesh keeps the creases, the boundary and the
+// mesh_accuracy.hpp: how well a reconstructed mesh keeps the creases, the boundary and the
 // heights of a known surface (the acceptance figures of issue 6; tools/eval-mesh).
 //
 // The truth is given as plain data (curves, a height function, a footprint test), so these

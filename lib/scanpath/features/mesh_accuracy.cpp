@@ -1,4 +1,4 @@
-#include "scanpath/features/mesh_metrics.hpp"
+#include "scanpath/features/mesh_accuracy.hpp"
 
 #include "scanpath/features/boundary.hpp"
 
