@@ -145,7 +145,9 @@ void write_deviations(const std::string& file, std::vector<Path> paths, StreamHe
 
 int main(int argc, char** argv) {
     SurfaceFitOptions opt;
-    std::string degree = "3,3", net = "8,8", knots = "uniform", optimize = "none", format;
+    opt.parameter_corrections = 10; // the tool default (docs/surface-fit.md: 8x8 held-out mean
+                                    // 0.259 mm against 0.31 for plain least squares and 0.331 for FreeCAD)
+    std::string degree = "3,3", net = "8,8", knots = "adaptive", optimize = "none", format;
     std::string mesh_file, deviations_file, check_file, name = "surface";
     cli::ToolInfo info;
     info.name = "surface-fit";
@@ -188,7 +190,7 @@ int main(int argc, char** argv) {
             app.add_option("--degree", degree,
                            "Degrees P,Q in u (x) and v (y), 1 to 7 (default 3,3)");
             app.add_option("--net", net, "Control points N,M in u and v (default 8,8)");
-            app.add_option("--knots", knots, "uniform (default) | adaptive")
+            app.add_option("--knots", knots, "adaptive (default) | uniform")
                 ->check(CLI::IsMember({"uniform", "adaptive"}));
             app.add_option("--smooth", opt.smooth, "Relative smoothing weight, >= 0 (default 1e-5)")
                 ->check(CLI::NonNegativeNumber);
@@ -197,7 +199,8 @@ int main(int argc, char** argv) {
                 ->check(CLI::Range(0, 20));
             app.add_option("--parameter-correction", opt.parameter_corrections,
                            "Rounds of Hoschek's parameter correction: x, y, z of the control "
-                           "points refitted at the points' feet (default 0)")
+                           "points refitted at the points' feet (default 10; 0 = plain least "
+                           "squares)")
                 ->check(CLI::Range(0, 50));
             app.add_option("--optimize", optimize, "none (default) | es")
                 ->check(CLI::IsMember({"none", "es"}));
