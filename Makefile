@@ -3,7 +3,8 @@ BUILD   ?= build/release
 PRESET  ?= release
 JOBS    ?= 2
 
-.PHONY: all deps build test demo bench docs man golden-update asan tsan format clean
+.PHONY: all deps build test demo bench docs man golden-update asan asan-ci tsan fuzz \
+        compare-compilers format clean
 
 all: build
 
@@ -36,6 +37,24 @@ golden-update: build
 
 asan: deps
 	cmake --preset asan && cmake --build --preset asan -j $(JOBS) && ctest --preset asan
+
+# CI's sanitized suite: the address+undefined build, every test but the heaviest (labels
+# slow and heavy).
+asan-ci: deps
+	cmake --preset asan >/dev/null && cmake --build --preset asan -j $(JOBS) && \
+	ctest --preset asan-ci
+
+# libFuzzer targets (clang, ASan+UBSan), each run FUZZ_SECONDS seconds (tests/fuzz).
+FUZZ_SECONDS ?= 60
+fuzz: deps
+	cmake --preset fuzz >/dev/null && cmake --build --preset fuzz -j $(JOBS) && \
+	FUZZ_SECONDS=$(FUZZ_SECONDS) scripts/fuzz
+
+# The Clang build must give the GCC build's bytes: the golden outputs (blessed with GCC)
+# checked with a Clang build.
+compare-compilers: deps
+	cmake --preset clang >/dev/null && cmake --build --preset clang -j $(JOBS) && \
+	ctest --preset clang-golden
 
 # The threaded code (stages side by side, worker pools) under ThreadSanitizer.
 tsan: deps

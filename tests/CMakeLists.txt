@@ -51,6 +51,17 @@ endif()
 
 add_test(NAME cli/common_behaviour COMMAND ${PROJECT_SOURCE_DIR}/tests/cli/common_behaviour.sh)
 set_tests_properties(cli/common_behaviour PROPERTIES LABELS cli ENVIRONMENT "SCANPATH_BIN=${PROJECT_BINARY_DIR}")
+# Robustness (docs/robustness.md): the hostile corpus against every tool, faults mid-run,
+# the threaded stages at 1, 2 and 8 threads.
+add_test(NAME cli/hostile COMMAND ${PROJECT_SOURCE_DIR}/tests/cli/hostile.sh)
+set_tests_properties(cli/hostile PROPERTIES LABELS "cli;heavy" TIMEOUT 1500
+  ENVIRONMENT "SCANPATH_BIN=${PROJECT_BINARY_DIR}")
+add_test(NAME cli/faults COMMAND ${PROJECT_SOURCE_DIR}/tests/cli/faults.sh)
+set_tests_properties(cli/faults PROPERTIES LABELS cli TIMEOUT 900
+  ENVIRONMENT "SCANPATH_BIN=${PROJECT_BINARY_DIR}")
+add_test(NAME cli/threads COMMAND ${PROJECT_SOURCE_DIR}/tests/cli/threads.sh)
+set_tests_properties(cli/threads PROPERTIES LABELS "cli;heavy" TIMEOUT 900
+  ENVIRONMENT "SCANPATH_BIN=${PROJECT_BINARY_DIR}")
 add_test(NAME cli/path_chain COMMAND ${PROJECT_SOURCE_DIR}/tests/cli/path_chain.sh)
 set_tests_properties(cli/path_chain PROPERTIES LABELS cli
   ENVIRONMENT "SCANPATH_BIN=${PROJECT_BINARY_DIR};SCANPATH_SOURCE=${PROJECT_SOURCE_DIR}")

@@ -119,6 +119,11 @@ int main(int argc, char** argv) {
                 for (const auto& p : io::read_points(pin, io::PointsReadOptions{}).points)
                     control.push_back({p[0], p[1], p[2]});
             }
+            // too few points in the file is bad data (exit 1), not a usage error
+            if (control.size() < (opt.closed ? 3u : 2u))
+                throw InputError(points_file, 0,
+                                 "need at least " + std::string(opt.closed ? "3" : "2") +
+                                     " control points, found " + std::to_string(control.size()));
             auto read = mesh::read_segment_mesh(ctx.common.input);
             MeshData& m = read.mesh;
             ctx.report["input"]["reader"] = read.reader;

@@ -123,9 +123,11 @@ int main(int argc, char** argv) {
                 std::fprintf(stderr, "%s: %s\n", kStages[seg[k].stage].name, e.what());
                 rc[k] = 1;
             }
-            // whatever the stage did: its stream ends, its reader is gone
+            // whatever the stage did: its stream ends (complete only when the stage succeeded:
+            // a failed one's reader must not take a shorter stream for the whole), its reader
+            // is gone
             if (out)
-                out->close();
+                out->close(rc[k] == 0);
             if (in)
                 in->abandon();
         });

@@ -97,6 +97,7 @@ io::LineReader& Context::input() {
             in_ = std::make_unique<io::LineReader>(*g_links.in, "<stdin>");
         else
             in_ = std::make_unique<io::LineReader>(common.input);
+        in_->set_warning_sink([this](const std::string& m) { log.warn("{}", m); });
         reader_.store(in_.get());
     }
     return *in_;
@@ -230,6 +231,14 @@ std::shared_ptr<spdlog::logger> make_logger(const ToolInfo& info, const CommonOp
     return log;
 }
 
+// The input's name for messages about it: the reader's, else the option's.
+std::string input_name(const Context& ctx) {
+    if (ctx.in_)
+        return ctx.in_->name();
+    const std::string& in = ctx.common.input;
+    return in.empty() || in == "-" ? std::string("<stdin>") : in;
+}
+
 // Runs one parsed tool: context, input progress, report, exceptions → messages and codes.
 int run_parsed(const ToolInfo& info, const CommonOptions& common, const std::string& history,
                const std::function<void(Context&)>& run) {
@@ -289,25 +298,29 @@ int run_parsed(const ToolInfo& info, const CommonOptions& common, const std::str
         mm_per_unit(common.units);
         run(ctx);
         stop_watcher();
-        ctx.commit();
-        write_report("ok");
-        if (common.strict && ctx.warnings() > 0) {
+        if (common.strict && ctx.warnings() > 0) { // before the commit: no output file then
             report_error(info.name, std::to_string(ctx.warnings()) + " warning(s) with --strict");
+            write_report("error");
             return kExitData;
         }
+        ctx.commit();
+        write_report("ok");
         return kExitOk;
     } catch (const OutputError& e) {
         if (e.broken_pipe())
             return kExitOk;
         report_error(info.name, e.what());
     } catch (const InputError& e) {
-        report_error(info.name, e.where() + ": " + e.what());
+        // a check on the data in memory (a mesh's topology) names no file: it is the input's
+        const std::string where =
+            e.file().empty() ? InputError(input_name(ctx), e.line(), "").where() : e.where();
+        report_error(info.name, where + ": " + e.what());
         write_report("error");
     } catch (const UsageError& e) {
         report_error(info.name, std::string(e.what()) + " (see --help)");
         return kExitUsage;
     } catch (const std::bad_alloc&) {
-        report_error(info.name, "out of memory");
+        report_error(info.name, input_name(ctx) + ": out of memory");
     } catch (const std::exception& e) {
         report_error(info.name, e.what());
         write_report("error");
@@ -321,6 +334,7 @@ int tool_main(int argc, char** argv, const ToolInfo& info,
               const std::function<void(CLI::App&, CommonOptions&)>& setup,
               const std::function<void(Context&)>& run) {
     std::signal(SIGPIPE, SIG_IGN);
+    io::install_signal_cleanup();
     CLI::App app{info.purpose, info.name};
     CommonOptions common;
     auto* units = declare_common(app, info, common);
@@ -347,6 +361,7 @@ int stage_main(int argc, char** argv, const MeshStage& stage) {
 
 int chain_main(int argc, char** argv, const ToolInfo& info, const std::vector<MeshStage>& stages) {
     std::signal(SIGPIPE, SIG_IGN);
+    io::install_signal_cleanup();
     std::vector<std::string> args(argv + 1, argv + argc);
     std::string names;
     for (const auto& st : stages)

@@ -33,11 +33,15 @@ LineReader::LineReader(const std::string& name, std::size_t max_line)
     }
 }
 
+LineReader::LineReader(std::FILE* stream, std::string display, std::size_t max_line)
+    : f_(stream), display_(std::move(display)), buf_(1u << 20), max_line_(max_line) {}
+
 LineReader::LineReader(LineReader&& o) noexcept
     : f_(o.f_), own_(o.own_), display_(std::move(o.display_)), buf_(std::move(o.buf_)),
       pos_(o.pos_), end_(o.end_), eof_(o.eof_), long_(std::move(o.long_)), last_(o.last_),
-      unread_(o.unread_), line_no_(o.line_no_), max_line_(o.max_line_), bytes_(o.bytes_.load()),
-      size_(o.size_), limit_(o.limit_), taken_(o.taken_), also_(o.also_), channel_(o.channel_) {
+      unread_(o.unread_), last_ended_(o.last_ended_), warn_(std::move(o.warn_)),
+      line_no_(o.line_no_), max_line_(o.max_line_), bytes_(o.bytes_.load()), size_(o.size_),
+      limit_(o.limit_), taken_(o.taken_), also_(o.also_), channel_(o.channel_) {
     o.f_ = nullptr;
     o.own_ = false;
     o.channel_ = nullptr;
@@ -131,6 +135,7 @@ bool LineReader::next(std::string_view& line) {
     const char* start = buf_.data() + pos_;
     const void* nl = std::memchr(start, '\n', end_ - pos_);
     std::string_view out;
+    bool ended = true;
     if (nl) {
         const char* e = static_cast<const char*>(nl);
         out = std::string_view(start, static_cast<std::size_t>(e - start));
@@ -138,6 +143,7 @@ bool LineReader::next(std::string_view& line) {
     } else {
         long_.assign(start, end_ - pos_);
         pos_ = end_;
+        ended = false;
         for (;;) {
             if (long_.size() > max_line_)
                 throw InputError(display_, line_no_,
@@ -150,6 +156,7 @@ bool LineReader::next(std::string_view& line) {
                 const std::size_t len = static_cast<std::size_t>(static_cast<const char*>(n2) - s);
                 long_.append(s, len);
                 pos_ = len + 1;
+                ended = true;
                 break;
             }
             long_.append(s, end_);
@@ -166,8 +173,15 @@ bool LineReader::next(std::string_view& line) {
     if (!out.empty() && out.back() == '\r')
         out.remove_suffix(1);
     last_ = out;
+    last_ended_ = ended;
     line = out;
     return true;
+}
+
+void LineReader::warn(std::uint64_t line, const std::string& message) const {
+    if (warn_)
+        warn_(line ? display_ + ":" + std::to_string(line) + ": " + message
+                   : display_ + ": " + message);
 }
 
 namespace {

@@ -2,7 +2,10 @@
 //
 // next(line) returns the next line without its "\n" or "\r\n"; false at end of input.
 // A line longer than max_line bytes is an InputError (no unbounded memory on hostile input).
-// A final line without "\n" is returned normally (truncated files are caught by the parsers).
+// A final line without "\n" is returned normally (truncated files are caught by the parsers:
+// last_line_ended() tells them).
+// warn(): the tool's warning sink (set by cli::Context), for readers that accept old or
+// doubtful input with a warning; without a sink warnings are dropped.
 // Memory: one 1 MiB buffer plus the longest line.
 #pragma once
 
@@ -13,6 +16,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <functional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -25,6 +29,9 @@ class LineReader {
 public:
     // name "-" or "" reads stdin (reported as "<stdin>").
     explicit LineReader(const std::string& name, std::size_t max_line = 1u << 20);
+    // An open stream (not closed here), reported as `display`: a test's or a fuzzer's
+    // in-memory input (fmemopen).
+    LineReader(std::FILE* stream, std::string display, std::size_t max_line = 1u << 20);
     // No text: a PathReader on this reader takes its paths from `channel` (scanpath-paths);
     // next() returns false. Abandons the channel when destroyed (the reader is gone).
     LineReader(PathChannel& channel, std::string display);
@@ -35,6 +42,12 @@ public:
 
     bool next(std::string_view& line);
     std::uint64_t line_number() const { return line_no_; }
+    // Whether the line last returned by next() ended with "\n" (false: the input ended
+    // inside it, as a file cut off mid-line does).
+    bool last_line_ended() const { return last_ended_; }
+    void set_warning_sink(std::function<void(const std::string&)> sink) { warn_ = std::move(sink); }
+    // "file:line: message" to the warning sink (line 0: no line).
+    void warn(std::uint64_t line, const std::string& message) const;
     const std::string& name() const { return display_; }
     // Push the current line back: the next call to next() returns it again.
     void unread() {
@@ -69,6 +82,8 @@ private:
     std::string long_;
     std::string_view last_;
     bool unread_ = false;
+    bool last_ended_ = true;
+    std::function<void(const std::string&)> warn_;
     std::uint64_t line_no_ = 0;
     std::size_t max_line_;
     std::atomic<std::uint64_t> bytes_{0};

@@ -3,7 +3,11 @@
 // For a named file the data goes to "<name>.tmp.<pid>" in the same directory and is renamed
 // over <name> by commit(); if commit() is never reached (an error, an exception) the temporary
 // is removed, so a failed run never leaves a half-written file.
+// A name that is not a regular file (a device such as /dev/full or /dev/null, a FIFO) is
+// written directly, never replaced: its write errors are OutputErrors like any other.
 // Writing to a closed pipe throws OutputError with broken_pipe() = true.
+// SIGINT, SIGTERM and SIGHUP remove the temporaries of the Outputs still open, then end the
+// process as the signal would (install_signal_cleanup, called by cli::tool_main).
 #pragma once
 
 #include <string>
@@ -43,12 +47,18 @@ public:
 
 private:
     static constexpr std::size_t kFlushAt = 1u << 20;
-    std::string name_, tmp_;
+    std::string name_, tmp_; // tmp_ empty: written directly (stdout, a device, a FIFO)
     int fd_ = -1;
+    int temp_slot_ = -1; // in the signal handler's list of temporaries
     bool committed_ = false;
     std::string buf_;
     PathChannel* channel_ = nullptr;
 };
+
+// Install (once per process) the SIGINT/SIGTERM/SIGHUP handler that unlinks the temporaries
+// of all open Outputs and then ends the process with the same signal (status 128 + signal in
+// a shell). Async-signal-safe: the handler only calls unlink, signal and raise.
+void install_signal_cleanup();
 
 // Write a whole string to a file atomically (temporary + rename). Throws OutputError.
 void write_file_atomic(const std::string& name, std::string_view data);

@@ -21,12 +21,19 @@ bool PathChannel::push(Path&& p) {
     return true;
 }
 
-void PathChannel::close() {
+void PathChannel::close(bool complete) {
     {
         std::lock_guard<std::mutex> lock(mu_);
+        if (!closed_)
+            failed_ = !complete;
         closed_ = true;
     }
     cv_.notify_all();
+}
+
+bool PathChannel::failed() {
+    std::lock_guard<std::mutex> lock(mu_);
+    return failed_;
 }
 
 std::optional<std::string> PathChannel::header() {

@@ -5,7 +5,8 @@
 // left at their defaults, −0 becomes 0, as written and read back).
 //
 // Bounded (at most `depth` paths in flight), blocking. close(): end of stream (the writer is
-// done, or failed: the reader sees the stream end there, as after a pipe's writer died).
+// done); close(false): the writer failed — the reader sees the stream end there and failed()
+// (a text reader would see a stream without its end line).
 // abandon(): the reader is gone; the writer's next push fails (a broken pipe).
 #pragma once
 
@@ -26,12 +27,13 @@ public:
 
     // writer side
     void put_header(std::string text);
-    bool push(Path&& p); // false: the reader is gone
-    void close();
+    bool push(Path&& p);              // false: the reader is gone
+    void close(bool complete = true); // the first call decides
 
     // reader side
     std::optional<std::string> header(); // nullopt: closed before any header
     bool pop(Path& p);                   // false: end of stream
+    bool failed();                       // closed by a writer that failed
     void abandon();
 
 private:
@@ -39,7 +41,7 @@ private:
     std::condition_variable cv_;
     std::deque<Path> q_;
     std::optional<std::string> header_;
-    bool closed_ = false, abandoned_ = false;
+    bool closed_ = false, abandoned_ = false, failed_ = false;
     std::size_t depth_;
 };
 

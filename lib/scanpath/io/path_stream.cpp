@@ -3,6 +3,7 @@
 #include "scanpath/core/errors.hpp"
 #include "scanpath/io/format_number.hpp"
 #include "scanpath/io/path_channel.hpp"
+#include "scanpath/io/points_reader.hpp"
 
 #include <charconv>
 #include <cmath>
@@ -105,6 +106,8 @@ PathReader::PathReader(LineReader& in) : in_(in) {
                                      " is not supported (this build reads v1)");
             header_.ours = true;
             header_.version = static_cast<int>(v);
+            for (std::size_t k = 2; k < w.size(); ++k)
+                end_promised_ = end_promised_ || w[k] == "end-line";
         } else if (header_.ours) {
             parse_header_line(t);
         }
@@ -114,7 +117,10 @@ PathReader::PathReader(LineReader& in) : in_(in) {
     if (PathChannel* ch = in_.channel()) {
         // the upstream stage's header text (none when it stopped before writing one: an
         // empty stream, as from a pipe)
-        const std::string text = ch->header().value_or(std::string());
+        const std::optional<std::string> head = ch->header();
+        if (!head && ch->failed())
+            throw InputError(in_.name(), 0, "no path stream: the stage before failed");
+        const std::string text = head.value_or(std::string());
         const std::string_view all(text);
         for (std::size_t at = 0; at < all.size();) {
             std::size_t e = all.find('\n', at);
@@ -157,6 +163,8 @@ void PathReader::parse_header_line(std::string_view t) {
         }
     } else if (t.rfind("history:", 0) == 0) {
         header_.history.emplace_back(trim(t.substr(8)));
+    } else if (t.rfind("end:", 0) == 0) { // an empty stream: the end line right after the header
+        check_end_line(t.substr(4), in_.line_number());
     }
 }
 
@@ -223,6 +231,10 @@ void PathReader::parse_point(std::string_view t, PathPoint& p, double* extra) {
                              "column " + std::to_string(c + 1) + " (" + header_.columns[c] +
                                  "): not a " + (parse_double(f_[c], v) ? "finite " : "") +
                                  "number: '" + shorten(f_[c]) + "'");
+        if (std::fabs(v) > kMaxCoordinate)
+            throw InputError(in_.name(), in_.line_number(),
+                             "column " + std::to_string(c + 1) + " (" + header_.columns[c] +
+                                 "): value out of range (|v| > 1e100): '" + shorten(f_[c]) + "'");
         if (!store_field(c, v, p, extra))
             throw InputError(in_.name(), in_.line_number(),
                              "feature must be -1, 0 or 1, found '" + shorten(f_[c]) + "'");
@@ -259,6 +271,8 @@ bool PathReader::next(Path& path) {
         }
         path = Path{};
         done_ = true;
+        if (ch->failed())
+            throw InputError(in_.name(), 0, "the path stream ends early: the stage before failed");
         return false;
     }
     bool have_segment = pending_segment_;
@@ -272,9 +286,16 @@ bool PathReader::next(Path& path) {
         std::string_view t = trim(line);
         if (t.empty())
             continue;
-        if (t.front() == '#' || t.front() == '%')
+        if (t.front() == '#' || t.front() == '%') {
+            const std::string_view c = trim(t.substr(1));
+            if (header_.ours && t.front() == '#' && c.rfind("end:", 0) == 0)
+                check_end_line(c.substr(4), in_.line_number());
             continue;
+        }
+        if (end_seen_)
+            throw InputError(in_.name(), in_.line_number(), "data after the '# end:' line");
         if (t.front() == '>') {
+            ++segments_;
             if (!path.points.empty()) {
                 pending_segment_ = true;
                 pending_attrs_ = parse_attributes(t.substr(1));
@@ -290,6 +311,7 @@ bool PathReader::next(Path& path) {
         }
         if (path.line == 0)
             path.line = in_.line_number();
+        ++rows_;
         PathPoint p;
         const std::size_t base = path.extra.size();
         path.extra.resize(base + n_extra_);
@@ -298,7 +320,7 @@ bool PathReader::next(Path& path) {
         // value store_field refuses, takes the general path below, which names the error.
         bool fast = parse_plain_fields(t, need_, vals_.data());
         for (std::size_t c = 0; fast && c < need_; ++c)
-            fast = store_field(c, vals_[c], p, extra);
+            fast = std::fabs(vals_[c]) <= kMaxCoordinate && store_field(c, vals_[c], p, extra);
         if (!fast) {
             p = PathPoint{};
             parse_point(t, p, extra);
@@ -306,9 +328,50 @@ bool PathReader::next(Path& path) {
         path.points.push_back(p);
     }
     done_ = true;
+    check_stream_end();
     if (have_segment && path.points.empty())
         ++empty_paths_;
     return !path.points.empty();
+}
+
+void PathReader::check_end_line(std::string_view text, std::uint64_t at) {
+    if (end_seen_)
+        throw InputError(in_.name(), at, "a second '# end:' line");
+    long long paths = -1, points = -1;
+    for (const auto& [k, v] : parse_attributes(text)) {
+        long long n = -1;
+        if (!parse_int(v, n) || n < 0)
+            n = -1;
+        if (k == "paths")
+            paths = n;
+        else if (k == "points")
+            points = n;
+    }
+    if (paths < 0 || points < 0)
+        throw InputError(in_.name(), at, "malformed end line (expected '# end: paths=N points=M')");
+    if (static_cast<std::uint64_t>(paths) != segments_ ||
+        static_cast<std::uint64_t>(points) != rows_)
+        throw InputError(in_.name(), at,
+                         "the end line counts " + std::to_string(paths) + " paths and " +
+                             std::to_string(points) + " points, the stream has " +
+                             std::to_string(segments_) + " and " + std::to_string(rows_) +
+                             " (lines lost or added)");
+    end_seen_ = true;
+}
+
+void PathReader::check_stream_end() {
+    if (!header_.ours && in_.line_number() == 0)
+        in_.warn(0, "empty input: no path stream (did an upstream stage fail?)");
+    if (!header_.ours || end_seen_)
+        return;
+    const std::string counts =
+        std::to_string(segments_) + " paths and " + std::to_string(rows_) + " points";
+    if (end_promised_)
+        throw InputError(in_.name(), in_.line_number(),
+                         "truncated path stream: it ends after " + counts +
+                             " without the '# end:' line its header promises");
+    in_.warn(in_.line_number(), "no '# end:' line (a stream written before end lines existed?): " +
+                                    counts + " read; cannot tell whether the stream is complete");
 }
 
 std::vector<Path> PathReader::read_all() {
@@ -321,7 +384,10 @@ std::vector<Path> PathReader::read_all() {
 
 std::string header_lines(const StreamHeader& h, const std::string& prefix) {
     std::string s;
-    s += prefix + "scanpath-" + h.kind + " v" + std::to_string(h.version) + "\n";
+    s += prefix + "scanpath-" + h.kind + " v" + std::to_string(h.version);
+    if (h.kind == "paths")
+        s += " end-line"; // PathWriter::finish() writes the end line
+    s += "\n";
     if (h.kind == "paths") {
         s += prefix + "columns:";
         for (const auto& c : h.columns)
@@ -425,6 +491,8 @@ void PathWriter::write(const Path& path) {
         hand_on(*ch, path);
         return;
     }
+    ++paths_;
+    points_ += path.points.size();
     std::string& b = out_.buf();
     b += '>';
     for (const auto& [k, v] : path.attrs) {
@@ -538,6 +606,9 @@ void PathWriter::write(const Path& path) {
 void PathWriter::finish() {
     if (!header_written_)
         write_header();
+    if (!out_.channel())
+        out_.write("# end: paths=" + std::to_string(paths_) + " points=" + std::to_string(points_) +
+                   "\n");
     out_.flush();
 }
 

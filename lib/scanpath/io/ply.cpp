@@ -144,6 +144,18 @@ std::vector<std::string_view> ws(std::string_view s) {
     return out;
 }
 
+// The last row read must end with "\n": the counts of the header cannot see a file cut
+// inside its last number ("3 0 1 2" from "3 0 1 27"). Our streams always end so (an
+// error); other software's files may not (a warning).
+void check_last_row(const LineReader& in, bool ours) {
+    if (in.last_line_ended() || in.line_number() == 0)
+        return;
+    const std::string what = "the last row has no end of line (a file cut off inside it?)";
+    if (ours)
+        throw InputError(in.name(), in.line_number(), "truncated PLY: " + what);
+    in.warn(in.line_number(), what);
+}
+
 } // namespace
 
 MeshData read_ply(LineReader& in) {
@@ -326,6 +338,9 @@ MeshData read_ply(LineReader& in) {
                     t[static_cast<std::size_t>(q)] =
                         static_cast<std::uint32_t>(list[static_cast<std::size_t>(q)]);
                 }
+                if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2])
+                    throw InputError(in.name(), in.line_number(),
+                                     "face with a repeated vertex index (a degenerate triangle)");
                 m.faces.push_back(t);
             } else if (is_e && iv1 >= 0 && iv2 >= 0) {
                 const double a = vals[static_cast<std::size_t>(iv1)];
@@ -337,11 +352,15 @@ MeshData read_ply(LineReader& in) {
                 me.a = static_cast<std::uint32_t>(a);
                 me.b = static_cast<std::uint32_t>(bb);
                 const double kd = ikind >= 0 ? vals[static_cast<std::size_t>(ikind)] : 1;
+                if (!(kd >= 0 && kd <= 4 && kd == std::floor(kd)))
+                    throw InputError(in.name(), in.line_number(),
+                                     "edge kind must be 0, 1, 2, 3 or 4");
                 me.kind = static_cast<EdgeKind>(static_cast<int>(kd));
                 m.edges.push_back(me);
             }
         }
     }
+    check_last_row(in, m.header.ours);
     return m;
 }
 

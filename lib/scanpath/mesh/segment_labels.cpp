@@ -185,10 +185,10 @@ std::vector<std::uint8_t> label_faces(const MeshData& mesh, const SegmentTopolog
         any = true;
     }
     if (!any)
-        throw std::runtime_error("the mesh has no usable triangles");
+        throw InputError("", 0, "the mesh has no usable triangles"); // tool_main names the input
     const double range = st.h_max - st.h_min;
     if (!(range > 0))
-        throw std::runtime_error("the mesh has no extent along the up vector (flat across --up)");
+        throw InputError("", 0, "the mesh has no extent along the up vector (flat across --up)");
     st.top_level = opt.top_above ? *opt.top_above : st.h_max - opt.top_fraction * range;
     st.bottom_level = opt.bottom_below ? *opt.bottom_below : st.h_min + opt.bottom_fraction * range;
     if (st.bottom_level >= st.top_level)

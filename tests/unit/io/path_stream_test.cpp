@@ -73,8 +73,12 @@ TEST_CASE("PathWriter/PathReader: write, read, write gives identical bytes", "[i
     paths[1].points.push_back(PathPoint{});
     paths[1].extra.push_back(7);
     const auto text = write_paths(h, paths);
-    CHECK(text.rfind("# scanpath-paths v1\n# columns: x y z inf feature value steiner av\n", 0) ==
-          0);
+    CHECK(
+        text.rfind("# scanpath-paths v1 end-line\n# columns: x y z inf feature value steiner av\n",
+                   0) == 0);
+    const std::string end = "\n# end: paths=2 points=6\n";
+    REQUIRE(text.size() > end.size());
+    CHECK(text.substr(text.size() - end.size()) == end);
     StreamHeader h2;
     const auto back = read_paths(text, &h2);
     REQUIRE(back.size() == 2);
@@ -120,4 +124,98 @@ TEST_CASE("PathReader: errors name file and line", "[io]") {
     CHECK(msg("1 2\n").find("found 2") != std::string::npos);
     CHECK(read_paths("").empty());
     CHECK(read_paths("# scanpath-paths v1\n# columns: x y z\n").empty());
+}
+
+namespace {
+// read_paths with the warnings collected; the error message ("line: what") or "".
+std::string read_noting(const std::string& text, std::vector<std::string>& warnings,
+                        std::size_t* n_paths = nullptr) {
+    const auto f = temp_name();
+    std::ofstream(f, std::ios::binary) << text;
+    LineReader lr(f);
+    lr.set_warning_sink([&](const std::string& m) { warnings.push_back(m); });
+    std::string err;
+    try {
+        PathReader r(lr);
+        const auto v = r.read_all();
+        if (n_paths)
+            *n_paths = v.size();
+    } catch (const InputError& e) {
+        err = std::to_string(e.line()) + ": " + e.what();
+    }
+    std::remove(f.c_str());
+    return err;
+}
+
+std::string stream_of(int n_paths, int n_points) {
+    StreamHeader h;
+    std::vector<Path> paths(static_cast<std::size_t>(n_paths));
+    for (int k = 0; k < n_paths; ++k)
+        for (int i = 0; i < n_points; ++i) {
+            PathPoint p;
+            p.x = i * 0.5;
+            p.y = k;
+            paths[static_cast<std::size_t>(k)].points.push_back(p);
+        }
+    return write_paths(h, paths);
+}
+} // namespace
+
+TEST_CASE("PathReader: a stream cut at a line boundary is refused (end line)", "[io]") {
+    const std::string full = stream_of(6, 10);
+    std::vector<std::string> w;
+    std::size_t n = 0;
+    CHECK(read_noting(full, w, &n).empty());
+    CHECK(n == 6);
+    CHECK(w.empty());
+    // every cut at a line end before the end line: an error, never fewer paths
+    std::size_t cuts = 0;
+    for (std::size_t at = full.find('\n'); at + 1 < full.size(); at = full.find('\n', at + 1)) {
+        const std::string cut = full.substr(0, at + 1);
+        const std::string err = read_noting(cut, w);
+        CHECK(err.find("truncated path stream") != std::string::npos);
+        ++cuts;
+    }
+    CHECK(cuts == 2 + 6 * 11);
+    // cut inside a number of the last row (a short last row, or the end line missing)
+    const std::string mid = full.substr(0, full.rfind("# end:") - 2);
+    CHECK_FALSE(read_noting(mid, w).empty());
+    CHECK(read_noting(full.substr(0, full.rfind("# end:") - 1), w).find("truncated path stream") !=
+          std::string::npos);
+}
+
+TEST_CASE("PathReader: the end line's counts, place and form are checked", "[io]") {
+    const std::string full = stream_of(2, 3);
+    std::vector<std::string> w;
+    auto with = [&](const std::string& from, const std::string& to) {
+        std::string t = full;
+        t.replace(t.find(from), from.size(), to);
+        return read_noting(t, w);
+    };
+    CHECK(with("points=6", "points=5") ==
+          "11: the end line counts 2 paths and 5 points, the stream has 2 and 6 (lines lost or "
+          "added)");
+    CHECK(with("paths=2", "paths=x").find("malformed end line") != std::string::npos);
+    CHECK(read_noting(full + "> path=9\n1 2 3\n", w) == "12: data after the '# end:' line");
+    CHECK(read_noting(full + "# end: paths=2 points=6\n", w) == "12: a second '# end:' line");
+    // an empty stream: the end line right after the header
+    std::size_t n = 9;
+    CHECK(read_noting(stream_of(0, 0), w, &n).empty());
+    CHECK(n == 0);
+}
+
+TEST_CASE("PathReader: an old stream without the end line reads, with a warning", "[io]") {
+    std::vector<std::string> w;
+    std::size_t n = 0;
+    CHECK(read_noting("# scanpath-paths v1\n# columns: x y z\n> path=0\n1 2 3\n", w, &n).empty());
+    CHECK(n == 1);
+    REQUIRE(w.size() == 1);
+    CHECK(w[0].find(":4: no '# end:' line") != std::string::npos);
+    // plain GMT: no warning; an empty input: a warning
+    w.clear();
+    CHECK(read_noting("> a\n1 2 3\n", w, &n).empty());
+    CHECK(w.empty());
+    CHECK(read_noting("", w, &n).empty());
+    REQUIRE(w.size() == 1);
+    CHECK(w[0].find("empty input") != std::string::npos);
 }

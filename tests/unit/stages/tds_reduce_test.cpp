@@ -73,7 +73,7 @@ TEST_CASE("run_tds_reduce: header, columns and attributes carried through", "[st
     ReduceOptions opt;
     ReduceSummary s;
     const std::string out = reduce_text(kInput, opt, &s);
-    const std::string want = "# scanpath-paths v1\n"
+    const std::string want = "# scanpath-paths v1 end-line\n"
                              "# columns: x y z inf feature value steiner q\n"
                              "# stats: units=mm phi=1 sigma=0.1 precision=0.001 epsilon=0.01 "
                              "reduction_method=tds-inf\n"
@@ -87,7 +87,8 @@ TEST_CASE("run_tds_reduce: header, columns and attributes carried through", "[st
                              "7 0 0 0 0 0 0 17\n"
                              "8 0 0 0 -1 0.5 0 18\n"
                              "> path=1\n"
-                             "0 1 0 0 0 0 0 20\n";
+                             "0 1 0 0 0 0 0 20\n"
+                             "# end: paths=2 points=7\n";
     CHECK(out == want);
     CHECK(s.total.in == 10);
     CHECK(s.total.out == 7);

@@ -1,0 +1,71 @@
+// fuzz_triangulate: path-triangulate's core (the Delaunay triangulation of the points with
+// every path edge forced) on an arbitrary path set decoded from the bytes: crossing,
+// duplicate, collinear points and paths, a coordinate scale from 1e-300 to 1e300 and a
+// UTM-like offset. Errors must be scanpath's own (InputError for data it refuses); a result
+// must be a valid mesh: indices in range, no face with a repeated vertex, no face twice.
+#include "scanpath/core/errors.hpp"
+#include "scanpath/stages/path_triangulate.hpp"
+
+#include <algorithm>
+#include <cstdlib>
+
+#include "fuzz_input.hpp"
+
+namespace {
+
+// Byte 0: scale, byte 1: offset; then per point 3 int16 (x, y, z) and a flag byte (bit 0 a
+// new path starts here, bit 1 an ∞-point, bits 2-3 the feature kind).
+std::vector<scanpath::Path> decode(scanpath::fuzz::ByteSource& src) {
+    static const double scales[] = {1e-300, 1e-9, 1e-3, 1, 1e3, 1e9, 1e300, 0.125};
+    const double scale = scales[src.byte() % 8];
+    const double offset = (src.byte() & 1) ? 5e6 : 0.0;
+    std::vector<scanpath::Path> paths;
+    std::size_t points = 0;
+    while (!src.empty() && points < 4096) {
+        scanpath::PathPoint p;
+        p.x = offset + src.int16() * scale;
+        p.y = offset + src.int16() * scale;
+        p.z = src.int16() * scale;
+        const std::uint8_t flags = src.byte();
+        p.inf = flags & 2;
+        const int fk = (flags >> 2) & 3;
+        p.feature = fk == 1   ? scanpath::FeatureKind::Upper
+                    : fk == 2 ? scanpath::FeatureKind::Lower
+                              : scanpath::FeatureKind::None;
+        if (paths.empty() || (flags & 1))
+            paths.emplace_back();
+        paths.back().points.push_back(p);
+        ++points;
+    }
+    return paths;
+}
+
+void check_mesh(const scanpath::MeshData& m) {
+    const std::size_t n = m.vertices.size();
+    for (const auto& f : m.faces)
+        if (f[0] >= n || f[1] >= n || f[2] >= n || f[0] == f[1] || f[1] == f[2] || f[0] == f[2])
+            std::abort();
+    auto faces = m.faces;
+    std::sort(faces.begin(), faces.end());
+    if (std::adjacent_find(faces.begin(), faces.end()) != faces.end())
+        std::abort();
+    for (const auto& e : m.edges)
+        if (e.a >= n || e.b >= n)
+            std::abort();
+}
+
+} // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+    using namespace scanpath;
+    fuzz::ByteSource src(data, size);
+    const auto paths = decode(src);
+    StreamHeader h;
+    h.kind = "paths";
+    h.columns = {"x", "y", "z", "inf", "feature"};
+    try {
+        check_mesh(path_triangulate_mesh(paths, h, PathTriangulateOptions{}));
+    } catch (const InputError&) {
+    }
+    return 0;
+}
