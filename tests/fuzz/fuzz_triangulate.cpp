@@ -16,7 +16,8 @@ namespace {
 // Byte 0: scale, byte 1: offset; then per point 3 int16 (x, y, z) and a flag byte (bit 0 a
 // new path starts here, bit 1 an ∞-point, bits 2-3 the feature kind).
 std::vector<scanpath::Path> decode(scanpath::fuzz::ByteSource& src) {
-    static const double scales[] = {1e-300, 1e-9, 1e-3, 1, 1e3, 1e9, 1e300, 0.125};
+    // the readers' range: 0 or 1e-100 <= |v| <= 1e100 (io::in_coordinate_range)
+    static const double scales[] = {1e-96, 1e-9, 1e-3, 1, 1e3, 1e9, 1e95, 0.125};
     const double scale = scales[src.byte() % 8];
     const double offset = (src.byte() & 1) ? 5e6 : 0.0;
     std::vector<scanpath::Path> paths;

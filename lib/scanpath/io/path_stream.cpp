@@ -231,10 +231,11 @@ void PathReader::parse_point(std::string_view t, PathPoint& p, double* extra) {
                              "column " + std::to_string(c + 1) + " (" + header_.columns[c] +
                                  "): not a " + (parse_double(f_[c], v) ? "finite " : "") +
                                  "number: '" + shorten(f_[c]) + "'");
-        if (std::fabs(v) > kMaxCoordinate)
+        if (slot_[c] >= kX && slot_[c] <= kZ && !in_coordinate_range(v)) // x, y, z
             throw InputError(in_.name(), in_.line_number(),
                              "column " + std::to_string(c + 1) + " (" + header_.columns[c] +
-                                 "): value out of range (|v| > 1e100): '" + shorten(f_[c]) + "'");
+                                 "): value out of range (|v| > 1e100 or < 1e-100): '" +
+                                 shorten(f_[c]) + "'");
         if (!store_field(c, v, p, extra))
             throw InputError(in_.name(), in_.line_number(),
                              "feature must be -1, 0 or 1, found '" + shorten(f_[c]) + "'");
@@ -320,7 +321,8 @@ bool PathReader::next(Path& path) {
         // value store_field refuses, takes the general path below, which names the error.
         bool fast = parse_plain_fields(t, need_, vals_.data());
         for (std::size_t c = 0; fast && c < need_; ++c)
-            fast = std::fabs(vals_[c]) <= kMaxCoordinate && store_field(c, vals_[c], p, extra);
+            fast = (slot_[c] > kZ || slot_[c] < kX || in_coordinate_range(vals_[c])) &&
+                   store_field(c, vals_[c], p, extra);
         if (!fast) {
             p = PathPoint{};
             parse_point(t, p, extra);

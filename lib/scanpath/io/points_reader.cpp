@@ -83,8 +83,8 @@ void read_into(LineReader& in, const PointsReadOptions& opt, const Columns& C, b
         if (need <= kFastColumns && parse_plain_fields(s, need, v.data())) {
             const Vec3 p{v[static_cast<std::size_t>(ix)], v[static_cast<std::size_t>(iy)],
                          v[static_cast<std::size_t>(iz)]};
-            if (std::fabs(p[0]) <= kMaxCoordinate && std::fabs(p[1]) <= kMaxCoordinate &&
-                std::fabs(p[2]) <= kMaxCoordinate) {
+            if (in_coordinate_range(p[0]) && in_coordinate_range(p[1]) &&
+                in_coordinate_range(p[2])) {
                 seen_data = true;
                 r.points.push_back(p);
                 continue;
@@ -122,6 +122,13 @@ void read_into(LineReader& in, const PointsReadOptions& opt, const Columns& C, b
                                      opt.columns[static_cast<std::size_t>(idx[k])] +
                                      "): not a number: '" + shorten(tok) + "'");
             }
+            if (std::isfinite(p[static_cast<std::size_t>(k)]) &&
+                !in_coordinate_range(p[static_cast<std::size_t>(k)]))
+                throw InputError(in.name(), in.line_number(),
+                                 "column " + std::to_string(idx[k] + 1) + " (" +
+                                     opt.columns[static_cast<std::size_t>(idx[k])] +
+                                     "): value out of range (|v| > 1e100 or < 1e-100): '" +
+                                     shorten(tok) + "'");
             if (std::fabs(p[static_cast<std::size_t>(k)]) > kMaxCoordinate)
                 throw InputError(in.name(), in.line_number(),
                                  "column " + std::to_string(idx[k] + 1) + " (" +

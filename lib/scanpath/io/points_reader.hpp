@@ -9,7 +9,8 @@
 //          Lines starting with '>' (segment markers) are ignored and counted.
 // Output:  points in file order.
 // Errors:  InputError "file:line: ..." for non-numeric fields, too few columns, NaN/Inf,
-//          and |value| > 1e100 (kMaxCoordinate: squares and sums must stay finite).
+//          |value| > 1e100 (kMaxCoordinate: squares and sums must stay finite) and
+//          0 < |value| < 1e-100 (kMinCoordinate: products must not underflow).
 // Memory:  whole input, 24 bytes per point.
 #pragma once
 
@@ -25,6 +26,15 @@ namespace scanpath::io {
 using Vec3 = std::array<double, 3>;
 
 inline constexpr double kMaxCoordinate = 1e100;
+// The smallest non-zero magnitude read: below it, products in the geometric predicates
+// underflow (a 1e-300 path set made the edge forcing fail its invariants, fuzzing
+// 2026-12-20). Zero is fine.
+inline constexpr double kMinCoordinate = 1e-100;
+// |v| in [kMinCoordinate, kMaxCoordinate] or v == 0.
+inline bool in_coordinate_range(double v) {
+    const double a = v < 0 ? -v : v;
+    return a <= kMaxCoordinate && (a >= kMinCoordinate || a == 0);
+}
 
 struct PointsReadOptions {
     std::vector<std::string> columns{"x", "y", "z"};

@@ -55,8 +55,11 @@ TEST_CASE("Output: a file appears only on commit; a failed run leaves nothing", 
 }
 
 TEST_CASE("Output: /dev/full is written directly and its error reported", "[io]") {
-    if (!exists("/dev/full"))
+    struct stat before {};
+    if (::stat("/dev/full", &before) != 0 || !S_ISCHR(before.st_mode)) {
+        WARN("no /dev/full device here: not tested");
         return;
+    }
     bool threw = false;
     try {
         Output out("/dev/full");
@@ -76,6 +79,11 @@ TEST_CASE("Output: /dev/full is written directly and its error reported", "[io]"
 }
 
 TEST_CASE("Output: /dev/null takes the output without a temporary", "[io]") {
+    struct stat before {};
+    if (::stat("/dev/null", &before) != 0 || !S_ISCHR(before.st_mode)) {
+        WARN("/dev/null is not a device here (replaced by another program): not tested");
+        return;
+    }
     Output out("/dev/null");
     out.write("x\n");
     CHECK_NOTHROW(out.commit());

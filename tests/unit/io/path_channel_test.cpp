@@ -108,7 +108,7 @@ std::vector<Path> sample_paths() {
     for (int i = 0; i < 5; ++i) {
         PathPoint p;
         p.x = i == 0 ? -0.0 : 0.1 * i;
-        p.y = -1e-300 * i;
+        p.y = -1e-90 * i; // tiny (coordinates below 1e-100 are refused)
         p.z = i % 2 ? 1.0 / 3 : -0.0;
         p.inf = i % 2;
         p.feature = i == 2 ? FeatureKind::Upper : i == 3 ? FeatureKind::Lower : FeatureKind::None;

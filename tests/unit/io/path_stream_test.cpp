@@ -219,3 +219,13 @@ TEST_CASE("PathReader: an old stream without the end line reads, with a warning"
     REQUIRE(w.size() == 1);
     CHECK(w[0].find("empty input") != std::string::npos);
 }
+
+TEST_CASE("PathReader: magnitudes outside [1e-100, 1e100] are refused", "[io]") {
+    // 1e308 made path-triangulate crash, 1e-300 (fuzzing) the edge forcing fail an invariant
+    std::vector<std::string> w;
+    CHECK(read_noting("> a\n1e308 0 0\n", w) ==
+          "2: column 1 (x): value out of range (|v| > 1e100 or < 1e-100): '1e308'");
+    CHECK(read_noting("> a\n0 5e-300 0\n", w) ==
+          "2: column 2 (y): value out of range (|v| > 1e100 or < 1e-100): '5e-300'");
+    CHECK(read_noting("> a\n0 -0 1e-100\n-1e100 0 0\n", w).empty());
+}

@@ -61,6 +61,10 @@ TEST_CASE("read_points: located errors", "[io]") {
     CHECK(error_of("1 2 3\n4 5 1e999\n").find(":2:") != std::string::npos);
     CHECK(error_of("1 2 3\n1e200 0 0\n").find(":2: column 1 (x): value out of range") !=
           std::string::npos);
+    // subnormal and other tiny magnitudes: products in the predicates would underflow
+    CHECK(error_of("1 2 3\n1 5e-324 0\n").find(":2: column 2 (y): value out of range") !=
+          std::string::npos);
+    CHECK(error_of("1 2 3\n0 -0 1e-100\n").empty());
     CHECK(error_of("").empty());
     CHECK(read_str("").points.empty());
 }
