@@ -34,25 +34,12 @@ std::vector<scanpath::Path> decode(scanpath::fuzz::ByteSource& src) {
         p.y = y + static_cast<std::int8_t>(src.byte()) * unit / 256;
         p.z = static_cast<std::int8_t>(src.byte()) * unit / 16;
         p.inf = flags & 2;
-        const int fk = (flags >> 2) & 3;
-        p.feature = fk == 1   ? scanpath::FeatureKind::Upper
-                    : fk == 2 ? scanpath::FeatureKind::Lower
-                              : scanpath::FeatureKind::None;
+        p.feature = scanpath::fuzz::feature_of(flags);
         p.value = p.feature == scanpath::FeatureKind::None ? 0 : 0.5;
         paths.back().points.push_back(p);
         ++points;
     }
     return paths;
-}
-
-void check_mesh(const scanpath::MeshData& m) {
-    const std::size_t n = m.vertices.size();
-    for (const auto& f : m.faces)
-        if (f[0] >= n || f[1] >= n || f[2] >= n || f[0] == f[1] || f[1] == f[2] || f[0] == f[2])
-            std::abort();
-    for (const auto& e : m.edges)
-        if (e.a >= n || e.b >= n)
-            std::abort();
 }
 
 } // namespace
@@ -71,9 +58,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         FeatureGraphStageOptions fo;
         fo.threads = 1;
         MeshData feat = run_feature_graph(tri, fo, report);
-        check_mesh(feat);
+        fuzz::check_mesh(feat);
         io::Json report2;
-        check_mesh(run_trim_boundary(feat, TrimOptions{}, report2).mesh);
+        fuzz::check_mesh(run_trim_boundary(feat, TrimOptions{}, report2).mesh);
     } catch (const InputError&) {
     }
     return 0;

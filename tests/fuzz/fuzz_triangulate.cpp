@@ -29,10 +29,7 @@ std::vector<scanpath::Path> decode(scanpath::fuzz::ByteSource& src) {
         p.z = src.int16() * scale;
         const std::uint8_t flags = src.byte();
         p.inf = flags & 2;
-        const int fk = (flags >> 2) & 3;
-        p.feature = fk == 1   ? scanpath::FeatureKind::Upper
-                    : fk == 2 ? scanpath::FeatureKind::Lower
-                              : scanpath::FeatureKind::None;
+        p.feature = scanpath::fuzz::feature_of(flags);
         if (paths.empty() || (flags & 1))
             paths.emplace_back();
         paths.back().points.push_back(p);
@@ -41,18 +38,13 @@ std::vector<scanpath::Path> decode(scanpath::fuzz::ByteSource& src) {
     return paths;
 }
 
-void check_mesh(const scanpath::MeshData& m) {
-    const std::size_t n = m.vertices.size();
-    for (const auto& f : m.faces)
-        if (f[0] >= n || f[1] >= n || f[2] >= n || f[0] == f[1] || f[1] == f[2] || f[0] == f[2])
-            std::abort();
+// check_mesh, and no face twice.
+void check_triangulation(const scanpath::MeshData& m) {
+    scanpath::fuzz::check_mesh(m);
     auto faces = m.faces;
     std::sort(faces.begin(), faces.end());
     if (std::adjacent_find(faces.begin(), faces.end()) != faces.end())
         std::abort();
-    for (const auto& e : m.edges)
-        if (e.a >= n || e.b >= n)
-            std::abort();
 }
 
 } // namespace
@@ -65,7 +57,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     h.kind = "paths";
     h.columns = {"x", "y", "z", "inf", "feature"};
     try {
-        check_mesh(path_triangulate_mesh(paths, h, PathTriangulateOptions{}));
+        check_triangulation(path_triangulate_mesh(paths, h, PathTriangulateOptions{}));
     } catch (const InputError&) {
     }
     return 0;
