@@ -205,7 +205,7 @@ std::vector<double> face_heights(const MeshData& mesh, const SegmentTopology& to
         any = true;
     }
     if (!any)
-        throw std::runtime_error("the mesh has no usable triangles");
+        throw InputError("", 0, "the mesh has no usable triangles"); // tool_main names the input
     return h;
 }
 
@@ -228,7 +228,7 @@ void seed_levels(const LabelOptions& opt, std::pair<double, double> path_range, 
                  LabelStats& st) {
     const double range = st.h_max - st.h_min;
     if (!(range > 0))
-        throw std::runtime_error("the mesh has no extent along the up vector (flat across --up)");
+        throw InputError("", 0, "the mesh has no extent along the up vector (flat across --up)");
     st.top_level = opt.top_above ? *opt.top_above : st.h_max - opt.top_fraction * range;
     st.bottom_level = opt.bottom_below ? *opt.bottom_below : st.h_min + opt.bottom_fraction * range;
     const double margin = opt.path_margin * mean_edge;
