@@ -124,16 +124,20 @@ struct Profile {
 };
 
 // The signed angle at every inner point between its nearest distinct neighbours
-// (repeated points have no direction).
+// (repeated points have no direction): the points just outside its run of equal profile
+// points (equality is transitive, so the run is where a scan from the point would stop; run
+// bounds once, O(n), instead of a scan from every point, quadratic in a long run).
 std::vector<double> bend_angles(const Profile& pr) {
     const std::size_t n = pr.pts.size();
     std::vector<double> alpha(n, 0.0);
+    std::vector<std::size_t> first(n), last(n);
+    for (std::size_t i = 0; i < n; ++i)
+        first[i] = i > 0 && is_zero(pr.seg(i - 1, i)) ? first[i - 1] : i;
+    for (std::size_t i = n; i-- > 0;)
+        last[i] = i + 1 < n && is_zero(pr.seg(i, i + 1)) ? last[i + 1] : i;
     for (std::size_t i = 1; i + 1 < n; ++i) {
-        std::size_t a = i - 1, b = i + 1;
-        while (a > 0 && is_zero(pr.seg(a, i)))
-            --a;
-        while (b + 1 < n && is_zero(pr.seg(i, b)))
-            ++b;
+        const std::size_t a = first[i] > 0 ? first[i] - 1 : 0;
+        const std::size_t b = last[i] + 1 < n ? last[i] + 1 : n - 1;
         alpha[i] = signed_angle_deg(pr.seg(a, i), pr.seg(i, b));
     }
     return alpha;
@@ -274,36 +278,40 @@ void reinforce(const Profile& pr, const BendParams& P, BendValuations& o) {
     if (P.nbhd_distance == NbhdDistance::Arc)
         arc = profile_wz_arclength(pr);
     const std::vector<double>& sd = P.nbhd_distance == NbhdDistance::Arc ? arc : pr.w;
-    // Each pair (i, j), i < j, once: its weight exp(-rate d²) serves both points and both
-    // channels. keep[i] = Π (1 − x_j) over the neighbours j of i, multiplied in ascending j as
-    // the formula's loop would (the contributions of j < i arrive from their rows first).
-    // j is i's neighbour when sd[j] lies within [sd[i] − cut, sd[i] + cut] and i is j's when
+    // keep[i] = Π (1 − x_j) over the neighbours j of i, multiplied in ascending j as the
+    // formula's loop would. j is i's neighbour when sd[j] lies within [sd[i] − cut, sd[i] + cut] and i is j's when
     // sd[i] lies within [sd[j] − cut, sd[j] + cut]: both tested as written (rounding).
-    std::vector<double> keep_up(n, 1.0), keep_low(n, 1.0);
+    // Only points with a valuation give anything: per target t, its sources s (ascending,
+    // valued in that kind) within the window, found by binary search among the valued points
+    // (sd ascends along the path), so a run of points without bends — or 10⁶ identical points
+    // — costs O(n log n), not O(n²). The products run over the sources in ascending order,
+    // as the formula's loop multiplies them: the same bits.
     const std::vector<double>&vu = o.v_up, &vl = o.v_low;
-    for (std::size_t i = 0; i < n; ++i) {
-        const bool ui = vu[i] > 0, li = vl[i] > 0;
-        for (std::size_t j = i + 1; j < n; ++j) {
-            const bool j_of_i = sd[j] <= sd[i] + cut, i_of_j = sd[j] - cut <= sd[i];
-            if (!j_of_i && !i_of_j)
-                break; // sd grows along the path
-            const bool uj = vu[j] > 0 && j_of_i, lj = vl[j] > 0 && j_of_i;
-            const bool ui_j = ui && i_of_j, li_j = li && i_of_j;
-            if (!(uj || lj || ui_j || li_j))
+    std::vector<std::uint32_t> valued;
+    for (std::size_t s = 0; s < n; ++s)
+        if (vu[s] > 0 || vl[s] > 0)
+            valued.push_back(static_cast<std::uint32_t>(s));
+    for (std::size_t t = 0; t < n; ++t) {
+        // sources below t: sd[t] − cut <= sd[s]; above t: sd[s] <= sd[t] + cut
+        auto first = std::partition_point(valued.begin(), valued.end(), [&](std::uint32_t s) {
+            return s < t && !(sd[t] - cut <= sd[s]);
+        });
+        double keep_up = 1.0, keep_low = 1.0;
+        for (auto it = first; it != valued.end(); ++it) {
+            const std::size_t s = *it;
+            if (s == t)
                 continue;
-            const double d = sd[j] - sd[i];
+            if (s > t && !(sd[s] <= sd[t] + cut))
+                break;
+            const double d = s > t ? sd[s] - sd[t] : sd[t] - sd[s];
             const double e = scanpath::exp_table(-rate * d * d);
-            if (uj)
-                keep_up[i] *= 1.0 - vu[j] * gain * e;
-            if (lj)
-                keep_low[i] *= 1.0 - vl[j] * gain * e;
-            if (ui_j)
-                keep_up[j] *= 1.0 - vu[i] * gain * e;
-            if (li_j)
-                keep_low[j] *= 1.0 - vl[i] * gain * e;
+            if (vu[s] > 0)
+                keep_up *= 1.0 - vu[s] * gain * e;
+            if (vl[s] > 0)
+                keep_low *= 1.0 - vl[s] * gain * e;
         }
-        o.nv_up[i] = fuzzy_or(vu[i], 1.0 - keep_up[i]);
-        o.nv_low[i] = fuzzy_or(vl[i], 1.0 - keep_low[i]);
+        o.nv_up[t] = fuzzy_or(vu[t], 1.0 - keep_up);
+        o.nv_low[t] = fuzzy_or(vl[t], 1.0 - keep_low);
     }
 }
 
