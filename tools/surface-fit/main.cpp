@@ -145,8 +145,9 @@ void write_deviations(const std::string& file, std::vector<Path> paths, StreamHe
 
 int main(int argc, char** argv) {
     SurfaceFitOptions opt;
-    opt.parameter_corrections = 10; // the tool default (docs/surface-fit.md: 8x8 held-out mean
-                                    // 0.259 mm against 0.31 for plain least squares and 0.331 for FreeCAD)
+    opt.parameter_corrections =
+        10; // the tool default (docs/surface-fit.md: 8x8 held-out mean
+            // 0.259 mm against 0.31 for plain least squares and 0.331 for FreeCAD)
     std::string degree = "3,3", net = "8,8", knots = "adaptive", optimize = "none", format;
     std::string mesh_file, deviations_file, check_file, name = "surface";
     cli::ToolInfo info;

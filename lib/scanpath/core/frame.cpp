@@ -32,7 +32,9 @@ P3 cross(const P3& a, const P3& b) {
     return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
 }
 
-double dot(const P3& a, const P3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+double dot(const P3& a, const P3& b) {
+    return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
 
 // Shortest round-trip text of v (-0 as 0), as io::append_number writes it (core may not
 // include io).
@@ -155,7 +157,9 @@ const char* Frame::kind_name() const {
     return "xy";
 }
 
-P3 Frame::axis() const { return {rotation[6], rotation[7], rotation[8]}; }
+P3 Frame::axis() const {
+    return {rotation[6], rotation[7], rotation[8]};
+}
 
 void Frame::write(StreamHeader& h) const {
     for (const char* k : {"frame", "frame_origin", "frame_rotation", "frame_scale"})
@@ -184,8 +188,7 @@ Frame Frame::read(const StreamHeader& h) {
     else
         throw std::invalid_argument("frame=" + *kind +
                                     " (expected xy, view, spherical or cylindrical)");
-    const auto o = h.stat("frame_origin"), r = h.stat("frame_rotation"),
-               s = h.stat("frame_scale");
+    const auto o = h.stat("frame_origin"), r = h.stat("frame_rotation"), s = h.stat("frame_scale");
     if (!o || !split_numbers(*o, f.origin.data(), 3))
         throw std::invalid_argument("frame_origin (expected three numbers x,y,z)");
     if (!r || !split_numbers(*r, f.rotation.data(), 9))

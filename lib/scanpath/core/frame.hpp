@@ -75,8 +75,7 @@ FrameRequest parse_frame_request(std::string_view text);
 
 // A frame on its own (rotation completed from one axis, deterministic).
 Frame view_frame(const Frame::P3& axis);
-Frame spherical_frame(const Frame::P3& origin, const Frame::P3& up, double azimuth_zero,
-                      double r0);
+Frame spherical_frame(const Frame::P3& origin, const Frame::P3& up, double azimuth_zero, double r0);
 Frame cylindrical_frame(const Frame::P3& origin, const Frame::P3& axis, double azimuth_zero,
                         double r0);
 

@@ -215,8 +215,7 @@ std::size_t window_after(const Profile& pr, const BendParams& P, std::size_t i) 
 
 // Steps 2 and 3 at point i: the compensation valuation (angle between the lines fitted
 // before and after i) and the curvature valuation (that turn over the windows' length).
-void comp_curv_valuation(const Profile& pr, const BendParams& P, std::size_t i,
-                         BendValuations& o) {
+void comp_curv_valuation(const Profile& pr, const BendParams& P, std::size_t i, BendValuations& o) {
     const std::size_t first = window_before(pr, P, i), last = window_after(pr, P, i);
     Line l1, l2;
     if (first == i || last == i || !fit_line(pr.w, pr.pts, first, i, i, l1) ||
@@ -231,7 +230,8 @@ void comp_curv_valuation(const Profile& pr, const BendParams& P, std::size_t i,
     if (len > 0) {
         const double c = P.curvature == CurvatureMode::Slope ? (slope(l1) - slope(l2)) / len
                                                              : -delta / kRadToDeg / len;
-        o.uv[i] = (c > 0 ? 1.0 : -1.0) * std::min(P.curv_limit, f_bigcurv(c, P.curv_low, P.curv_high));
+        o.uv[i] =
+            (c > 0 ? 1.0 : -1.0) * std::min(P.curv_limit, f_bigcurv(c, P.curv_low, P.curv_high));
         if (c == 0)
             o.uv[i] = 0;
     }
@@ -279,12 +279,12 @@ void reinforce(const Profile& pr, const BendParams& P, BendValuations& o) {
         arc = profile_wz_arclength(pr);
     const std::vector<double>& sd = P.nbhd_distance == NbhdDistance::Arc ? arc : pr.w;
     // keep[i] = Π (1 − x_j) over the neighbours j of i, multiplied in ascending j as the
-    // formula's loop would. j is i's neighbour when sd[j] lies within [sd[i] − cut, sd[i] + cut] and i is j's when
-    // sd[i] lies within [sd[j] − cut, sd[j] + cut]: both tested as written (rounding).
-    // Only points with a valuation give anything: per target t, its sources s (ascending,
-    // valued in that kind) within the window, found by binary search among the valued points
-    // (sd ascends along the path), so a run of points without bends — or 10⁶ identical points
-    // — costs O(n log n), not O(n²). The products run over the sources in ascending order,
+    // formula's loop would. j is i's neighbour when sd[j] lies within [sd[i] − cut, sd[i] + cut]
+    // and i is j's when sd[i] lies within [sd[j] − cut, sd[j] + cut]: both tested as written
+    // (rounding). Only points with a valuation give anything: per target t, its sources s
+    // (ascending, valued in that kind) within the window, found by binary search among the valued
+    // points (sd ascends along the path), so a run of points without bends — or 10⁶ identical
+    // points — costs O(n log n), not O(n²). The products run over the sources in ascending order,
     // as the formula's loop multiplies them: the same bits.
     const std::vector<double>&vu = o.v_up, &vl = o.v_low;
     std::vector<std::uint32_t> valued;

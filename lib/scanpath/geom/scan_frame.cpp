@@ -162,8 +162,8 @@ P3 orient_view_axis(P3 a, const P3& c) {
 
 // Circular mean azimuth of the points about o in the plane ⟂ up (of the frame `base`), and the
 // median of `measure` (range or radial distance).
-void azimuth_and_scale(const std::vector<P3>& pts, const Frame& base, bool spherical,
-                       double& zero, double& r0) {
+void azimuth_and_scale(const std::vector<P3>& pts, const Frame& base, bool spherical, double& zero,
+                       double& r0) {
     double sc = 0, ss = 0;
     std::vector<double> r;
     const std::size_t s = stride_for(pts.size(), 1000000);
@@ -265,13 +265,14 @@ double footprint_spread(const std::vector<P3>& steps, const P3& a) {
 }
 
 // The view axis near a0 with the most even footprint steps (footprint_spread): a descent over
-// the eight compass directions about the axis with steps from 8° down to 1/32°. Deterministic; ≤ 200k sampled steps.
+// the eight compass directions about the axis with steps from 8° down to 1/32°. Deterministic; ≤
+// 200k sampled steps.
 P3 refine_view_axis(const std::vector<P3>& pts, P3 a) {
     std::vector<P3> steps;
     const std::size_t s = stride_for(pts.size() > 0 ? pts.size() - 1 : 0, 200000);
     for (std::size_t i = 0; i + 1 < pts.size(); i += s)
-        steps.push_back({pts[i + 1][0] - pts[i][0], pts[i + 1][1] - pts[i][1],
-                         pts[i + 1][2] - pts[i][2]});
+        steps.push_back(
+            {pts[i + 1][0] - pts[i][0], pts[i + 1][1] - pts[i][1], pts[i + 1][2] - pts[i][2]});
     double best = footprint_spread(steps, a);
     for (double deg = 8; deg >= 1.0 / 32; deg /= 2) {
         const double t = std::tan(deg * M_PI / 180.0);
@@ -304,7 +305,8 @@ Frame choose_auto(const std::vector<P3>& pts, io::Json* report) {
     std::vector<Candidate> cand;
     cand.push_back({"xy", Frame{}});
     const P3 c = centroid(pts);
-    cand.push_back({"least-variance", view_frame(orient_view_axis(least_variance_axis(pts, c), c))});
+    cand.push_back(
+        {"least-variance", view_frame(orient_view_axis(least_variance_axis(pts, c), c))});
     P3 na{0, 0, 1};
     if (dominant_normal(pts, median_step(pts), na))
         cand.push_back({"normals", view_frame(orient_view_axis(na, c))});
@@ -358,7 +360,8 @@ Frame choose_auto(const std::vector<P3>& pts, io::Json* report) {
         // A range image: the axis along which its beams step evenly (the estimate is only
         // the least-variance or normal direction of the object).
         const P3 c = centroid(pts);
-        const Frame refined = view_frame(orient_view_axis(refine_view_axis(pts, chosen->frame.axis()), c));
+        const Frame refined =
+            view_frame(orient_view_axis(refine_view_axis(pts, chosen->frame.axis()), c));
         if (report)
             (*report)["auto"]["refined"] = refined.describe();
         return refined;

@@ -10,13 +10,15 @@ namespace {
 
 using P3 = std::array<double, 3>;
 
-double footprint(const P3& a, const P3& b) { return std::hypot(b[0] - a[0], b[1] - a[1]); }
+double footprint(const P3& a, const P3& b) {
+    return std::hypot(b[0] - a[0], b[1] - a[1]);
+}
 
 // The unit footprint direction from pts[from] away from the run, taken from the first step of
 // the run (from → from + dir, from + dir → …) that has a footprint; false when the whole run
 // [lo, hi] has none.
-bool outward(const std::vector<P3>& pts, std::size_t from, int dir, std::size_t lo,
-             std::size_t hi, double& dx, double& dy) {
+bool outward(const std::vector<P3>& pts, std::size_t from, int dir, std::size_t lo, std::size_t hi,
+             double& dx, double& dy) {
     for (std::size_t j = from;;) {
         const std::size_t k = dir > 0 ? j + 1 : j - 1;
         if ((dir > 0 && k > hi) || (dir < 0 && (j == lo)))
@@ -33,8 +35,8 @@ bool outward(const std::vector<P3>& pts, std::size_t from, int dir, std::size_t 
 }
 
 // The virtual ∞-point at distance d beyond run end `at`, outward (dx, dy), at its height.
-VirtualPoint beyond(const std::vector<P3>& pts, std::uint32_t at, bool before, double d,
-                    double dx, double dy) {
+VirtualPoint beyond(const std::vector<P3>& pts, std::uint32_t at, bool before, double d, double dx,
+                    double dy) {
     const P3& p = pts[at];
     return {at, before, {p[0] + d * dx, p[1] + d * dy, p[2]}};
 }
@@ -80,8 +82,12 @@ private:
         return static_cast<std::uint64_t>(x & 0xffffffff) << 32 |
                static_cast<std::uint64_t>(y & 0xffffffff);
     }
-    std::int64_t cx(double v) const { return static_cast<std::int64_t>(std::floor((v - lo_[0]) / cell_)); }
-    std::int64_t cy(double v) const { return static_cast<std::int64_t>(std::floor((v - lo_[1]) / cell_)); }
+    std::int64_t cx(double v) const {
+        return static_cast<std::int64_t>(std::floor((v - lo_[0]) / cell_));
+    }
+    std::int64_t cy(double v) const {
+        return static_cast<std::int64_t>(std::floor((v - lo_[1]) / cell_));
+    }
     const std::vector<P3>& pts_;
     double cell_;
     std::array<double, 2> lo_{0, 0};
@@ -181,8 +187,8 @@ OutlineMarks mark_outline(const std::vector<P3>& pts, const std::vector<std::uin
                 inf[r[0]] = 1;
                 continue;
             }
-            if (!kept.empty() && !is_outline_cut(pts[kept.back()[1]], pts[r[0]], spacing,
-                                                 precision, opt)) {
+            if (!kept.empty() &&
+                !is_outline_cut(pts[kept.back()[1]], pts[r[0]], spacing, precision, opt)) {
                 kept.back()[1] = r[1];
                 continue;
             }
@@ -193,7 +199,8 @@ OutlineMarks mark_outline(const std::vector<P3>& pts, const std::vector<std::uin
             if (rb == re)
                 continue; // a one-point path: nothing to extrapolate from
             const double cut_before = k ? footprint(pts[kept[k - 1][1]], pts[rb]) : 0;
-            const double cut_after = k + 1 < kept.size() ? footprint(pts[re], pts[kept[k + 1][0]]) : 0;
+            const double cut_after =
+                k + 1 < kept.size() ? footprint(pts[re], pts[kept[k + 1][0]]) : 0;
             place(rb, true, cut_before > 0 ? std::min(spacing, cut_before / 3) : spacing, rb, re);
             place(re, false, cut_after > 0 ? std::min(spacing, cut_after / 3) : spacing, rb, re);
         }

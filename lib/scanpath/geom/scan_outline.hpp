@@ -20,10 +20,10 @@
 // from its end step), at one spacing (a third of the cut's footprint length when that is
 // shorter), at the height of the run's end point — unless a return of another path lies
 // within half that distance of the place, at a height no jump away (the surface goes on
-// there: the path was cut by interleaved returns or by the crossing check). The virtual points are [A]'s plate points:
-// path-triangulate tags the edges to them as ∞-edges, trim-boundary removes the triangles at
-// them and puts the boundary half-way to them — half a spacing beyond the last return, where
-// the silhouette lies on average — and a jump's own triangles never span it.
+// there: the path was cut by interleaved returns or by the crossing check). The virtual points are
+// [A]'s plate points: path-triangulate tags the edges to them as ∞-edges, trim-boundary removes the
+// triangles at them and puts the boundary half-way to them — half a spacing beyond the last return,
+// where the silhouette lies on average — and a jump's own triangles never span it.
 //
 // Input:   pts          points in the scanner frame (u, v, h), acquisition order
 //          path_start   first point of each path (ascending, path_start[0] == 0)
@@ -42,9 +42,9 @@
 namespace scanpath::geom {
 
 struct OutlineOptions {
-    double jump_sigmas = 8;             // a jump is above this many × the precision ...
+    double jump_sigmas = 8;                // a jump is above this many × the precision ...
     double jump_slope = 5.671281819617709; // ... and steeper than this (tan 80°)
-    double gap_factor = 4;              // a footprint step above this × spacing is a gap
+    double gap_factor = 4;                 // a footprint step above this × spacing is a gap
     double jump_local = 0; // > 0: a jump also exceeds this × the median |Δh| of the three steps
                            // on its far (lower) side
 };
@@ -67,8 +67,7 @@ OutlineMarks mark_outline(const std::vector<std::array<double, 3>>& pts,
                           const OutlineOptions& opt = {});
 
 // Whether the step a → b is a jump or a gap by these rules.
-bool is_outline_cut(const std::array<double, 3>& a, const std::array<double, 3>& b,
-                    double spacing, double precision, const OutlineOptions& opt,
-                    bool* jump = nullptr);
+bool is_outline_cut(const std::array<double, 3>& a, const std::array<double, 3>& b, double spacing,
+                    double precision, const OutlineOptions& opt, bool* jump = nullptr);
 
 } // namespace scanpath::geom

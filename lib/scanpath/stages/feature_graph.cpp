@@ -163,7 +163,8 @@ MeshData feature_graph_steps(EditableTriangulation& tri, const StreamHeader& hea
         gopt.path_spacing = features::estimate_path_spacing(tri);
     }
     t[2] = now_s();
-    gopt.threads = opt.threads > 0 ? opt.threads : std::max(1u, std::thread::hardware_concurrency());
+    gopt.threads =
+        opt.threads > 0 ? opt.threads : std::max(1u, std::thread::hardware_concurrency());
     features::CreaseRefineResult fit;
     if (opt.refine && gopt.path_spacing > 0) {
         report_progress(opt.progress, "crease fit");
@@ -195,8 +196,8 @@ MeshData feature_graph_steps(EditableTriangulation& tri, const StreamHeader& hea
         out.header.set_stat("path_spacing", G.path_spacing);
     out.header.set_stat("feature_dmax", G.max_distance);
     auto& R = report;
-    const char* names[] = {"path_spacing", "crease_fit", "graphs", "delaunay_fraction", "insertion",
-                           "output"};
+    const char* names[] = {"path_spacing",      "crease_fit", "graphs",
+                           "delaunay_fraction", "insertion",  "output"};
     R["seconds"]["build"] = t_build;
     for (int k = 0; k < 6; ++k)
         R["seconds"][names[k]] = t[k + 2] - t[k + 1];

@@ -59,8 +59,7 @@ std::vector<std::array<double, 2>> face_pattern(int n) {
 
 } // namespace
 
-AreaBeyond area_beyond(const MeshData& m, const mesh::TriangleTree& tree, double d,
-                       int samples) {
+AreaBeyond area_beyond(const MeshData& m, const mesh::TriangleTree& tree, double d, int samples) {
     AreaBeyond r;
     if (tree.size() == 0)
         return r;

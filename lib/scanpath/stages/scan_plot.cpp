@@ -383,8 +383,7 @@ int extra_index(const StreamHeader& h, const char* name) {
 // The paths of the profile view: ids opt.path_from..path_to (the first path when none is
 // given), with their raw counterparts when raw paths are given.
 std::vector<ProfilePath> select_profiles(const std::vector<Path>& paths,
-                                         const std::vector<Path>* raw,
-                                         const ScanPlotOptions& opt) {
+                                         const std::vector<Path>* raw, const ScanPlotOptions& opt) {
     long long from = opt.path_from, to = opt.path_to;
     if (from < 0) {
         from = path_id(paths[0], 0);
@@ -515,8 +514,7 @@ void draw_separators(Svg& svg, const Frame& f, const std::vector<ProfilePath>& s
 }
 
 // The raw paths in grey under the profiles (their points too when there are few).
-void draw_raw_profiles(Svg& svg, const Frame& f, const std::vector<ProfilePath>& sel,
-                       Poly& poly) {
+void draw_raw_profiles(Svg& svg, const Frame& f, const std::vector<ProfilePath>& sel, Poly& poly) {
     svg.open_group("class=\"raw\"");
     for (const auto& pp : sel) {
         if (!pp.raw)
@@ -585,8 +583,8 @@ void draw_valuations(Svg& svg, const Frame& g, const std::vector<ProfilePath>& s
                      const ValuationColumns& vc, Poly& poly, const ScanPlotOptions& opt) {
     const std::string u = units_label(opt.units);
     svg.axes(g, "arc length w [" + u + "]", "valuation");
-    svg.line(g.left, g.sy(opt.threshold), g.left + g.width, g.sy(opt.threshold),
-             Rgb{120, 120, 120}, 0.8, "stroke-dasharray=\"5 3\"");
+    svg.line(g.left, g.sy(opt.threshold), g.left + g.width, g.sy(opt.threshold), Rgb{120, 120, 120},
+             0.8, "stroke-dasharray=\"5 3\"");
     struct C {
         int col;
         Rgb colour;
@@ -648,7 +646,7 @@ void used_extent(const MeshData& m, Box& b, double& z0, double& z1) {
 // The colour of a face at height z: height ramp, Lambert shading (light from azimuth 315°,
 // altitude 45°) or their product, quantised so that neighbouring cells share colours.
 class FaceShader {
-  public:
+public:
     FaceShader(const MeshData& m, bool use_h, bool use_l, double z0, double z1)
         : m_(m), use_h_(use_h), use_l_(use_l), z0_(z0), z1_(z1) {}
 
@@ -681,7 +679,7 @@ class FaceShader {
         return plot::scale(base, 0.2 + 0.8 * lq);
     }
 
-  private:
+private:
     const MeshData& m_;
     const bool use_h_, use_l_;
     const double z0_, z1_;
@@ -738,19 +736,24 @@ void raster_face(const MeshData& m, const Frame& f, std::uint32_t fi, CellRaster
     const double mnx = std::min({sx[0], sx[1], sx[2]}), mxx = std::max({sx[0], sx[1], sx[2]});
     const double mny = std::min({sy[0], sy[1], sy[2]}), mxy = std::max({sy[0], sy[1], sy[2]});
     const long c0 = std::max(0L, static_cast<long>(std::ceil(mnx - 0.5)));
-    const long c1 = std::min(static_cast<long>(R.cols) - 1, static_cast<long>(std::floor(mxx - 0.5)));
+    const long c1 =
+        std::min(static_cast<long>(R.cols) - 1, static_cast<long>(std::floor(mxx - 0.5)));
     const long r0 = std::max(0L, static_cast<long>(std::ceil(mny - 0.5)));
-    const long r1 = std::min(static_cast<long>(R.rows) - 1, static_cast<long>(std::floor(mxy - 0.5)));
+    const long r1 =
+        std::min(static_cast<long>(R.rows) - 1, static_cast<long>(std::floor(mxy - 0.5)));
     for (long r = r0; r <= r1; ++r)
         for (long c = c0; c <= c1; ++c) {
             const double qx = c + 0.5, qy = r + 0.5;
-            const double l1 = ((qx - sx[0]) * (sy[2] - sy[0]) - (sx[2] - sx[0]) * (qy - sy[0])) / det;
-            const double l2 = ((sx[1] - sx[0]) * (qy - sy[0]) - (qx - sx[0]) * (sy[1] - sy[0])) / det;
+            const double l1 =
+                ((qx - sx[0]) * (sy[2] - sy[0]) - (sx[2] - sx[0]) * (qy - sy[0])) / det;
+            const double l2 =
+                ((sx[1] - sx[0]) * (qy - sy[0]) - (qx - sx[0]) * (sy[1] - sy[0])) / det;
             const double l0 = 1 - l1 - l2;
             if (l0 < -1e-9 || l1 < -1e-9 || l2 < -1e-9)
                 continue;
             const double z = l0 * sz[0] + l1 * sz[1] + l2 * sz[2];
-            const std::size_t k = static_cast<std::size_t>(r) * R.cols + static_cast<std::size_t>(c);
+            const std::size_t k =
+                static_cast<std::size_t>(r) * R.cols + static_cast<std::size_t>(c);
             if (z > R.zbuf[k]) {
                 R.zbuf[k] = z;
                 R.fbuf[k] = fi;

@@ -304,7 +304,7 @@ void merge_duplicate_z(const Triangulation& T, std::vector<PathPoint>& pts) {
 // The Steiner vertices created while forcing the path edges: their points (z interpolated
 // on the two crossing path edges) and the original edges they lie on.
 class SteinerPoints {
-  public:
+public:
     SteinerPoints(const Triangulation& T, const std::vector<PathPoint>& pts, double x0, double y0,
                   SteinerZ mode)
         : T_(T), pts_(pts), n_(static_cast<std::uint32_t>(pts.size())), x0_(x0), y0_(y0),
@@ -340,7 +340,7 @@ class SteinerPoints {
         return k == kNone ? nullptr : &pts_s_[k];
     }
 
-  private:
+private:
     double zx(std::uint32_t v) const { return T_.x(v); }
     double zy(std::uint32_t v) const { return T_.y(v); }
     double zof(std::uint32_t v) const { return v < n_ ? pts_[v].z : pts_s_[slot_[v - n_]].z; }
@@ -493,11 +493,10 @@ void list_path_edges(const std::vector<PathPoint>& pts, const std::vector<std::u
     std::sort(res.edges.begin(), res.edges.end(), [](const MeshEdge& l, const MeshEdge& r) {
         return l.a != r.a ? l.a < r.a : l.b < r.b;
     });
-    res.edges.erase(std::unique(res.edges.begin(), res.edges.end(),
-                                [](const MeshEdge& l, const MeshEdge& r) {
-                                    return l.a == r.a && l.b == r.b;
-                                }),
-                    res.edges.end());
+    res.edges.erase(
+        std::unique(res.edges.begin(), res.edges.end(),
+                    [](const MeshEdge& l, const MeshEdge& r) { return l.a == r.a && l.b == r.b; }),
+        res.edges.end());
 }
 
 } // namespace

@@ -22,11 +22,15 @@ double footprint_area(const P3& a, const P3& b, const P3& c) {
     return (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]);
 }
 
-P3 sub(const P3& a, const P3& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
+P3 sub(const P3& a, const P3& b) {
+    return {a[0] - b[0], a[1] - b[1], a[2] - b[2]};
+}
 P3 cross(const P3& a, const P3& b) {
     return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
 }
-double dot(const P3& a, const P3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+double dot(const P3& a, const P3& b) {
+    return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
 
 std::vector<Frame> sample_frames() {
     return {Frame{}, view_frame({0.2, -0.3, 0.9}), view_frame({1, 0, 0}),
@@ -76,8 +80,7 @@ TEST_CASE("frame: header round trip gives the same maps", "[core]") {
     CHECK_THROWS_AS(Frame::read(bad), std::invalid_argument);
 }
 
-TEST_CASE("frame: a triangle facing the scanner is counter-clockwise in the footprint",
-          "[core]") {
+TEST_CASE("frame: a triangle facing the scanner is counter-clockwise in the footprint", "[core]") {
     // A small triangle at p, seen from the scanner at o, counter-clockwise seen from o.
     const P3 o{1, 2, 3};
     const Frame sph = spherical_frame(o, {0, 0, 1}, 0.3, 7000);
