@@ -29,23 +29,12 @@ void to_world(StreamHeader& h, std::vector<Path>& paths) {
     if (f.identity())
         return;
     for (auto& p : paths)
-        for (auto& q : p.points) {
-            const auto w = f.to_world({q.x, q.y, q.z});
-            q.x = w[0];
-            q.y = w[1];
-            q.z = w[2];
-        }
+        scanpath::to_world(f, p.points);
     scanpath::Frame{}.write(h);
 }
 
 void to_world(MeshData& m) {
-    const scanpath::Frame f = scanpath::Frame::read(m.header);
-    for (auto& v : m.vertices) {
-        const auto w = f.to_world({v.x, v.y, v.z});
-        v.x = w[0];
-        v.y = w[1];
-        v.z = w[2];
-    }
+    scanpath::to_world(scanpath::Frame::read(m.header), m.vertices);
     scanpath::Frame{}.write(m.header);
 }
 

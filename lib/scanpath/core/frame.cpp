@@ -278,4 +278,15 @@ void to_frame(const Frame& f, std::vector<std::array<double, 3>>& pts) {
         p = f.to_frame(p);
 }
 
+void to_world(const Frame& f, std::vector<PathPoint>& pts) {
+    if (f.identity())
+        return;
+    for (auto& q : pts) {
+        const auto w = f.to_world({q.x, q.y, q.z});
+        q.x = w[0];
+        q.y = w[1];
+        q.z = w[2];
+    }
+}
+
 } // namespace scanpath

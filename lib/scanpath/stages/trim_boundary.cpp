@@ -51,19 +51,9 @@ void to_world(TrimResult& res) {
     const Frame f = Frame::read(res.mesh.header);
     if (f.identity())
         return;
-    for (auto& v : res.mesh.vertices) {
-        const auto w = f.to_world({v.x, v.y, v.z});
-        v.x = w[0];
-        v.y = w[1];
-        v.z = w[2];
-    }
+    scanpath::to_world(f, res.mesh.vertices);
     for (auto& p : res.boundary)
-        for (auto& v : p.points) {
-            const auto w = f.to_world({v.x, v.y, v.z});
-            v.x = w[0];
-            v.y = w[1];
-            v.z = w[2];
-        }
+        scanpath::to_world(f, p.points);
     const std::string d = f.describe();
     Frame{}.write(res.mesh.header);
     res.mesh.header.set_stat("scanner_frame", d);
