@@ -1,12 +1,18 @@
 // scanpath_split.cpp — SPEC §1. Where we go beyond [A] (all documented in --help/docs):
 //  * the reference direction is the chord back to the nearest of the last k points that is at
-//    least 10 σ_xy away (the last segment on noise-free data), and at a path start the
-//    following segment (SPEC: "compare with the following segment instead");
-//  * the angular tolerance of (2a)/(2b) is widened by 3·√2·σ_xy·(1/l + 1/L);
+//    least 40 σ_xy away (the last segment on noise-free data); where that chord is shorter
+//    than 8 σ_xy (a path start, a steep wall) the chord over the following points (SPEC: "at
+//    a path start compare with the following segment instead") — but not when the next step
+//    is 1.5 times longer and breaks against the chord back through this one (the chord ahead
+//    would start with the carriage return: SPEC's rule deviated from, docs/split.md); a
+//    reference still shorter than 8 σ_xy gives no direction, the distance alone decides;
+//  * the angular tolerance of (2a)/(2b) is widened by 5·√2·σ_xy·(1/l + 1/L);
 //  * a turn of more than --turn-angle (60°) of a step l ≤ φ starts a new path when step and
-//    reference are both longer than 4 σ_xy (reversals of zig-zag lines, 90° corners of
+//    reference are both longer than 8 σ_xy (reversals of zig-zag lines, 90° corners of
 //    serpentines whose line step equals the in-line spacing);
-//  * the crossing check only removes edges longer than φ (those rule 1 did not vouch for);
+//  * the crossing check only removes edges longer than φ and 1.5 times their neighbours
+//    (those rule 1 did not vouch for), and skips crossings of one path with itself that the
+//    noise explains (fewer than 10 points apart, or the path between them within 8 σ_xy);
 //  * the header's phi/sigma/phi_z/sigma_z are computed WITHIN the extracted paths, for the
 //    later stages (filter windows, weights); the all-pairs values the same-path rule used are
 //    kept as phi_all/sigma_all/phi_z_all/sigma_z_all.
@@ -57,7 +63,10 @@ enum Reason : int {
 };
 
 constexpr std::uint32_t kSelfCrossingGap = 10;
-// The crossing check considers an edge only when it is this much longer than its neighbours.
+// At most this many points are walked to see whether a self-crossing stays in a noise blob.
+constexpr std::uint32_t kBlobWalk = 640;
+// The crossing check considers an edge only when it is this much longer than its neighbours; the
+// look-ahead takes the next step for the break only when it is this much longer than the step.
 constexpr double kLongFactor = 1.5;
 
 const char* const kReasonName[] = {"join",          "distance", "reversal",
@@ -302,14 +311,17 @@ public:
         // Reference direction: the chord back to the nearest of the last k points that is at
         // least l_min away (else the farthest of them); when that is not long against the noise
         // (a path start, or steps below the noise on a steep wall), the chord over the
-        // following points if it is longer.
+        // following points if it is longer — unless the step after this one is the next
+        // break, so that chord would look across it. A chord that is still not long against
+        // the noise gives no direction: only the distance decides.
         Reference ref = i > s ? reference_back(i, s) : Reference{};
         if (!ref.have || ref.L < resolved_) {
-            const Reference ahead = reference_ahead(i);
-            if (ahead.L > ref.L)
+            if (next_step_breaks(i, s, l))
+                ref = Reference{};
+            else if (const Reference ahead = reference_ahead(i); ahead.L > ref.L)
                 ref = ahead;
         }
-        if (!ref.have)
+        if (!ref.have || ref.L < resolved_)
             return l <= near_ ? kJoin : kBreakDistance;
         return classify(a, b, l, ref);
     }
@@ -332,6 +344,27 @@ private:
             }
         }
         return ref;
+    }
+
+    // Whether the step i + 1 -> i + 2 is the next break: kLongFactor times longer than step i
+    // (length l) and breaking against the chord back through point i + 1, step i taken as
+    // joined (of two steps of about one length, neither is singled out). A path
+    // that ends on a steep wall (x-y steps below the noise) with one step onto the plate, or a
+    // short line at a corner of an oblique scan, has no resolved chord back at its last
+    // steps; the chord ahead then starts with the carriage return, and judged against it the
+    // last in-line step would look like a reversal.
+    bool next_step_breaks(std::size_t i, std::size_t s, double l) const {
+        if (i + 2 >= n_)
+            return false;
+        const P3& b = pts_[i + 1];
+        const P3& c = pts_[i + 2];
+        const double lc = dist2d(b, c);
+        if (!(lc > kLongFactor * l))
+            return false;
+        const Reference back = reference_back(i + 1, s);
+        if (!back.have || back.L < resolved_)
+            return false;
+        return classify(b, c, lc, back) != kJoin;
     }
 
     // The chord forward from point i + 1 over the following points, not across a likely
@@ -504,10 +537,32 @@ void crossing_z_test(const P3& A0, const P3& A1, const P3& B0, const P3& B1, dou
         remove_b = 1;
 }
 
+// Whether the crossing of the edges starting at points a0 and b0 is noise on one path: both on
+// the same provisional path, and either fewer than kSelfCrossingGap points apart or the path
+// between them (points lo + 1 .. hi) stays within `blob` (x-y) of point lo + 1. A noisy path
+// climbing a steep wall advances less in x-y than the noise for many points and crosses
+// itself, the step onto the wall's foot included.
+bool noise_self_crossing(const std::vector<P3>& pts, const std::vector<std::uint32_t>& pid,
+                         std::uint32_t a0, std::uint32_t b0, double blob) {
+    if (pid[a0] != pid[b0])
+        return false;
+    const std::uint32_t lo = std::min(a0, b0), hi = std::max(a0, b0);
+    if (hi - lo <= kSelfCrossingGap)
+        return true;
+    if (hi - lo > kBlobWalk)
+        return false;
+    const P3& c = pts[lo + 1];
+    for (std::uint32_t j = lo + 2; j <= hi; ++j)
+        if (dist2d(c, pts[j]) > blob)
+            return false;
+    return true;
+}
+
 // The crossing check: joined edges longer than φ and than their neighbours that cross another
-// joined edge at a z more than τ away are cut (reason kBreakCrossing).
+// joined edge at a z more than τ away are cut (reason kBreakCrossing); self-crossings that the
+// noise explains (noise_self_crossing, blob radius `blob`) are not tested.
 CrossingCounts crossing_check(const std::vector<P3>& pts, const Extent& ext, double phi, double tau,
-                              std::vector<std::uint8_t>& reason) {
+                              double blob, std::vector<std::uint8_t>& reason) {
     const std::size_t n = pts.size();
     CrossingCounts cc;
     std::vector<std::array<double, 2>> xy(n);
@@ -536,8 +591,7 @@ CrossingCounts crossing_check(const std::vector<P3>& pts, const Extent& ext, dou
     if (!query.empty())
         geom::find_segment_crossings(
             xy, segs, query, [&](std::uint32_t qi, std::uint32_t j, geom::CrossingKind) {
-                const std::uint32_t a0 = segs[qi][0], b0 = segs[j][0];
-                if (pid[a0] == pid[b0] && (a0 > b0 ? a0 - b0 : b0 - a0) <= kSelfCrossingGap)
+                if (noise_self_crossing(pts, pid, segs[qi][0], segs[j][0], blob))
                     return;
                 ++cc.crossings;
                 crossing_z_test(pts[segs[qi][0]], pts[segs[qi][1]], pts[segs[j][0]],
@@ -767,7 +821,8 @@ SplitResult split_paths(const std::vector<P3>& pts, const SplitOptions& opt, spd
     std::vector<std::uint8_t> reason =
         same_path_decisions(pts, SamePathRule(pts, opt, f.all, f.noise.sigma_xy), log);
     if (opt.crossing_check && f.n >= 4)
-        f.crossing = crossing_check(pts, ext, f.all.phi, f.noise.tau, reason);
+        f.crossing = crossing_check(pts, ext, f.all.phi, f.noise.tau,
+                                    opt.resolve_factor * f.noise.sigma_xy, reason);
     res.path_start = path_starts(f.n, reason, f.counts);
     f.n_paths = res.path_start.size();
     f.in = within_path_stats(pts, reason);

@@ -11,8 +11,10 @@
 //          (2) l > φ and the step is a forward fuzzy collinear continuation (2a)/(2b) with a
 //              noise-aware angular tolerance.
 //          Then the crossing check removes long (l > φ) edges whose z at a crossing with
-//          another path edge deviates from the reciprocal-length mean by more than τ.
-// Cost:    O(n log n) for the statistics (medians), O(n + k) expected for the crossings.
+//          another path edge deviates from the reciprocal-length mean by more than τ (not
+//          where a noisy path crosses itself on a steep wall).
+// Cost:    O(n log n) for the statistics (medians), O(n + k) expected for the crossings
+//          (a self-crossing walks at most 640 points to see whether the noise explains it).
 // Memory:  whole input: about 40 bytes per point plus the crossing grid.
 #pragma once
 
@@ -37,7 +39,9 @@ struct SplitOptions {
     double tolerance_deg = 5.0;        // base angular tolerance of (2a)/(2b), degrees
     bool break_on_turn = true;         // --break-on-reversal
     double turn_angle_deg = 60.0;      // turn that starts a new path when l ≤ φ, degrees
-    double resolve_factor = 8.0;       // steps shorter than this × σ_xy never break by turning
+    double resolve_factor = 8.0;       // steps and reference chords shorter than this × σ_xy
+                                       // give no direction (never break by turning); also the
+                                       // x–y radius of a self-crossing the noise explains
     int reference_points = 5;          // k: at most k points back for the reference direction
     bool noise_aware = true;           // widen the tolerance by the direction uncertainty
     double noise_sigmas = 5.0;         // ... by this many standard deviations of it

@@ -81,6 +81,79 @@ TEST_CASE("split_paths: a second raster crossing at 90 degrees splits only at tr
     CHECK(pr.recall >= 0.99);
 }
 
+TEST_CASE("split_paths: noisy oblique scans of curved and L-shaped outlines reach 0.995",
+          "[stages][split]") {
+    // The class of issue 17 item 4: 0.025 mm noise, oblique lines at several angles, the
+    // rectangular scan region and a disc (every line starts and ends inside the scan). Seed 7
+    // at 50 deg, and the disc of radius 25 at 70 deg, gave a false break each before
+    // 2026-12-20 (a carriage return taken as the reference chord; a self-crossing on a wall).
+    synth::ScanSpec spec;
+    spec.object = GENERATE(synth::Object::TorusCut, synth::Object::Cylinders, synth::Object::Roof);
+    spec.angle_deg = GENERATE(15.0, 30.0, 50.0, 70.0);
+    spec.clip_radius = GENERATE(0.0, 25.0);
+    spec.strategy = synth::Strategy::Oblique;
+    spec.target_points = 50000;
+    spec.noise_xy = spec.noise_z = 0.025;
+    spec.seed = spec.clip_radius > 0 ? 1 : 7;
+    const auto scan = synth::generate_scan(spec);
+    const PR pr = score(starts_of(scan.points), scan.path_id);
+    INFO(synth::to_string(spec.object)
+         << " angle " << spec.angle_deg << " disc " << spec.clip_radius << ": predicted "
+         << pr.predicted << ", true " << pr.truth);
+    CHECK(pr.precision >= 0.995);
+    CHECK(pr.recall >= 0.995);
+}
+
+namespace {
+
+// A run of `count` points of a scan line: x = x0 + dx·m, z = z0 + dz·m (m = 0, 1, ...).
+struct Run {
+    int count;
+    double x0, dx, z0, dz;
+};
+
+// 40 raster lines along +x, 0.5 apart, each made of `runs`, with noise σ = 0.025 in x, y and
+// z (seeded): the split must find every line start and no other break.
+void check_exact_breaks(std::uint64_t seed, const std::vector<Run>& runs) {
+    synth::Rng rng(seed);
+    std::vector<P3> pts;
+    std::vector<std::uint32_t> truth;
+    for (std::uint32_t j = 0; j < 40; ++j)
+        for (const Run& r : runs)
+            for (int m = 0; m < r.count; ++m) {
+                const double dx = 0.025 * rng.gaussian(), dy = 0.025 * rng.gaussian();
+                pts.push_back(
+                    {r.x0 + r.dx * m + dx, 0.5 * j + dy, r.z0 + r.dz * m + 0.025 * rng.gaussian()});
+                truth.push_back(j);
+            }
+    const PR pr = score(starts_of(pts), truth);
+    INFO("seed " << seed << ": predicted " << pr.predicted << ", true " << pr.truth);
+    CHECK(pr.precision == 1.0);
+    CHECK(pr.recall == 1.0);
+}
+
+} // namespace
+
+TEST_CASE("split_paths: a line ending down a steep wall keeps its last step onto the plate",
+          "[stages][split]") {
+    // Along the top, down a wall whose x-y steps (0.01) are below the noise, one step onto
+    // the plate, then the carriage return. No chord back is long against the noise at the
+    // last step, and the chord ahead starts with the carriage return: judged against it the
+    // last step looked like a reversal (half of the breaks were false before 2026-12-20).
+    check_exact_breaks(GENERATE(1, 2, 3, 4, 5),
+                       {{16, 0, 0.2, 5, 0}, {8, 3.01, 0.01, 4.4, -0.6}, {1, 3.38, 0, 0, 0}});
+}
+
+TEST_CASE("split_paths: a noisy line climbing a steep wall is not cut where it crosses itself",
+          "[stages][split]") {
+    // Along the plate, a long step onto the wall's foot, up the wall with x-y steps of 0.005
+    // (20 points inside the noise), along the top. The wall's edges cross the long step more
+    // than 10 points later at a z far from its own: the crossing check cut it before
+    // 2026-12-20.
+    check_exact_breaks(GENERATE(1, 2, 3, 4, 5),
+                       {{16, 0, 0.2, 0, 0}, {20, 3.4, 0.005, 0, 0.25}, {9, 3.7, 0.2, 5, 0}});
+}
+
 TEST_CASE("split_paths: serpentine whose line step equals the in-line spacing", "[stages][split]") {
     std::vector<P3> pts;
     std::vector<std::uint32_t> truth;
