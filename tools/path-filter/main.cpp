@@ -27,7 +27,8 @@ int scanpath::cli::path_filter_main(int argc, char** argv) {
         "       is flat and grows with the slope s as sqrt(1 + s^2 r^2), r = sigma_xy /\n"
         "       precision from the header (x-y noise turns into z noise on slopes), full from\n"
         "       s ~ 2.8 on; only when the header's precision exceeds 1% of phi. A point moves\n"
-        "       by at most --max-shift (3) x precision.\n"
+        "       in z by at most --max-shift (3) x precision, in x-y by at most --max-shift x\n"
+        "       sigma_xy (the split's noise estimates).\n"
         "--plain replaces them by the plain Laplacian (midpoint of the neighbours) and the\n"
         "plain low-pass, to see what the adaptive filters keep. Each run of surface points\n"
         "between inf-points is filtered on its own; inf-points never move and its end points\n"
@@ -66,8 +67,9 @@ int scanpath::cli::path_filter_main(int argc, char** argv) {
                            "[A])")
                 ->check(CLI::Range(0.0, 1.0));
             app.add_option("--max-shift", opt.max_shift,
-                           "z: move a point by at most this x the header's precision (the "
-                           "split's noise estimate; default 3; 0 = no limit, as [A])")
+                           "move a point by at most this x the header's precision in z and "
+                           "x sigma_xy in x-y (the split's noise estimates; default 3; 0 = "
+                           "no limit, as [A])")
                 ->check(CLI::NonNegativeNumber);
             app.add_flag("--recompute-stats", opt.recompute_stats,
                          "Compute phi, sigma, phi_z, sigma_z from this input's within-path "

@@ -3,6 +3,7 @@
 #include "scanpath/geom/profile_stats.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 namespace scanpath::geom {
 
@@ -31,6 +32,15 @@ void filter_gravitation_xy(const std::vector<PathPoint>& in, std::size_t begin, 
             nu = s > 0 ? std::min(1.0, prm.phi / s) : 1.0;
         }
         const double gx = mx + nu * (p.x - mx), gy = my + nu * (p.y - my);
+        double dx = theta * (gx - p.x), dy = theta * (gy - p.y);
+        const double d = std::hypot(dx, dy);
+        if (prm.max_shift > 0 && d > prm.max_shift) {
+            dx *= prm.max_shift / d;
+            dy *= prm.max_shift / d;
+            out[i].x = p.x + dx;
+            out[i].y = p.y + dy;
+            continue;
+        }
         out[i].x = theta * gx + (1.0 - theta) * p.x;
         out[i].y = theta * gy + (1.0 - theta) * p.y;
     }

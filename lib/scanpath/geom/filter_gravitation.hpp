@@ -10,6 +10,11 @@
 //   ν_i = min(1, φ / (|p_{i−1}p_i| + |p_i p_{i+1}|))      (1 when both steps are 0).
 // Plain Laplacian (--plain): p'_i = m_i (ϑ = 1, ν = 0).
 // Only x and y change; z and the flags are copied. Distances are projected (x–y).
+// Shift limit (beyond [A]): with max_shift > 0 a point moves by at most max_shift in x–y (the
+// displacement is shortened, its direction kept). A point next to a long step — the end of a
+// stretch a reduction thinned out, where ν is small and the neighbours' midpoint lies far
+// away — would otherwise jump towards that midpoint and leave the surface the removed points
+// were on.
 #pragma once
 
 #include "scanpath/core/types.hpp"
@@ -23,6 +28,7 @@ struct GravitationParams {
     double d_b = 0.075; // no adaption above this step, input units (SPEC: 0.075 mm)
     double phi = 0;     // mean step φ of the raw data, input units (> 0 for attraction)
     bool plain = false; // plain Laplacian instead
+    double max_shift = 0; // > 0: x–y displacement at most this, input units (0 = no limit)
 };
 
 // ϕ_dist of SPEC §3. d_b ≤ d_a degenerates to a step at d_a.

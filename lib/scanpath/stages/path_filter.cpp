@@ -33,6 +33,8 @@ PathFilterParams make_path_filter_params(const PathFilterOptions& opt, const geo
     p.lpm.plain = opt.plain;
     if (precision > 0 && std::isfinite(precision))
         p.lpm.max_shift = opt.max_shift * precision;
+    if (sigma_xy > 0 && std::isfinite(sigma_xy) && !opt.plain)
+        p.grav.max_shift = opt.max_shift * sigma_xy;
     if (!(opt.slope_window > 0) || opt.slope_window > 1)
         throw UsageError("--slope-window must be in (0, 1]");
     // Slope-adaptive window only where the noise is measurable (noise-free scans keep [A]'s

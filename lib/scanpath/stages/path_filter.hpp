@@ -47,8 +47,9 @@ struct PathFilterOptions {
                                   // with r = sigma_xy / precision from the header, where the
                                   // noise is measurable (precision > 1% of phi), not with
                                   // plain; 1 = [A]
-    double max_shift = 3.0;       // z moves by at most this x the header's precision (the
-                                  // split's noise estimate); 0 or no precision stat: no limit
+    double max_shift = 3.0;       // z moves by at most this x the header's precision, x-y by
+                                  // at most this x sigma_xy (the split's noise estimates); 0
+                                  // or no such stat: no limit
     bool recompute_stats = false; // ignore the header's φ, σ, φ_z, σ_z (whole-input memory)
     double mm_per_unit = 1.0;     // the data's unit in mm (--units)
     std::string units;            // written to the header's units stat when not empty
