@@ -2,6 +2,8 @@
 
 #include <catch2/catch.hpp>
 
+#include <cmath>
+
 using namespace scanpath;
 using namespace scanpath::geom;
 
@@ -84,4 +86,42 @@ TEST_CASE("filter_gravitation_xy: only the run is written", "[geom]") {
     for (std::size_t i : {0, 1, 2, 5, 6, 7, 8})
         CHECK(out[i].y == in[i].y);
     CHECK(out[3].y != in[3].y);
+}
+
+TEST_CASE("filter_gravitation_xy: the shift limit keeps a point beside a long step in place",
+          "[geom]") {
+    // a reduced path: a close pair at a bend, then a 10 mm chord; without the limit the middle
+    // point jumps almost to the midpoint of its neighbours (ν = φ / 10.02 is small)
+    std::vector<PathPoint> in(3);
+    in[1].x = 0.02;
+    in[2].x = 10.02;
+    in[2].y = 4;
+    GravitationParams prm;
+    prm.phi = 0.2;
+    auto free_run = in;
+    filter_gravitation_xy(in, 0, 3, prm, free_run);
+    CHECK(std::hypot(free_run[1].x - in[1].x, free_run[1].y - in[1].y) > 4);
+    prm.max_shift = 0.03;
+    auto limited = in;
+    filter_gravitation_xy(in, 0, 3, prm, limited);
+    const double dx = limited[1].x - in[1].x, dy = limited[1].y - in[1].y;
+    CHECK(std::hypot(dx, dy) == Approx(0.03));
+    // the direction is the unlimited one's
+    CHECK(dx * (free_run[1].y - in[1].y) - dy * (free_run[1].x - in[1].x) ==
+          Approx(0).margin(1e-12));
+}
+
+TEST_CASE("filter_gravitation_xy: a shift within the limit is bit for bit the unlimited one",
+          "[geom]") {
+    auto in = line_xy(9, 0.01, 0.001);
+    GravitationParams prm;
+    prm.phi = 0.01;
+    auto a = in, b = in;
+    filter_gravitation_xy(in, 0, in.size(), prm, a);
+    prm.max_shift = 1;
+    filter_gravitation_xy(in, 0, in.size(), prm, b);
+    for (std::size_t i = 0; i < in.size(); ++i) {
+        CHECK(a[i].x == b[i].x);
+        CHECK(a[i].y == b[i].y);
+    }
 }
