@@ -724,7 +724,7 @@ Crease find_crease_scales(const std::vector<std::array<double, 3>>& pts,
 
 // The feature points per kind in a grid of cell h (lookups only: no iteration order matters).
 class FeatureGrid {
-  public:
+public:
     FeatureGrid(const EditableTriangulation& tri, double h) : tri_(tri), h_(h) {
         for (std::uint32_t v = 0; v < tri.vertex_count(); ++v)
             if (tri.point(v).feature != FeatureKind::None && is_surface(tri, v))
@@ -748,7 +748,7 @@ class FeatureGrid {
         return false;
     }
 
-  private:
+private:
     using Key = std::tuple<int, long long, long long>;
     Key cell(FeatureKind k, const std::array<double, 2>& q) const {
         return std::make_tuple(k == FeatureKind::Upper ? 0 : 1,
@@ -767,7 +767,7 @@ class FeatureGrid {
 // A trace stops at a feature point of its kind within 0.6 steps, where the fit fails or turns
 // by more than 30 degrees, or at the outside.
 class CreaseTracer {
-  public:
+public:
     CreaseTracer(EditableTriangulation& tri, const CreaseRefineOptions& opt, double R,
                  double cos_bend, double snap, double chord, double chord_min,
                  CreaseRefineResult& res)
@@ -788,7 +788,7 @@ class CreaseTracer {
         res_.dir.resize(tri_.vertex_count(), {0.0, 0.0});
     }
 
-  private:
+private:
     // One trace from seed v in direction sense × its crease direction.
     void trace_from(std::uint32_t v, double sense) {
         const FeatureKind kind = tri_.point(v).feature;
@@ -825,8 +825,8 @@ class CreaseTracer {
         if (tq == kNone || is_outside_triangle(tri_, tq))
             return kNone;
         gather(tri_, nullptr, tri_.tri(tq), q, zc, Rg_, chord_, chord_min_, N_);
-        const Crease cr = find_crease_scales(N_.pts, N_.dist2, kind, opt_, cos_bend_, N_.sub,
-                                             N_.kept);
+        const Crease cr =
+            find_crease_scales(N_.pts, N_.dist2, kind, opt_, cos_bend_, N_.sub, N_.kept);
         if (!cr.ok)
             return kNone;
         d = cr.dir;
@@ -992,7 +992,7 @@ struct CreaseLine {
 // Steps 1-4 for one feature point at a time. They only read the triangulation, so any
 // number of threads may fit points side by side.
 class CreaseFitter {
-  public:
+public:
     CreaseFitter(const EditableTriangulation& tri, const Adjacency& adj,
                  const CreaseRefineOptions& opt, const RefineScales& k)
         : tri_(tri), adj_(adj), opt_(opt), k_(k) {}
@@ -1027,7 +1027,7 @@ class CreaseFitter {
             place_target(v, cr, tg, O);
     }
 
-  private:
+private:
     // Vertices adjacent to u (each once per incident triangle side; duplicates harmless).
     template <class F> void for_neighbours(std::uint32_t u, F&& f) const {
         tri_.for_each_star(u, [&](std::uint32_t t) {
@@ -1098,7 +1098,8 @@ class CreaseFitter {
     }
 
     // Orient the target edge (a < b), snap it onto a vertex or give it the apex z (capped by
-    // max_dz against the path), and record it unless it is v itself.
+    // max_dz against the path, and never on the inner side of the path's chord), and record it
+    // unless it is v itself.
     void place_target(std::uint32_t v, const Crease& cr, Target& tg, Outcome& O) const {
         const PathPoint& pv = tri_.point(v);
         const auto& xv = tri_.xy(v);
@@ -1118,7 +1119,13 @@ class CreaseFitter {
             const double y = xa[1] + tg.lam * (xb[1] - xa[1]) - xv[1];
             const double z_apex = pv.z + cr.A.a * x + cr.A.b * y + cr.A.c;
             const double z_path = pa.z + tg.lam * (pb.z - pa.z);
-            tg.z = std::clamp(z_apex, z_path - k_.max_dz, z_path + k_.max_dz);
+            // a ridge's apex lies above the chord of the samples bracketing it, a valley's
+            // below: an apex on the other side is the fit's bias (a curved wall fitted by a
+            // plane), and the chord is the better guess there
+            const bool upper = pv.feature == FeatureKind::Upper;
+            const bool lower = pv.feature == FeatureKind::Lower;
+            tg.z = std::clamp(z_apex, upper ? z_path : z_path - k_.max_dz,
+                              lower ? z_path : z_path + k_.max_dz);
             O.capped = tg.z != z_apex;
         }
         if (tg.a == tg.b && tg.a == v)
@@ -1250,7 +1257,7 @@ void collect_outcomes(const std::vector<std::uint32_t>& feats, const std::vector
 // Step 5: clear the smooth points and the sources, then mark the targets in (edge,
 // position) order, inserting Steiner vertices on the path edges.
 class TargetPlacer {
-  public:
+public:
     TargetPlacer(EditableTriangulation& tri, double snap, CreaseRefineResult& res)
         : tri_(tri), snap_(snap), res_(res) {}
 
@@ -1285,7 +1292,7 @@ class TargetPlacer {
         }
     }
 
-  private:
+private:
     // Give the feature back to its source (its target could not take it).
     void restore(const Target& t) {
         tri_.point(t.src).feature = t.kind;
