@@ -374,6 +374,10 @@ void add_trim_boundary_options(CLI::App& app, TrimBoundaryState& st) {
     app.add_option("--min-component", opt.min_component_faces,
                    "Where the outline was marked without a plate: drop mesh components of "
                    "fewer faces (default 10; 0 keeps all)");
+    app.add_option("--points", opt.points,
+                   "Audit: how far the points of FILE (the scan, the removed points included: "
+                   "a path stream, e.g. scanpath-split's output, or x y z) lie from the mesh; "
+                   "in the log and the report's \"deviation\"");
     app.add_flag("--keep-frame", st.keep_frame,
                  "Write a scanner-frame mesh in its frame coordinates (u v h) instead of "
                  "world coordinates");
@@ -395,12 +399,17 @@ void resolve_trim_options(TrimBoundaryState& st) {
     parse_mesh_format(st.format);
 }
 
-// The history line without the boundary file's name: that is I/O, not processing, so the
-// same options give the same bytes whatever the file is called.
+// The history line without the boundary file's name and without the --points audit: that is
+// I/O, not processing, so the same options give the same bytes whatever the files are called
+// and whether the mesh was audited.
 std::string history_without_boundary_file(std::string hist) {
     if (auto k = hist.find(" --boundary="); k != std::string::npos) {
         const auto e = hist.find(' ', k + 1);
         hist.replace(k, (e == std::string::npos ? hist.size() : e) - k, " --boundary");
+    }
+    if (auto k = hist.find(" --points="); k != std::string::npos) {
+        const auto e = hist.find(' ', k + 1);
+        hist.erase(k, (e == std::string::npos ? hist.size() : e) - k);
     }
     return hist;
 }

@@ -3,6 +3,7 @@
 #include "scanpath/core/errors.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 namespace scanpath::mesh {
 
@@ -176,6 +177,29 @@ TriangleTree::Hit TriangleTree::nearest(V3 q) const {
         }
     }
     return best;
+}
+
+bool TriangleTree::vertical_offset(V3 q, double& dz) const {
+    bool found = false;
+    visit_xy(q.x, q.y, [&](std::uint32_t fi) {
+        const auto& f = faces_[fi];
+        const V3 a = points_[f[0]], b = points_[f[1]], c = points_[f[2]];
+        const double det = (b.x - a.x) * (c.y - a.y) - (c.x - a.x) * (b.y - a.y);
+        if (det == 0)
+            return; // vertical or degenerate face: no height
+        const double l1 = ((q.x - a.x) * (c.y - a.y) - (c.x - a.x) * (q.y - a.y)) / det;
+        const double l2 = ((b.x - a.x) * (q.y - a.y) - (q.x - a.x) * (b.y - a.y)) / det;
+        const double l0 = 1 - l1 - l2;
+        const double tol = -1e-12;
+        if (l0 < tol || l1 < tol || l2 < tol)
+            return;
+        const double d = q.z - (l0 * a.z + l1 * b.z + l2 * c.z);
+        if (!found || std::fabs(d) < std::fabs(dz)) {
+            dz = d;
+            found = true;
+        }
+    });
+    return found;
 }
 
 } // namespace scanpath::mesh

@@ -63,6 +63,12 @@ public:
         }
     }
 
+    // The height offset q.z − z_T(q.x, q.y) against the triangles T whose x–y projection holds
+    // (q.x, q.y) (closed, barycentric tolerance 1e-12; vertical and degenerate triangles have
+    // no height): the one of smallest magnitude, ties to the first visited. false: no triangle
+    // covers the point.
+    bool vertical_offset(V3 q, double& dz) const;
+
     const std::vector<V3>& points() const { return points_; }
     const std::array<std::uint32_t, 3>& face(std::uint32_t i) const { return faces_[i]; }
     std::size_t size() const { return faces_.size(); }

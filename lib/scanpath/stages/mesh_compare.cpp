@@ -132,32 +132,13 @@ DistanceStats distances_to(const std::vector<V3>& samples, const mesh::TriangleT
 VerticalStats vertical_errors(const std::vector<V3>& samples, const mesh::TriangleTree& tree,
                               const ProgressFn& progress) {
     VerticalStats r;
-    const auto& P = tree.points();
     double sum = 0, sum2 = 0;
     for (std::size_t i = 0; i < samples.size(); ++i) {
         const V3& q = samples[i];
         if (progress && (i & 0xffff) == 0)
             progress("vertical errors", i, samples.size());
-        bool found = false;
         double best = 0;
-        tree.visit_xy(q.x, q.y, [&](std::uint32_t fi) {
-            const auto& f = tree.face(fi);
-            const V3 a = P[f[0]], b = P[f[1]], c = P[f[2]];
-            const double det = (b.x - a.x) * (c.y - a.y) - (c.x - a.x) * (b.y - a.y);
-            if (det == 0)
-                return; // vertical or degenerate face: no height
-            const double l1 = ((q.x - a.x) * (c.y - a.y) - (c.x - a.x) * (q.y - a.y)) / det;
-            const double l2 = ((b.x - a.x) * (q.y - a.y) - (q.x - a.x) * (b.y - a.y)) / det;
-            const double l0 = 1 - l1 - l2;
-            const double tol = -1e-12;
-            if (l0 < tol || l1 < tol || l2 < tol)
-                return;
-            const double dz = q.z - (l0 * a.z + l1 * b.z + l2 * c.z);
-            if (!found || std::fabs(dz) < std::fabs(best)) {
-                best = dz;
-                found = true;
-            }
-        });
+        const bool found = tree.vertical_offset(q, best);
         if (!found) {
             ++r.outside;
             continue;

@@ -5,9 +5,11 @@
 #include "scanpath/features/boundary.hpp"
 #include "scanpath/features/editable_triangulation.hpp"
 #include "scanpath/features/feature_graph.hpp"
+#include "scanpath/features/point_deviation.hpp"
 #include "scanpath/io/format_number.hpp"
 #include "scanpath/io/path_stream.hpp"
 #include "scanpath/io/ply.hpp"
+#include "scanpath/stages/mesh_compare.hpp"
 
 #include <spdlog/spdlog.h>
 
@@ -272,11 +274,103 @@ TrimResult trim(const MeshData& in, MeshData* release, const TrimOptions& opt, i
     return res;
 }
 
+// The points of --points in both coordinate systems: a path stream with frame statistics is
+// in the frame (scanpath-split's output), anything else in the world. A file without ∞ flags
+// (raw x y z) gets the split's plate rule: h at or below the header's z_plate is ∞.
+struct AuditPoints {
+    std::vector<PathPoint> frame, world;
+};
+// The world points mapped into the frame f (flags kept).
+std::vector<PathPoint> in_frame(const Frame& f, const std::vector<PathPoint>& world) {
+    std::vector<std::array<double, 3>> q;
+    q.reserve(world.size());
+    for (const auto& p : world)
+        q.push_back({p.x, p.y, p.z});
+    to_frame(f, q);
+    std::vector<PathPoint> out = world;
+    for (std::size_t i = 0; i < q.size(); ++i) {
+        out[i].x = q[i][0];
+        out[i].y = q[i][1];
+        out[i].z = q[i][2];
+    }
+    return out;
+}
+
+AuditPoints audit_points(const std::string& path, const MeshData& mesh) {
+    MeshData in = read_geometry(path);
+    const Frame f = Frame::read(mesh.header);
+    const bool raw = in.header.kind == "points";
+    AuditPoints a;
+    if (!raw && !Frame::read(in.header).identity()) {
+        a.frame = in.vertices;
+        a.world = std::move(in.vertices);
+        scanpath::to_world(f, a.world);
+    } else {
+        a.world = std::move(in.vertices);
+        a.frame = in_frame(f, a.world);
+    }
+    const auto plate = mesh.header.stat_number("z_plate");
+    if (raw && plate)
+        for (std::size_t i = 0; i < a.frame.size(); ++i)
+            a.frame[i].inf = a.world[i].inf = a.frame[i].z <= *plate;
+    return a;
+}
+
+// The deviation a point may have by design: the reduction's ε plus what path-filter may move
+// it by default (3 × the split's noise estimates, in z and in x–y).
+double deviation_bound(const StreamHeader& h) {
+    constexpr double kFilterShift = 3; // path-filter's default --max-shift
+    const auto stat = [&](const char* k) {
+        const double v = h.stat_number(k).value_or(0.0);
+        return std::isfinite(v) && v > 0 ? v : 0.0;
+    };
+    return stat("epsilon") + kFilterShift * std::hypot(stat("precision"), stat("sigma_xy"));
+}
+
+// --points: the deviation of the scanned points from the trimmed mesh (still in its frame).
+void deviation_step(const MeshData& mesh, const TrimOptions& opt, io::Json& report,
+                    spdlog::logger* log) {
+    report_progress(opt.progress, "point deviation");
+    const AuditPoints pts = audit_points(opt.points, mesh);
+    MeshData world;
+    world.faces = mesh.faces;
+    world.vertices = mesh.vertices;
+    scanpath::to_world(Frame::read(mesh.header), world.vertices);
+    const double eps = mesh.header.stat_number("epsilon").value_or(0.0);
+    const double bound = deviation_bound(mesh.header);
+    const auto d =
+        features::point_deviation(mesh, world, pts.frame, pts.world, bound, opt.progress);
+    if (log)
+        log->info("{}: {} surface points over the mesh ({} outside, {} ∞): distance mean {}, "
+                  "rms {}, max {}; along h rms {}, max {}{}",
+                  opt.points, d.measured, d.outside, d.inf, d.mean, d.rms, d.max, d.h_rms, d.h_max,
+                  bound > 0 ? fmt::format("; {} beyond the bound {}", d.beyond, bound) : "");
+    using ull = unsigned long long;
+    auto& R = report["deviation"];
+    R["points"] = static_cast<ull>(d.points);
+    R["inf"] = static_cast<ull>(d.inf);
+    R["outside"] = static_cast<ull>(d.outside);
+    R["measured"] = static_cast<ull>(d.measured);
+    R["mean"] = d.mean;
+    R["rms"] = d.rms;
+    R["p99"] = d.p99;
+    R["max"] = d.max;
+    for (double c : d.where)
+        R["where"].push_back(c);
+    R["h_rms"] = d.h_rms;
+    R["h_max"] = d.h_max;
+    R["epsilon"] = eps;
+    R["bound"] = bound;
+    R["beyond_bound"] = static_cast<ull>(d.beyond);
+}
+
 } // namespace
 
 TrimResult run_trim_boundary(const MeshData& in, const TrimOptions& opt, io::Json& report,
                              spdlog::logger* log) {
     TrimResult res = trim(in, nullptr, opt, report, log);
+    if (!opt.points.empty())
+        deviation_step(res.mesh, opt, report, log);
     if (opt.world)
         to_world(res);
     return res;
@@ -285,6 +379,8 @@ TrimResult run_trim_boundary(const MeshData& in, const TrimOptions& opt, io::Jso
 TrimResult run_trim_boundary(MeshData&& in, const TrimOptions& opt, io::Json& report,
                              spdlog::logger* log) {
     TrimResult res = trim(in, &in, opt, report, log);
+    if (!opt.points.empty())
+        deviation_step(res.mesh, opt, report, log);
     if (opt.world)
         to_world(res);
     return res;

@@ -52,6 +52,9 @@ struct TrimOptions {
     bool world = true;      // write a scanner-frame mesh in world coordinates (SPEC §9)
     std::size_t min_component_faces = 10; // with the jump rule: drop components with fewer
                                           // faces (islands beside a silhouette)
+    std::string points;     // not empty: measure how far these points (a path stream or an
+                            // x y z file: the scan, the removed points included) lie from the
+                            // result (features::point_deviation; report "deviation")
     ProgressFn progress;    // phases "classifying faces", "half-way split", ... (stderr only)
 };
 

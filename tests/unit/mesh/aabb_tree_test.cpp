@@ -62,3 +62,16 @@ TEST_CASE("TriangleTree: empty and point sets", "[mesh]") {
     CHECK(h.face == 1);
     CHECK(h.dist2 == Approx(0.02));
 }
+
+TEST_CASE("TriangleTree::vertical_offset: the covering face of smallest |dz|", "[mesh]") {
+    // two stacked triangles over the same x-y (a fold) and a vertical one
+    std::vector<mesh::V3> v = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {1, 0, 1},
+                               {0, 1, 1}, {0, 0, 0}, {1, 0, 0}, {1, 0, 1}};
+    mesh::TriangleTree t(v, {{0, 1, 2}, {3, 4, 5}, {6, 7, 8}});
+    double dz = 0;
+    REQUIRE(t.vertical_offset({0.25, 0.25, 0.8}, dz));
+    CHECK(dz == Approx(-0.2));
+    REQUIRE(t.vertical_offset({0.25, 0.25, 0.1}, dz));
+    CHECK(dz == Approx(0.1));
+    CHECK_FALSE(t.vertical_offset({0.9, 0.9, 0}, dz)); // outside the triangles
+}
