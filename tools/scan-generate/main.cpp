@@ -141,7 +141,8 @@ int main(int argc, char** argv) {
     info.default_input = false;
     info.notes =
         "Objects (mm, on a plate at z = 0; docs/generator.md): cylinders (three upright\n"
-        "cylinders), torus-cut (half torus R 30 r 10 with a vertical cut face), roof (L-shaped\n"
+        "cylinders), torus-cut (half torus R 30 r 10 with a vertical cut face), c-torus (the\n"
+        "whole ring cut open by a 60 deg gap: hole and gap are plate), roof (L-shaped\n"
         "hip roof rotated 25 deg, with a valley), piston (79.9 mm piston top: chamfer, bowl,\n"
         "valve pockets), steps (risers and a slope), plane (tilted plane, no plate points).\n"
         "Walls are steep (84 deg), not vertical, so scan lines climb them.\n"
@@ -169,10 +170,11 @@ int main(int argc, char** argv) {
         argc, argv, info,
         [&](CLI::App& app, cli::CommonOptions&) {
             opts["object"] =
-                app.add_option("--object", object,
-                               "cylinders|torus-cut|roof|piston|steps|plane (default cylinders)")
+                app.add_option(
+                       "--object", object,
+                       "cylinders|torus-cut|c-torus|roof|piston|steps|plane (default cylinders)")
                     ->check(CLI::IsMember(
-                        {"cylinders", "torus-cut", "roof", "piston", "steps", "plane"}));
+                        {"cylinders", "torus-cut", "c-torus", "roof", "piston", "steps", "plane"}));
             opts["strategy"] =
                 app.add_option("--strategy", strategy,
                                "raster|zigzag|oblique|meander|cross-raster (default raster)")

@@ -183,6 +183,100 @@ private:
 };
 
 // ----------------------------------------------------------------------------------------
+// CTorus: the upper half of a whole torus ring (R 30, r 10) centred at (50, 40), cut open by
+// removing the 60 deg sector about the +x axis: two steep radial cut faces at +-30 deg fall
+// into the gap. The footprint is a "C": the central hole and the gap are one region of plate.
+class CTorusShape final : public Shape {
+public:
+    CTorusShape() {
+        const double a = kHalfGapDeg * kPi / 180;
+        faces_ = {Face{{std::cos(a), std::sin(a)}, {std::sin(a), -std::cos(a)}, "a"},
+                  Face{{std::cos(a), -std::sin(a)}, {std::sin(a), std::cos(a)}, "b"}};
+    }
+
+    double height(double x, double y) const override {
+        const double u = x - kCx;
+        const double v = y - kCy;
+        if (!in_gap(u, v)) {
+            return section(std::sqrt(u * u + v * v));
+        }
+        double z = 0;
+        for (const Face& f : faces_) { // the wall below each cut edge, falling into the gap
+            const double s = u * f.dir[0] + v * f.dir[1];
+            const double d = u * f.into_gap[0] + v * f.into_gap[1];
+            z = std::max(z, section(s) - wall_slope() * d);
+        }
+        return z;
+    }
+    Rect scan_region() const override { return bbox_of(outline(), kMargin); }
+    std::vector<Curve> creases() const override {
+        std::vector<Curve> out;
+        for (const Face& f : faces_) {
+            out.push_back(
+                make_curve(kUpper, false, face_curve(f, false, true), "cut-edge-" + f.name));
+            out.push_back(
+                make_curve(kLower, false, face_curve(f, true, true), "cut-foot-" + f.name));
+        }
+        const double a0 = kHalfGapDeg * kPi / 180;
+        std::vector<P3> outer;
+        append_arc(outer, kCx, kCy, kR + kr, a0, 2 * kPi - a0, 0, true);
+        out.push_back(make_curve(kLower, false, std::move(outer), "torus-outer-foot"));
+        std::vector<P3> inner;
+        append_arc(inner, kCx, kCy, kR - kr, a0, 2 * kPi - a0, 0, true);
+        out.push_back(make_curve(kLower, false, std::move(inner), "torus-inner-foot"));
+        return out;
+    }
+    std::vector<Curve> outline() const override {
+        // One closed curve around the C: outer foot arc, foot of cut face b inwards, inner
+        // foot arc backwards, foot of cut face a outwards.
+        const double a0 = kHalfGapDeg * kPi / 180;
+        std::vector<P3> pts;
+        append_arc(pts, kCx, kCy, kR + kr, a0, 2 * kPi - a0, 0, false);
+        const std::vector<P3> foot_b = face_curve(faces_[1], true, true); // inner to outer
+        pts.insert(pts.end(), foot_b.rbegin(), foot_b.rend() - 1);
+        append_arc(pts, kCx, kCy, kR - kr, 2 * kPi - a0, a0, 0, false);
+        const std::vector<P3> foot_a = face_curve(faces_[0], true, false);
+        pts.insert(pts.end(), foot_a.begin(), foot_a.end());
+        std::vector<Curve> out;
+        out.push_back(make_curve(kBoundary, true, std::move(pts), "outline"));
+        return out;
+    }
+
+private:
+    struct Face {
+        std::array<double, 2> dir;      // unit vector along the cut plane, away from the centre
+        std::array<double, 2> into_gap; // unit normal of the cut plane pointing into the gap
+        std::string name;
+    };
+    static constexpr double kCx = 50, kCy = 40, kR = 30, kr = 10, kHalfGapDeg = 30;
+    // Height of the torus section at distance s from the axis (0 off the tube).
+    static double section(double s) {
+        const double q = sq(kr) - sq(s - kR);
+        return q > 0 ? std::sqrt(q) : 0.0;
+    }
+    bool in_gap(double u, double v) const {
+        return u > 0 && std::abs(v) < u * std::tan(kHalfGapDeg * kPi / 180);
+    }
+    // The cut edge (foot = false) or the foot of the cut face (foot = true) of face f, from
+    // the inner foot (s = R - r) to the outer (s = R + r); the last vertex only when
+    // include_end. Sampled densely in the section angle (chords would leave the surface).
+    std::vector<P3> face_curve(const Face& f, bool foot, bool include_end) const {
+        const int n = 2000;
+        std::vector<P3> pts;
+        for (int i = 0; i < n + (include_end ? 1 : 0); ++i) {
+            const double phi = -kPi / 2 + kPi * static_cast<double>(i) / n;
+            const double s = kR + kr * std::sin(phi);
+            const double z = (i == 0 || i == n) ? 0.0 : kr * std::cos(phi);
+            const double d = foot ? z / wall_slope() : 0.0;
+            pts.push_back({kCx + s * f.dir[0] + d * f.into_gap[0],
+                           kCy + s * f.dir[1] + d * f.into_gap[1], foot ? 0.0 : z});
+        }
+        return pts;
+    }
+    std::array<Face, 2> faces_;
+};
+
+// ----------------------------------------------------------------------------------------
 // Roof: an L-shaped building with a hip roof (eaves 12 mm, pitch 35 deg), plan rotated 25 deg
 // so no ridge is parallel to a scan axis. In plan coordinates (a, b) the L is the union of
 // the wings A = [0,60] x [0,20] and B = [0,20] x [0,50]; the roof is the max of the two wings'
@@ -497,6 +591,8 @@ std::shared_ptr<const Shape> make_shape(Object object) {
         return std::make_shared<CylindersShape>();
     case Object::TorusCut:
         return std::make_shared<TorusCutShape>();
+    case Object::CTorus:
+        return std::make_shared<CTorusShape>();
     case Object::Roof:
         return std::make_shared<RoofShape>();
     case Object::Piston:

@@ -514,6 +514,8 @@ std::string_view to_string(Object o) {
         return "cylinders";
     case Object::TorusCut:
         return "torus-cut";
+    case Object::CTorus:
+        return "c-torus";
     case Object::Roof:
         return "roof";
     case Object::Piston:
@@ -551,14 +553,14 @@ std::string_view to_string_kind(int kind) {
 }
 
 Object parse_object(std::string_view name) {
-    for (Object o : {Object::Cylinders, Object::TorusCut, Object::Roof, Object::Piston,
-                     Object::Steps, Object::Plane}) {
+    for (Object o : {Object::Cylinders, Object::TorusCut, Object::CTorus, Object::Roof,
+                     Object::Piston, Object::Steps, Object::Plane}) {
         if (name == to_string(o)) {
             return o;
         }
     }
     throw UsageError("unknown object '" + std::string(name) +
-                     "' (cylinders|torus-cut|roof|piston|steps|plane)");
+                     "' (cylinders|torus-cut|c-torus|roof|piston|steps|plane)");
 }
 
 Strategy parse_strategy(std::string_view name) {

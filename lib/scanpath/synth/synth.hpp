@@ -30,7 +30,7 @@ namespace scanpath::synth {
 // from the horizontal. A wall of height h occupies a band h / tan(84°) ≈ 0.105 h wide.
 inline constexpr double kWallAngleDeg = 84.0;
 
-enum class Object { Cylinders, TorusCut, Roof, Piston, Steps, Plane };
+enum class Object { Cylinders, TorusCut, CTorus, Roof, Piston, Steps, Plane };
 
 // Acquisition order. Raster, ZigZag and Meander scan lines parallel to x; Oblique and
 // CrossRaster use ScanSpec::angle_deg.
@@ -109,8 +109,9 @@ Scan generate_scan(const ScanSpec& spec);
 // its x-y positions), seed 1.
 ScanSpec piston_wfig2();
 
-// Names used by the CLI and the truth header: "cylinders", "torus-cut", "roof", "piston",
-// "steps", "plane"; "raster", "zigzag", "oblique", "meander", "cross-raster"; "arc", "projected".
+// Names used by the CLI and the truth header: "cylinders", "torus-cut", "c-torus", "roof",
+// "piston", "steps", "plane"; "raster", "zigzag", "oblique", "meander", "cross-raster"; "arc",
+// "projected".
 std::string_view to_string(Object o);
 std::string_view to_string(Strategy s);
 std::string_view to_string(Sampling s);

@@ -44,8 +44,8 @@ TEST_CASE("densify: no edge longer than max_step and original vertices kept", "[
 }
 
 TEST_CASE("make_shape: curves are dense and closed curves do not repeat", "[synth]") {
-    const Object o =
-        GENERATE(Object::Cylinders, Object::TorusCut, Object::Roof, Object::Piston, Object::Steps);
+    const Object o = GENERATE(Object::Cylinders, Object::TorusCut, Object::CTorus, Object::Roof,
+                              Object::Piston, Object::Steps);
     const auto shape = make_shape(o);
     for (const auto& list : {shape->creases(), shape->outline()}) {
         for (const Curve& c : list) {
@@ -63,8 +63,8 @@ TEST_CASE("make_shape: curves are dense and closed curves do not repeat", "[synt
 }
 
 TEST_CASE("make_shape: the scan region holds the footprint with plate around it", "[synth]") {
-    const Object o =
-        GENERATE(Object::Cylinders, Object::TorusCut, Object::Roof, Object::Piston, Object::Steps);
+    const Object o = GENERATE(Object::Cylinders, Object::TorusCut, Object::CTorus, Object::Roof,
+                              Object::Piston, Object::Steps);
     const auto shape = make_shape(o);
     const Rect r = shape->scan_region();
     for (const Curve& c : shape->outline()) {
@@ -112,6 +112,54 @@ TEST_CASE("TorusCut: half torus with a cut face at x = 75 and a hole", "[synth]"
         prev = z;
     }
     CHECK(worst < 0.2);
+}
+
+TEST_CASE("CTorus: whole ring cut open by a 60 deg gap; hole and gap are plate", "[synth]") {
+    const auto s = make_shape(Object::CTorus);
+    const double pi = 3.141592653589793;
+    CHECK(s->height(50 - 30, 40) == Approx(10)); // tube top, opposite the gap
+    CHECK(s->height(50, 40 + 30) == Approx(10));
+    CHECK(s->height(50, 40 - 30) == Approx(10));
+    CHECK(s->height(50, 40) == 0);      // the hole
+    CHECK(s->height(50 + 30, 40) == 0); // the middle of the gap
+    // Just inside the ring at 31 deg the torus; 1 mm into the gap at 30 deg the steep wall.
+    const double a = 31 * pi / 180;
+    CHECK(s->height(50 + 30 * std::cos(a), 40 + 30 * std::sin(a)) == Approx(10));
+    const double b = 30 * pi / 180;
+    const double wall = s->height(50 + 30 * std::cos(b) + 0.5 * std::sin(b),
+                                  40 + 30 * std::sin(b) - 0.5 * std::cos(b));
+    CHECK(wall == Approx(10 - 0.5 * wall_slope()));
+    // One closed outline; a grid point is on the object when it is inside it.
+    const auto outline = s->outline();
+    REQUIRE(outline.size() == 1);
+    REQUIRE(outline[0].closed);
+    const auto& poly = outline[0].pts;
+    auto inside = [&](double x, double y) {
+        bool in = false;
+        for (std::size_t i = 0, j = poly.size() - 1; i < poly.size(); j = i++) {
+            const auto& p = poly[i];
+            const auto& q = poly[j];
+            if ((p[1] > y) != (q[1] > y) && x < p[0] + (q[0] - p[0]) * (y - p[1]) / (q[1] - p[1])) {
+                in = !in;
+            }
+        }
+        return in;
+    };
+    int mismatches = 0, on_object = 0;
+    for (int i = 0; i <= 200; ++i) {
+        for (int j = 0; j <= 200; ++j) {
+            const double x = 5 + 90.0 * i / 200, y = -5 + 90.0 * j / 200;
+            const bool obj = s->height(x, y) > 0;
+            on_object += obj ? 1 : 0;
+            mismatches += obj != inside(x, y) ? 1 : 0;
+        }
+    }
+    CHECK(on_object > 5000);
+    CHECK(mismatches <= 2); // grid points between an arc and its chord (sagitta 5e-4 mm)
+    const auto cr = s->creases();
+    CHECK(by_label(cr, "cut-edge-a").kind == kUpper);
+    CHECK(by_label(cr, "cut-foot-b").kind == kLower);
+    CHECK(by_label(cr, "torus-inner-foot").kind == kLower);
 }
 
 TEST_CASE("Roof: oblique ridges and a lower valley with eaves at 12 mm", "[synth]") {

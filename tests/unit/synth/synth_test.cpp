@@ -14,8 +14,9 @@ using namespace scanpath::synth;
 
 namespace {
 
-const std::vector<Object> kObjects{Object::Cylinders, Object::TorusCut, Object::Roof,
-                                   Object::Piston,    Object::Steps,    Object::Plane};
+const std::vector<Object> kObjects{Object::Cylinders, Object::TorusCut, Object::CTorus,
+                                   Object::Roof,      Object::Piston,   Object::Steps,
+                                   Object::Plane};
 
 ScanSpec spec_of(Object o, Strategy s, std::size_t n = 20000) {
     ScanSpec sp;
@@ -406,6 +407,7 @@ TEST_CASE("generate_scan: bad specs throw UsageError", "[synth]") {
     CHECK_THROWS_AS(generate_scan(sp), scanpath::UsageError);
     CHECK_THROWS_AS(parse_object("cube"), scanpath::UsageError);
     CHECK(parse_object("torus-cut") == Object::TorusCut);
+    CHECK(parse_object("c-torus") == Object::CTorus);
     CHECK(parse_strategy("cross-raster") == Strategy::CrossRaster);
     CHECK(parse_sampling("projected") == Sampling::Projected);
 }
