@@ -9,6 +9,7 @@
 #include <charconv>
 #include <cmath>
 #include <string>
+#include <utility>
 
 namespace scanpath::io {
 
@@ -156,222 +157,258 @@ void check_last_row(const LineReader& in, bool ours) {
     in.warn(in.line_number(), what);
 }
 
-} // namespace
+// "stats: k=v k=v": key=value tokens separated by blanks only (values may hold commas: the
+// frame's origin and rotation).
+void read_stats(std::string_view t, StreamHeader& h) {
+    for (std::string_view r = t; !r.empty();) {
+        const auto b = r.find_first_not_of(" \t");
+        if (b == std::string_view::npos)
+            break;
+        r.remove_prefix(b);
+        const auto e = std::min(r.find_first_of(" \t"), r.size());
+        const std::string_view kv = r.substr(0, e);
+        r.remove_prefix(e);
+        const auto eq = kv.find('=');
+        if (eq != std::string_view::npos && eq > 0)
+            h.set_stat(kv.substr(0, eq), std::string(kv.substr(eq + 1)));
+    }
+}
 
-MeshData read_ply(LineReader& in) {
-    MeshData m;
-    m.header.kind = "mesh";
+// A header comment: our version line, stats or history (other comments are skipped).
+void read_comment(const LineReader& in, std::string_view line, StreamHeader& h) {
+    std::string_view t = line.substr(line.find("comment") + 7);
+    while (!t.empty() && t.front() == ' ')
+        t.remove_prefix(1);
+    if (t.rfind("scanpath-mesh", 0) == 0) {
+        if (t != "scanpath-mesh v1")
+            throw InputError(in.name(), in.line_number(),
+                             "mesh stream version not supported: " + std::string(t));
+        h.ours = true;
+    } else if (t.rfind("stats:", 0) == 0) {
+        read_stats(t.substr(6), h);
+    } else if (t.rfind("history:", 0) == 0) {
+        std::string_view hs = t.substr(8);
+        while (!hs.empty() && hs.front() == ' ')
+            hs.remove_prefix(1);
+        h.history.emplace_back(hs);
+    }
+}
+
+// One header line after "ply" into els / h; true at end_header.
+bool read_header_line(const LineReader& in, std::string_view line, std::vector<Element>& els,
+                      StreamHeader& h, bool& ascii) {
+    const auto w = ws(line);
+    if (w.empty() || w[0] == "obj_info")
+        return false;
+    if (w[0] == "format") {
+        if (w.size() < 2 || w[1] != "ascii")
+            throw InputError(in.name(), in.line_number(),
+                             "only ASCII PLY is read here (convert binary PLY first)");
+        ascii = true;
+    } else if (w[0] == "comment") {
+        read_comment(in, line, h);
+    } else if (w[0] == "element") {
+        long long c = 0;
+        if (w.size() != 3 || !parse_int(w[2], c) || c < 0)
+            throw InputError(in.name(), in.line_number(), "malformed element line");
+        els.push_back({std::string(w[1]), static_cast<std::uint64_t>(c), {}});
+    } else if (w[0] == "property") {
+        if (els.empty())
+            throw InputError(in.name(), in.line_number(), "property before any element");
+        Prop p;
+        p.list = w.size() >= 2 && w[1] == "list";
+        if (w.size() < (p.list ? 5u : 3u))
+            throw InputError(in.name(), in.line_number(), "malformed property line");
+        p.name = std::string(w.back());
+        els.back().props.push_back(p);
+    } else if (w[0] == "end_header") {
+        return true;
+    } else {
+        throw InputError(in.name(), in.line_number(),
+                         "unexpected PLY header line '" + std::string(w[0]) + "'");
+    }
+    return false;
+}
+
+// The header: "ply", format ascii, comments, elements and their properties, end_header.
+std::vector<Element> read_header(LineReader& in, StreamHeader& h) {
     std::string_view line;
     if (!in.next(line) || line != "ply")
         throw InputError(in.name(), in.line_number() ? in.line_number() : 1,
                          "not a PLY file (expected 'ply')");
     std::vector<Element> els;
     bool ascii = false, ended = false;
-    while (in.next(line)) {
-        auto w = ws(line);
-        if (w.empty())
-            continue;
-        if (w[0] == "format") {
-            if (w.size() < 2 || w[1] != "ascii")
-                throw InputError(in.name(), in.line_number(),
-                                 "only ASCII PLY is read here (convert binary PLY first)");
-            ascii = true;
-        } else if (w[0] == "comment") {
-            std::string_view t = line.substr(line.find("comment") + 7);
-            while (!t.empty() && t.front() == ' ')
-                t.remove_prefix(1);
-            if (t.rfind("scanpath-mesh", 0) == 0) {
-                if (t != "scanpath-mesh v1")
-                    throw InputError(in.name(), in.line_number(),
-                                     "mesh stream version not supported: " + std::string(t));
-                m.header.ours = true;
-            } else if (t.rfind("stats:", 0) == 0) {
-                // key=value tokens separated by blanks only (values may hold commas: the
-                // frame's origin and rotation)
-                std::vector<std::string_view> kvs;
-                for (std::string_view r = t.substr(6); !r.empty();) {
-                    const auto b = r.find_first_not_of(" \t");
-                    if (b == std::string_view::npos)
-                        break;
-                    r.remove_prefix(b);
-                    const auto e = std::min(r.find_first_of(" \t"), r.size());
-                    kvs.push_back(r.substr(0, e));
-                    r.remove_prefix(e);
-                }
-                for (auto kv : kvs) {
-                    auto eq = kv.find('=');
-                    if (eq != std::string_view::npos && eq > 0)
-                        m.header.set_stat(kv.substr(0, eq), std::string(kv.substr(eq + 1)));
-                }
-            } else if (t.rfind("history:", 0) == 0) {
-                std::string_view hs = t.substr(8);
-                while (!hs.empty() && hs.front() == ' ')
-                    hs.remove_prefix(1);
-                m.header.history.emplace_back(hs);
-            }
-        } else if (w[0] == "element") {
-            long long c = 0;
-            if (w.size() != 3 || !parse_int(w[2], c) || c < 0)
-                throw InputError(in.name(), in.line_number(), "malformed element line");
-            els.push_back({std::string(w[1]), static_cast<std::uint64_t>(c), {}});
-        } else if (w[0] == "property") {
-            if (els.empty())
-                throw InputError(in.name(), in.line_number(), "property before any element");
-            Prop p;
-            p.list = w.size() >= 2 && w[1] == "list";
-            if (w.size() < (p.list ? 5u : 3u))
-                throw InputError(in.name(), in.line_number(), "malformed property line");
-            p.name = std::string(w.back());
-            els.back().props.push_back(p);
-        } else if (w[0] == "end_header") {
-            ended = true;
-            break;
-        } else if (w[0] == "obj_info") {
-            continue;
-        } else {
-            throw InputError(in.name(), in.line_number(),
-                             "unexpected PLY header line '" + std::string(w[0]) + "'");
-        }
-    }
+    while (!ended && in.next(line))
+        ended = read_header_line(in, line, els, h, ascii);
     if (!ascii || !ended)
         throw InputError(in.name(), in.line_number(), "incomplete PLY header");
+    return els;
+}
+
+// Where an element's known properties are (-1: absent).
+struct Columns {
+    int x = -1, y = -1, z = -1, inf = -1, feature = -1, value = -1, steiner = -1;
+    int v1 = -1, v2 = -1, kind = -1, list = -1;
+};
+Columns columns_of(const Element& e) {
+    Columns c;
+    const std::pair<const char*, int Columns::*> known[] = {{"x", &Columns::x},
+                                                            {"y", &Columns::y},
+                                                            {"z", &Columns::z},
+                                                            {"inf", &Columns::inf},
+                                                            {"feature", &Columns::feature},
+                                                            {"value", &Columns::value},
+                                                            {"steiner", &Columns::steiner},
+                                                            {"vertex1", &Columns::v1},
+                                                            {"vertex2", &Columns::v2},
+                                                            {"kind", &Columns::kind}};
+    for (std::size_t k = 0; k < e.props.size(); ++k) {
+        const auto& n = e.props[k].name;
+        for (const auto& [name, member] : known)
+            if (n == name)
+                c.*member = static_cast<int>(k);
+        if (e.props[k].list && (n == "vertex_indices" || n == "vertex_index"))
+            c.list = static_cast<int>(k);
+    }
+    return c;
+}
+
+// One row's values: the scalar properties in vals (by property), the face list in list.
+struct Row {
     std::vector<std::string_view> f;
     std::vector<double> vals;
     std::vector<long long> list;
-    // Reserve what the header announces, bounded by what the input can hold (a row takes at
-    // least two bytes), so a lying header cannot make us allocate without limit.
-    auto reserve_for = [&](std::uint64_t count) {
-        const std::uint64_t cap = in.size() ? in.size() / 2 + 1 : (1u << 23);
-        return static_cast<std::size_t>(std::min(count, cap));
-    };
-    for (const auto& e : els) {
-        if (e.name == "vertex")
-            m.vertices.reserve(m.vertices.size() + reserve_for(e.count));
-        else if (e.name == "face")
-            m.faces.reserve(m.faces.size() + reserve_for(e.count));
-        else if (e.name == "edge")
-            m.edges.reserve(m.edges.size() + reserve_for(e.count));
-        int ix = -1, iy = -1, iz = -1, iinf = -1, ifeat = -1, ival = -1, istei = -1;
-        int iv1 = -1, iv2 = -1, ikind = -1, ilist = -1;
-        for (std::size_t k = 0; k < e.props.size(); ++k) {
-            const auto& n = e.props[k].name;
-            const int ik = static_cast<int>(k);
-            if (n == "x")
-                ix = ik;
-            else if (n == "y")
-                iy = ik;
-            else if (n == "z")
-                iz = ik;
-            else if (n == "inf")
-                iinf = ik;
-            else if (n == "feature")
-                ifeat = ik;
-            else if (n == "value")
-                ival = ik;
-            else if (n == "steiner")
-                istei = ik;
-            else if (n == "vertex1")
-                iv1 = ik;
-            else if (n == "vertex2")
-                iv2 = ik;
-            else if (n == "kind")
-                ikind = ik;
-            if (e.props[k].list && (n == "vertex_indices" || n == "vertex_index"))
-                ilist = ik;
-        }
-        const bool is_v = e.name == "vertex", is_f = e.name == "face", is_e = e.name == "edge";
-        if (is_v && (ix < 0 || iy < 0 || iz < 0))
-            throw InputError(in.name(), 0, "PLY vertex element lacks x, y or z");
-        if (is_f && ilist < 0)
-            throw InputError(in.name(), 0, "PLY face element lacks vertex_indices");
-        for (std::uint64_t r = 0; r < e.count; ++r) {
-            if (!in.next(line))
-                throw InputError(in.name(), in.line_number() + 1,
-                                 "truncated PLY: expected " + std::to_string(e.count) + " " +
-                                     e.name + " rows");
-            split_fields(line, f);
-            // Walk properties, expanding lists.
-            std::size_t pos = 0;
-            vals.assign(e.props.size(), 0.0);
-            list.clear();
-            for (std::size_t k = 0; k < e.props.size(); ++k) {
-                if (e.props[k].list) {
-                    long long cnt = 0;
-                    if (pos >= f.size() || !parse_int(f[pos], cnt) || cnt < 0)
-                        throw InputError(in.name(), in.line_number(), "bad list count");
-                    ++pos;
-                    if (static_cast<int>(k) == ilist)
-                        list.clear();
-                    for (long long q = 0; q < cnt; ++q, ++pos) {
-                        long long idx = 0;
-                        if (pos >= f.size() || !parse_int(f[pos], idx))
-                            throw InputError(in.name(), in.line_number(), "bad list entry");
-                        if (static_cast<int>(k) == ilist)
-                            list.push_back(idx);
-                    }
-                } else {
-                    double v = 0;
-                    if (pos >= f.size() || !parse_number_field(f[pos], v) || !std::isfinite(v))
-                        throw InputError(in.name(), in.line_number(),
-                                         "bad value for property '" + e.props[k].name + "'");
-                    vals[k] = v;
-                    ++pos;
-                }
+    double at(int k) const { return vals[static_cast<std::size_t>(k)]; }
+};
+void read_row(const LineReader& in, std::string_view line, const Element& e, int ilist, Row& r) {
+    split_fields(line, r.f);
+    std::size_t pos = 0;
+    r.vals.assign(e.props.size(), 0.0);
+    r.list.clear();
+    for (std::size_t k = 0; k < e.props.size(); ++k) {
+        if (e.props[k].list) {
+            long long cnt = 0;
+            if (pos >= r.f.size() || !parse_int(r.f[pos], cnt) || cnt < 0)
+                throw InputError(in.name(), in.line_number(), "bad list count");
+            ++pos;
+            if (static_cast<int>(k) == ilist)
+                r.list.clear();
+            for (long long q = 0; q < cnt; ++q, ++pos) {
+                long long idx = 0;
+                if (pos >= r.f.size() || !parse_int(r.f[pos], idx))
+                    throw InputError(in.name(), in.line_number(), "bad list entry");
+                if (static_cast<int>(k) == ilist)
+                    r.list.push_back(idx);
             }
-            if (is_v) {
-                PathPoint p;
-                p.x = vals[static_cast<std::size_t>(ix)];
-                p.y = vals[static_cast<std::size_t>(iy)];
-                p.z = vals[static_cast<std::size_t>(iz)];
-                if (iinf >= 0)
-                    p.inf = vals[static_cast<std::size_t>(iinf)] != 0;
-                if (ifeat >= 0) {
-                    const double fv = vals[static_cast<std::size_t>(ifeat)];
-                    p.feature = fv > 0   ? FeatureKind::Upper
-                                : fv < 0 ? FeatureKind::Lower
-                                         : FeatureKind::None;
-                }
-                if (ival >= 0)
-                    p.value = vals[static_cast<std::size_t>(ival)];
-                if (istei >= 0)
-                    p.steiner = vals[static_cast<std::size_t>(istei)] != 0;
-                m.vertices.push_back(p);
-            } else if (is_f) {
-                if (list.size() != 3)
-                    throw InputError(in.name(), in.line_number(),
-                                     "only triangles are supported, found a face with " +
-                                         std::to_string(list.size()) + " vertices");
-                std::array<std::uint32_t, 3> t{};
-                for (int q = 0; q < 3; ++q) {
-                    if (list[static_cast<std::size_t>(q)] < 0 ||
-                        static_cast<std::uint64_t>(list[static_cast<std::size_t>(q)]) >=
-                            m.vertices.size())
-                        throw InputError(in.name(), in.line_number(), "vertex index out of range");
-                    t[static_cast<std::size_t>(q)] =
-                        static_cast<std::uint32_t>(list[static_cast<std::size_t>(q)]);
-                }
-                if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2])
-                    throw InputError(in.name(), in.line_number(),
-                                     "face with a repeated vertex index (a degenerate triangle)");
-                m.faces.push_back(t);
-            } else if (is_e && iv1 >= 0 && iv2 >= 0) {
-                const double a = vals[static_cast<std::size_t>(iv1)];
-                const double bb = vals[static_cast<std::size_t>(iv2)];
-                if (a < 0 || bb < 0 || a >= static_cast<double>(m.vertices.size()) ||
-                    bb >= static_cast<double>(m.vertices.size()))
-                    throw InputError(in.name(), in.line_number(), "edge vertex out of range");
-                MeshEdge me;
-                me.a = static_cast<std::uint32_t>(a);
-                me.b = static_cast<std::uint32_t>(bb);
-                const double kd = ikind >= 0 ? vals[static_cast<std::size_t>(ikind)] : 1;
-                if (!(kd >= 0 && kd <= 4 && kd == std::floor(kd)))
-                    throw InputError(in.name(), in.line_number(),
-                                     "edge kind must be 0, 1, 2, 3 or 4");
-                me.kind = static_cast<EdgeKind>(static_cast<int>(kd));
-                m.edges.push_back(me);
-            }
+        } else {
+            double v = 0;
+            if (pos >= r.f.size() || !parse_number_field(r.f[pos], v) || !std::isfinite(v))
+                throw InputError(in.name(), in.line_number(),
+                                 "bad value for property '" + e.props[k].name + "'");
+            r.vals[k] = v;
+            ++pos;
         }
     }
+}
+
+PathPoint vertex_of(const Row& r, const Columns& c) {
+    PathPoint p;
+    p.x = r.at(c.x);
+    p.y = r.at(c.y);
+    p.z = r.at(c.z);
+    if (c.inf >= 0)
+        p.inf = r.at(c.inf) != 0;
+    if (c.feature >= 0) {
+        const double fv = r.at(c.feature);
+        p.feature = fv > 0 ? FeatureKind::Upper : fv < 0 ? FeatureKind::Lower : FeatureKind::None;
+    }
+    if (c.value >= 0)
+        p.value = r.at(c.value);
+    if (c.steiner >= 0)
+        p.steiner = r.at(c.steiner) != 0;
+    return p;
+}
+
+std::array<std::uint32_t, 3> face_of(const LineReader& in, const Row& r, std::size_t vertices) {
+    if (r.list.size() != 3)
+        throw InputError(in.name(), in.line_number(),
+                         "only triangles are supported, found a face with " +
+                             std::to_string(r.list.size()) + " vertices");
+    std::array<std::uint32_t, 3> t{};
+    for (std::size_t q = 0; q < 3; ++q) {
+        if (r.list[q] < 0 || static_cast<std::uint64_t>(r.list[q]) >= vertices)
+            throw InputError(in.name(), in.line_number(), "vertex index out of range");
+        t[q] = static_cast<std::uint32_t>(r.list[q]);
+    }
+    if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2])
+        throw InputError(in.name(), in.line_number(),
+                         "face with a repeated vertex index (a degenerate triangle)");
+    return t;
+}
+
+MeshEdge edge_of(const LineReader& in, const Row& r, const Columns& c, std::size_t vertices) {
+    const double a = r.at(c.v1), b = r.at(c.v2);
+    const auto n = static_cast<double>(vertices);
+    if (a < 0 || b < 0 || a >= n || b >= n)
+        throw InputError(in.name(), in.line_number(), "edge vertex out of range");
+    MeshEdge me;
+    me.a = static_cast<std::uint32_t>(a);
+    me.b = static_cast<std::uint32_t>(b);
+    const double kd = c.kind >= 0 ? r.at(c.kind) : 1;
+    if (!(kd >= 0 && kd <= 4 && kd == std::floor(kd)))
+        throw InputError(in.name(), in.line_number(), "edge kind must be 0, 1, 2, 3 or 4");
+    me.kind = static_cast<EdgeKind>(static_cast<int>(kd));
+    return me;
+}
+
+// Reserve what the header announces, bounded by what the input can hold (a row takes at
+// least two bytes), so a lying header cannot make us allocate without limit.
+void reserve_element(const LineReader& in, const Element& e, MeshData& m) {
+    const std::uint64_t cap = in.size() ? in.size() / 2 + 1 : (1u << 23);
+    const auto n = static_cast<std::size_t>(std::min(e.count, cap));
+    if (e.name == "vertex")
+        m.vertices.reserve(m.vertices.size() + n);
+    else if (e.name == "face")
+        m.faces.reserve(m.faces.size() + n);
+    else if (e.name == "edge")
+        m.edges.reserve(m.edges.size() + n);
+}
+
+// The rows of one element into m (vertex, face and edge elements; others are read and
+// dropped).
+void read_element(LineReader& in, const Element& e, MeshData& m, Row& row) {
+    reserve_element(in, e, m);
+    const Columns c = columns_of(e);
+    const bool is_v = e.name == "vertex", is_f = e.name == "face", is_e = e.name == "edge";
+    if (is_v && (c.x < 0 || c.y < 0 || c.z < 0))
+        throw InputError(in.name(), 0, "PLY vertex element lacks x, y or z");
+    if (is_f && c.list < 0)
+        throw InputError(in.name(), 0, "PLY face element lacks vertex_indices");
+    std::string_view line;
+    for (std::uint64_t r = 0; r < e.count; ++r) {
+        if (!in.next(line))
+            throw InputError(in.name(), in.line_number() + 1,
+                             "truncated PLY: expected " + std::to_string(e.count) + " " + e.name +
+                                 " rows");
+        read_row(in, line, e, c.list, row);
+        if (is_v)
+            m.vertices.push_back(vertex_of(row, c));
+        else if (is_f)
+            m.faces.push_back(face_of(in, row, m.vertices.size()));
+        else if (is_e && c.v1 >= 0 && c.v2 >= 0)
+            m.edges.push_back(edge_of(in, row, c, m.vertices.size()));
+    }
+}
+
+} // namespace
+
+MeshData read_ply(LineReader& in) {
+    MeshData m;
+    m.header.kind = "mesh";
+    const std::vector<Element> els = read_header(in, m.header);
+    Row row;
+    for (const auto& e : els)
+        read_element(in, e, m, row);
     check_last_row(in, m.header.ours);
     return m;
 }
