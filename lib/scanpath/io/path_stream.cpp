@@ -486,16 +486,10 @@ void PathWriter::hand_on(PathChannel& ch, const Path& path) {
         throw OutputError("cannot write " + out_.name() + ": Broken pipe", true);
 }
 
-void PathWriter::write(const Path& path) {
-    if (!header_written_)
-        write_header();
-    if (PathChannel* ch = out_.channel()) {
-        hand_on(*ch, path);
-        return;
-    }
-    ++paths_;
-    points_ += path.points.size();
-    std::string& b = out_.buf();
+namespace {
+
+// The path's "> key=value ..." line.
+void append_attrs(std::string& b, const Path& path) {
     b += '>';
     for (const auto& [k, v] : path.attrs) {
         b += ' ';
@@ -506,99 +500,123 @@ void PathWriter::write(const Path& path) {
         }
     }
     b += '\n';
-    const std::size_t n_extra = path.points.empty() ? 0 : path.extra.size() / path.points.size();
-    // Usual case: each row formatted into a local buffer and appended once (the same text as
-    // the general loop below).
-    constexpr std::size_t kRow = 1024;
-    if (slot_.size() * 34 + 2 <= kRow) {
-        char row[kRow];
-        auto num = [](char* q, double v) {
-            if (v == 0.0)
-                v = 0.0;
-            if (std::isnan(v)) {
-                *q++ = 'n';
-                *q++ = 'a';
-                *q++ = 'n';
-                return q;
-            }
-            return std::to_chars(q, q + 32, v).ptr;
-        };
-        for (std::size_t i = 0; i < path.points.size(); ++i) {
-            const PathPoint& p = path.points[i];
-            char* q = row;
-            for (std::size_t c = 0; c < slot_.size(); ++c) {
-                if (c)
-                    *q++ = ' ';
-                switch (slot_[c]) {
-                case kX:
-                    q = num(q, p.x);
-                    break;
-                case kY:
-                    q = num(q, p.y);
-                    break;
-                case kZ:
-                    q = num(q, p.z);
-                    break;
-                case kInf:
-                    *q++ = p.inf ? '1' : '0';
-                    break;
-                case kFeature:
-                    q = std::to_chars(q, q + 8, static_cast<int>(p.feature)).ptr;
-                    break;
-                case kValue:
-                    q = num(q, p.value);
-                    break;
-                case kSteiner:
-                    *q++ = p.steiner ? '1' : '0';
-                    break;
-                default: {
-                    const std::size_t k = static_cast<std::size_t>(slot_[c] - kExtra);
-                    q = num(q, k < n_extra ? path.extra[i * n_extra + k] : 0.0);
-                }
-                }
-            }
-            *q++ = '\n';
-            b.append(row, q);
-            if (b.size() >= (1u << 20))
-                out_.flush();
+}
+
+// A shortest round-trip number at q (-0 as 0, NaN as "nan"), as append_number writes it.
+inline char* put_num(char* q, double v) {
+    if (v == 0.0)
+        v = 0.0;
+    if (std::isnan(v)) {
+        *q++ = 'n';
+        *q++ = 'a';
+        *q++ = 'n';
+        return q;
+    }
+    return std::to_chars(q, q + 32, v).ptr;
+}
+
+// Point i's row (columns in slot order, blank separated, newline ended) at q, the usual case:
+// at most 1024 bytes (34 per column).
+char* put_row(char* q, const std::vector<int>& slot, const Path& path, std::size_t i,
+              std::size_t n_extra) {
+    const PathPoint& p = path.points[i];
+    for (std::size_t c = 0; c < slot.size(); ++c) {
+        if (c)
+            *q++ = ' ';
+        switch (slot[c]) {
+        case kX:
+            q = put_num(q, p.x);
+            break;
+        case kY:
+            q = put_num(q, p.y);
+            break;
+        case kZ:
+            q = put_num(q, p.z);
+            break;
+        case kInf:
+            *q++ = p.inf ? '1' : '0';
+            break;
+        case kFeature:
+            q = std::to_chars(q, q + 8, static_cast<int>(p.feature)).ptr;
+            break;
+        case kValue:
+            q = put_num(q, p.value);
+            break;
+        case kSteiner:
+            *q++ = p.steiner ? '1' : '0';
+            break;
+        default: {
+            const std::size_t k = static_cast<std::size_t>(slot[c] - kExtra);
+            q = put_num(q, k < n_extra ? path.extra[i * n_extra + k] : 0.0);
         }
-        out_.maybe_flush();
+        }
+    }
+    *q++ = '\n';
+    return q;
+}
+
+// The same row appended to b, for any number of columns.
+void append_row(std::string& b, const std::vector<int>& slot, const Path& path, std::size_t i,
+                std::size_t n_extra) {
+    const PathPoint& p = path.points[i];
+    for (std::size_t c = 0; c < slot.size(); ++c) {
+        if (c)
+            b += ' ';
+        switch (slot[c]) {
+        case kX:
+            append_number(b, p.x);
+            break;
+        case kY:
+            append_number(b, p.y);
+            break;
+        case kZ:
+            append_number(b, p.z);
+            break;
+        case kInf:
+            b += p.inf ? '1' : '0';
+            break;
+        case kFeature:
+            append_int(b, static_cast<int>(p.feature));
+            break;
+        case kValue:
+            append_number(b, p.value);
+            break;
+        case kSteiner:
+            b += p.steiner ? '1' : '0';
+            break;
+        default: {
+            const std::size_t k = static_cast<std::size_t>(slot[c] - kExtra);
+            append_number(b, k < n_extra ? path.extra[i * n_extra + k] : 0.0);
+        }
+        }
+    }
+    b += '\n';
+}
+
+} // namespace
+
+void PathWriter::write(const Path& path) {
+    if (!header_written_)
+        write_header();
+    if (PathChannel* ch = out_.channel()) {
+        hand_on(*ch, path);
         return;
     }
+    ++paths_;
+    points_ += path.points.size();
+    std::string& b = out_.buf();
+    append_attrs(b, path);
+    const std::size_t n_extra = path.points.empty() ? 0 : path.extra.size() / path.points.size();
+    // Usual case: each row formatted into a local buffer and appended once (the same text as
+    // append_row).
+    constexpr std::size_t kRow = 1024;
+    const bool fits = slot_.size() * 34 + 2 <= kRow;
+    char row[kRow];
     for (std::size_t i = 0; i < path.points.size(); ++i) {
-        const PathPoint& p = path.points[i];
-        for (std::size_t c = 0; c < slot_.size(); ++c) {
-            if (c)
-                b += ' ';
-            switch (slot_[c]) {
-            case kX:
-                append_number(b, p.x);
-                break;
-            case kY:
-                append_number(b, p.y);
-                break;
-            case kZ:
-                append_number(b, p.z);
-                break;
-            case kInf:
-                b += p.inf ? '1' : '0';
-                break;
-            case kFeature:
-                append_int(b, static_cast<int>(p.feature));
-                break;
-            case kValue:
-                append_number(b, p.value);
-                break;
-            case kSteiner:
-                b += p.steiner ? '1' : '0';
-                break;
-            default: {
-                const std::size_t k = static_cast<std::size_t>(slot_[c] - kExtra);
-                append_number(b, k < n_extra ? path.extra[i * n_extra + k] : 0.0);
-            }
-            }
-        }
-        b += '\n';
+        if (fits)
+            b.append(row, put_row(row, slot_, path, i, n_extra));
+        else
+            append_row(b, slot_, path, i, n_extra);
         if (b.size() >= (1u << 20))
             out_.flush();
     }
