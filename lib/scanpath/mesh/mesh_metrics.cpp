@@ -123,8 +123,11 @@ BoundaryChains boundary_loops(const MeshData& m, const EdgeTable& et) {
     return r;
 }
 
-MeshDefects mesh_defects(const MeshData& m, const EdgeTable& et) {
-    MeshDefects r;
+namespace {
+
+// Repeated-index, degenerate (twice the area ≤ 1e-12 diag²) and duplicate faces; isolated
+// vertices.
+void face_defects(const MeshData& m, MeshDefects& r) {
     const double diag = bounding_box(m).diagonal();
     const double eps = 1e-12 * diag * diag;
     const std::size_t nv = m.vertices.size();
@@ -152,13 +155,11 @@ MeshDefects mesh_defects(const MeshData& m, const EdgeTable& et) {
             ++r.duplicate_faces;
     for (std::size_t v = 0; v < nv; ++v)
         r.isolated_vertices += used[v] ? 0u : 1u;
-    for (std::size_t e = 0; e < et.edges.size(); ++e) {
-        if (et.face_count[e] > 2)
-            ++r.non_manifold_edges;
-        else if (et.face_count[e] == 2 && et.forward[e] != 1)
-            ++r.inconsistent_edges;
-    }
-    // Union-find over faces (components), and per vertex over its incident faces (fans).
+}
+
+// Components: union-find over the faces sharing an edge (the edge table holds only the first
+// two faces of an edge, so every face of an edge is linked by a pass over sorted half-edges).
+std::size_t face_components(const MeshData& m) {
     const std::size_t nf = m.faces.size();
     std::vector<std::uint32_t> parent(nf);
     std::iota(parent.begin(), parent.end(), 0u);
@@ -169,8 +170,6 @@ MeshDefects mesh_defects(const MeshData& m, const EdgeTable& et) {
         }
         return x;
     };
-    // Faces sharing an edge: the edge table holds only the first two faces; link every face
-    // of an edge by a second pass over half-edges.
     std::vector<std::array<std::uint32_t, 3>> half; // (min, max, face)
     half.reserve(3 * nf);
     for (std::size_t fi = 0; fi < nf; ++fi) {
@@ -190,26 +189,46 @@ MeshDefects mesh_defects(const MeshData& m, const EdgeTable& et) {
             if (p != q)
                 parent[std::max(p, q)] = std::min(p, q);
         }
+    std::size_t n = 0;
     for (std::size_t fi = 0; fi < nf; ++fi)
         if (!has_repeated_index(m.faces[fi]) && find(static_cast<std::uint32_t>(fi)) == fi)
-            ++r.components;
-    // Non-manifold vertices: faces around v connected through edges containing v.
-    std::vector<std::uint32_t> start(nv + 1, 0);
+            ++n;
+    return n;
+}
+
+// The faces around each vertex (CSR: inc[start[v] .. start[v+1])), repeated-index faces left
+// out.
+struct VertexFaces {
+    std::vector<std::uint32_t> start, inc;
+};
+VertexFaces vertex_faces(const MeshData& m) {
+    const std::size_t nv = m.vertices.size(), nf = m.faces.size();
+    VertexFaces vf;
+    vf.start.assign(nv + 1, 0);
     for (const auto& f : m.faces)
         if (!has_repeated_index(f))
             for (auto v : f)
-                ++start[v + 1];
+                ++vf.start[v + 1];
     for (std::size_t v = 0; v < nv; ++v)
-        start[v + 1] += start[v];
-    std::vector<std::uint32_t> inc(start[nv]), fill(start.begin(), start.end() - 1);
+        vf.start[v + 1] += vf.start[v];
+    vf.inc.resize(vf.start[nv]);
+    std::vector<std::uint32_t> fill(vf.start.begin(), vf.start.end() - 1);
     for (std::size_t fi = 0; fi < nf; ++fi)
         if (!has_repeated_index(m.faces[fi]))
             for (auto v : m.faces[fi])
-                inc[fill[v]++] = static_cast<std::uint32_t>(fi);
+                vf.inc[fill[v]++] = static_cast<std::uint32_t>(fi);
+    return vf;
+}
+
+// Non-manifold vertices: more than one fan of faces around v (faces linked through the edges
+// at v).
+std::size_t non_manifold_vertices(const MeshData& m) {
+    const VertexFaces vf = vertex_faces(m);
     std::vector<std::uint32_t> lp;
     std::vector<std::array<std::uint32_t, 2>> opp; // (other vertex, local face)
-    for (std::size_t v = 0; v < nv; ++v) {
-        const std::uint32_t n = start[v + 1] - start[v];
+    std::size_t count = 0;
+    for (std::size_t v = 0; v < m.vertices.size(); ++v) {
+        const std::uint32_t n = vf.start[v + 1] - vf.start[v];
         if (n < 2)
             continue;
         lp.resize(n);
@@ -221,7 +240,7 @@ MeshDefects mesh_defects(const MeshData& m, const EdgeTable& et) {
         };
         opp.clear();
         for (std::uint32_t j = 0; j < n; ++j)
-            for (auto w : m.faces[inc[start[v] + j]])
+            for (auto w : m.faces[vf.inc[vf.start[v] + j]])
                 if (w != v)
                     opp.push_back({w, j});
         std::sort(opp.begin(), opp.end());
@@ -235,8 +254,24 @@ MeshDefects mesh_defects(const MeshData& m, const EdgeTable& et) {
         for (std::uint32_t j = 0; j < n; ++j)
             fans += lfind(j) == j ? 1u : 0u;
         if (fans > 1)
-            ++r.non_manifold_vertices;
+            ++count;
     }
+    return count;
+}
+
+} // namespace
+
+MeshDefects mesh_defects(const MeshData& m, const EdgeTable& et) {
+    MeshDefects r;
+    face_defects(m, r);
+    for (std::size_t e = 0; e < et.edges.size(); ++e) {
+        if (et.face_count[e] > 2)
+            ++r.non_manifold_edges;
+        else if (et.face_count[e] == 2 && et.forward[e] != 1)
+            ++r.inconsistent_edges;
+    }
+    r.components = face_components(m);
+    r.non_manifold_vertices = non_manifold_vertices(m);
     return r;
 }
 
