@@ -6,13 +6,14 @@
 #include "scanpath/io/path_stream.hpp"
 #include "scanpath/io/ply.hpp"
 #include "scanpath/mesh/openmesh_io.hpp"
-#include "scanpath/stages/scan_plot.hpp"
+#include "scanpath/plot/views.hpp"
 
 #include <memory>
 
 namespace {
 
 using namespace scanpath;
+using namespace scanpath::plot;
 
 bool parse_range(const std::string& s, long long& a, long long& b) {
     const auto sep = s.find_first_of(":-", 1);

@@ -1,5 +1,5 @@
 #include "scanpath/core/errors.hpp"
-#include "scanpath/stages/scan_plot.hpp"
+#include "scanpath/plot/views.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -12,6 +12,7 @@
 #include "../mesh/mesh_test_util.hpp"
 
 using namespace scanpath;
+using namespace scanpath::plot;
 
 namespace {
 

@@ -1,4 +1,4 @@
-// scan_plot.hpp: SVG pictures of every stage — top view of paths (and a mesh), profile view
+// views.hpp: SVG pictures of every stage — top view of paths (and a mesh), profile view
 // of paths with their valuations, shaded view of a mesh.
 //
 // plot_top      x–y view, equal scale. Paths one colour each (8 colours cycled by path order),
@@ -26,6 +26,7 @@
 //               size depends on the picture size, not on the mesh size.
 // Determinism: same input and options → same bytes (plot/svg.hpp).
 // Memory: whole input.
+// Code: plan_view.cpp, profile_view.cpp, shaded_view.cpp; what they share in view_layout.*.
 #pragma once
 
 #include "scanpath/core/mesh_data.hpp"
@@ -35,7 +36,7 @@
 #include <string>
 #include <vector>
 
-namespace scanpath {
+namespace scanpath::plot {
 
 struct ScanPlotOptions {
     double width = 900;       // page width, px
@@ -62,4 +63,4 @@ std::string plot_profile(const std::vector<Path>& paths, const StreamHeader& hea
 
 std::string plot_shaded(const MeshData& mesh, const ScanPlotOptions& opt);
 
-} // namespace scanpath
+} // namespace scanpath::plot
