@@ -399,8 +399,8 @@ struct Triangulation::SegmentProbe {
     double dxab, dyab, len2, snap;
 
     SegmentProbe(const Triangulation& tr, std::uint32_t a, std::uint32_t b)
-        : t(tr), ax(tr.x(a)), ay(tr.y(a)), bx(tr.x(b)), by(tr.y(b)), dxab(bx - ax),
-          dyab(by - ay), len2(dxab * dxab + dyab * dyab), snap(tr.snap_distance()) {}
+        : t(tr), ax(tr.x(a)), ay(tr.y(a)), bx(tr.x(b)), by(tr.y(b)), dxab(bx - ax), dyab(by - ay),
+          len2(dxab * dxab + dyab * dyab), snap(tr.snap_distance()) {}
 
     // Which side of a→b q lies on (exact): > 0 left, < 0 right, 0 on the line.
     int side(std::uint32_t q) const { return geom::orient2d(ax, ay, bx, by, t.x(q), t.y(q)); }
@@ -417,7 +417,12 @@ struct Triangulation::SegmentProbe {
         if (!(tt > 0 && tt < len2))
             return false;
         const double area = dxab * qy - dyab * qx;
-        return area * area <= snap * snap * len2;
+        const double lhs = area * area, rhs = snap * snap * len2;
+        if (std::isfinite(lhs) && std::isfinite(rhs))
+            return lhs <= rhs;
+        // coordinates near the readers' limit (1e100) overflow the squares: inf <= inf made
+        // every vertex "near" and the forcing split forever (fuzz_triangulate, 2026-12-20)
+        return std::fabs(area) <= snap * std::sqrt(len2);
     }
 };
 
@@ -635,7 +640,8 @@ void Triangulation::restore_delaunay(std::vector<std::array<std::uint32_t, 2>>& 
 }
 
 std::array<std::uint32_t, 2>
-Triangulation::flip_queueing_sides(std::uint32_t e, std::vector<std::array<std::uint32_t, 2>>& stack) {
+Triangulation::flip_queueing_sides(std::uint32_t e,
+                                   std::vector<std::array<std::uint32_t, 2>>& stack) {
     const std::uint32_t u = tri_[e], w = tri_[next_he(e)];
     const std::uint32_t c = tri_[prev_he(e)], d = tri_[prev_he(twin_[e])];
     flip(e);

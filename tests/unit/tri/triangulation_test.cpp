@@ -118,3 +118,23 @@ TEST_CASE("triangulate_paths: raster with crossing raster", "[tri]") {
     for (const auto& v : r.vertices)
         REQUIRE(std::isfinite(v.z));
 }
+
+TEST_CASE("triangulate_paths: huge coordinates beside a 5e6 offset (fuzz finding)", "[tri]") {
+    // fuzz_triangulate, 2026-12-20: scale 1e95 with a 5e6 offset; the edge forcing did not
+    // terminate (InternalError after 2^24 steps)
+    const double s = 1e95, o = 5e6;
+    auto pt = [&](double x, double y, double z, bool inf) {
+        PathPoint p;
+        p.x = o + x * s;
+        p.y = o + y * s;
+        p.z = z * s;
+        p.inf = inf;
+        return p;
+    };
+    std::vector<Path> paths(2);
+    paths[0].points = {pt(-1894, -11254, 12165, true)};
+    paths[1].points = {pt(8660, -149, -1, true), pt(213, -26880, -8715, false),
+                       pt(-256, -1, -49, false), pt(-9, 0, 0, false)};
+    const auto r = triangulate_paths(paths, {});
+    REQUIRE(testgen::check_path_edges(paths, r, 1e-9).empty());
+}
