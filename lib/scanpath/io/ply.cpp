@@ -280,7 +280,11 @@ struct Row {
     std::vector<long long> list;
     double at(int k) const { return vals[static_cast<std::size_t>(k)]; }
 };
-void read_row(const LineReader& in, std::string_view line, const Element& e, int ilist, Row& r) {
+// flatten: the integer parser inlined here, as it was in the one-piece reader (callgrind on
+// the 1M bench mesh, 2026-12-20: 873M instructions for reading it without, 750M with; 718M
+// before the cut).
+[[gnu::flatten]] void read_row(const LineReader& in, std::string_view line, const Element& e,
+                               int ilist, Row& r) {
     split_fields(line, r.f);
     std::size_t pos = 0;
     r.vals.assign(e.props.size(), 0.0);
