@@ -418,10 +418,12 @@ struct Triangulation::SegmentProbe {
             return false;
         const double area = dxab * qy - dyab * qx;
         const double lhs = area * area, rhs = snap * snap * len2;
-        if (std::isfinite(lhs) && std::isfinite(rhs))
+        if (std::isfinite(lhs) && std::isfinite(rhs) && (area == 0 || std::isnormal(lhs)) &&
+            (snap == 0 || std::isnormal(rhs)))
             return lhs <= rhs;
-        // coordinates near the readers' limit (1e100) overflow the squares: inf <= inf made
-        // every vertex "near" and the forcing split forever (fuzz_triangulate, 2026-12-20)
+        // coordinates near the readers' limits (1e100, 1e-100) overflow or underflow the
+        // squares: inf <= inf or 0 <= 0 made every vertex "near" and the forcing split forever
+        // (fuzz_triangulate, 2026-12-20); the unsquared form stays in range
         return std::fabs(area) <= snap * std::sqrt(len2);
     }
 };

@@ -138,3 +138,24 @@ TEST_CASE("triangulate_paths: huge coordinates beside a 5e6 offset (fuzz finding
     const auto r = triangulate_paths(paths, {});
     REQUIRE(testgen::check_path_edges(paths, r, 1e-9).empty());
 }
+
+TEST_CASE("triangulate_paths: coordinates of 1e-92 (fuzz finding)", "[tri]") {
+    // fuzz_triangulate, 2026-12-20: scale 1e-96; the squares of the near-segment test
+    // underflowed to 0 <= 0 and the edge forcing did not terminate
+    const double s = 1e-96;
+    auto pt = [&](double x, double y, double z, bool inf) {
+        PathPoint p;
+        p.x = x * s;
+        p.y = y * s;
+        p.z = z * s;
+        p.inf = inf;
+        return p;
+    };
+    std::vector<Path> paths(3);
+    paths[0].points = {pt(25957, 31333, -129, true)};
+    paths[1].points = {pt(-1, 3608, 25957, true)};
+    paths[2].points = {pt(25957, 1280, 32634, true), pt(-1, 0, 0, false), pt(0, 4352, 4, false),
+                       pt(10, 0, 0, false)};
+    const auto r = triangulate_paths(paths, {});
+    REQUIRE(testgen::check_path_edges(paths, r, 1e-9).empty());
+}
