@@ -2,13 +2,13 @@
 // acceptance figures of issue 6 (crease coverage, boundary error, vertical RMS).
 #include "scanpath/cli/tool_main.hpp"
 #include "scanpath/core/errors.hpp"
-#include "scanpath/features/boundary.hpp"
 #include "scanpath/features/editable_triangulation.hpp"
 #include "scanpath/features/mesh_accuracy.hpp"
 #include "scanpath/io/format_number.hpp"
 #include "scanpath/io/ply.hpp"
 #include "scanpath/synth/synth.hpp"
 #include "scanpath/synth/truth_io.hpp"
+#include "scanpath/trim/boundary.hpp"
 
 #include <cmath>
 
@@ -198,9 +198,9 @@ int main(int argc, char** argv) {
                                          "--trim-max-edge needs phi: give --phi");
                     p = *s;
                 }
-                m = features::keep_faces(
-                    m, features::classify_faces(m, trim_inf,
-                                                trim_max_edge > 0 ? trim_max_edge * p : 0));
+                m = trim::keep_faces(
+                    m,
+                    trim::classify_faces(m, trim_inf, trim_max_edge > 0 ? trim_max_edge * p : 0));
             }
             if (!write_mesh.empty()) {
                 io::Output o(write_mesh);

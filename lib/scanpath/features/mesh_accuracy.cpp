@@ -1,6 +1,6 @@
 #include "scanpath/features/mesh_accuracy.hpp"
 
-#include "scanpath/features/boundary.hpp"
+#include "scanpath/trim/boundary.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -224,7 +224,7 @@ BoundaryError boundary_error(const MeshData& m, const std::vector<TruthCurve>& o
         for (const auto& q : sg)
             ext = std::max({ext, std::fabs(q[0] - segs[0][0][0]), std::fabs(q[1] - segs[0][0][1])});
     SegGrid grid(segs, std::max(cell, ext / 32));
-    const auto loops = boundary_loops(m);
+    const auto loops = trim::boundary_loops(m);
     res.loops = loops.size();
     double wsum = 0, dsum = 0;
     for (const auto& l : loops)

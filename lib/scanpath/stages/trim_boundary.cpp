@@ -2,14 +2,14 @@
 
 #include "scanpath/core/errors.hpp"
 #include "scanpath/core/frame.hpp"
-#include "scanpath/features/boundary.hpp"
 #include "scanpath/features/editable_triangulation.hpp"
 #include "scanpath/features/feature_graph.hpp"
-#include "scanpath/features/point_deviation.hpp"
 #include "scanpath/io/format_number.hpp"
 #include "scanpath/io/path_stream.hpp"
 #include "scanpath/io/ply.hpp"
 #include "scanpath/stages/mesh_compare.hpp"
+#include "scanpath/trim/boundary.hpp"
+#include "scanpath/trim/point_deviation.hpp"
 
 #include <spdlog/spdlog.h>
 
@@ -39,7 +39,7 @@ std::optional<JumpRule> jump_rule(const StreamHeader& h, const TrimOptions& opt)
 // Drop the notch triangles that would span a depth jump.
 void drop_jump_triangles(const MeshData& m, std::vector<std::array<std::uint32_t, 3>>& extra,
                          const JumpRule& j) {
-    const features::JumpTest jump(m, j.precision, j.sigmas, j.slope, j.local);
+    const trim::JumpTest jump(m, j.precision, j.sigmas, j.slope, j.local);
     extra.erase(std::remove_if(extra.begin(), extra.end(),
                                [&](const std::array<std::uint32_t, 3>& t) {
                                    return jump(t[0], t[1]) || jump(t[1], t[2]) || jump(t[2], t[0]);
@@ -108,20 +108,19 @@ double given_path_spacing(const MeshData& in, const TrimOptions& opt) {
 // Face classes (SPEC §8): ∞-points, ∞-edges, long edges, depth jumps, bridges; the counts.
 std::vector<std::uint8_t> classify(const MeshData& in, const TrimOptions& opt,
                                    const std::optional<JumpRule>& jumps, TrimFigures& f) {
-    auto cls = features::classify_faces(in, opt.use_inf && f.has_inf, f.max_len);
-    f.by_jump =
-        jumps ? features::remove_jump_faces(in, cls,
-                                            features::JumpTest(in, jumps->precision, jumps->sigmas,
+    auto cls = trim::classify_faces(in, opt.use_inf && f.has_inf, f.max_len);
+    f.by_jump = jumps ? trim::remove_jump_faces(in, cls,
+                                                trim::JumpTest(in, jumps->precision, jumps->sigmas,
                                                                jumps->slope, jumps->local))
-              : 0;
+                      : 0;
     if (opt.use_inf && f.has_inf && opt.span_factor > 0)
-        features::peel_bridges(in, cls, opt.span_factor * f.S);
+        trim::peel_bridges(in, cls, opt.span_factor * f.S);
     for (auto c : cls) {
-        f.removed += c != features::kKeep;
-        f.by_inf_point += (c & features::kInfPoint) != 0;
-        f.by_inf_edge += (c & features::kInfEdge) != 0;
-        f.by_length += (c & features::kLongEdge) != 0;
-        f.by_span += (c & features::kSpan) != 0;
+        f.removed += c != trim::kKeep;
+        f.by_inf_point += (c & trim::kInfPoint) != 0;
+        f.by_inf_edge += (c & trim::kInfEdge) != 0;
+        f.by_length += (c & trim::kLongEdge) != 0;
+        f.by_span += (c & trim::kSpan) != 0;
     }
     return cls;
 }
@@ -136,7 +135,7 @@ bool half_way_step(const MeshData& in, const TrimOptions& opt, std::vector<std::
     // Foot split only where the noise is not measurable (noise-free scans: the ∞-points are
     // plate points; with noise the classification band hides the wall's lowest part and
     // half-way does better, measured in docs/trim-boundary.md).
-    features::FootSplit fs;
+    trim::FootSplit fs;
     const auto prec = in.header.stat_number("precision");
     const auto phi = in.header.stat_number("phi");
     const bool noise_free = prec && phi && *phi > 0 && *prec >= 0 && std::isfinite(*prec) &&
@@ -144,7 +143,7 @@ bool half_way_step(const MeshData& in, const TrimOptions& opt, std::vector<std::
     fs.enabled = opt.foot && noise_free;
     report_progress(opt.progress, "half-way split");
     f.slope = noise_free || !prec ? opt.half_way_slope : opt.half_way_slope_noisy;
-    refined = features::split_half_way(in, cls, opt.half_way_factor * f.S, &f.split, f.slope, fs);
+    refined = trim::split_half_way(in, cls, opt.half_way_factor * f.S, &f.split, f.slope, fs);
     f.foot_used = fs.enabled;
     return true;
 }
@@ -159,7 +158,7 @@ std::vector<std::array<std::uint32_t, 3>> fill_step(const MeshData& base, const 
         return extra;
     f.fill_len = opt.fill_factor * f.S;
     report_progress(opt.progress, "filling notches");
-    extra = features::fill_notches(base, cls, f.fill_len);
+    extra = trim::fill_notches(base, cls, f.fill_len);
     if (jumps)
         drop_jump_triangles(base, extra, *jumps);
     f.filled = extra.size();
@@ -172,13 +171,13 @@ MeshData keep_step(const MeshData& base, const std::vector<std::uint8_t>& cls,
                    const TrimOptions& opt, std::vector<std::vector<std::uint32_t>>& loops,
                    TrimFigures& f) {
     report_progress(opt.progress, "boundary loops");
-    MeshData mesh = features::keep_faces(base, cls, extra, &loops);
+    MeshData mesh = trim::keep_faces(base, cls, extra, &loops);
     if (jumps && opt.min_component_faces > 0) {
-        const auto drop = features::small_components(mesh, opt.min_component_faces);
+        const auto drop = trim::small_components(mesh, opt.min_component_faces);
         for (auto d : drop)
             f.islands += d;
         if (f.islands)
-            mesh = features::keep_faces(mesh, drop, {}, &loops);
+            mesh = trim::keep_faces(mesh, drop, {}, &loops);
     }
     if (f.max_len > 0)
         mesh.header.set_stat("trim_max_edge", f.max_len);
@@ -239,8 +238,8 @@ void trim_report(io::Json& R, const TrimFigures& f, const TrimResult& res, bool 
 
 // run_trim_boundary; `release` (null, or the input itself) is emptied once the half-way copy
 // replaces the input, so that the later steps reuse its memory.
-TrimResult trim(const MeshData& in, MeshData* release, const TrimOptions& opt, io::Json& report,
-                spdlog::logger* log) {
+TrimResult trim_mesh(const MeshData& in, MeshData* release, const TrimOptions& opt,
+                     io::Json& report, spdlog::logger* log) {
     TrimFigures f;
     f.faces_in = in.faces.size();
     f.has_inf = has_inf_marks(in);
@@ -338,8 +337,7 @@ void deviation_step(const MeshData& mesh, const TrimOptions& opt, io::Json& repo
     scanpath::to_world(Frame::read(mesh.header), world.vertices);
     const double eps = mesh.header.stat_number("epsilon").value_or(0.0);
     const double bound = deviation_bound(mesh.header);
-    const auto d =
-        features::point_deviation(mesh, world, pts.frame, pts.world, bound, opt.progress);
+    const auto d = trim::point_deviation(mesh, world, pts.frame, pts.world, bound, opt.progress);
     if (log)
         log->info("{}: {} surface points over the mesh ({} outside, {} ∞): distance mean {}, "
                   "rms {}, max {}; along h rms {}, max {}{}",
@@ -368,7 +366,7 @@ void deviation_step(const MeshData& mesh, const TrimOptions& opt, io::Json& repo
 
 TrimResult run_trim_boundary(const MeshData& in, const TrimOptions& opt, io::Json& report,
                              spdlog::logger* log) {
-    TrimResult res = trim(in, nullptr, opt, report, log);
+    TrimResult res = trim_mesh(in, nullptr, opt, report, log);
     if (!opt.points.empty())
         deviation_step(res.mesh, opt, report, log);
     if (opt.world)
@@ -378,7 +376,7 @@ TrimResult run_trim_boundary(const MeshData& in, const TrimOptions& opt, io::Jso
 
 TrimResult run_trim_boundary(MeshData&& in, const TrimOptions& opt, io::Json& report,
                              spdlog::logger* log) {
-    TrimResult res = trim(in, &in, opt, report, log);
+    TrimResult res = trim_mesh(in, &in, opt, report, log);
     if (!opt.points.empty())
         deviation_step(res.mesh, opt, report, log);
     if (opt.world)

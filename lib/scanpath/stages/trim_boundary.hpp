@@ -6,10 +6,10 @@
 //          triangle with an edge longer than max_edge × φ (x–y length, φ from the header; the
 //          heuristic [A] compares against). use_inf = false applies the length rule alone.
 //          Then (beyond [A], with the ∞ rule) faces bridging an ∞ region past its single
-//          ∞-edge are peeled (features::peel_bridges), the faces at the boundary are split
-//          half-way between their surface and ∞ vertices (features::split_half_way), and notches of
+//          ∞-edge are peeled (trim::peel_bridges), the faces at the boundary are split
+//          half-way between their surface and ∞ vertices (trim::split_half_way), and notches of
 //          the boundary that hold no vertex at all — no ∞ evidence — are filled
-//          (features::fill_notches).
+//          (trim::fill_notches).
 // Output:  the kept triangles (unused vertices dropped, order kept; boundary edges tagged
 //          EdgeKind::Boundary unless they are feature edges), and the boundary loops as paths
 //          (closed: the first point repeated at the end, attribute closed=1).
@@ -35,7 +35,7 @@ struct TrimOptions {
     bool use_inf = true;    // remove triangles at ∞-points / ∞-edges
     double max_edge = 0;    // > 0: remove triangles with an edge longer than max_edge × φ
     double phi = 0;         // φ override (input units); 0 = header stat phi
-    bool fill = true;       // fill boundary notches free of ∞ evidence (features::fill_notches)
+    bool fill = true;       // fill boundary notches free of ∞ evidence (trim::fill_notches)
     double fill_factor = 2; // ... whose new edge is at most this × the path spacing
     bool half_way = true;   // split boundary faces half-way between surface and ∞ vertices
     double half_way_factor = 2; // ... whose surface–∞ edges are at most this × the path spacing
@@ -43,18 +43,18 @@ struct TrimOptions {
                                 // on scans without measurable noise,
     double half_way_slope_noisy = 4; // ... this one where the header's precision > 1% of phi
     bool foot = true;                // ... at the extrapolated wall foot instead when the header's
-                                     // precision is at most 1% of phi (features::FootSplit)
+                                     // precision is at most 1% of phi (trim::FootSplit)
     double path_spacing = 0;         // 0 = header stat path_spacing, else estimated
-    double span_factor = 4; // > 0: peel faces bridging an ∞ region (features::peel_bridges,
+    double span_factor = 4; // > 0: peel faces bridging an ∞ region (trim::peel_bridges,
                             // slack = this × S); 0 = off ([A]'s rule exactly)
     bool jumps = true;      // remove faces spanning a depth jump where scanpath-split marked
-                            // the outline (header outline=scan; features::remove_jump_faces)
+                            // the outline (header outline=scan; trim::remove_jump_faces)
     bool world = true;      // write a scanner-frame mesh in world coordinates (SPEC §9)
     std::size_t min_component_faces = 10; // with the jump rule: drop components with fewer
                                           // faces (islands beside a silhouette)
     std::string points;     // not empty: measure how far these points (a path stream or an
                             // x y z file: the scan, the removed points included) lie from the
-                            // result (features::point_deviation; report "deviation")
+                            // result (trim::point_deviation; report "deviation")
     ProgressFn progress;    // phases "classifying faces", "half-way split", ... (stderr only)
 };
 

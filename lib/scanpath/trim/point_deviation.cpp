@@ -1,4 +1,4 @@
-#include "scanpath/features/point_deviation.hpp"
+#include "scanpath/trim/point_deviation.hpp"
 
 #include "scanpath/core/errors.hpp"
 #include "scanpath/mesh/aabb_tree.hpp"
@@ -6,7 +6,7 @@
 #include <algorithm>
 #include <cmath>
 
-namespace scanpath::features {
+namespace scanpath::trim {
 
 namespace {
 
@@ -82,4 +82,4 @@ PointDeviation point_deviation(const MeshData& frame_mesh, const MeshData& world
     return r;
 }
 
-} // namespace scanpath::features
+} // namespace scanpath::trim

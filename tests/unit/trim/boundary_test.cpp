@@ -1,10 +1,10 @@
 #include "scanpath/core/errors.hpp"
-#include "scanpath/features/boundary.hpp"
 #include "scanpath/features/editable_triangulation.hpp"
 #include "scanpath/features/mesh_accuracy.hpp"
 #include "scanpath/io/line_reader.hpp"
 #include "scanpath/stages/path_triangulate.hpp"
 #include "scanpath/stages/trim_boundary.hpp"
+#include "scanpath/trim/boundary.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -15,11 +15,12 @@
 #include <random>
 #include <sstream>
 
-#include "fixtures.hpp"
 #include "support/temp_file.hpp"
+#include "unit/features/fixtures.hpp"
 
 using namespace scanpath;
 using namespace scanpath::features;
+using namespace scanpath::trim;
 
 namespace {
 

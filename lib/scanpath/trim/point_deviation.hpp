@@ -26,7 +26,7 @@
 #include <cstddef>
 #include <vector>
 
-namespace scanpath::features {
+namespace scanpath::trim {
 
 struct PointDeviation {
     std::size_t points = 0;                     // given
@@ -45,4 +45,4 @@ PointDeviation point_deviation(const MeshData& frame_mesh, const MeshData& world
                                const std::vector<PathPoint>& world_pts, double bound,
                                const ProgressFn& progress = {});
 
-} // namespace scanpath::features
+} // namespace scanpath::trim

@@ -8,7 +8,7 @@
 #include <cstdint>
 #include <vector>
 
-namespace scanpath::features {
+namespace scanpath::trim {
 
 // Why a face is removed (bit flags).
 enum TrimReason : std::uint8_t {
@@ -136,4 +136,4 @@ std::vector<std::vector<std::uint32_t>> boundary_loops(const MeshData& m);
 // mixed pixels leave beside the outline. Cost: O(F α(F)).
 std::vector<std::uint8_t> small_components(const MeshData& m, std::size_t min_faces);
 
-} // namespace scanpath::features
+} // namespace scanpath::trim

@@ -1,4 +1,4 @@
-#include "scanpath/features/boundary.hpp"
+#include "scanpath/trim/boundary.hpp"
 
 #include "scanpath/core/errors.hpp"
 #include "scanpath/geom/predicates.hpp"
@@ -11,7 +11,7 @@
 #include <set>
 #include <tuple>
 
-namespace scanpath::features {
+namespace scanpath::trim {
 
 namespace {
 
@@ -941,4 +941,4 @@ fill_notches(const MeshData& m, const std::vector<std::uint8_t>& keep, double ma
     return added;
 }
 
-} // namespace scanpath::features
+} // namespace scanpath::trim

@@ -1,10 +1,10 @@
 #include "scanpath/core/errors.hpp"
-#include "scanpath/features/point_deviation.hpp"
+#include "scanpath/trim/point_deviation.hpp"
 
 #include <catch2/catch.hpp>
 
 using namespace scanpath;
-using namespace scanpath::features;
+using namespace scanpath::trim;
 
 namespace {
 PathPoint pt(double x, double y, double z, bool inf = false) {
