@@ -262,13 +262,15 @@ MeshData keep_faces(const MeshData& m, const std::vector<std::uint8_t>& keep) {
     return keep_faces(m, keep, {}, nullptr);
 }
 
-MeshData keep_faces(const MeshData& m, const std::vector<std::uint8_t>& keep,
-                    const std::vector<std::array<std::uint32_t, 3>>& extra,
-                    std::vector<std::vector<std::uint32_t>>* loops) {
-    SCANPATH_ASSERT(keep.size() == m.faces.size(), "keep_faces: one flag per face");
-    MeshData out;
-    out.header = m.header;
-    std::vector<std::uint32_t> remap(m.vertices.size(), UINT32_MAX);
+namespace {
+
+// The kept faces and the extra ones with their vertices renumbered in order of use (remap:
+// old → new index, UINT32_MAX when unused), each face rotated to its smallest index first.
+std::vector<std::array<std::uint32_t, 3>>
+renumbered_faces(const MeshData& m, const std::vector<std::uint8_t>& keep,
+                 const std::vector<std::array<std::uint32_t, 3>>& extra,
+                 std::vector<std::uint32_t>& remap, MeshData& out) {
+    remap.assign(m.vertices.size(), UINT32_MAX);
     std::vector<std::array<std::uint32_t, 3>> faces;
     faces.reserve(m.faces.size() + extra.size());
     out.vertices.reserve(m.vertices.size());
@@ -299,25 +301,34 @@ MeshData keep_faces(const MeshData& m, const std::vector<std::uint8_t>& keep,
             k = 2;
         t = {t[k], t[(k + 1) % 3], t[(k + 2) % 3]};
     }
-    if (std::is_sorted(faces.begin(), faces.end())) { // kept faces of a sorted mesh stay sorted
-        out.faces = std::move(faces);
-    } else { // counting sort on the first (smallest) vertex, then each vertex's few faces
-        const std::size_t nv = out.vertices.size();
-        std::vector<std::uint32_t> first(nv + 1, 0);
-        for (const auto& t : faces)
-            ++first[t[0] + 1];
-        for (std::size_t v = 0; v < nv; ++v)
-            first[v + 1] += first[v];
-        out.faces.resize(faces.size());
-        std::vector<std::uint32_t> fill(first.begin(), first.end() - 1);
-        for (const auto& t : faces)
-            out.faces[fill[t[0]]++] = t;
-        for (std::size_t v = 0; v < nv; ++v)
-            if (first[v + 1] - first[v] > 1)
-                std::sort(out.faces.begin() + first[v], out.faces.begin() + first[v + 1]);
+    return faces;
+}
+
+// The faces sorted: kept faces of a sorted mesh stay sorted; else a counting sort on the first
+// (smallest) vertex, then each vertex's few faces.
+void sort_faces(std::vector<std::array<std::uint32_t, 3>>& faces, std::size_t nv,
+                std::vector<std::array<std::uint32_t, 3>>& sorted) {
+    if (std::is_sorted(faces.begin(), faces.end())) {
+        sorted = std::move(faces);
+        return;
     }
-    // Edges of the kept faces: interior (both directions present) or boundary.
-    HalfEdges he(out);
+    std::vector<std::uint32_t> first(nv + 1, 0);
+    for (const auto& t : faces)
+        ++first[t[0] + 1];
+    for (std::size_t v = 0; v < nv; ++v)
+        first[v + 1] += first[v];
+    sorted.resize(faces.size());
+    std::vector<std::uint32_t> fill(first.begin(), first.end() - 1);
+    for (const auto& t : faces)
+        sorted[fill[t[0]]++] = t;
+    for (std::size_t v = 0; v < nv; ++v)
+        if (first[v + 1] - first[v] > 1)
+            std::sort(sorted.begin() + first[v], sorted.begin() + first[v + 1]);
+}
+
+// The input's tagged edges that are edges of the kept faces, renumbered and sorted.
+std::vector<std::pair<Key, EdgeKind>>
+kept_tagged_edges(const MeshData& m, const std::vector<std::uint32_t>& remap, const HalfEdges& he) {
     std::vector<std::pair<Key, EdgeKind>> tagged;
     for (const auto& e : m.edges) {
         if (remap[e.a] == UINT32_MAX || remap[e.b] == UINT32_MAX)
@@ -329,6 +340,48 @@ MeshData keep_faces(const MeshData& m, const std::vector<std::uint8_t>& keep,
     }
     if (!std::is_sorted(tagged.begin(), tagged.end())) // a sorted mesh's edges stay sorted
         std::sort(tagged.begin(), tagged.end());
+    return tagged;
+}
+
+// Merge the tagged edges with the boundary edges (sorted, both): a boundary edge becomes
+// Boundary unless it is a feature edge.
+void merge_edges(const std::vector<std::pair<Key, EdgeKind>>& tagged,
+                 const std::vector<std::pair<Key, EdgeKind>>& bnd, std::vector<MeshEdge>& out) {
+    std::size_t i = 0, j = 0;
+    while (i < tagged.size() || j < bnd.size()) {
+        if (j == bnd.size() || (i < tagged.size() && tagged[i].first < bnd[j].first)) {
+            if (out.empty() || ukey(out.back().a, out.back().b) != tagged[i].first)
+                out.push_back({tagged[i].first.first, tagged[i].first.second, tagged[i].second});
+            ++i;
+        } else if (i == tagged.size() || bnd[j].first < tagged[i].first) {
+            out.push_back({bnd[j].first.first, bnd[j].first.second, EdgeKind::Boundary});
+            ++j;
+        } else {
+            const EdgeKind k =
+                tagged[i].second == EdgeKind::Feature ? EdgeKind::Feature : EdgeKind::Boundary;
+            out.push_back({bnd[j].first.first, bnd[j].first.second, k});
+            ++i;
+            ++j;
+            while (i < tagged.size() && tagged[i].first == bnd[j - 1].first)
+                ++i;
+        }
+    }
+}
+
+} // namespace
+
+MeshData keep_faces(const MeshData& m, const std::vector<std::uint8_t>& keep,
+                    const std::vector<std::array<std::uint32_t, 3>>& extra,
+                    std::vector<std::vector<std::uint32_t>>* loops) {
+    SCANPATH_ASSERT(keep.size() == m.faces.size(), "keep_faces: one flag per face");
+    MeshData out;
+    out.header = m.header;
+    std::vector<std::uint32_t> remap;
+    auto faces = renumbered_faces(m, keep, extra, remap, out);
+    sort_faces(faces, out.vertices.size(), out.faces);
+    // Edges of the kept faces: interior (both directions present) or boundary.
+    HalfEdges he(out);
+    const auto tagged = kept_tagged_edges(m, remap, he);
     std::vector<std::pair<Key, EdgeKind>> bnd;
     std::vector<Key> directed; // the boundary half-edges, sorted (for boundary_loops)
     for (const auto& [a, b, f] : he.h)
@@ -338,28 +391,7 @@ MeshData keep_faces(const MeshData& m, const std::vector<std::uint8_t>& keep,
         }
     std::sort(bnd.begin(), bnd.end());
     std::sort(directed.begin(), directed.end());
-    // Merge: a boundary edge becomes Boundary unless it is a feature edge.
-    std::size_t i = 0, j = 0;
-    while (i < tagged.size() || j < bnd.size()) {
-        if (j == bnd.size() || (i < tagged.size() && tagged[i].first < bnd[j].first)) {
-            if (out.edges.empty() ||
-                ukey(out.edges.back().a, out.edges.back().b) != tagged[i].first)
-                out.edges.push_back(
-                    {tagged[i].first.first, tagged[i].first.second, tagged[i].second});
-            ++i;
-        } else if (i == tagged.size() || bnd[j].first < tagged[i].first) {
-            out.edges.push_back({bnd[j].first.first, bnd[j].first.second, EdgeKind::Boundary});
-            ++j;
-        } else {
-            const EdgeKind k =
-                tagged[i].second == EdgeKind::Feature ? EdgeKind::Feature : EdgeKind::Boundary;
-            out.edges.push_back({bnd[j].first.first, bnd[j].first.second, k});
-            ++i;
-            ++j;
-            while (i < tagged.size() && tagged[i].first == bnd[j - 1].first)
-                ++i;
-        }
-    }
+    merge_edges(tagged, bnd, out.edges);
     if (loops)
         *loops = boundary_loops(out.faces, he, std::move(directed));
     return out;
