@@ -524,6 +524,63 @@ bool EditableTriangulation::flip_in(std::uint32_t a, std::uint32_t b,
     return true;
 }
 
+namespace {
+
+// What the walk from cur towards tgt met first: a constrained edge it crosses (cu–cv, its
+// kind), a vertex on the segment, or the hull; the unconstrained edges crossed before.
+struct SegmentWalk {
+    std::vector<std::array<std::uint32_t, 2>> crossed;
+    std::uint32_t hitv = kNone, cu = kNone, cv = kNone;
+    EdgeKind ck = EdgeKind::Other;
+    bool left = false;
+};
+SegmentWalk walk_segment(const EditableTriangulation& t, std::uint32_t cur, std::uint32_t tgt) {
+    SegmentWalk w;
+    t.walk(cur, tgt, {}, [&](const WalkEvent& e) {
+        switch (e.type) {
+        case WalkEvent::CrossEdge:
+            if (is_constrained(e.kind)) {
+                w.cu = e.u;
+                w.cv = e.v;
+                w.ck = e.kind;
+                return false;
+            }
+            w.crossed.push_back({e.u, e.v});
+            return true;
+        case WalkEvent::HitVertex:
+            w.hitv = e.c;
+            return false;
+        case WalkEvent::LeftHull:
+            w.left = true;
+            return false;
+        default:
+            return true;
+        }
+    });
+    return w;
+}
+
+// The Steiner point where cur–tgt crosses the path edge cu–cv (x–y), its z from the path edge;
+// mu: where along cu–cv (clamped to [0, 1]).
+PathPoint crossing_point(const EditableTriangulation& t, std::uint32_t cur, std::uint32_t tgt,
+                         std::uint32_t cu, std::uint32_t cv, double& mu) {
+    const auto &A = t.xy(cur), &B = t.xy(tgt), &U = t.xy(cu), &V = t.xy(cv);
+    const double rx = B[0] - A[0], ry = B[1] - A[1];
+    const double sx = V[0] - U[0], sy = V[1] - U[1];
+    const double den = rx * sy - ry * sx;
+    mu = den != 0 ? ((U[0] - A[0]) * ry - (U[1] - A[1]) * rx) / den : 0.5;
+    mu = std::clamp(mu, 0.0, 1.0);
+    const PathPoint &pu = t.point(cu), &pv = t.point(cv);
+    PathPoint s;
+    s.x = pu.x + mu * (pv.x - pu.x);
+    s.y = pu.y + mu * (pv.y - pu.y);
+    s.z = pu.z + mu * (pv.z - pu.z);
+    s.steiner = true;
+    return s;
+}
+
+} // namespace
+
 EditableTriangulation::InsertResult
 EditableTriangulation::insert_constraint(std::uint32_t a, std::uint32_t b, EdgeKind kind,
                                          bool restore_delaunay) {
@@ -559,72 +616,37 @@ EditableTriangulation::insert_constraint(std::uint32_t a, std::uint32_t b, EdgeK
             targets.pop_back();
             continue;
         }
-        std::vector<std::array<std::uint32_t, 2>> crossed;
-        std::uint32_t hitv = kNone, cu = kNone, cv = kNone;
-        EdgeKind ck = EdgeKind::Other;
-        bool left = false;
-        walk(cur, tgt, {}, [&](const WalkEvent& e) {
-            switch (e.type) {
-            case WalkEvent::CrossEdge:
-                if (is_constrained(e.kind)) {
-                    cu = e.u;
-                    cv = e.v;
-                    ck = e.kind;
-                    return false;
-                }
-                crossed.push_back({e.u, e.v});
-                return true;
-            case WalkEvent::HitVertex:
-                hitv = e.c;
-                return false;
-            case WalkEvent::LeftHull:
-                left = true;
-                return false;
-            default:
-                return true;
-            }
-        });
-        if (left) {
+        const SegmentWalk w = walk_segment(*this, cur, tgt);
+        if (w.left) {
             res.why = "the segment leaves the triangulation";
             break;
         }
-        if (cu != kNone) {
-            if (ck != EdgeKind::Path) {
-                res.why = "the segment crosses a " + edge_name(ck) + " edge";
+        if (w.cu != kNone) {
+            if (w.ck != EdgeKind::Path) {
+                res.why = "the segment crosses a " + edge_name(w.ck) + " edge";
                 break;
             }
-            // Steiner point on the path edge; z from the path edge.
-            const auto &A = xy_[cur], &B = xy_[tgt], &U = xy_[cu], &V = xy_[cv];
-            const double rx = B[0] - A[0], ry = B[1] - A[1];
-            const double sx = V[0] - U[0], sy = V[1] - U[1];
-            const double den = rx * sy - ry * sx;
-            double mu = den != 0 ? ((U[0] - A[0]) * ry - (U[1] - A[1]) * rx) / den : 0.5;
-            mu = std::clamp(mu, 0.0, 1.0);
-            const PathPoint &pu = pts_[cu], &pv = pts_[cv];
-            PathPoint s;
-            s.x = pu.x + mu * (pv.x - pu.x);
-            s.y = pu.y + mu * (pv.y - pu.y);
-            s.z = pu.z + mu * (pv.z - pu.z);
-            s.steiner = true;
-            const std::uint32_t sv = split_edge(cu, cv, s);
+            double mu = 0;
+            const PathPoint s = crossing_point(*this, cur, tgt, w.cu, w.cv, mu);
+            const std::uint32_t sv = split_edge(w.cu, w.cv, s);
             if (sv == kNone) {
                 // Degenerate crossing next to an end of the path edge: go through that end.
-                targets.push_back(mu < 0.5 ? cu : cv);
+                targets.push_back(mu < 0.5 ? w.cu : w.cv);
             } else {
                 ++res.steiner;
                 targets.push_back(sv);
             }
             continue;
         }
-        if (hitv == kNone) {
+        if (w.hitv == kNone) {
             res.why = "walk ended unexpectedly";
             break;
         }
-        if (hitv != tgt) {
-            targets.push_back(hitv);
+        if (w.hitv != tgt) {
+            targets.push_back(w.hitv);
             continue;
         }
-        if (!flip_in(cur, tgt, crossed, res, fresh))
+        if (!flip_in(cur, tgt, w.crossed, res, fresh))
             break;
         tag(cur, tgt);
         cur = tgt;
