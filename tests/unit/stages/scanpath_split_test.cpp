@@ -84,13 +84,15 @@ TEST_CASE("split_paths: a second raster crossing at 90 degrees splits only at tr
 TEST_CASE("split_paths: noisy oblique scans of curved and L-shaped outlines reach 0.995",
           "[stages][split]") {
     // The class of issue 17 item 4: 0.025 mm noise, oblique lines at several angles, the
-    // rectangular scan region and a disc (every line starts and ends inside the scan). Seed 7
-    // at 50 deg, and the disc of radius 25 at 70 deg, gave a false break each before
+    // rectangular scan region and two discs (every line starts and ends inside the scan). Seed
+    // 7 on the box at 50 deg, and seed 1 on the discs at 70 deg, gave false breaks before
     // 2026-12-20 (a carriage return taken as the reference chord; a self-crossing on a wall).
     synth::ScanSpec spec;
-    spec.object = GENERATE(synth::Object::TorusCut, synth::Object::Cylinders, synth::Object::Roof);
+    spec.object = GENERATE(synth::Object::CTorus, synth::Object::TorusCut, synth::Object::Cylinders,
+                           synth::Object::Roof);
     spec.angle_deg = GENERATE(15.0, 30.0, 50.0, 70.0);
-    spec.clip_radius = GENERATE(0.0, 25.0);
+    spec.clip_radius = GENERATE(0.0, 25.0, 40.0);
+    spec.nonuniform = spec.clip_radius == 40.0;
     spec.strategy = synth::Strategy::Oblique;
     spec.target_points = 50000;
     spec.noise_xy = spec.noise_z = 0.025;
