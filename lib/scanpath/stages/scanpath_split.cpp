@@ -6,6 +6,9 @@
 //    is 1.5 times longer and breaks against the chord back through this one (the chord ahead
 //    would start with the carriage return: SPEC's rule deviated from, docs/split.md); a
 //    reference still shorter than 8 σ_xy gives no direction, the distance alone decides;
+//  * a step longer than φ that turns back against a resolved chord back is not a break when
+//    its end point lies within 8 σ_xy of the segment over it and the step over it passes (one
+//    point thrown back by the noise, at steps of about 3 σ_xy);
 //  * the angular tolerance of (2a)/(2b) is widened by 5·√2·σ_xy·(1/l + 1/L);
 //  * a turn of more than --turn-angle (60°) of a step l ≤ φ starts a new path when step and
 //    reference are both longer than 8 σ_xy (reversals of zig-zag lines, 90° corners of
@@ -315,7 +318,8 @@ public:
         // break, so that chord would look across it. A chord that is still not long against
         // the noise gives no direction: only the distance decides.
         Reference ref = i > s ? reference_back(i, s) : Reference{};
-        if (!ref.have || ref.L < resolved_) {
+        const bool back = ref.have && ref.L >= resolved_;
+        if (!back) {
             if (next_step_breaks(i, s, l))
                 ref = Reference{};
             else if (const Reference ahead = reference_ahead(i); ahead.L > ref.L)
@@ -323,7 +327,10 @@ public:
         }
         if (!ref.have || ref.L < resolved_)
             return l <= near_ ? kJoin : kBreakDistance;
-        return classify(a, b, l, ref);
+        const int r = classify(a, b, l, ref);
+        if (r == kBreakReversal && l > phi_ && back && stray_point(i, ref))
+            return kJoin;
+        return r;
     }
 
 private:
@@ -365,6 +372,29 @@ private:
         if (!back.have || back.L < resolved_)
             return false;
         return classify(b, c, lc, back) != kJoin;
+    }
+
+    // Whether point i + 1, reached by a step backwards, is one point thrown off by the noise:
+    // it lies within 8 σ_xy of the segment from point i to point i + 2, and that step passes
+    // the rule against the same chord back (the path went on as if point i + 1 were not
+    // there). With x-y noise of a third of the spacing, one step in some thousands turns
+    // back by chance.
+    bool stray_point(std::size_t i, const Reference& ref) const {
+        if (!opt_.noise_aware || i + 2 >= n_)
+            return false;
+        const P3 &a = pts_[i], &b = pts_[i + 1], &c = pts_[i + 2];
+        const double lc = dist2d(a, c);
+        if (!(lc > 0) || segment_distance(b, a, c) > resolved_)
+            return false;
+        return classify(a, c, lc, ref) == kJoin;
+    }
+
+    // The x-y distance of p from the segment a-c (a != c).
+    static double segment_distance(const P3& p, const P3& a, const P3& c) {
+        const double ux = c[0] - a[0], uy = c[1] - a[1];
+        const double t =
+            std::clamp(((p[0] - a[0]) * ux + (p[1] - a[1]) * uy) / (ux * ux + uy * uy), 0.0, 1.0);
+        return std::hypot(p[0] - a[0] - t * ux, p[1] - a[1] - t * uy);
     }
 
     // The chord forward from point i + 1 over the following points, not across a likely

@@ -41,7 +41,8 @@ struct SplitOptions {
     double turn_angle_deg = 60.0;      // turn that starts a new path when l ≤ φ, degrees
     double resolve_factor = 8.0;       // steps and reference chords shorter than this × σ_xy
                                        // give no direction (never break by turning); also the
-                                       // x–y radius of a self-crossing the noise explains
+                                       // x–y radius of a self-crossing the noise explains and
+                                       // of a point thrown back by the noise
     int reference_points = 5;          // k: at most k points back for the reference direction
     bool noise_aware = true;           // widen the tolerance by the direction uncertainty
     double noise_sigmas = 5.0;         // ... by this many standard deviations of it

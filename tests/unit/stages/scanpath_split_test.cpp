@@ -106,6 +106,22 @@ TEST_CASE("split_paths: noisy oblique scans of curved and L-shaped outlines reac
     CHECK(pr.recall >= 0.995);
 }
 
+TEST_CASE("split_paths: noisy oblique scans sampled at 3 sigma_xy reach 0.995", "[stages][split]") {
+    // 500k points: steps of 0.076-0.090 mm against σ_xy = 0.025 mm. A point thrown back by
+    // the noise made a false break about once in 50k steps before 2026-12-20 (roof 0.9834).
+    synth::ScanSpec spec;
+    spec.object = GENERATE(synth::Object::CTorus, synth::Object::TorusCut, synth::Object::Cylinders,
+                           synth::Object::Roof);
+    spec.strategy = synth::Strategy::Oblique;
+    spec.target_points = 500000;
+    spec.noise_xy = spec.noise_z = 0.025;
+    const auto scan = synth::generate_scan(spec);
+    const PR pr = score(starts_of(scan.points), scan.path_id);
+    INFO(synth::to_string(spec.object) << ": predicted " << pr.predicted << ", true " << pr.truth);
+    CHECK(pr.precision >= 0.995);
+    CHECK(pr.recall >= 0.995);
+}
+
 namespace {
 
 // A run of `count` points of a scan line: x = x0 + dx·m, z = z0 + dz·m (m = 0, 1, ...).
