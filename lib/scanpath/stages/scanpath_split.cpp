@@ -319,13 +319,14 @@ public:
         // the noise gives no direction: only the distance decides.
         Reference ref = i > s ? reference_back(i, s) : Reference{};
         const bool back = ref.have && ref.L >= resolved_;
+        // (--literal: neither exception, the paper's rule with the chords.)
         if (!back) {
-            if (next_step_breaks(i, s, l))
+            if (opt_.noise_aware && next_step_breaks(i, s, l))
                 ref = Reference{};
             else if (const Reference ahead = reference_ahead(i); ahead.L > ref.L)
                 ref = ahead;
         }
-        if (!ref.have || ref.L < resolved_)
+        if (!ref.have || (opt_.noise_aware && ref.L < resolved_))
             return l <= near_ ? kJoin : kBreakDistance;
         const int r = classify(a, b, l, ref);
         if (r == kBreakReversal && l > phi_ && back && stray_point(i, ref))
@@ -851,8 +852,9 @@ SplitResult split_paths(const std::vector<P3>& pts, const SplitOptions& opt, spd
     std::vector<std::uint8_t> reason =
         same_path_decisions(pts, SamePathRule(pts, opt, f.all, f.noise.sigma_xy), log);
     if (opt.crossing_check && f.n >= 4)
-        f.crossing = crossing_check(pts, ext, f.all.phi, f.noise.tau,
-                                    opt.resolve_factor * f.noise.sigma_xy, reason);
+        f.crossing =
+            crossing_check(pts, ext, f.all.phi, f.noise.tau,
+                           opt.noise_aware ? opt.resolve_factor * f.noise.sigma_xy : 0.0, reason);
     res.path_start = path_starts(f.n, reason, f.counts);
     f.n_paths = res.path_start.size();
     f.in = within_path_stats(pts, reason);
