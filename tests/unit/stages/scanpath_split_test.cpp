@@ -84,13 +84,15 @@ TEST_CASE("split_paths: a second raster crossing at 90 degrees splits only at tr
 TEST_CASE("split_paths: noisy oblique scans of curved and L-shaped outlines reach 0.995",
           "[stages][split]") {
     // The class of issue 17 item 4: 0.025 mm noise, oblique lines at several angles, the
-    // rectangular scan region and a disc (every line starts and ends inside the scan). Seed 7
-    // at 50 deg, and the disc of radius 25 at 70 deg, gave a false break each before
+    // rectangular scan region and two discs (every line starts and ends inside the scan). Seed
+    // 7 on the box at 50 deg, and seed 1 on the discs at 70 deg, gave false breaks before
     // 2026-12-20 (a carriage return taken as the reference chord; a self-crossing on a wall).
     synth::ScanSpec spec;
-    spec.object = GENERATE(synth::Object::TorusCut, synth::Object::Cylinders, synth::Object::Roof);
+    spec.object = GENERATE(synth::Object::CTorus, synth::Object::TorusCut, synth::Object::Cylinders,
+                           synth::Object::Roof);
     spec.angle_deg = GENERATE(15.0, 30.0, 50.0, 70.0);
-    spec.clip_radius = GENERATE(0.0, 25.0);
+    spec.clip_radius = GENERATE(0.0, 25.0, 40.0);
+    spec.nonuniform = spec.clip_radius == 40.0;
     spec.strategy = synth::Strategy::Oblique;
     spec.target_points = 50000;
     spec.noise_xy = spec.noise_z = 0.025;
@@ -100,6 +102,22 @@ TEST_CASE("split_paths: noisy oblique scans of curved and L-shaped outlines reac
     INFO(synth::to_string(spec.object)
          << " angle " << spec.angle_deg << " disc " << spec.clip_radius << ": predicted "
          << pr.predicted << ", true " << pr.truth);
+    CHECK(pr.precision >= 0.995);
+    CHECK(pr.recall >= 0.995);
+}
+
+TEST_CASE("split_paths: noisy oblique scans sampled at 3 sigma_xy reach 0.995", "[stages][split]") {
+    // 500k points: steps of 0.076-0.090 mm against σ_xy = 0.025 mm. A point thrown back by
+    // the noise made a false break about once in 50k steps before 2026-12-20 (roof 0.9834).
+    synth::ScanSpec spec;
+    spec.object = GENERATE(synth::Object::CTorus, synth::Object::TorusCut, synth::Object::Cylinders,
+                           synth::Object::Roof);
+    spec.strategy = synth::Strategy::Oblique;
+    spec.target_points = 500000;
+    spec.noise_xy = spec.noise_z = 0.025;
+    const auto scan = synth::generate_scan(spec);
+    const PR pr = score(starts_of(scan.points), scan.path_id);
+    INFO(synth::to_string(spec.object) << ": predicted " << pr.predicted << ", true " << pr.truth);
     CHECK(pr.precision >= 0.995);
     CHECK(pr.recall >= 0.995);
 }
