@@ -1124,8 +1124,11 @@ private:
             // plane), and the chord is the better guess there
             const bool upper = pv.feature == FeatureKind::Upper;
             const bool lower = pv.feature == FeatureKind::Lower;
-            tg.z = std::clamp(z_apex, upper ? z_path : z_path - k_.max_dz,
-                              lower ? z_path : z_path + k_.max_dz);
+            // on a reduced chord the removed points vouch for the chord to within its bound
+            const bool chord = opt_.chord_max_dz > 0 && opt_.chord_min_length > 0 &&
+                               len > opt_.chord_min_length;
+            const double cap = chord ? std::min(k_.max_dz, opt_.chord_max_dz) : k_.max_dz;
+            tg.z = std::clamp(z_apex, upper ? z_path : z_path - cap, lower ? z_path : z_path + cap);
             O.capped = tg.z != z_apex;
         }
         if (tg.a == tg.b && tg.a == v)

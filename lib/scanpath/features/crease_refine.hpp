@@ -74,6 +74,10 @@ struct CreaseRefineOptions {
                                  // data's chords); 0 = vertices only
     double chord_min_length = 0; // and longer than this (input units; the stage: 3 x phi, so
                                  // that measured steps, which may cross a crease, give none)
+    double chord_max_dz = 0;     // > 0: on a path edge longer than chord_min_length (a reduced
+                                 // chord: the points removed from it lie within the reduction's
+                                 // tolerance of it) the apex z stays within this of the edge's
+                                 // z (the stage: epsilon + 3 x the noise)
     bool drop_smooth = true;     // a feature point whose neighbourhood (at radius_max, or radius)
                                  // a smooth quadric explains to within the noise is no feature
     unsigned threads = 1;        // fits on this many threads (same result for any number)

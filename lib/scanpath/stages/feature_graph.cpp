@@ -38,6 +38,8 @@ features::CreaseRefineResult fit_creases(EditableTriangulation& tri, const Strea
         ro.noise_xy = *sx;
     if (auto phi = header.stat_number("phi"); phi && *phi > 0 && std::isfinite(*phi))
         ro.chord_min_length = 3 * *phi;
+    if (auto eps = header.stat_number("epsilon"); eps && *eps > 0 && std::isfinite(*eps))
+        ro.chord_max_dz = *eps + 3 * std::hypot(ro.noise, ro.noise_xy);
     features::CreaseRefineResult fit = features::refine_creases(tri, ro);
     if (log)
         log->info("crease fit: {} of {} feature points fitted ({} to a nearer crease), {} "

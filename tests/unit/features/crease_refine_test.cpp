@@ -308,3 +308,41 @@ TEST_CASE("refine_creases: with few feature points every one is fitted on any th
         CHECK(r.fitted == 10);
     }
 }
+
+TEST_CASE("refine_creases: on a reduced chord the apex stays within chord_max_dz of the chord",
+          "[features]") {
+    // The roof of the test above with every path edge taken for a reduced chord
+    // (chord_min_length below the sample step): the removed points vouch for the chord, so a
+    // new crease vertex keeps the chord's z to within chord_max_dz instead of the apex z 2.
+    auto paths = testing::raster_paths(10, 0, 1, 0, 10, 0.25, roof_z);
+    for (auto& p : paths)
+        for (std::size_t i = 0; i + 1 < p.size(); ++i)
+            if (p[i].x < ridge_x(p[i].y) && p[i + 1].x > ridge_x(p[i].y) && i + 2 < p.size()) {
+                p[i + 2].feature = FeatureKind::Upper;
+                p[i + 2].value = 0.8;
+            }
+    const double cap = GENERATE(0.0, 0.001);
+    EditableTriangulation tri(testing::cdt_mesh(paths));
+    const std::size_t n0 = tri.vertex_count();
+    CreaseRefineOptions opt;
+    opt.radius = 1.5;
+    opt.chord_min_length = 0.1;
+    opt.chord_max_dz = cap;
+    const auto r = refine_creases(tri, opt);
+    REQUIRE(r.inserted >= 5);
+    for (std::uint32_t v = n0; v < tri.vertex_count(); ++v) {
+        const auto& p = tri.point(v);
+        if (p.feature == FeatureKind::None)
+            continue;
+        // the chord's z there: the samples at 0.25 steps bracketing the vertex on its row
+        const double x0 = 0.25 * std::floor(p.x / 0.25), x1 = x0 + 0.25;
+        const double t = (p.x - x0) / 0.25;
+        const double chord_z = (1 - t) * roof_z(x0, p.y) + t * roof_z(x1, p.y);
+        INFO("vertex at " << p.x << " " << p.y << " z " << p.z << ", chord " << chord_z);
+        REQUIRE(2 - chord_z > 0.01); // the apex is well above the chord here
+        if (cap > 0)
+            CHECK(p.z - chord_z <= cap + 1e-12);
+        else
+            CHECK(p.z == Approx(2).margin(1e-9));
+    }
+}
