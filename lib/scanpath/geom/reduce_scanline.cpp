@@ -392,7 +392,7 @@ struct AxisMotion {
 // One ATDSZ run after another from an anchor: the kinetic heaps (keyed by the slope and the
 // direction motion at which a point is due) and the points' entry versions.
 class AtdszRuns {
-  public:
+public:
     AtdszRuns(const std::vector<PathPoint>& pts, double eps)
         : pts_(pts), eps_(eps), C_(atds_counters()) {}
 
@@ -418,7 +418,7 @@ class AtdszRuns {
         return end;
     }
 
-  private:
+private:
     // Test p_j against chord c and (when it passes) schedule its next test in both heaps.
     bool test(std::size_t j, const ZChord& c) {
         constexpr double kInf = std::numeric_limits<double>::infinity();
@@ -571,6 +571,12 @@ void reduce_ulreg(const std::vector<PathPoint>& pts, std::size_t begin, std::siz
         }
     }
     keep.push_back(end - 1);
+}
+
+double chord_tolerance(std::string_view method, double eps) {
+    if (!(eps > 0) || !std::isfinite(eps))
+        return 0;
+    return method == "tds" || method == "tds-inf" ? 2 * eps : eps;
 }
 
 } // namespace scanpath::geom

@@ -38,6 +38,7 @@
 #include "scanpath/core/types.hpp"
 
 #include <cstddef>
+#include <string_view>
 #include <vector>
 
 namespace scanpath::geom {
@@ -45,6 +46,12 @@ namespace scanpath::geom {
 double line_distance(const PathPoint& q, const PathPoint& a, const PathPoint& b);
 double segment_distance(const PathPoint& q, const PathPoint& a, const PathPoint& b);
 double vertical_deviation(const PathPoint& q, const PathPoint& a, const PathPoint& b);
+
+// How far from the chord that replaces them the points a length-tolerance reduction removed
+// may lie, for the header's reduction_method and epsilon: 2ε for tds and tds-inf (within ε of
+// the axis through the run's first two points, and so is the run's last point: SPEC §2), ε for
+// the others; 0 without a tolerance.
+double chord_tolerance(std::string_view method, double eps);
 
 // TDS: axis through p_0 and p_1; walk while points lie within eps (line_distance) of the
 // axis; the last point inside is kept and becomes the new p_0.

@@ -1,6 +1,7 @@
 #include "scanpath/stages/feature_graph.hpp"
 
 #include "scanpath/features/editable_triangulation.hpp"
+#include "scanpath/geom/reduce_scanline.hpp"
 
 #include <spdlog/spdlog.h>
 
@@ -38,8 +39,10 @@ features::CreaseRefineResult fit_creases(EditableTriangulation& tri, const Strea
         ro.noise_xy = *sx;
     if (auto phi = header.stat_number("phi"); phi && *phi > 0 && std::isfinite(*phi))
         ro.chord_min_length = 3 * *phi;
-    if (auto eps = header.stat_number("epsilon"); eps && *eps > 0 && std::isfinite(*eps))
-        ro.chord_max_dz = *eps + 3 * std::hypot(ro.noise, ro.noise_xy);
+    if (const double tol = geom::chord_tolerance(header.stat("reduction_method").value_or(""),
+                                                 header.stat_number("epsilon").value_or(0.0));
+        tol > 0)
+        ro.chord_max_dz = tol + 3 * std::hypot(ro.noise, ro.noise_xy);
     features::CreaseRefineResult fit = features::refine_creases(tri, ro);
     if (log)
         log->info("crease fit: {} of {} feature points fitted ({} to a nearer crease), {} "

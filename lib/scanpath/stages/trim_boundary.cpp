@@ -4,6 +4,7 @@
 #include "scanpath/core/frame.hpp"
 #include "scanpath/features/editable_triangulation.hpp"
 #include "scanpath/features/feature_graph.hpp"
+#include "scanpath/geom/reduce_scanline.hpp"
 #include "scanpath/io/format_number.hpp"
 #include "scanpath/io/path_stream.hpp"
 #include "scanpath/io/ply.hpp"
@@ -315,15 +316,18 @@ AuditPoints audit_points(const std::string& path, const MeshData& mesh) {
     return a;
 }
 
-// The deviation a point may have by design: the reduction's ε plus what path-filter may move
-// it by default (3 × the split's noise estimates, in z and in x–y).
+// The deviation a point may have by design: what the reduction allows — 2ε from the chord for
+// TDS and TDS∞ (SPEC §2: within ε of the axis through a run's first two points, and so is the
+// run's last point), ε for the other length tolerances — plus what path-filter may move it by
+// default (3 × the split's noise estimates, in z and in x–y).
 double deviation_bound(const StreamHeader& h) {
     constexpr double kFilterShift = 3; // path-filter's default --max-shift
     const auto stat = [&](const char* k) {
         const double v = h.stat_number(k).value_or(0.0);
         return std::isfinite(v) && v > 0 ? v : 0.0;
     };
-    return stat("epsilon") + kFilterShift * std::hypot(stat("precision"), stat("sigma_xy"));
+    return geom::chord_tolerance(h.stat("reduction_method").value_or(""), stat("epsilon")) +
+           kFilterShift * std::hypot(stat("precision"), stat("sigma_xy"));
 }
 
 // --points: the deviation of the scanned points from the trimmed mesh (still in its frame).

@@ -156,3 +156,14 @@ TEST_CASE("reduce_ulreg: the noise floor keeps flat noisy runs whole", "[geom][r
     reduce_ulreg(flat, 0, flat.size(), 0.01, 0.001, k);
     CHECK(k == V{0, 199});
 }
+
+TEST_CASE("chord_tolerance: 2 eps for TDS, eps for the chord methods, 0 without a tolerance",
+          "[geom]") {
+    CHECK(chord_tolerance("tds", 0.01) == 0.02);
+    CHECK(chord_tolerance("tds-inf", 0.01) == 0.02);
+    CHECK(chord_tolerance("atdso", 0.01) == 0.01);
+    CHECK(chord_tolerance("atdsz", 0.01) == 0.01);
+    CHECK(chord_tolerance("", 0.01) == 0.01);
+    CHECK(chord_tolerance("tds", 0) == 0);
+    CHECK(chord_tolerance("tds", std::nan("")) == 0);
+}
