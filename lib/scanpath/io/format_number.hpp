@@ -2,6 +2,8 @@
 //
 // append_number: shortest text that parses back to the same double (std::to_chars); locale-free;
 //                -0 folds to 0; NaN is written "nan" (never produced by our stages).
+// put_number:    the same text written at p (at most 32 bytes; returns the end), for writers
+//                that format a whole row in a local buffer.
 // parse_double:  std::from_chars, locale-free; accepts a leading '+'; the whole token must be a
 //                number. Returns false on garbage (the caller reports file:line).
 #pragma once
@@ -24,6 +26,18 @@ inline void append_number(std::string& out, double v) {
     char buf[32];
     auto res = std::to_chars(buf, buf + sizeof buf, v);
     out.append(buf, res.ptr);
+}
+
+inline char* put_number(char* p, double v) {
+    if (v == 0.0)
+        v = 0.0;
+    if (std::isnan(v)) {
+        *p++ = 'n';
+        *p++ = 'a';
+        *p++ = 'n';
+        return p;
+    }
+    return std::to_chars(p, p + 32, v).ptr;
 }
 
 inline void append_int(std::string& out, long long v) {

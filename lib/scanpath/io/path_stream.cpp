@@ -502,19 +502,6 @@ void append_attrs(std::string& b, const Path& path) {
     b += '\n';
 }
 
-// A shortest round-trip number at q (-0 as 0, NaN as "nan"), as append_number writes it.
-inline char* put_num(char* q, double v) {
-    if (v == 0.0)
-        v = 0.0;
-    if (std::isnan(v)) {
-        *q++ = 'n';
-        *q++ = 'a';
-        *q++ = 'n';
-        return q;
-    }
-    return std::to_chars(q, q + 32, v).ptr;
-}
-
 // Point i's row (columns in slot order, blank separated, newline ended) at q, the usual case:
 // at most 1024 bytes (34 per column).
 char* put_row(char* q, const std::vector<int>& slot, const Path& path, std::size_t i,
@@ -525,13 +512,13 @@ char* put_row(char* q, const std::vector<int>& slot, const Path& path, std::size
             *q++ = ' ';
         switch (slot[c]) {
         case kX:
-            q = put_num(q, p.x);
+            q = put_number(q, p.x);
             break;
         case kY:
-            q = put_num(q, p.y);
+            q = put_number(q, p.y);
             break;
         case kZ:
-            q = put_num(q, p.z);
+            q = put_number(q, p.z);
             break;
         case kInf:
             *q++ = p.inf ? '1' : '0';
@@ -540,14 +527,14 @@ char* put_row(char* q, const std::vector<int>& slot, const Path& path, std::size
             q = std::to_chars(q, q + 8, static_cast<int>(p.feature)).ptr;
             break;
         case kValue:
-            q = put_num(q, p.value);
+            q = put_number(q, p.value);
             break;
         case kSteiner:
             *q++ = p.steiner ? '1' : '0';
             break;
         default: {
             const std::size_t k = static_cast<std::size_t>(slot[c] - kExtra);
-            q = put_num(q, k < n_extra ? path.extra[i * n_extra + k] : 0.0);
+            q = put_number(q, k < n_extra ? path.extra[i * n_extra + k] : 0.0);
         }
         }
     }

@@ -15,19 +15,6 @@ namespace scanpath::io {
 
 namespace {
 
-// append_number's text written at p (at most 32 bytes); returns the end.
-inline char* put_number(char* p, double v) {
-    if (v == 0.0)
-        v = 0.0;
-    if (std::isnan(v)) {
-        *p++ = 'n';
-        *p++ = 'a';
-        *p++ = 'n';
-        return p;
-    }
-    return std::to_chars(p, p + 32, v).ptr;
-}
-
 // Rows 0..n-1 of a section, row(i, p) writing row i at p (at most 255 bytes) and returning
 // the end. From kParallelRows rows on, the second half is formatted on another thread into
 // its own string while the first half streams out; the bytes are the same.

@@ -21,6 +21,16 @@ double roof_z(double x, double y) {
     return 2 - 0.8 * std::fabs(x - ridge_x(y));
 }
 
+// Marks the sample one step right of the ridge as the (upper) feature, on every row.
+template <class Paths> void mark_right_of_ridge(Paths& paths) {
+    for (auto& p : paths)
+        for (std::size_t i = 0; i + 1 < p.size(); ++i)
+            if (p[i].x < ridge_x(p[i].y) && p[i + 1].x > ridge_x(p[i].y) && i + 2 < p.size()) {
+                p[i + 2].feature = FeatureKind::Upper;
+                p[i + 2].value = 0.8;
+            }
+}
+
 } // namespace
 
 TEST_CASE("fit_two_planes: a noise-free ridge is found with its direction and offset",
@@ -64,12 +74,7 @@ TEST_CASE("refine_creases: feature points a sample off the ridge move onto it", 
     // raster rows y = 0..9 (path spacing 1), samples every 0.25 in x; the ridge x = 3 + 0.4 y
     // falls between samples. Mark the sample one step right of the ridge as the feature.
     auto paths = testing::raster_paths(10, 0, 1, 0, 10, 0.25, roof_z);
-    for (auto& p : paths)
-        for (std::size_t i = 0; i + 1 < p.size(); ++i)
-            if (p[i].x < ridge_x(p[i].y) && p[i + 1].x > ridge_x(p[i].y) && i + 2 < p.size()) {
-                p[i + 2].feature = FeatureKind::Upper;
-                p[i + 2].value = 0.8;
-            }
+    mark_right_of_ridge(paths);
     EditableTriangulation tri(testing::cdt_mesh(paths));
     const std::size_t n0 = tri.vertex_count();
     CreaseRefineOptions opt;
@@ -315,12 +320,7 @@ TEST_CASE("refine_creases: on a reduced chord the apex stays within chord_max_dz
     // (chord_min_length below the sample step): the removed points vouch for the chord, so a
     // new crease vertex keeps the chord's z to within chord_max_dz instead of the apex z 2.
     auto paths = testing::raster_paths(10, 0, 1, 0, 10, 0.25, roof_z);
-    for (auto& p : paths)
-        for (std::size_t i = 0; i + 1 < p.size(); ++i)
-            if (p[i].x < ridge_x(p[i].y) && p[i + 1].x > ridge_x(p[i].y) && i + 2 < p.size()) {
-                p[i + 2].feature = FeatureKind::Upper;
-                p[i + 2].value = 0.8;
-            }
+    mark_right_of_ridge(paths);
     const double cap = GENERATE(0.0, 0.001);
     EditableTriangulation tri(testing::cdt_mesh(paths));
     const std::size_t n0 = tri.vertex_count();
