@@ -4,6 +4,11 @@
 #                         and appends "NAME wall cpu maxrss_kb" to $BENCH_DIR/times.txt;
 #                         with BENCH_REPEAT=N the fastest of N runs
 #   ratio A B LABEL TARGET  prints A/B for wall, CPU and memory from times.txt
+#   bench_exe NAME          sets REPLY to the bench program NAME ($SCANPATH_BIN/bench/NAME or
+#                           $SCANPATH_BIN/NAME), "" when it is not built
+#   bench_tag N             sets REPLY to the size tag of N points (1m, 200k)
+#   bench_mesh TAG          sets REPLY to scan2mesh's mesh of $BENCH_DIR/scan-TAG.xyz (made once,
+#                           $BENCH_DIR/aabb-mesh-TAG.ply), "" when the scan is missing
 : "${BENCH_DIR:?bench-lib.sh needs BENCH_DIR}"
 touch "$BENCH_DIR/times.txt"
 
@@ -33,4 +38,24 @@ ratio() {
         END { if (bw>0 && bc>0 && bm>0)
               printf "  ratio %-40s wall %.2fx  cpu %.2fx  memory %.2fx   (target %s)\n", label, aw/bw, ac/bc, am/bm, target }' \
         "$BENCH_DIR/times.txt"
+}
+
+bench_exe() {
+    REPLY=""
+    local c
+    for c in "$SCANPATH_BIN/bench/$1" "$SCANPATH_BIN/$1"; do [ -x "$c" ] && { REPLY=$c; return; }; done
+}
+
+bench_tag() {
+    REPLY=$(($1 / 1000000))m
+    [ "$1" -lt 1000000 ] && REPLY=$(($1 / 1000))k
+    return 0
+}
+
+bench_mesh() {
+    local scan="$BENCH_DIR/scan-$1.xyz"
+    REPLY=""
+    [ -s "$scan" ] || return 0
+    REPLY="$BENCH_DIR/aabb-mesh-$1.ply"
+    [ -s "$REPLY" ] || "$(dirname "${BASH_SOURCE[0]}")/scan2mesh" "$scan" -o "$REPLY"
 }

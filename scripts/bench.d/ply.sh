@@ -5,20 +5,15 @@
 # read). Wall time, peak memory (bench/ply_read). Nothing asserted.
 # Env: SCANPATH_BIN, BENCH_DIR (scan-<tag>.xyz from the main script), BENCH_SIZES.
 set -euo pipefail
-bin=${SCANPATH_BIN:?}
+: "${SCANPATH_BIN:?}"
 dir=${BENCH_DIR:?}
-root=$(cd "$(dirname "$0")/../.." && pwd)
-declare -F measure > /dev/null || . "$(dirname "$0")/../bench-lib.sh"
-exe=""
-for c in "$bin/bench/ply_read" "$bin/ply_read"; do [ -x "$c" ] && { exe=$c; break; }; done
+declare -F bench_mesh > /dev/null || . "$(dirname "$0")/../bench-lib.sh"
+bench_exe ply_read; exe=$REPLY
 [ -n "$exe" ] || { echo "  (bench/ply_read not built: skipped)"; exit 0; }
 for n in ${BENCH_SIZES:-1000000}; do
-    tag=$((n / 1000000))m
-    [ "$n" -lt 1000000 ] && tag=$((n / 1000))k
-    scan="$dir/scan-$tag.xyz"
-    [ -s "$scan" ] || { echo "  no $scan: skipped"; continue; }
-    mesh="$dir/aabb-mesh-$tag.ply"
-    [ -s "$mesh" ] || SCANPATH_BIN="$bin" "$root/scripts/scan2mesh" "$scan" -o "$mesh"
+    bench_tag "$n"; tag=$REPLY
+    bench_mesh "$tag"; mesh=$REPLY
+    [ -n "$mesh" ] || { echo "  no $dir/scan-$tag.xyz: skipped"; continue; }
     plain="$dir/ply-noedges-$tag.ply"
     # the edge element out: its header lines and its rows (the last rows of the file)
     edges=$(awk '/^element edge/ {print $3; exit}' "$mesh")

@@ -403,14 +403,15 @@ void resolve_trim_options(TrimBoundaryState& st) {
 // I/O, not processing, so the same options give the same bytes whatever the files are called
 // and whether the mesh was audited.
 std::string history_without_boundary_file(std::string hist) {
-    if (auto k = hist.find(" --boundary="); k != std::string::npos) {
-        const auto e = hist.find(' ', k + 1);
-        hist.replace(k, (e == std::string::npos ? hist.size() : e) - k, " --boundary");
-    }
-    if (auto k = hist.find(" --points="); k != std::string::npos) {
-        const auto e = hist.find(' ', k + 1);
-        hist.erase(k, (e == std::string::npos ? hist.size() : e) - k);
-    }
+    // the option's " --name=value" token (to its next blank) replaced by `by`
+    auto replace_token = [&](const char* name, const char* by) {
+        if (const auto k = hist.find(name); k != std::string::npos) {
+            const auto e = hist.find(' ', k + 1);
+            hist.replace(k, (e == std::string::npos ? hist.size() : e) - k, by);
+        }
+    };
+    replace_token(" --boundary=", " --boundary");
+    replace_token(" --points=", "");
     return hist;
 }
 

@@ -335,13 +335,16 @@ void deviation_step(const MeshData& mesh, const TrimOptions& opt, io::Json& repo
                     spdlog::logger* log) {
     report_progress(opt.progress, "point deviation");
     const AuditPoints pts = audit_points(opt.points, mesh);
-    MeshData world;
-    world.faces = mesh.faces;
-    world.vertices = mesh.vertices;
-    scanpath::to_world(Frame::read(mesh.header), world.vertices);
+    const Frame frame = Frame::read(mesh.header);
+    std::vector<PathPoint> world; // the vertices in world coordinates, unless that is the frame
+    if (!frame.identity()) {
+        world = mesh.vertices;
+        scanpath::to_world(frame, world);
+    }
     const double eps = mesh.header.stat_number("epsilon").value_or(0.0);
     const double bound = deviation_bound(mesh.header);
-    const auto d = trim::point_deviation(mesh, world, pts.frame, pts.world, bound, opt.progress);
+    const auto d = trim::point_deviation(mesh, frame.identity() ? nullptr : &world, pts.frame,
+                                         pts.world, bound, opt.progress);
     if (log)
         log->info("{}: {} surface points over the mesh ({} outside, {} ∞): distance mean {}, "
                   "rms {}, max {}; along h rms {}, max {}{}",

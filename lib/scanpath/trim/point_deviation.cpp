@@ -5,17 +5,19 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 namespace scanpath::trim {
 
 namespace {
 
-mesh::TriangleTree tree_of(const MeshData& m) {
+mesh::TriangleTree tree_of(const std::vector<PathPoint>& vertices,
+                           const std::vector<std::array<std::uint32_t, 3>>& faces) {
     std::vector<mesh::V3> v;
-    v.reserve(m.vertices.size());
-    for (const auto& p : m.vertices)
+    v.reserve(vertices.size());
+    for (const auto& p : vertices)
         v.push_back(mesh::v3(p));
-    return mesh::TriangleTree(std::move(v), m.faces);
+    return mesh::TriangleTree(std::move(v), faces);
 }
 
 // The summary figures from the measured distances (kept in point order).
@@ -39,19 +41,24 @@ void summarise(PointDeviation& r, std::vector<double>& d, double sum2_h) {
 
 } // namespace
 
-PointDeviation point_deviation(const MeshData& frame_mesh, const MeshData& world_mesh,
+PointDeviation point_deviation(const MeshData& frame_mesh,
+                               const std::vector<PathPoint>* world_vertices,
                                const std::vector<PathPoint>& frame_pts,
                                const std::vector<PathPoint>& world_pts, double bound,
                                const ProgressFn& progress) {
-    if (frame_pts.size() != world_pts.size() || frame_mesh.faces != world_mesh.faces)
+    if (frame_pts.size() != world_pts.size() ||
+        (world_vertices && world_vertices->size() != frame_mesh.vertices.size()))
         throw InternalError("point_deviation: frame and world inputs differ");
     PointDeviation r;
     r.points = frame_pts.size();
     r.bound = bound;
     if (frame_mesh.faces.empty())
         return r;
-    const mesh::TriangleTree over = tree_of(frame_mesh);
-    const mesh::TriangleTree near = tree_of(world_mesh);
+    const mesh::TriangleTree over = tree_of(frame_mesh.vertices, frame_mesh.faces);
+    std::optional<mesh::TriangleTree> world_tree;
+    if (world_vertices)
+        world_tree.emplace(tree_of(*world_vertices, frame_mesh.faces));
+    const mesh::TriangleTree& near = world_tree ? *world_tree : over;
     std::vector<double> d;
     double sum2_h = 0;
     for (std::size_t i = 0; i < frame_pts.size(); ++i) {

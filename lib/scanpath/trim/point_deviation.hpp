@@ -3,8 +3,8 @@
 // trimming cost (trim-boundary --points, scan2mesh --report-dir).
 //
 // Input:   frame_mesh  the mesh in the scanner frame (u, v, h; x, y, z for the x–y frame)
-//          world_mesh  the same mesh in world coordinates (the same vertices for the x–y
-//                      frame; the faces must be frame_mesh's)
+//          world_vertices  its vertices in world coordinates, index for index; null when the
+//                      frame is the world (the x–y frame: one tree serves both queries)
 //          frame_pts, world_pts  the points, index for index, in both coordinate systems
 //                      (∞-points are skipped)
 //          bound       > 0: also count the points farther than this (3D)
@@ -40,7 +40,8 @@ struct PointDeviation {
     std::size_t beyond = 0;                     // measured points farther than bound
 };
 
-PointDeviation point_deviation(const MeshData& frame_mesh, const MeshData& world_mesh,
+PointDeviation point_deviation(const MeshData& frame_mesh,
+                               const std::vector<PathPoint>* world_vertices,
                                const std::vector<PathPoint>& frame_pts,
                                const std::vector<PathPoint>& world_pts, double bound,
                                const ProgressFn& progress = {});

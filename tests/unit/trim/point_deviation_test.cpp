@@ -29,7 +29,7 @@ TEST_CASE("point_deviation: distances of the points over the mesh; outside and â
     const MeshData m = square(0);
     const std::vector<PathPoint> pts = {pt(0.5, 0.5, 0.1), pt(0.25, 0.75, -0.02), pt(2, 2, 0),
                                         pt(0.5, 0.5, 0, true)};
-    const auto d = point_deviation(m, m, pts, pts, 0.05);
+    const auto d = point_deviation(m, nullptr, pts, pts, 0.05);
     CHECK(d.points == 4);
     CHECK(d.inf == 1);
     CHECK(d.outside == 1);
@@ -47,7 +47,7 @@ TEST_CASE("point_deviation: over the mesh in the frame, nearest in the world", "
     // frame): a point 0.25 above the world mesh lies on the frame mesh
     const MeshData f = square(0), w = square(1);
     const std::vector<PathPoint> fp = {pt(0.5, 0.5, 0)}, wp = {pt(0.5, 0.5, 1.25)};
-    const auto d = point_deviation(f, w, fp, wp, 0);
+    const auto d = point_deviation(f, &w.vertices, fp, wp, 0);
     CHECK(d.measured == 1);
     CHECK(d.max == Approx(0.25));
     CHECK(d.h_max == 0);
@@ -59,12 +59,12 @@ TEST_CASE("point_deviation: the 99th percentile and an empty mesh", "[features]"
     std::vector<PathPoint> pts;
     for (int i = 1; i <= 100; ++i)
         pts.push_back(pt(0.5, 0.5, 0.01 * i));
-    const auto d = point_deviation(m, m, pts, pts, 0.5);
+    const auto d = point_deviation(m, nullptr, pts, pts, 0.5);
     CHECK(d.p99 == Approx(0.99));
     CHECK(d.max == Approx(1.0));
     CHECK(d.beyond == 50);
-    const auto e = point_deviation(MeshData{}, MeshData{}, pts, pts, 0);
+    const auto e = point_deviation(MeshData{}, nullptr, pts, pts, 0);
     CHECK(e.measured == 0);
     CHECK(e.points == 100);
-    CHECK_THROWS_AS(point_deviation(m, square(1), pts, {}, 0), InternalError);
+    CHECK_THROWS_AS(point_deviation(m, nullptr, pts, {}, 0), InternalError);
 }
