@@ -70,20 +70,13 @@ std::string plot_top(const std::vector<Path>& paths, const StreamHeader& header,
             svg.circle(f.sx(P[0].x), f.sy(P[0].y), 1.2, P[0].inf ? plot::kInf : colour);
             continue;
         }
-        // Runs of segments with the same ∞ state.
-        std::size_t i = 0;
-        while (i + 1 < P.size()) {
-            const bool inf = P[i].inf || P[i + 1].inf;
-            std::size_t j = i;
-            while (j + 1 < P.size() && (P[j].inf || P[j + 1].inf) == inf)
-                ++j;
+        plot::for_each_inf_run(P, [&](std::size_t i, std::size_t j, bool inf) {
             poly.clear();
             for (std::size_t k = i; k <= j; ++k)
                 poly.add(f.sx(P[k].x), f.sy(P[k].y), k == i || k == j);
             poly.finish();
             polyline(svg, poly, inf ? plot::kInf : colour, inf ? 0.9 : 1.2);
-            i = j;
-        }
+        });
     }
     svg.close_group();
     svg.open_group("class=\"features\" stroke=\"#ffffff\" stroke-width=\"0.5\"");

@@ -229,22 +229,16 @@ void draw_profiles(Svg& svg, const Frame& f, const std::vector<ProfilePath>& sel
     svg.open_group("class=\"profile\"");
     for (const auto& pp : sel) {
         const auto& P = pp.path->points;
-        std::size_t i = 0;
         if (P.size() == 1)
             svg.circle(f.sx(pp.w[0]), f.sy(P[0].z), 1.5, Rgb{31, 58, 147});
-        while (i + 1 < P.size()) {
-            const bool inf = P[i].inf || P[i + 1].inf;
-            std::size_t j = i;
-            while (j + 1 < P.size() && (P[j].inf || P[j + 1].inf) == inf)
-                ++j;
+        plot::for_each_inf_run(P, [&](std::size_t i, std::size_t j, bool inf) {
             poly.clear();
             for (std::size_t k = i; k <= j; ++k)
                 poly.add(f.sx(pp.w[k]), f.sy(P[k].z),
                          k == i || k == j || P[k].feature != FeatureKind::None);
             poly.finish();
             polyline(svg, poly, inf ? plot::kInf : Rgb{31, 58, 147}, 1.3);
-            i = j;
-        }
+        });
     }
     svg.close_group();
 }

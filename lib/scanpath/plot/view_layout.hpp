@@ -14,6 +14,7 @@
 #include <cstddef>
 #include <limits>
 #include <string>
+#include <vector>
 
 namespace scanpath::plot {
 
@@ -80,6 +81,20 @@ Frame equal_scale_frame(Box b, const ScanPlotOptions& opt, double right_margin, 
 std::string units_label(const std::string& u);
 
 void polyline(Svg& svg, const Poly& p, Rgb c, double w, const char* extra = "");
+
+// The runs of a path's segments with the same ∞ state (a segment is ∞ when either end is), in
+// order: f(first, last, inf) with point indices first < last; consecutive runs share a point.
+template <class F> void for_each_inf_run(const std::vector<PathPoint>& P, F&& f) {
+    std::size_t i = 0;
+    while (i + 1 < P.size()) {
+        const bool inf = P[i].inf || P[i + 1].inf;
+        std::size_t j = i;
+        while (j + 1 < P.size() && (P[j].inf || P[j + 1].inf) == inf)
+            ++j;
+        f(i, j, inf);
+        i = j;
+    }
+}
 
 Rgb feature_colour(FeatureKind k);
 
