@@ -278,6 +278,17 @@ void to_frame(const Frame& f, std::vector<std::array<double, 3>>& pts) {
         p = f.to_frame(p);
 }
 
+void to_frame(const Frame& f, std::vector<PathPoint>& pts) {
+    if (f.identity())
+        return;
+    for (auto& p : pts) {
+        const auto q = f.to_frame({p.x, p.y, p.z});
+        p.x = q[0];
+        p.y = q[1];
+        p.z = q[2];
+    }
+}
+
 void to_world(const Frame& f, std::vector<PathPoint>& pts) {
     if (f.identity())
         return;

@@ -81,6 +81,8 @@ Frame cylindrical_frame(const Frame::P3& origin, const Frame::P3& axis, double a
 
 // Map points into the frame in place (nothing for xy). Cost O(n).
 void to_frame(const Frame& f, std::vector<std::array<double, 3>>& pts);
+// Map path points (x y z) into the frame in place, flags kept (nothing for xy).
+void to_frame(const Frame& f, std::vector<PathPoint>& pts);
 // Map path points (x y z holding u v h) back to world coordinates in place (nothing for xy).
 void to_world(const Frame& f, std::vector<PathPoint>& pts);
 

@@ -280,22 +280,6 @@ TrimResult trim_mesh(const MeshData& in, MeshData* release, const TrimOptions& o
 struct AuditPoints {
     std::vector<PathPoint> frame, world;
 };
-// The world points mapped into the frame f (flags kept).
-std::vector<PathPoint> in_frame(const Frame& f, const std::vector<PathPoint>& world) {
-    std::vector<std::array<double, 3>> q;
-    q.reserve(world.size());
-    for (const auto& p : world)
-        q.push_back({p.x, p.y, p.z});
-    to_frame(f, q);
-    std::vector<PathPoint> out = world;
-    for (std::size_t i = 0; i < q.size(); ++i) {
-        out[i].x = q[i][0];
-        out[i].y = q[i][1];
-        out[i].z = q[i][2];
-    }
-    return out;
-}
-
 AuditPoints audit_points(const std::string& path, const MeshData& mesh) {
     MeshData in = read_geometry(path);
     const Frame f = Frame::read(mesh.header);
@@ -307,7 +291,8 @@ AuditPoints audit_points(const std::string& path, const MeshData& mesh) {
         scanpath::to_world(f, a.world);
     } else {
         a.world = std::move(in.vertices);
-        a.frame = in_frame(f, a.world);
+        a.frame = a.world;
+        scanpath::to_frame(f, a.frame);
     }
     const auto plate = mesh.header.stat_number("z_plate");
     if (raw && plate)
